@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.25)
+project(lookout VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LOOKOUT_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(LOOKOUT_TESTS "Build the tests" ON)
+
+find_package(Vulkan REQUIRED COMPONENTS glslc)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
+# One place for the warning set; no fast-math anywhere (the cull relies on NaN comparisons).
+add_library(lookout_warnings INTERFACE)
+target_compile_options(lookout_warnings INTERFACE -Wall -Wextra -Wshadow
+                       $<$<BOOL:${LOOKOUT_WERROR}>:-Werror>)
+
+# --- shaders: GLSL -> SPIR-V at build time, embedded as uint32 arrays (glslc -mfmt=num) -------
+set(LOOKOUT_SHADERS cull_points.comp points.vert points.frag)
+set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})
+set(LOOKOUT_SPV_INCS "")
+foreach(shader ${LOOKOUT_SHADERS})
+  set(inc ${LOOKOUT_SPV_DIR}/${shader}.inc)
+  add_custom_command(
+    OUTPUT ${inc}
+    COMMAND Vulkan::glslc --target-env=vulkan1.3 -O -Werror -I ${LOOKOUT_SHADER_DIR}
+            -mfmt=num -o ${inc} ${LOOKOUT_SHADER_DIR}/${shader}
+    # Every shader depends on the shared header, so editing it rebuilds them all.
+    DEPENDS ${LOOKOUT_SHADER_DIR}/${shader} ${LOOKOUT_SHADER_DIR}/shared.h
+    COMMENT "glslc ${shader}"
+    VERBATIM)
+  list(APPEND LOOKOUT_SPV_INCS ${inc})
+endforeach()
+set_source_files_properties(host/gpu/embedded_shaders.cpp PROPERTIES OBJECT_DEPENDS
+                            "${LOOKOUT_SPV_INCS}")
+
+# --- the core library ------------------------------------------------------------------------
+add_library(lookout_core STATIC
+  host/math/rotation.cpp
+  host/math/camera.cpp
+  host/cpu/cull.cpp
+  host/gpu/check.cpp
+  host/gpu/context.cpp
+  host/gpu/resources.cpp
+  host/gpu/embedded_shaders.cpp
+  host/gpu/layout_asserts.cpp
+  host/gpu/cull_pass.cpp
+  host/gpu/draw_pass.cpp
+  host/gpu/point_renderer.cpp
+  host/scene/default_scene.cpp
+  host/io/png_write.cpp
+  host/io/atomic_file.cpp
+)
+target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
+                           PRIVATE ${LOOKOUT_SPV_DIR})
+target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE
+                           GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
+                      PRIVATE lookout_warnings)
+# The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
+# FMA contraction in the code that computes d.
+set_source_files_properties(host/cpu/cull.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+
+# --- the CLI ---------------------------------------------------------------------------------
+add_executable(lookout
+  host/app/main.cpp
+  host/app/camera_options.cpp
+  host/app/cmd_render.cpp
+  host/app/cmd_explain.cpp
+  host/app/cmd_devices.cpp
+)
+target_link_libraries(lookout PRIVATE lookout_core CLI11::CLI11 lookout_warnings)
+
+# --- tests -----------------------------------------------------------------------------------
+if(LOOKOUT_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,28 @@
+#include "app/commands.h"
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "lookout: the article \"The Mathematics of the 3D Rotation Matrix\" as a Vulkan pipeline.\n"
+      "The host builds the camera's R and Tr as the article does; a compute shader transforms\n"
+      "points and culls those behind the camera; a graphics pass draws the survivors headlessly.\n"
+      "With no subcommand, renders the default scene from the article's camera to lookout.png."};
+  app.require_subcommand(0, 1);
+  int exitCode = 0;
+  lookout::app::addRenderCommand(app, exitCode);
+  lookout::app::addExplainCommand(app, exitCode);
+  lookout::app::addDevicesCommand(app, exitCode);
+  try {
+    app.parse(argc, argv);
+    if (app.get_subcommands().empty()) return lookout::app::runDefaultRender();
+  } catch (const CLI::ParseError& e) {
+    // --help exits 0; every usage error exits 64 (EX_USAGE) after CLI11's one-line message.
+    return app.exit(e) == 0 ? 0 : 64;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lookout: %s\n", e.what());
+    return 2;
+  }
+  return exitCode;
+}

@@ -1,0 +1,47 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# GPU tests run on one known device: lavapipe by default, picked by its ICD file so no other
+# driver on the machine can answer. Override both to run the suite on a real GPU.
+file(GLOB _lvp_icds /usr/share/vulkan/icd.d/lvp_icd*.json)
+list(LENGTH _lvp_icds _lvp_count)
+if(_lvp_count GREATER 0)
+  list(GET _lvp_icds 0 _lvp_icd)
+else()
+  set(_lvp_icd "")
+endif()
+set(LOOKOUT_TEST_ICD "${_lvp_icd}" CACHE FILEPATH "Vulkan ICD JSON the GPU tests load")
+set(LOOKOUT_TEST_DEVICE "llvmpipe" CACHE STRING "Substring of the device name GPU tests expect")
+if(NOT LOOKOUT_TEST_ICD OR NOT EXISTS "${LOOKOUT_TEST_ICD}")
+  message(FATAL_ERROR "No lavapipe ICD under /usr/share/vulkan/icd.d (package mesa-vulkan-drivers;"
+                      " run scripts/setup) and LOOKOUT_TEST_ICD not set: GPU tests cannot run.")
+endif()
+set(LOOKOUT_GPU_TEST_ENV
+    "VK_DRIVER_FILES=${LOOKOUT_TEST_ICD}"
+    "VK_ICD_FILENAMES=${LOOKOUT_TEST_ICD}"
+    "LOOKOUT_DEVICE=${LOOKOUT_TEST_DEVICE}"
+    "LOOKOUT_TEST_DEVICE=${LOOKOUT_TEST_DEVICE}"
+    "LOOKOUT_VALIDATION=1")
+
+function(lookout_test name)
+  cmake_parse_arguments(T "GPU" "" "SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE lookout_core GTest::gtest_main lookout_warnings)
+  target_compile_definitions(${name} PRIVATE
+    LOOKOUT_BINARY="$<TARGET_FILE:lookout>"
+    LOOKOUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    LOOKOUT_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
+  if(T_GPU)
+    gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${LOOKOUT_GPU_TEST_ENV}"
+                         DISCOVERY_TIMEOUT 30)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  endif()
+endfunction()
+
+lookout_test(math_test SOURCES math_test.cpp)
+lookout_test(cpu_test SOURCES cpu_test.cpp)
+lookout_test(gpu_test GPU SOURCES gpu_test.cpp gpu_fixture.cpp)
+lookout_test(render_test GPU SOURCES render_test.cpp gpu_fixture.cpp)
+lookout_test(cli_test GPU SOURCES cli_test.cpp)
+add_dependencies(cli_test lookout)
