@@ -18,9 +18,12 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 
 # One place for the warning set; no fast-math anywhere (the cull relies on NaN comparisons).
+# -Wno-missing-field-initializers: the Vulkan idiom `VkXxxCreateInfo info = {VK_STRUCTURE_TYPE_..};`
+# zero-fills every other member by the language's rules, which is the intent; GCC 12 flags it
+# (even with designated initializers). Every other -Wextra warning stays on.
 add_library(lookout_warnings INTERFACE)
 target_compile_options(lookout_warnings INTERFACE -Wall -Wextra -Wshadow
-                       $<$<BOOL:${LOOKOUT_WERROR}>:-Werror>)
+                       -Wno-missing-field-initializers $<$<BOOL:${LOOKOUT_WERROR}>:-Werror>)
 
 # --- shaders: GLSL -> SPIR-V at build time, embedded as uint32 arrays (glslc -mfmt=num) -------
 set(LOOKOUT_SHADERS cull_points.comp points.vert points.frag)

@@ -1,0 +1,318 @@
+#include "gpu/context.h"
+
+#include "gpu/check.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+
+namespace lookout::gpu {
+
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+constexpr const char* kNoDriverHint =
+    "no Vulkan driver answered; for the CPU device lavapipe install the Debian package "
+    "mesa-vulkan-drivers (scripts/setup does)";
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
+    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  auto* log = static_cast<ValidationLog*>(user);
+  const bool error = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  const char* kind = (types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) ? "performance"
+                     : (types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT) ? "validation"
+                                                                                 : "general";
+  std::string text = std::string("vulkan ") + kind + (error ? " error: " : " warning: ") +
+                     (data->pMessage ? data->pMessage : "(no message)");
+  std::fprintf(stderr, "%s\n", text.c_str());
+  std::lock_guard lock(log->mutex);
+  log->messages.push_back(std::move(text));
+  return VK_FALSE;  // never abort the call: the count is what fails a test
+}
+
+VkDebugUtilsMessengerCreateInfoEXT messengerInfo(ValidationLog* log) {
+  VkDebugUtilsMessengerCreateInfoEXT info = {VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  info.pfnUserCallback = onValidationMessage;
+  info.pUserData = log;
+  return info;
+}
+
+bool layerPresent(const char* name) {
+  uint32_t n = 0;
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
+  std::vector<VkLayerProperties> layers(n);
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&n, layers.data()));
+  return std::any_of(layers.begin(), layers.end(),
+                     [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+}
+
+// With validation, `log` receives messages from instance creation on (the messenger is chained
+// into VkInstanceCreateInfo) and the caller creates the lasting messenger.
+VkInstance createInstance(bool validation, ValidationLog* log) {
+  VkApplicationInfo app = {VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "lookout";
+  app.applicationVersion = VK_MAKE_API_VERSION(0, 0, 1, 0);
+  app.apiVersion = VK_API_VERSION_1_3;
+
+  std::vector<const char*> layers, extensions;
+  // Core validation is on by default in the layer; synchronization validation must be asked for.
+  VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeaturesEXT features = {VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+  VkDebugUtilsMessengerCreateInfoEXT messenger = messengerInfo(log);
+  if (validation) {
+    if (!layerPresent(kValidationLayer))
+      throw std::runtime_error(std::string("validation was asked for but ") + kValidationLayer +
+                               " is not installed (Debian package vulkan-validationlayers)");
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    features.enabledValidationFeatureCount = 1;
+    features.pEnabledValidationFeatures = enables;
+    features.pNext = &messenger;
+  }
+  VkInstanceCreateInfo info = {VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  info.pNext = validation ? &features : nullptr;
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = uint32_t(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = uint32_t(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  VkInstance instance = VK_NULL_HANDLE;
+  VkResult r = vkCreateInstance(&info, nullptr, &instance);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER) throw VulkanError(std::string("vkCreateInstance: ") + kNoDriverHint, r);
+  VK_CHECK(r);
+  return instance;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+int typeRank(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+    default: return 4;
+  }
+}
+
+int findQueueFamily(VkPhysicalDevice pd) {
+  uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
+  const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+  for (uint32_t i = 0; i < n; ++i)
+    if ((families[i].queueFlags & need) == need) return int(i);
+  return -1;
+}
+
+struct FeatureChain {
+  VkPhysicalDeviceFeatures2 core = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  VkPhysicalDeviceVulkan12Features v12 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceVulkan13Features v13 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  FeatureChain() {
+    core.pNext = &v12;
+    v12.pNext = &v13;
+  }
+  FeatureChain(const FeatureChain&) = delete;
+};
+
+DeviceInfo describe(VkPhysicalDevice pd) {
+  VkPhysicalDeviceDriverProperties driver = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceProperties2 props = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  props.pNext = &driver;
+  vkGetPhysicalDeviceProperties2(pd, &props);
+  DeviceInfo d;
+  d.name = props.properties.deviceName;
+  d.type = props.properties.deviceType;
+  d.apiVersion = props.properties.apiVersion;
+  d.driver = std::string(driver.driverName) + " " + driver.driverInfo;
+  if (d.apiVersion < VK_API_VERSION_1_3) {
+    d.whyNot = "Vulkan " + std::to_string(VK_API_VERSION_MAJOR(d.apiVersion)) + "." +
+               std::to_string(VK_API_VERSION_MINOR(d.apiVersion)) + "; lookout needs 1.3";
+    return d;
+  }
+  FeatureChain f;
+  vkGetPhysicalDeviceFeatures2(pd, &f.core);
+  if (!f.v13.synchronization2) d.whyNot = "no synchronization2";
+  else if (!f.v13.dynamicRendering) d.whyNot = "no dynamicRendering";
+  else if (findQueueFamily(pd) < 0) d.whyNot = "no queue family with graphics and compute";
+  d.suitable = d.whyNot.empty();
+  return d;
+}
+
+std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
+  uint32_t n = 0;
+  VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
+  std::vector<VkPhysicalDevice> pds(n);
+  VK_CHECK(vkEnumeratePhysicalDevices(instance, &n, pds.data()));
+  if (pds.empty()) throw std::runtime_error(kNoDriverHint);
+  return pds;
+}
+
+}  // namespace
+
+const char* deviceTypeName(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+  }
+}
+
+size_t chooseDevice(const std::vector<DeviceInfo>& devices, const std::string& wanted) {
+  std::string names;
+  for (const auto& d : devices) names += (names.empty() ? "" : ", ") + ("'" + d.name + "'");
+  if (!wanted.empty()) {
+    for (size_t i = 0; i < devices.size(); ++i) {
+      if (lower(devices[i].name).find(lower(wanted)) == std::string::npos) continue;
+      if (!devices[i].suitable)
+        throw std::runtime_error("device '" + devices[i].name + "' cannot run lookout: " +
+                                 devices[i].whyNot);
+      return i;
+    }
+    throw std::runtime_error("no Vulkan device matches '" + wanted + "' (devices: " + names + ")");
+  }
+  size_t best = devices.size();
+  for (size_t i = 0; i < devices.size(); ++i)
+    if (devices[i].suitable &&
+        (best == devices.size() || typeRank(devices[i].type) < typeRank(devices[best].type)))
+      best = i;
+  if (best == devices.size())
+    throw std::runtime_error("no Vulkan device can run lookout (needs Vulkan 1.3 with "
+                             "synchronization2 and dynamicRendering; devices: " +
+                             (names.empty() ? std::string("none") : names) + ")");
+  return best;
+}
+
+ContextOptions contextOptionsFromEnvironment() {
+  ContextOptions o;
+  const char* v = std::getenv("LOOKOUT_VALIDATION");
+  o.validation = v && std::strcmp(v, "0") != 0 && *v;
+  if (const char* d = std::getenv("LOOKOUT_DEVICE")) o.device = d;
+  return o;
+}
+
+std::vector<DeviceInfo> listDevices() {
+  VkInstance instance = createInstance(false, nullptr);
+  std::vector<DeviceInfo> out;
+  try {
+    for (VkPhysicalDevice pd : physicalDevices(instance)) out.push_back(describe(pd));
+  } catch (...) {
+    vkDestroyInstance(instance, nullptr);
+    throw;
+  }
+  vkDestroyInstance(instance, nullptr);
+  return out;
+}
+
+Context::Context(const ContextOptions& options) : log_(std::make_shared<ValidationLog>()) {
+  instance = createInstance(options.validation, log_.get());
+  // From here on the destructor must run on failure: a constructor that throws does not call it.
+  try {
+    if (options.validation) {
+      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+          vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+      if (!create) throw std::runtime_error("vkCreateDebugUtilsMessengerEXT is not available");
+      VkDebugUtilsMessengerCreateInfoEXT info = messengerInfo(log_.get());
+      VK_CHECK(create(instance, &info, nullptr, &messenger_));
+    }
+    std::vector<VkPhysicalDevice> pds = physicalDevices(instance);
+    for (VkPhysicalDevice pd : pds) devices.push_back(describe(pd));
+    chosen = chooseDevice(devices, options.device);
+    physical = pds[chosen];
+    vkGetPhysicalDeviceProperties(physical, &properties);
+    vkGetPhysicalDeviceMemoryProperties(physical, &memory);
+    queueFamily = uint32_t(findQueueFamily(physical));
+    {
+      uint32_t n = 0;
+      vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, nullptr);
+      std::vector<VkQueueFamilyProperties> families(n);
+      vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, families.data());
+      timestampValidBits = families[queueFamily].timestampValidBits;
+    }
+
+    FeatureChain available;
+    vkGetPhysicalDeviceFeatures2(physical, &available.core);
+    features.largePoints = available.core.features.largePoints;
+    features.multiDrawIndirect = available.core.features.multiDrawIndirect;
+    features.pipelineStatisticsQuery = available.core.features.pipelineStatisticsQuery;
+    features.drawIndirectCount = available.v12.drawIndirectCount;
+
+    FeatureChain enable;
+    enable.core.features.largePoints = features.largePoints;
+    enable.core.features.multiDrawIndirect = features.multiDrawIndirect;
+    enable.core.features.pipelineStatisticsQuery = features.pipelineStatisticsQuery;
+    enable.v12.drawIndirectCount = features.drawIndirectCount;
+    enable.v13.synchronization2 = VK_TRUE;
+    enable.v13.dynamicRendering = VK_TRUE;
+    // glslc targeting Vulkan 1.3 (SPIR-V 1.6) declares the workgroup size as LocalSizeId, which
+    // needs maintenance4 (VUID-RuntimeSpirv-LocalSizeId-06434); every 1.3 device supports it.
+    enable.v13.maintenance4 = VK_TRUE;
+
+    float priority = 1.0f;
+    VkDeviceQueueCreateInfo queueInfo = {VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    queueInfo.queueFamilyIndex = queueFamily;
+    queueInfo.queueCount = 1;
+    queueInfo.pQueuePriorities = &priority;
+    VkDeviceCreateInfo info = {VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    info.pNext = &enable.core;
+    info.queueCreateInfoCount = 1;
+    info.pQueueCreateInfos = &queueInfo;
+    VK_CHECK(vkCreateDevice(physical, &info, nullptr, &device));
+    vkGetDeviceQueue(device, queueFamily, 0, &queue);
+
+    VkCommandPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = queueFamily;
+    VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &commandPool));
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+Context::~Context() { release(); }
+
+void Context::release() {
+  if (device) {
+    vkDeviceWaitIdle(device);
+    if (commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
+    vkDestroyDevice(device, nullptr);
+  }
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance, messenger_, nullptr);
+  }
+  if (instance) vkDestroyInstance(instance, nullptr);
+  device = VK_NULL_HANDLE;
+  commandPool = VK_NULL_HANDLE;
+  messenger_ = VK_NULL_HANDLE;
+  instance = VK_NULL_HANDLE;
+}
+
+bool Context::validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+
+uint32_t Context::validationMessages() const { return log_->count(); }
+
+std::vector<std::string> Context::validationLog() const {
+  std::lock_guard lock(log_->mutex);
+  return log_->messages;
+}
+
+}  // namespace lookout::gpu

@@ -1,0 +1,96 @@
+// A headless Vulkan context: instance (optionally with the Khronos validation layer, core and
+// synchronization validation), one physical device, one queue that does graphics and compute,
+// one command pool. No surface, no window.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace lookout::gpu {
+
+struct ContextOptions {
+  // Khronos validation (core + synchronization) with a messenger that counts every warning and
+  // error. Default: on when LOOKOUT_VALIDATION=1.
+  bool validation = false;
+  // Case-insensitive substring of the device name; empty: LOOKOUT_DEVICE, else the best device.
+  std::string device;
+};
+ContextOptions contextOptionsFromEnvironment();
+
+struct DeviceInfo {
+  std::string name;
+  VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+  uint32_t apiVersion = 0;
+  std::string driver;     // driver name and info, e.g. "llvmpipe Mesa 22.3.6"
+  bool suitable = false;  // Vulkan 1.3, synchronization2, dynamicRendering, graphics+compute queue
+  std::string whyNot;     // set when !suitable
+};
+
+// The index into `devices` of the one to use: the first whose name contains `wanted`
+// (case-insensitive) if given, else the first suitable by type (discrete, integrated, virtual,
+// CPU). CPU devices such as lavapipe are accepted. Throws with the list of names when none fits.
+size_t chooseDevice(const std::vector<DeviceInfo>& devices, const std::string& wanted);
+const char* deviceTypeName(VkPhysicalDeviceType t);
+
+// Features that are used when present and worked around when not.
+struct OptionalFeatures {
+  bool largePoints = false;
+  bool multiDrawIndirect = false;
+  bool drawIndirectCount = false;
+  bool pipelineStatisticsQuery = false;
+};
+
+// Validation and performance messages (warning or error) as the messenger received them. Shared,
+// so a test can count what the layer reports while the device and instance are destroyed.
+struct ValidationLog {
+  mutable std::mutex mutex;
+  std::vector<std::string> messages;
+  uint32_t count() const {
+    std::lock_guard lock(mutex);
+    return uint32_t(messages.size());
+  }
+};
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& options);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physical = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queueFamily = 0;
+  VkCommandPool commandPool = VK_NULL_HANDLE;
+
+  std::vector<DeviceInfo> devices;  // every device the instance sees
+  size_t chosen = 0;                // index into devices
+  VkPhysicalDeviceProperties properties{};
+  VkPhysicalDeviceMemoryProperties memory{};
+  OptionalFeatures features;
+  uint32_t timestampValidBits = 0;  // of the queue family; 0: no timestamps
+
+  const DeviceInfo& info() const { return devices[chosen]; }
+  bool validationEnabled() const;
+  // Validation and performance messages (warning or error) since the context was made.
+  uint32_t validationMessages() const;
+  std::vector<std::string> validationLog() const;
+  std::shared_ptr<const ValidationLog> sharedLog() const { return log_; }
+
+ private:
+  void release();  // destroys what the constructor made, in reverse order
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  std::shared_ptr<ValidationLog> log_;
+};
+
+// The devices an instance sees, without creating a device (for `lookout devices`).
+std::vector<DeviceInfo> listDevices();
+
+}  // namespace lookout::gpu

@@ -1,0 +1,43 @@
+// The graphics pass: draws the cull's survivors (view-space vec4s) as points with
+// vkCmdDrawIndirect into an offscreen colour + depth image, then copies the colour image into a
+// host-visible buffer. Dynamic rendering; no render pass objects, no swapchain.
+#pragma once
+
+#include "gpu/resources.h"
+#include "shared.h"
+
+#include <cstdint>
+#include <span>
+
+namespace lookout::gpu {
+
+class DrawPass {
+ public:
+  DrawPass(const Context& ctx, uint32_t width, uint32_t height);
+  ~DrawPass();
+  DrawPass(const DrawPass&) = delete;
+  DrawPass& operator=(const DrawPass&) = delete;
+
+  // Records: clear, draw the survivors (count from drawCmd), copy the image to the readback
+  // buffer, make it visible to the host. The caller barriers the cull's writes before this.
+  void record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer& drawCmd,
+              const DrawParams& params) const;
+
+  // RGBA8, sRGB-encoded, row 0 at the top, valid after the submission completed.
+  std::span<const uint8_t> pixels() const;
+  uint32_t width() const { return color_.width; }
+  uint32_t height() const { return color_.height; }
+  // The point sizes the device can draw ([1, 1] without largePoints).
+  float maxPointSize() const { return maxPointSize_; }
+
+ private:
+  const Context& ctx_;
+  Image color_, depth_;
+  Buffer readback_;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  float maxPointSize_ = 1.0f;
+  void release();
+};
+
+}  // namespace lookout::gpu

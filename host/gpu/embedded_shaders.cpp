@@ -1,0 +1,22 @@
+#include "gpu/embedded_shaders.h"
+
+namespace lookout::gpu::spirv {
+
+namespace {
+// Each .inc is glslc -mfmt=num output: the module's words, comma-separated.
+constexpr uint32_t kCullPointsComp[] = {
+#include "cull_points.comp.inc"
+};
+constexpr uint32_t kPointsVert[] = {
+#include "points.vert.inc"
+};
+constexpr uint32_t kPointsFrag[] = {
+#include "points.frag.inc"
+};
+}  // namespace
+
+std::span<const uint32_t> cullPointsComp() { return kCullPointsComp; }
+std::span<const uint32_t> pointsVert() { return kPointsVert; }
+std::span<const uint32_t> pointsFrag() { return kPointsFrag; }
+
+}  // namespace lookout::gpu::spirv

@@ -1,0 +1,14 @@
+// SPIR-V compiled from shaders/ at build time (glslc) and embedded: no shader files are looked
+// up at run time.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+namespace lookout::gpu::spirv {
+
+std::span<const uint32_t> cullPointsComp();
+std::span<const uint32_t> pointsVert();
+std::span<const uint32_t> pointsFrag();
+
+}  // namespace lookout::gpu::spirv

@@ -1,0 +1,240 @@
+#include "gpu/resources.h"
+
+#include "gpu/check.h"
+
+#include <cstring>
+#include <string>
+#include <utility>
+
+namespace lookout::gpu {
+
+namespace {
+
+uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, MemoryUse use) {
+  VkMemoryPropertyFlags need = 0, prefer = 0;
+  switch (use) {
+    case MemoryUse::DeviceLocal: prefer = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+    case MemoryUse::Upload:
+      need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+      break;
+    case MemoryUse::Readback:
+      need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+      prefer = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+      break;
+  }
+  int fallback = -1;
+  for (uint32_t i = 0; i < ctx.memory.memoryTypeCount; ++i) {
+    if (!(typeBits & (1u << i))) continue;
+    VkMemoryPropertyFlags f = ctx.memory.memoryTypes[i].propertyFlags;
+    if ((f & need) != need) continue;
+    if ((f & prefer) == prefer) return i;
+    if (fallback < 0) fallback = int(i);
+  }
+  if (fallback < 0)
+    throw std::runtime_error("no Vulkan memory type fits (type bits " + std::to_string(typeBits) +
+                             ", needed flags " + std::to_string(need) + ")");
+  return uint32_t(fallback);
+}
+
+VkDeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, MemoryUse use) {
+  VkMemoryAllocateInfo info = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  info.allocationSize = req.size;
+  info.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, use);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateMemory(ctx.device, &info, nullptr, &memory));
+  return memory;
+}
+
+}  // namespace
+
+Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use)
+    : size(bytes), device_(ctx.device) {
+  VkBufferCreateInfo info = {VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = bytes;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &handle));
+  try {
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(device_, handle, &req);
+    memory_ = allocate(ctx, req, use);
+    VK_CHECK(vkBindBufferMemory(device_, handle, memory_, 0));
+    uint32_t type = findMemoryType(ctx, req.memoryTypeBits, use);
+    if (ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+      VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped));
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void Buffer::release() {
+  if (!device_) return;
+  if (handle) vkDestroyBuffer(device_, handle, nullptr);
+  if (memory_) vkFreeMemory(device_, memory_, nullptr);  // unmaps implicitly
+  handle = VK_NULL_HANDLE;
+  memory_ = VK_NULL_HANDLE;
+  mapped = nullptr;
+  device_ = VK_NULL_HANDLE;
+}
+
+Buffer::~Buffer() { release(); }
+
+Buffer::Buffer(Buffer&& o) noexcept { *this = std::move(o); }
+
+Buffer& Buffer::operator=(Buffer&& o) noexcept {
+  if (this != &o) {
+    release();
+    handle = std::exchange(o.handle, VK_NULL_HANDLE);
+    size = std::exchange(o.size, 0);
+    mapped = std::exchange(o.mapped, nullptr);
+    device_ = std::exchange(o.device_, VK_NULL_HANDLE);
+    memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
+  }
+  return *this;
+}
+
+Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUsageFlags usage,
+             VkImageAspectFlags aspect)
+    : format(fmt), width(w), height(h), device_(ctx.device) {
+  VkImageCreateInfo info = {VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = fmt;
+  info.extent = {w, h, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = 1;
+  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VK_CHECK(vkCreateImage(device_, &info, nullptr, &handle));
+  try {
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(device_, handle, &req);
+    memory_ = allocate(ctx, req, MemoryUse::DeviceLocal);
+    VK_CHECK(vkBindImageMemory(device_, handle, memory_, 0));
+    VkImageViewCreateInfo viewInfo = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    viewInfo.image = handle;
+    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.format = fmt;
+    viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+    VK_CHECK(vkCreateImageView(device_, &viewInfo, nullptr, &view));
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void Image::release() {
+  if (!device_) return;
+  if (view) vkDestroyImageView(device_, view, nullptr);
+  if (handle) vkDestroyImage(device_, handle, nullptr);
+  if (memory_) vkFreeMemory(device_, memory_, nullptr);
+  view = VK_NULL_HANDLE;
+  handle = VK_NULL_HANDLE;
+  memory_ = VK_NULL_HANDLE;
+  device_ = VK_NULL_HANDLE;
+}
+
+Image::~Image() { release(); }
+
+Image::Image(Image&& o) noexcept { *this = std::move(o); }
+
+Image& Image::operator=(Image&& o) noexcept {
+  if (this != &o) {
+    release();
+    handle = std::exchange(o.handle, VK_NULL_HANDLE);
+    view = std::exchange(o.view, VK_NULL_HANDLE);
+    format = o.format;
+    width = o.width;
+    height = o.height;
+    device_ = std::exchange(o.device_, VK_NULL_HANDLE);
+    memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
+  }
+  return *this;
+}
+
+Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
+  VkCommandBufferAllocateInfo info = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  info.commandPool = ctx.commandPool;
+  info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  info.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(ctx.device, &info, &cmd_));
+  VkFenceCreateInfo fenceInfo = {VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkResult r = vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence_);
+  if (r != VK_SUCCESS) {
+    vkFreeCommandBuffers(ctx.device, ctx.commandPool, 1, &cmd_);
+    VK_CHECK(r);
+  }
+}
+
+Submitter::~Submitter() {
+  vkDestroyFence(ctx_.device, fence_, nullptr);
+  vkFreeCommandBuffers(ctx_.device, ctx_.commandPool, 1, &cmd_);
+}
+
+VkCommandBuffer Submitter::begin() {
+  VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+  VkCommandBufferBeginInfo info = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd_, &info));
+  return cmd_;
+}
+
+void Submitter::submitAndWait(double timeoutSeconds) {
+  VK_CHECK(vkEndCommandBuffer(cmd_));
+  VkCommandBufferSubmitInfo cmdInfo = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  cmdInfo.commandBuffer = cmd_;
+  VkSubmitInfo2 submit = {VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &cmdInfo;
+  VK_CHECK(vkResetFences(ctx_.device, 1, &fence_));
+  VK_CHECK(vkQueueSubmit2(ctx_.queue, 1, &submit, fence_));
+  VkResult r = vkWaitForFences(ctx_.device, 1, &fence_, VK_TRUE, uint64_t(timeoutSeconds * 1e9));
+  if (r == VK_TIMEOUT)
+    throw VulkanError("vkWaitForFences: the GPU did not finish within " +
+                          std::to_string(timeoutSeconds) + " s",
+                      r);
+  VK_CHECK(r);
+}
+
+void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
+            std::span<const std::byte> bytes) {
+  if (bytes.empty()) return;
+  if (bytes.size() > dst.size)
+    throw std::runtime_error("upload of " + std::to_string(bytes.size()) +
+                             " bytes into a buffer of " + std::to_string(dst.size));
+  if (dst.mapped) {
+    std::memcpy(dst.mapped, bytes.data(), bytes.size());
+    return;
+  }
+  Buffer staging(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
+  std::memcpy(staging.mapped, bytes.data(), bytes.size());
+  VkCommandBuffer cmd = submitter.begin();
+  VkBufferCopy region = {0, 0, bytes.size()};
+  vkCmdCopyBuffer(cmd, staging.handle, dst.handle, 1, &region);
+  // Copy write -> any later read: the barrier's second scope covers every command submitted
+  // after it, so the frames that read this buffer need no barrier of their own for it.
+  VkMemoryBarrier2 barrier = {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  barrier.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  barrier.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
+  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(cmd, &dep);
+  submitter.submitAndWait();
+}
+
+VkShaderModule createShaderModule(VkDevice device, std::span<const uint32_t> spirv) {
+  VkShaderModuleCreateInfo info = {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = spirv.size_bytes();
+  info.pCode = spirv.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
+  return module;
+}
+
+}  // namespace lookout::gpu

@@ -1,0 +1,34 @@
+// The embedded default scene: a lattice of point-sampled spheres all around the article's camera
+// (so about half of it is behind the camera and culled) and a small marker sphere on the point
+// the article verifies, (-2, sqrt 2, 2), which lands on the image centre.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lookout::scene {
+
+struct PointScene {
+  std::string name;
+  std::vector<glm::vec4> points;  // world space, w = 1
+  glm::vec3 boundsMin{0}, boundsMax{0};
+};
+
+struct DefaultSceneOptions {
+  int latticeHalfCount = 6;         // spheres per axis = 2 * this
+  float latticeSpacing = 4.0f;      // centres at +-2, +-6, ... (spacing 4)
+  float sphereRadius = 0.5f;
+  uint32_t pointsPerSphere = 480;   // 1728 spheres * 480 + marker ~ 0.83M points
+  uint32_t markerPoints = 4000;
+  float markerRadius = 0.08f;
+  uint32_t seed = 1;
+};
+
+// Deterministic: the same options give the same points, bit for bit, on every platform (no
+// std:: distributions, whose output is implementation-defined).
+PointScene makeDefaultScene(const DefaultSceneOptions& options = {});
+
+}  // namespace lookout::scene
