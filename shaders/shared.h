@@ -21,18 +21,18 @@ using uint = std::uint32_t;
 LOOKOUT_CONST uint kCullWorkgroupSize = 64;
 
 // Descriptor bindings of the point-cull pipeline (set 0).
-LOOKOUT_CONST uint kBindingPointsIn = 0;    // vec4[]: world-space points, w = 1
-LOOKOUT_CONST uint kBindingSurvivors = 1;   // vec4[]: kept points in view space, w = 1
-LOOKOUT_CONST uint kBindingDrawCmd = 2;     // DrawCmd: vertexCount = number kept
-LOOKOUT_CONST uint kBindingCullStats = 3;   // CullStats
+LOOKOUT_CONST uint kBindingPointsIn = 0;       // vec4[]: world-space points, w = 1
+LOOKOUT_CONST uint kBindingSurvivors = 1;      // vec4[]: kept points in view space, w = 1
+LOOKOUT_CONST uint kBindingDrawCmd = 2;        // DrawCmd: vertexCount = number kept
+LOOKOUT_CONST uint kBindingCullStats = 3;      // CullStats
 LOOKOUT_CONST uint kBindingSurvivorIndex = 4;  // uint[]: input index of each survivor
 
 // Push constants of the point cull: everything a frame's camera decides.
 struct CullParams {
-  mat4 Tr;        // p_view = Tr * p (the article's transform matrix, R * T)
-  vec4 eye;       // xyz: the camera position (T translates by -eye); w unused
-  vec4 Out;       // xyz: Out, row 3 of R; w: the tolerance t (keep iff (p - eye).Out > t)
-  uint count;     // points in this dispatch
+  mat4 Tr;     // p_view = Tr * p (the article's transform matrix, R * T)
+  vec4 eye;    // xyz: the camera position (T translates by -eye); w unused
+  vec4 Out;    // xyz: Out, row 3 of R; w: the tolerance t (keep iff (p - eye).Out > t)
+  uint count;  // points in this dispatch
   uint pad0;
   uint pad1;
   uint pad2;

@@ -16,13 +16,6 @@ if(NOT LOOKOUT_TEST_ICD OR NOT EXISTS "${LOOKOUT_TEST_ICD}")
   message(FATAL_ERROR "No lavapipe ICD under /usr/share/vulkan/icd.d (package mesa-vulkan-drivers;"
                       " run scripts/setup) and LOOKOUT_TEST_ICD not set: GPU tests cannot run.")
 endif()
-set(LOOKOUT_GPU_TEST_ENV
-    "VK_DRIVER_FILES=${LOOKOUT_TEST_ICD}"
-    "VK_ICD_FILENAMES=${LOOKOUT_TEST_ICD}"
-    "LOOKOUT_DEVICE=${LOOKOUT_TEST_DEVICE}"
-    "LOOKOUT_TEST_DEVICE=${LOOKOUT_TEST_DEVICE}"
-    "LOOKOUT_VALIDATION=1")
-
 function(lookout_test name)
   cmake_parse_arguments(T "GPU" "" "SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -32,16 +25,20 @@ function(lookout_test name)
     LOOKOUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     LOOKOUT_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
   if(T_GPU)
-    gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${LOOKOUT_GPU_TEST_ENV}"
-                         DISCOVERY_TIMEOUT 30)
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+    # The test process pins the loader to this ICD and turns validation on itself (see
+    # gpu_environment.cpp), so running a test binary by hand tests the same thing as ctest.
+    target_sources(${name} PRIVATE gpu_environment.cpp)
+    target_compile_definitions(${name} PRIVATE LOOKOUT_TEST_ICD="${LOOKOUT_TEST_ICD}"
+                               LOOKOUT_TEST_DEVICE="${LOOKOUT_TEST_DEVICE}")
   endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 
 lookout_test(math_test SOURCES math_test.cpp)
 lookout_test(cpu_test SOURCES cpu_test.cpp)
 lookout_test(gpu_test GPU SOURCES gpu_test.cpp gpu_fixture.cpp)
 lookout_test(render_test GPU SOURCES render_test.cpp gpu_fixture.cpp)
-lookout_test(cli_test GPU SOURCES cli_test.cpp cli_explain_test.cpp)
+lookout_test(cli_test GPU SOURCES cli_test.cpp)
+lookout_test(cli_explain_test SOURCES cli_explain_test.cpp)
 add_dependencies(cli_test lookout)
+add_dependencies(cli_explain_test lookout)

@@ -26,6 +26,9 @@ TEST(Cli, NoArgumentsRendersTheDefaultSceneToLookoutPng) {
   EXPECT_NE(r.out.find("kept"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("culled"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("eye (-1, 0, 1)"), std::string::npos) << r.out;
+  // The spawned binary inherits the test's device and validation settings.
+  EXPECT_NE(r.out.find(LOOKOUT_TEST_DEVICE), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("validation: core + synchronization"), std::string::npos) << r.out;
   const io::PngImage png = io::readPng((dir / "lookout.png").string());
   EXPECT_EQ(png.width, 1280u);
   EXPECT_EQ(png.height, 720u);
@@ -36,7 +39,8 @@ TEST(Cli, NoArgumentsRendersTheDefaultSceneToLookoutPng) {
 
 TEST(Cli, RenderWritesStatsJsonWithTheCounts) {
   const fs::path dir = scratchDir("stats");
-  const CommandResult r = runCommand("render --size 64x48 --out a.png --stats s.json", dir.string());
+  const CommandResult r =
+      runCommand("render --size 64x48 --out a.png --stats s.json", dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::ifstream in(dir / "s.json");
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -63,7 +67,7 @@ TEST(Cli, DevicesMarksTheChosenDevice) {
   const CommandResult r = runCommand("devices", scratchDir("devices").string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("* 0: "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("llvmpipe"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(LOOKOUT_TEST_DEVICE), std::string::npos) << r.out;
 }
 
 TEST(Cli, UnknownDeviceIsAClearError) {

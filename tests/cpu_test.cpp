@@ -25,7 +25,8 @@ TEST(CpuCull, KeepsExactlyThePointsInFrontOfTheCamera) {
 TEST(CpuCull, ToleranceIsTheNearDistanceAndStrict) {
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
   const gpu::CullParams p = gpu::makeCullParams(cam, 2.0f, 3);
-  std::vector<glm::vec4> points = {{0, 0, 2, 1}, {0, 0, std::nextafter(2.0f, 3.0f) /* the next float up */, 1}, {0, 0, 1.9f, 1}};
+  std::vector<glm::vec4> points = {
+      {0, 0, 2, 1}, {0, 0, std::nextafter(2.0f, 3.0f) /* the next float up */, 1}, {0, 0, 1.9f, 1}};
   EXPECT_EQ(cpu::cullPoints(points, p).keptIndices, std::vector<uint32_t>({1}));
 }
 

@@ -61,7 +61,8 @@ gpu::FrameResult expectGpuMatchesCpu(gpu::Context& ctx, const std::vector<glm::v
   // the largest term (|Tr| <= 1 per entry, |p| <= 20 + |eye|).
   float worst = 0;
   for (size_t i = 0; i < gpu.view.size(); ++i)
-    for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(gpu.view[i][c] - ref.survivors[i][c]));
+    for (int c = 0; c < 4; ++c)
+      worst = std::max(worst, std::abs(gpu.view[i][c] - ref.survivors[i][c]));
   EXPECT_LE(worst, 1e-5f * 64.0f) << "largest |GPU - CPU| of a survivor coordinate";
   return frame;
 }
@@ -85,8 +86,7 @@ TEST_F(GpuCull, ValidationIsOnAndReportsAnInvalidCall) {
 }
 
 TEST_F(GpuCull, RunsOnTheExpectedDevice) {
-  const char* expected = std::getenv("LOOKOUT_TEST_DEVICE");
-  ASSERT_NE(expected, nullptr) << "LOOKOUT_TEST_DEVICE is not set: run the GPU tests through ctest";
+  const char* expected = LOOKOUT_TEST_DEVICE;
   EXPECT_NE(ctx().info().name.find(expected), std::string::npos)
       << "device is '" << ctx().info().name << "', expected one containing '" << expected << "'";
 }
@@ -144,8 +144,8 @@ TEST_F(GpuCull, PointsExactlyOnThePlaneAreCulled) {
     SCOPED_TRACE("t = " + std::to_string(t));
     const float inf = std::numeric_limits<float>::infinity();
     const float above = std::nextafter(t, inf), below = std::nextafter(t, -inf);
-    std::vector<glm::vec4> points = {{1, 2, t, 1}, {-3, 0.5f, above, 1}, {0, 0, below, 1},
-                                     {5, 5, t, 1}, {0, 0, above, 1}};
+    std::vector<glm::vec4> points = {
+        {1, 2, t, 1}, {-3, 0.5f, above, 1}, {0, 0, below, 1}, {5, 5, t, 1}, {0, 0, above, 1}};
     const auto f = expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, t, 5));
     EXPECT_EQ(f.stats.kept, 2u);
   }
@@ -155,7 +155,7 @@ TEST_F(GpuCull, NonFinitePointsAreCulledAndCounted) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
-  std::vector<glm::vec4> points = {{0, 0, 5, 1},   {nan, 0, 5, 1}, {0, nan, 5, 1}, {0, 0, nan, 1},
+  std::vector<glm::vec4> points = {{0, 0, 5, 1},   {nan, 0, 5, 1}, {0, nan, 5, 1},  {0, 0, nan, 1},
                                    {0, 0, inf, 1}, {inf, 0, 5, 1}, {0, -inf, 5, 1}, {1, 1, 1, 1}};
   const auto f = expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, 0.0f, 8));
   EXPECT_EQ(f.stats.kept, 2u);
@@ -165,8 +165,7 @@ TEST_F(GpuCull, NonFinitePointsAreCulledAndCounted) {
 TEST_F(GpuCull, MorePointsThanOneDispatchOfGroups) {
   // Beyond maxComputeWorkGroupCount[0] * 64 points the shader's grid-stride loop must cover the
   // rest; the limit is read off the device, so this test sizes itself by it.
-  const uint64_t perDispatch =
-      uint64_t(ctx().properties.limits.maxComputeWorkGroupCount[0]) * 64u;
+  const uint64_t perDispatch = uint64_t(ctx().properties.limits.maxComputeWorkGroupCount[0]) * 64u;
   const uint64_t fit = ctx().properties.limits.maxStorageBufferRange / 16;
   const uint64_t n = perDispatch + 1000;
   if (n > fit) GTEST_FAIL() << "device binding too small for this test: " << fit;
@@ -183,7 +182,8 @@ TEST_F(GpuCull, TooManyPointsForOneBindingIsAClearError) {
     renderer.setPoints(points);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("exceed one storage binding"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("exceed one storage binding"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -194,7 +194,8 @@ TEST_F(GpuCull, RepeatedFramesGiveTheSameCount) {
   renderer.setPoints(points);
   const gpu::CullParams params = gpu::makeCullParams(randomCamera(5), 0.0f, 30000);
   const uint32_t expected = cpu::cullPoints(points, params).stats.kept;
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(renderer.cull(params, nullptr, nullptr).stats.kept, expected);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(renderer.cull(params, nullptr, nullptr).stats.kept, expected);
 }
 
 }  // namespace

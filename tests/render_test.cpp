@@ -76,11 +76,12 @@ TEST_F(Render, ArticlePointLandsOnTheImageCentre) {
 TEST_F(Render, KnownPointsLandOnPredictedPixels) {
   const Camera cam = articleCamera();
   const gpu::ViewSettings view = smallView();
-  const std::vector<Pixel> targets = {{64, 48}, {3, 5}, {120, 90}, {100, 10}, {10, 80}, {64, 0},
-                                      {0, 48},  {128, 96}};
+  const std::vector<Pixel> targets = {{64, 48}, {3, 5},  {120, 90}, {100, 10},
+                                      {10, 80}, {64, 0}, {0, 48},   {128, 96}};
   std::vector<glm::vec4> points;
   for (size_t i = 0; i < targets.size(); ++i)
-    points.emplace_back(glm::vec3(worldFromView(cam, viewAtPixelCentre(view, targets[i], 2.0 + i))), 1.0f);
+    points.emplace_back(glm::vec3(worldFromView(cam, viewAtPixelCentre(view, targets[i], 2.0 + i))),
+                        1.0f);
   // And one behind the camera, which the cull removes (it would otherwise project mirrored).
   points.emplace_back(glm::vec3(worldFromView(cam, {0.3, 0.2, -3.0})), 1.0f);
   gpu::PointRenderer renderer(ctx());
@@ -89,7 +90,9 @@ TEST_F(Render, KnownPointsLandOnPredictedPixels) {
   EXPECT_EQ(f.stats.culled, 1u);
   auto pixels = litPixels(renderer.pixels(), view.width, view.height);
   auto expected = targets;
-  auto byPos = [](const Pixel& a, const Pixel& b) { return a.row != b.row ? a.row < b.row : a.col < b.col; };
+  auto byPos = [](const Pixel& a, const Pixel& b) {
+    return a.row != b.row ? a.row < b.row : a.col < b.col;
+  };
   std::sort(pixels.begin(), pixels.end(), byPos);
   std::sort(expected.begin(), expected.end(), byPos);
   EXPECT_EQ(pixels, expected);

@@ -92,11 +92,12 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   auto t = Clock::now();
   const scene::PointScene scene = scene::makeDefaultScene();
   stages.emplace_back("scene", msSince(t));
-  // The colour ramp spans the scene as seen from the eye.
+  // The colour ramp spans the scene as seen from the eye; most of what is visible lies well
+  // inside the farthest corner of the bounds.
   const glm::vec3 eye(cam.final.eye);
   view.depthNear = 0.0f;
-  view.depthFar =
-      glm::length(glm::max(glm::abs(scene.boundsMin - eye), glm::abs(scene.boundsMax - eye)));
+  view.depthFar = 0.6f * glm::length(glm::max(glm::abs(scene.boundsMin - eye),
+                                              glm::abs(scene.boundsMax - eye)));
 
   t = Clock::now();
   gpu::ContextOptions options = gpu::contextOptionsFromEnvironment();
@@ -130,7 +131,8 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   if (cam.final.fallbackAxis)
     std::printf("note    World Up was parallel to Out; used (%g, %g, %g) instead\n",
                 cam.final.fallbackAxis->x, cam.final.fallbackAxis->y, cam.final.fallbackAxis->z);
-  std::printf("device  %s\n", ctx.info().name.c_str());
+  std::printf("device  %s%s\n", ctx.info().name.c_str(),
+              ctx.validationEnabled() ? " (validation: core + synchronization)" : "");
   std::printf("points  %u in, %u kept, %u culled behind the camera (%.1f%%), %u non-finite\n",
               frame.stats.pointsIn, frame.stats.kept, frame.stats.culled,
               frame.stats.pointsIn ? 100.0 * frame.stats.culled / frame.stats.pointsIn : 0.0,

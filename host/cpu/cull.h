@@ -12,8 +12,8 @@
 namespace lookout::cpu {
 
 struct CullResult {
-  std::vector<uint32_t> keptIndices;   // input indices of the survivors, in input order
-  std::vector<glm::vec4> survivors;    // Tr * p for each kept point, in input order
+  std::vector<uint32_t> keptIndices;  // input indices of the survivors, in input order
+  std::vector<glm::vec4> survivors;   // Tr * p for each kept point, in input order
   gpu::CullStats stats{};
 };
 

@@ -6,7 +6,9 @@
 
 namespace lookout::gpu {
 
-const char* resultName(VkResult r) { return string_VkResult(r); }
+const char* resultName(VkResult r) {
+  return string_VkResult(r);
+}
 
 void check(VkResult r, const char* call) {
   if (r == VK_SUCCESS) return;

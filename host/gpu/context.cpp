@@ -18,14 +18,15 @@ constexpr const char* kNoDriverHint =
     "no Vulkan driver answered; for the CPU device lavapipe install the Debian package "
     "mesa-vulkan-drivers (scripts/setup does)";
 
-VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(
-    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
-    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                   VkDebugUtilsMessageTypeFlagsEXT types,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                   void* user) {
   auto* log = static_cast<ValidationLog*>(user);
   const bool error = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  const char* kind = (types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) ? "performance"
+  const char* kind = (types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT)  ? "performance"
                      : (types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT) ? "validation"
-                                                                                 : "general";
+                                                                                : "general";
   std::string text = std::string("vulkan ") + kind + (error ? " error: " : " warning: ") +
                      (data->pMessage ? data->pMessage : "(no message)");
   std::fprintf(stderr, "%s\n", text.c_str());
@@ -35,9 +36,10 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(
 }
 
 VkDebugUtilsMessengerCreateInfoEXT messengerInfo(ValidationLog* log) {
-  VkDebugUtilsMessengerCreateInfoEXT info = {VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  info.messageSeverity =
-      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  VkDebugUtilsMessengerCreateInfoEXT info = {
+      VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                         VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                      VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
@@ -51,8 +53,9 @@ bool layerPresent(const char* name) {
   VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
   std::vector<VkLayerProperties> layers(n);
   VK_CHECK(vkEnumerateInstanceLayerProperties(&n, layers.data()));
-  return std::any_of(layers.begin(), layers.end(),
-                     [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+  return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
+    return std::strcmp(l.layerName, name) == 0;
+  });
 }
 
 // With validation, `log` receives messages from instance creation on (the messenger is chained
@@ -65,7 +68,8 @@ VkInstance createInstance(bool validation, ValidationLog* log) {
 
   std::vector<const char*> layers, extensions;
   // Core validation is on by default in the layer; synchronization validation must be asked for.
-  VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeatureEnableEXT enables[] = {
+      VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
   VkValidationFeaturesEXT features = {VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
   VkDebugUtilsMessengerCreateInfoEXT messenger = messengerInfo(log);
   if (validation) {
@@ -87,7 +91,8 @@ VkInstance createInstance(bool validation, ValidationLog* log) {
   info.ppEnabledExtensionNames = extensions.data();
   VkInstance instance = VK_NULL_HANDLE;
   VkResult r = vkCreateInstance(&info, nullptr, &instance);
-  if (r == VK_ERROR_INCOMPATIBLE_DRIVER) throw VulkanError(std::string("vkCreateInstance: ") + kNoDriverHint, r);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
+    throw VulkanError(std::string("vkCreateInstance: ") + kNoDriverHint, r);
   VK_CHECK(r);
   return instance;
 }
@@ -99,11 +104,16 @@ std::string lower(std::string s) {
 
 int typeRank(VkPhysicalDeviceType t) {
   switch (t) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
-    default: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return 3;
+    default:
+      return 4;
   }
 }
 
@@ -146,9 +156,12 @@ DeviceInfo describe(VkPhysicalDevice pd) {
   }
   FeatureChain f;
   vkGetPhysicalDeviceFeatures2(pd, &f.core);
-  if (!f.v13.synchronization2) d.whyNot = "no synchronization2";
-  else if (!f.v13.dynamicRendering) d.whyNot = "no dynamicRendering";
-  else if (findQueueFamily(pd) < 0) d.whyNot = "no queue family with graphics and compute";
+  if (!f.v13.synchronization2)
+    d.whyNot = "no synchronization2";
+  else if (!f.v13.dynamicRendering)
+    d.whyNot = "no dynamicRendering";
+  else if (findQueueFamily(pd) < 0)
+    d.whyNot = "no queue family with graphics and compute";
   d.suitable = d.whyNot.empty();
   return d;
 }
@@ -166,11 +179,16 @@ std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
 
 const char* deviceTypeName(VkPhysicalDeviceType t) {
   switch (t) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
-    default: return "other";
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return "CPU";
+    default:
+      return "other";
   }
 }
 
@@ -181,8 +199,8 @@ size_t chooseDevice(const std::vector<DeviceInfo>& devices, const std::string& w
     for (size_t i = 0; i < devices.size(); ++i) {
       if (lower(devices[i].name).find(lower(wanted)) == std::string::npos) continue;
       if (!devices[i].suitable)
-        throw std::runtime_error("device '" + devices[i].name + "' cannot run lookout: " +
-                                 devices[i].whyNot);
+        throw std::runtime_error("device '" + devices[i].name +
+                                 "' cannot run lookout: " + devices[i].whyNot);
       return i;
     }
     throw std::runtime_error("no Vulkan device matches '" + wanted + "' (devices: " + names + ")");
@@ -193,9 +211,10 @@ size_t chooseDevice(const std::vector<DeviceInfo>& devices, const std::string& w
         (best == devices.size() || typeRank(devices[i].type) < typeRank(devices[best].type)))
       best = i;
   if (best == devices.size())
-    throw std::runtime_error("no Vulkan device can run lookout (needs Vulkan 1.3 with "
-                             "synchronization2 and dynamicRendering; devices: " +
-                             (names.empty() ? std::string("none") : names) + ")");
+    throw std::runtime_error(
+        "no Vulkan device can run lookout (needs Vulkan 1.3 with "
+        "synchronization2 and dynamicRendering; devices: " +
+        (names.empty() ? std::string("none") : names) + ")");
   return best;
 }
 
@@ -286,7 +305,9 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
   }
 }
 
-Context::~Context() { release(); }
+Context::~Context() {
+  release();
+}
 
 void Context::release() {
   if (device) {
@@ -306,9 +327,13 @@ void Context::release() {
   instance = VK_NULL_HANDLE;
 }
 
-bool Context::validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+bool Context::validationEnabled() const {
+  return messenger_ != VK_NULL_HANDLE;
+}
 
-uint32_t Context::validationMessages() const { return log_->count(); }
+uint32_t Context::validationMessages() const {
+  return log_->count();
+}
 
 std::vector<std::string> Context::validationLog() const {
   std::lock_guard lock(log_->mutex);

@@ -39,7 +39,8 @@ CullPass::CullPass(const Context& ctx) : ctx_(ctx) {
     info.stage.module = module;
     info.stage.pName = "main";
     info.layout = layout_;
-    VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
+    VkResult r =
+        vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
     vkDestroyShaderModule(ctx.device, module, nullptr);
     VK_CHECK(r);
 
@@ -60,7 +61,9 @@ CullPass::CullPass(const Context& ctx) : ctx_(ctx) {
   }
 }
 
-CullPass::~CullPass() { release(); }
+CullPass::~CullPass() {
+  release();
+}
 
 void CullPass::release() {
   VkDevice d = ctx_.device;

@@ -36,8 +36,9 @@ VkPipeline createPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat 
     vkDestroyShaderModule(ctx.device, vert, nullptr);
     throw;
   }
-  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+  VkPipelineShaderStageCreateInfo stages[2] = {
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = vert;
   stages[0].pName = "main";
@@ -58,7 +59,8 @@ VkPipeline createPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat 
       VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
 
-  VkPipelineViewportStateCreateInfo viewport = {VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  VkPipelineViewportStateCreateInfo viewport = {
+      VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   viewport.viewportCount = 1;
   viewport.scissorCount = 1;
 
@@ -81,7 +83,8 @@ VkPipeline createPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat 
   VkPipelineColorBlendAttachmentState blendAttachment = {};
   blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                    VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  VkPipelineColorBlendStateCreateInfo blend = {VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  VkPipelineColorBlendStateCreateInfo blend = {
+      VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = 1;
   blend.pAttachments = &blendAttachment;
 
@@ -147,7 +150,9 @@ DrawPass::DrawPass(const Context& ctx, uint32_t width, uint32_t height) : ctx_(c
   }
 }
 
-DrawPass::~DrawPass() { release(); }
+DrawPass::~DrawPass() {
+  release();
+}
 
 void DrawPass::release() {
   if (pipeline_) vkDestroyPipeline(ctx_.device, pipeline_, nullptr);

@@ -15,8 +15,14 @@ constexpr uint32_t kPointsFrag[] = {
 };
 }  // namespace
 
-std::span<const uint32_t> cullPointsComp() { return kCullPointsComp; }
-std::span<const uint32_t> pointsVert() { return kPointsVert; }
-std::span<const uint32_t> pointsFrag() { return kPointsFrag; }
+std::span<const uint32_t> cullPointsComp() {
+  return kCullPointsComp;
+}
+std::span<const uint32_t> pointsVert() {
+  return kPointsVert;
+}
+std::span<const uint32_t> pointsFrag() {
+  return kPointsFrag;
+}
 
 }  // namespace lookout::gpu::spirv

@@ -47,7 +47,8 @@ CullParams makeCullParams(const Camera& camera, float tolerance, uint32_t count)
 
 glm::mat4 projection(const ViewSettings& view) {
   const float aspect = float(view.width) / float(view.height);
-  glm::mat4 P = glm::perspectiveLH_ZO(float(view.fovYRadians), aspect, view.nearPlane, view.farPlane);
+  glm::mat4 P =
+      glm::perspectiveLH_ZO(float(view.fovYRadians), aspect, view.nearPlane, view.farPlane);
   P[1][1] = -P[1][1];
   return P;
 }
@@ -95,8 +96,9 @@ void PointRenderer::setPoints(std::span<const glm::vec4> points) {
   // A zero-size buffer is invalid (VUID-VkBufferCreateInfo-size-00912): keep one vec4 at least.
   const VkDeviceSize size = std::max<VkDeviceSize>(bytes, sizeof(glm::vec4));
   if (points_.size < size) {
-    points_ = Buffer(ctx_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                     MemoryUse::DeviceLocal);
+    points_ =
+        Buffer(ctx_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+               MemoryUse::DeviceLocal);
     survivors_ = Buffer(ctx_, size,
                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
                             VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
@@ -120,9 +122,10 @@ void PointRenderer::recordCull(VkCommandBuffer cmd, const CullParams& params) {
   // The previous frame's reads (indirect, vertex, copies) -> this frame's resets and compute
   // writes (write-after-read: execution order only).
   memoryBarrier(cmd,
-                VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
-                    VK_PIPELINE_STAGE_2_COPY_BIT,
-                0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
+                VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+                    VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                0);
   const DrawCmd zeroDraw = {0, 1, 0, 0};
   const CullStats zeroStats = {params.count, 0, 0, 0};
   vkCmdUpdateBuffer(cmd, drawCmd_.handle, 0, sizeof(zeroDraw), &zeroDraw);
@@ -137,8 +140,8 @@ void PointRenderer::recordCull(VkCommandBuffer cmd, const CullParams& params) {
   // The shader's writes of survivors and counts -> the indirect draw's command read, the vertex
   // fetch of the survivors, and the copies of the counts (and survivors) back to the host.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
-                    VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+                    VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
                     VK_ACCESS_2_TRANSFER_READ_BIT);
 }
@@ -152,17 +155,16 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
   if (view && (!draw_ || draw_->width() != view->width || draw_->height() != view->height))
     draw_ = std::make_unique<DrawPass>(ctx_, view->width, view->height);
   if (survivors && survivorsReadback_.size < survivors_.size)
-    survivorsReadback_ = Buffer(ctx_, survivors_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                MemoryUse::Readback);
+    survivorsReadback_ =
+        Buffer(ctx_, survivors_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
   if (survivorIndex && indexReadback_.size < survivorIndex_.size)
-    indexReadback_ = Buffer(ctx_, survivorIndex_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                            MemoryUse::Readback);
+    indexReadback_ =
+        Buffer(ctx_, survivorIndex_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
 
   VkCommandBuffer cmd = submitter_.begin();
   recordCull(cmd, params);
   if (view) draw_->record(cmd, survivors_, drawCmd_, makeDrawParams(*view));
-  if (timestamps_)
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
+  if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
   copyWhole(cmd, drawCmd_, results_, 0, sizeof(DrawCmd));
   copyWhole(cmd, stats_, results_, sizeof(DrawCmd), sizeof(CullStats));
   // Survivors are copied whole (as many as could be kept): the count is not known on the host.

@@ -13,7 +13,9 @@ namespace {
 uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, MemoryUse use) {
   VkMemoryPropertyFlags need = 0, prefer = 0;
   switch (use) {
-    case MemoryUse::DeviceLocal: prefer = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+    case MemoryUse::DeviceLocal:
+      prefer = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+      break;
     case MemoryUse::Upload:
       need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
       break;
@@ -78,9 +80,13 @@ void Buffer::release() {
   device_ = VK_NULL_HANDLE;
 }
 
-Buffer::~Buffer() { release(); }
+Buffer::~Buffer() {
+  release();
+}
 
-Buffer::Buffer(Buffer&& o) noexcept { *this = std::move(o); }
+Buffer::Buffer(Buffer&& o) noexcept {
+  *this = std::move(o);
+}
 
 Buffer& Buffer::operator=(Buffer&& o) noexcept {
   if (this != &o) {
@@ -137,9 +143,13 @@ void Image::release() {
   device_ = VK_NULL_HANDLE;
 }
 
-Image::~Image() { release(); }
+Image::~Image() {
+  release();
+}
 
-Image::Image(Image&& o) noexcept { *this = std::move(o); }
+Image::Image(Image&& o) noexcept {
+  *this = std::move(o);
+}
 
 Image& Image::operator=(Image&& o) noexcept {
   if (this != &o) {
@@ -193,9 +203,9 @@ void Submitter::submitAndWait(double timeoutSeconds) {
   VK_CHECK(vkQueueSubmit2(ctx_.queue, 1, &submit, fence_));
   VkResult r = vkWaitForFences(ctx_.device, 1, &fence_, VK_TRUE, uint64_t(timeoutSeconds * 1e9));
   if (r == VK_TIMEOUT)
-    throw VulkanError("vkWaitForFences: the GPU did not finish within " +
-                          std::to_string(timeoutSeconds) + " s",
-                      r);
+    throw VulkanError(
+        "vkWaitForFences: the GPU did not finish within " + std::to_string(timeoutSeconds) + " s",
+        r);
   VK_CHECK(r);
 }
 

@@ -75,7 +75,8 @@ class Submitter {
 
 // Writes `bytes` into `dst` at offset 0: directly when it is mapped, else through a staging
 // buffer copied on the GPU (and waited for).
-void upload(const Context& ctx, Submitter& submitter, Buffer& dst, std::span<const std::byte> bytes);
+void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
+            std::span<const std::byte> bytes);
 
 VkShaderModule createShaderModule(VkDevice device, std::span<const uint32_t> spirv);
 

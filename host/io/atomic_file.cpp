@@ -35,7 +35,8 @@ void writeAtomically(const std::string& path, const std::function<void(std::FILE
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     std::remove(temp.c_str());
-    throw std::runtime_error("cannot rename '" + temp + "' to '" + path + "': " + std::strerror(err));
+    throw std::runtime_error("cannot rename '" + temp + "' to '" + path +
+                             "': " + std::strerror(err));
   }
 }
 

@@ -31,7 +31,8 @@ void onPngWarning(png_structp, png_const_charp) {}
 void encode(std::FILE* f, std::span<const uint8_t> rgba, uint32_t width, uint32_t height,
             const PngOptions& options, const std::string& path) {
   ErrorState state;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
   if (!png) throw std::runtime_error("cannot write '" + path + "': libpng out of memory");
   png_infop info = png_create_info_struct(png);
   std::vector<png_const_bytep> rows(height);

@@ -10,7 +10,9 @@ namespace {
 
 // std::mt19937's sequence is fixed by the standard; mapping it to [0,1) by hand keeps the scene
 // identical across standard libraries.
-float unit(std::mt19937& rng) { return float(rng() >> 8) * (1.0f / 16777216.0f); }
+float unit(std::mt19937& rng) {
+  return float(rng() >> 8) * (1.0f / 16777216.0f);
+}
 
 void addSphere(std::vector<glm::vec4>& out, glm::vec3 centre, float radius, uint32_t count,
                std::mt19937& rng) {

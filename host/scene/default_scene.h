@@ -18,10 +18,10 @@ struct PointScene {
 };
 
 struct DefaultSceneOptions {
-  int latticeHalfCount = 6;         // spheres per axis = 2 * this
-  float latticeSpacing = 4.0f;      // centres at +-2, +-6, ... (spacing 4)
+  int latticeHalfCount = 6;     // spheres per axis = 2 * this
+  float latticeSpacing = 4.0f;  // centres at +-2, +-6, ... (spacing 4)
   float sphereRadius = 0.5f;
-  uint32_t pointsPerSphere = 480;   // 1728 spheres * 480 + marker ~ 0.83M points
+  uint32_t pointsPerSphere = 480;  // 1728 spheres * 480 + marker ~ 0.83M points
   uint32_t markerPoints = 4000;
   float markerRadius = 0.08f;
   uint32_t seed = 1;

@@ -1,0 +1,246 @@
+// The shared camera options: parsing the vectors, keeping the moves in command-line order, and
+// building the camera the article's way (look-at, then relative rotation and motion).
+#include "app/camera_options.h"
+
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <stdexcept>
+
+namespace lookout::app {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+// A whole string as one number (strtod's syntax); nullopt if anything is left over.
+std::optional<double> parseNumber(const std::string& text) {
+  const std::string t = trim(text);
+  if (t.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size()) return std::nullopt;
+  return v;
+}
+
+// "" if text is x,y,z of three finite numbers, else why not (CLI11 adds the option's name).
+std::string vec3Problem(const std::string& text, glm::dvec3* result) {
+  std::array<double, 3> v{};
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = text.find(',', start);
+    const bool last = i == 2;
+    if (last != (comma == std::string::npos)) return "expected x,y,z, got '" + text + "'";
+    const auto n = parseNumber(text.substr(start, last ? std::string::npos : comma - start));
+    if (!n) return "expected x,y,z, got '" + text + "'";
+    if (!std::isfinite(*n)) return "expected finite x,y,z, got '" + text + "'";
+    v[i] = *n;
+    start = comma + 1;
+  }
+  if (result) *result = {v[0], v[1], v[2]};
+  return "";
+}
+
+CLI::Validator finiteNumberCheck() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto n = parseNumber(text);
+        if (!n || !std::isfinite(*n)) return "expected a finite number, got '" + text + "'";
+        return "";
+      },
+      "", "FINITE");
+}
+
+CLI::Validator nonNegativeCheck() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto n = parseNumber(text);
+        if (!n || *n < 0 || *n > INT_MAX || *n != std::floor(*n))
+          return "expected a whole number K >= 0 (0 = never), got '" + text + "'";
+        return "";
+      },
+      "", "NONNEGATIVE");
+}
+
+// The footer every camera-taking subcommand shows under its options.
+const char* const kCameraFooter =
+    "Camera: moves (--yaw/--pitch/--roll/--forward/--strafe/--rise) may repeat and apply\n"
+    "in the order given: --yaw 90 --pitch 30 is not --pitch 30 --yaw 90. A rotation\n"
+    "premultiplies R with the article's matrix (\"Relative Rotation\"); a motion adds a row\n"
+    "of R to the eye (\"Relative Motion\"). With no camera option the camera is the article's\n"
+    "\"An Example\": eye -1,0,1, target -2,0,2, World Up 0,1,0, then --pitch 45. With any of\n"
+    "--eye, --target, --world-up or a move, unspecified --eye/--target/--world-up keep those\n"
+    "defaults and only the moves given apply (no implicit pitch).";
+
+}  // namespace
+
+glm::dvec3 parseVec3(const std::string& option, const std::string& text) {
+  glm::dvec3 v(0.0);
+  const std::string problem = vec3Problem(text, &v);
+  if (!problem.empty()) throw CLI::ValidationError(option, problem);
+  return v;
+}
+
+CLI::Validator vec3Check() {
+  return CLI::Validator([](std::string& text) { return vec3Problem(text, nullptr); }, "", "VEC3");
+}
+
+const char* moveName(Move::Kind kind) {
+  static const char* const names[kMoveKinds] = {"yaw",     "pitch",  "roll",
+                                                "forward", "strafe", "rise"};
+  return names[kind];
+}
+
+void addCameraOptions(CLI::App& cmd, CameraArgs& args) {
+  const char* const group = "Camera (see below)";
+  args.eyeOption =
+      cmd.add_option("--eye", args.eye, "the point of view, the article's POV (default -1,0,1)")
+          ->type_name("x,y,z")
+          ->check(vec3Check())
+          ->group(group);
+  args.targetOption = cmd.add_option("--target", args.target,
+                                     "the point looked at: Out = normalize(target - eye) "
+                                     "(default -2,0,2)")
+                          ->type_name("x,y,z")
+                          ->check(vec3Check())
+                          ->group(group);
+  args.worldUpOption =
+      cmd.add_option("--world-up", args.worldUp,
+                     "World Up Up_w (default 0,1,0; need not be unit). If it is parallel to Out, "
+                     "(0,0,1) then (1,0,0) is used, and reported")
+          ->type_name("x,y,z")
+          ->check(vec3Check())
+          ->group(group);
+
+  static const char* const help[kMoveKinds] = {
+      "yaw by D degrees about Up, R = Ry(D) R: positive turns left (Out toward -Right)",
+      "pitch by D degrees about Right, R = Rx(D) R: positive looks up (Out toward Up)",
+      "roll by D degrees about Out, R = Rz(D) R: positive turns Up toward Right",
+      "move the eye N units along Out (eye += N Out); negative moves back",
+      "move the eye N units along Right (eye += N Right); negative moves left",
+      "move the eye N units along Up (eye += N Up); negative moves down",
+  };
+  for (int k = 0; k < kMoveKinds; ++k) {
+    const bool rotation = k <= Move::Roll;
+    // CLI11 2.1 lets a vector option swallow every following non-option argument ("--yaw 1 2"
+    // would be two yaws); one value per occurrence keeps "in the order given" unambiguous.
+    args.moveOptions[k] =
+        cmd.add_option(std::string("--") + moveName(Move::Kind(k)), args.amounts[k], help[k])
+            ->type_name(rotation ? "D" : "N")
+            ->allow_extra_args(false)
+            ->check(finiteNumberCheck())
+            ->group(group);
+  }
+  cmd.add_option("--reorthonormalize-every", args.reorthonormalizeEvery,
+                 "re-orthonormalize R after every K relative rotations, keeping Out's direction "
+                 "(0 = never): the article's \"occasionally correct for round-off error\"")
+      ->type_name("K")
+      ->check(nonNegativeCheck())
+      ->capture_default_str()
+      ->group(group);
+
+  const std::string prior = cmd.get_footer();
+  cmd.footer(prior.empty() ? std::string(kCameraFooter) : prior + "\n\n" + kCameraFooter);
+}
+
+namespace {
+
+// CLI11 keeps each option's values in order, and parse_order() lists the option once per value
+// it took, across options: together they give the moves in command-line order.
+std::vector<Move> movesInOrder(const CLI::App& cmd, const CameraArgs& args) {
+  std::vector<Move> moves;
+  std::array<std::size_t, kMoveKinds> next{};
+  for (const CLI::Option* opt : cmd.parse_order()) {
+    for (int k = 0; k < kMoveKinds; ++k) {
+      if (opt != args.moveOptions[k]) continue;
+      if (next[k] >= args.amounts[k].size())
+        throw std::logic_error(std::string("camera options: more --") + moveName(Move::Kind(k)) +
+                               " in the parse order than values");
+      moves.push_back({Move::Kind(k), args.amounts[k][next[k]++]});
+    }
+  }
+  for (int k = 0; k < kMoveKinds; ++k)
+    if (next[k] != args.amounts[k].size())
+      throw std::logic_error(std::string("camera options: --") + moveName(Move::Kind(k)) +
+                             " values missing from the parse order");
+  return moves;
+}
+
+bool given(const CLI::Option* opt) {
+  return opt != nullptr && opt->count() > 0;
+}
+
+}  // namespace
+
+CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args) {
+  CameraSetup s{};
+  bool anyGiven = given(args.eyeOption) || given(args.targetOption) || given(args.worldUpOption);
+  for (const CLI::Option* opt : args.moveOptions) anyGiven = anyGiven || given(opt);
+  s.articleDefault = !anyGiven;
+
+  s.eye = given(args.eyeOption) ? parseVec3("--eye", args.eye) : kArticleEye;
+  s.target = given(args.targetOption) ? parseVec3("--target", args.target) : kArticleTarget;
+  s.worldUp =
+      given(args.worldUpOption) ? parseVec3("--world-up", args.worldUp) : glm::dvec3(0, 1, 0);
+  if (args.reorthonormalizeEvery < 0)
+    throw CLI::ValidationError(
+        "--reorthonormalize-every",
+        "expected K >= 0, got " + std::to_string(args.reorthonormalizeEvery));
+
+  s.initial = makeCamera(s.eye, s.target, s.worldUp);  // MathError: no line of sight, etc.
+  s.initial.reorthonormalizeEvery = args.reorthonormalizeEvery;
+  s.moves = s.articleDefault ? std::vector<Move>{{Move::Pitch, kArticlePitchDegrees}}
+                             : movesInOrder(cmd, args);
+  s.final = s.initial;
+  for (const Move& m : s.moves) applyMove(s.final, m);
+  // A finite eye far enough out (|eye| ~ 1e308) still overflows R T: refuse it here rather than
+  // hand a non-finite Tr to the renderer.
+  for (const Camera* c : {&s.initial, &s.final}) {
+    const glm::dvec4 t = transformOf(*c) * glm::dvec4(0, 0, 0, 1);  // Tr's last column
+    if (!(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z) && std::isfinite(t.w))) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "camera: eye (%.9g, %.9g, %.9g) is too far out: Tr overflows",
+                    c->eye.x, c->eye.y, c->eye.z);
+      throw MathError(buf);
+    }
+  }
+  return s;
+}
+
+void applyMove(Camera& c, const Move& m) {
+  switch (m.kind) {
+    case Move::Yaw:
+      yaw(c, glm::radians(m.amount));
+      break;
+    case Move::Pitch:
+      pitch(c, glm::radians(m.amount));
+      break;
+    case Move::Roll:
+      roll(c, glm::radians(m.amount));
+      break;
+    case Move::Forward:
+      moveForward(c, m.amount);
+      break;
+    case Move::Strafe:
+      strafe(c, m.amount);
+      break;
+    case Move::Rise:
+      rise(c, m.amount);
+      break;
+  }
+}
+
+std::string describe(const Move& m) {
+  char buf[64];
+  const double amount = m.amount == 0 ? 0.0 : m.amount;  // no "-0"
+  std::snprintf(buf, sizeof buf, "%s %+.9g%s", moveName(m.kind), amount,
+                m.kind <= Move::Roll ? "\u00b0" : "");
+  return buf;
+}
+
+}  // namespace lookout::app

@@ -1,0 +1,70 @@
+// The camera options every subcommand that looks at something shares (DESIGN.md "CLI"):
+//   --eye x,y,z --target x,y,z [--world-up x,y,z]   the article's look-at ("Building a Rotation
+//                                                    Matrix")
+//   --yaw D --pitch D --roll D                       "Relative Rotation", degrees
+//   --forward N --strafe N --rise N                  "Relative Motion", units
+// Moves may repeat and apply in the order given on the command line. With no camera option at all
+// the camera is the article's "An Example": eye (-1,0,1), target (-2,0,2), then pitch +45.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "math/camera.h"
+
+namespace lookout::app {
+
+// The article's camera ("An Example").
+inline const glm::dvec3 kArticleEye{-1, 0, 1};
+inline const glm::dvec3 kArticleTarget{-2, 0, 2};
+inline const double kArticlePitchDegrees = 45.0;
+
+struct Move {
+  enum Kind { Yaw, Pitch, Roll, Forward, Strafe, Rise } kind;
+  double amount;  // degrees (Yaw, Pitch, Roll) or units (Forward, Strafe, Rise), as given
+};
+inline constexpr int kMoveKinds = 6;
+
+// Storage CLI11 fills, plus the options themselves so buildCamera can tell which were given and
+// in which order. Must outlive the parse (keep it with the subcommand's callback).
+struct CameraArgs {
+  std::string eye, target, worldUp;
+  std::array<std::vector<double>, kMoveKinds> amounts;  // by Move::Kind, each in the order given
+  int reorthonormalizeEvery = 64;
+  CLI::Option* eyeOption = nullptr;
+  CLI::Option* targetOption = nullptr;
+  CLI::Option* worldUpOption = nullptr;
+  std::array<CLI::Option*, kMoveKinds> moveOptions{};
+};
+
+// Registers the camera options on `cmd` (a subcommand) and appends a note on the defaults and
+// the order of moves to its footer.
+void addCameraOptions(CLI::App& cmd, CameraArgs& args);
+
+struct CameraSetup {
+  glm::dvec3 eye, target, worldUp;
+  Camera initial;           // after the look-at, before any move
+  std::vector<Move> moves;  // in the order applied
+  Camera final;             // after every move
+  bool articleDefault;      // no camera option was given: the article's camera and pitch
+};
+
+// Call after parsing (e.g. in the subcommand's callback). Throws CLI::ValidationError for a bad
+// vector value (a usage error) and MathError for a camera with no rotation matrix (eye == target).
+CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args);
+
+void applyMove(Camera& c, const Move& m);
+
+// "pitch +45°", "forward -2".
+std::string describe(const Move& m);
+// "yaw", "pitch", ...: the option's name without the dashes.
+const char* moveName(Move::Kind kind);
+
+// "x,y,z" as three finite numbers. Throws CLI::ValidationError naming `option` and the text.
+glm::dvec3 parseVec3(const std::string& option, const std::string& text);
+// The same check as a CLI11 validator (CLI11 prefixes the option's name to the message).
+CLI::Validator vec3Check();
+
+}  // namespace lookout::app

@@ -1,0 +1,342 @@
+// `lookout explain`, run as a user would: the article's numbers in --json, the walkthrough in
+// text, the camera options' order and defaults, and the exit codes (0 ok, 2 runtime error with one
+// line on stderr, 64 usage error).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "run_command.h"
+
+namespace {
+
+const double kS = 1.0 / std::sqrt(2.0);
+const double kTol = 1e-12;
+
+// ---- a tiny reader for the flat JSON object explain prints (no JSON library is available) ----
+
+// Where the value of "key" starts, or npos.
+std::size_t valueAt(const std::string& json, const std::string& key) {
+  const std::string needle = "\"" + key + "\":";
+  const std::size_t pos = json.find(needle);
+  return pos == std::string::npos ? pos : pos + needle.size();
+}
+
+bool hasKey(const std::string& json, const std::string& key) {
+  return valueAt(json, key) != std::string::npos;
+}
+
+// The numbers in the value of "key" (a number, or arrays of them nested to any depth, read in
+// order), or nullopt if the key is missing. `null` gives no numbers.
+std::optional<std::vector<double>> numbers(const std::string& json, const std::string& key) {
+  const std::size_t start = valueAt(json, key);
+  if (start == std::string::npos) return std::nullopt;
+  std::vector<double> v;
+  const char* p = json.c_str() + start;
+  int depth = 0;
+  do {
+    if (*p == '[') {
+      ++depth, ++p;
+    } else if (*p == ']') {
+      --depth, ++p;
+    } else if (*p == ',' || *p == ' ') {
+      ++p;
+    } else if (std::strncmp(p, "null", 4) == 0) {
+      p += 4;
+    } else {
+      char* end = nullptr;
+      const double d = std::strtod(p, &end);
+      if (end == p) {
+        ADD_FAILURE() << "not a number at: " << p;
+        return std::nullopt;
+      }
+      v.push_back(d);
+      p = end;
+    }
+  } while (depth > 0 && *p != '\0');
+  return v;
+}
+
+std::optional<bool> boolean(const std::string& json, const std::string& key) {
+  const std::size_t start = valueAt(json, key);
+  if (start == std::string::npos) return std::nullopt;
+  if (json.compare(start, 4, "true") == 0) return true;
+  if (json.compare(start, 5, "false") == 0) return false;
+  return std::nullopt;
+}
+
+// The strings of a flat array of strings (no escapes in explain's output).
+std::vector<std::string> strings(const std::string& json, const std::string& key) {
+  std::vector<std::string> v;
+  std::size_t p = valueAt(json, key);
+  if (p == std::string::npos || json[p] != '[') return v;
+  const std::size_t end = json.find(']', p);
+  while ((p = json.find('"', p + 1)) < end) {
+    const std::size_t close = json.find('"', p + 1);
+    v.push_back(json.substr(p + 1, close - p - 1));
+    p = close;
+  }
+  return v;
+}
+
+void expectNumbers(const std::string& json, const std::string& key, const std::vector<double>& want,
+                   double tol = kTol) {
+  const auto got = numbers(json, key);
+  ASSERT_TRUE(got.has_value()) << "no \"" << key << "\" in " << json;
+  ASSERT_EQ(got->size(), want.size()) << key;
+  for (std::size_t i = 0; i < want.size(); ++i)
+    EXPECT_NEAR((*got)[i], want[i], tol) << key << "[" << i << "]";
+}
+
+// The JSON explain prints for these arguments; fails the test unless it exits 0.
+std::string explainJson(const std::string& args) {
+  const CommandResult r = runCommand("explain --json " + args);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  return r.out;
+}
+
+int countLines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+// ---- the article's numbers -------------------------------------------------------------------
+
+TEST(ExplainJson, ReproducesTheArticlesLookAt) {
+  const std::string j = explainJson("");
+  expectNumbers(j, "eye", {-1, 0, 1});
+  expectNumbers(j, "target", {-2, 0, 2});
+  expectNumbers(j, "world_up", {0, 1, 0});
+  expectNumbers(j, "out_norm", {std::sqrt(2.0)});
+  expectNumbers(j, "out", {-kS, 0, kS});
+  expectNumbers(j, "up", {0, 1, 0});
+  expectNumbers(j, "right", {kS, 0, kS});
+  expectNumbers(j, "R", {kS, 0, kS, 0, 1, 0, -kS, 0, kS});
+}
+
+TEST(ExplainJson, ReproducesTheArticlesTAndTr) {
+  const std::string j = explainJson("");
+  expectNumbers(j, "T", {1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, -1, 0, 0, 0, 1});
+  expectNumbers(j, "Tr", {kS, 0, kS, 0, 0, 1, 0, 0, -kS, 0, kS, -std::sqrt(2.0), 0, 0, 0, 1});
+}
+
+TEST(ExplainJson, ReproducesTheArticlesPitchUp45) {
+  const std::string j = explainJson("");
+  EXPECT_EQ(strings(j, "moves"), std::vector<std::string>{"pitch +45\u00b0"});
+  expectNumbers(j, "R_final", {kS, 0, kS, 0.5, kS, -0.5, -0.5, kS, 0.5});
+  expectNumbers(j, "Tr_final", {kS, 0, kS, 0, 0.5, kS, -0.5, 1, -0.5, kS, 0.5, -1, 0, 0, 0, 1});
+  EXPECT_EQ(boolean(j, "ok"), true);
+  expectNumbers(j, "det", {1.0});
+}
+
+TEST(ExplainJson, ReproducesTheArticlesVerifiedPoint) {
+  const std::string j = explainJson("");
+  expectNumbers(j, "point", {-2, std::sqrt(2.0), 2});
+  expectNumbers(j, "point_view", {0, 0, 2});
+  expectNumbers(j, "d", {2});
+  EXPECT_EQ(boolean(j, "behind"), false);
+}
+
+TEST(ExplainJson, ArticlesCameraHasNoFallback) {
+  const std::string j = explainJson("");
+  const auto axis = numbers(j, "fallback_axis");
+  ASSERT_TRUE(axis.has_value());
+  EXPECT_TRUE(axis->empty());  // null
+}
+
+TEST(ExplainJson, IsOneLineWithoutNaNOrInf) {
+  for (const char* args : {"", "--eye 0,0,0 --target 0,5,0", "--yaw 90 --roll 10 --forward -3"}) {
+    const std::string j = explainJson(args);
+    EXPECT_EQ(countLines(j), 1) << args;
+    EXPECT_EQ(j.front(), '{');
+    EXPECT_EQ(j.substr(j.size() - 2), "}\n");
+    EXPECT_EQ(j.find("nan"), std::string::npos) << args;
+    EXPECT_EQ(j.find("inf"), std::string::npos) << args;
+  }
+}
+
+// ---- the text walkthrough --------------------------------------------------------------------
+
+TEST(ExplainText, NamesOutUpAndRight) {
+  const CommandResult r = runCommand("explain");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* word : {"Out", "Up_w", "Up", "Right", "R_Xrot", "Tr", "R'"})
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+}
+
+TEST(ExplainText, PrintsOneOverRootTwo) {
+  const CommandResult r = runCommand("explain");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("0.707107"), std::string::npos);
+  EXPECT_NE(r.out.find("(0.000000, 0.000000, 2.000000)"), std::string::npos);  // the point
+  EXPECT_EQ(r.out.find("-0.000000"), std::string::npos);                       // no "-0"
+}
+
+TEST(ExplainText, NotesTheArticlesTypos) {
+  const CommandResult r = runCommand("explain");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("(-2,0,1)"), std::string::npos);
+  EXPECT_NE(r.out.find("(2, \u221a2, 2)"), std::string::npos);
+}
+
+TEST(ExplainText, ReportsTheFallback) {
+  const CommandResult r = runCommand("explain --eye 0,0,0 --target 0,5,0");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("fallback"), std::string::npos);
+}
+
+// ---- errors and exit codes -------------------------------------------------------------------
+
+TEST(ExplainErrors, EyeEqualsTargetExits2WithOneLine) {
+  const CommandResult r = runCommand("explain --eye 0,0,0 --target 0,0,0");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(countLines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("eye (0, 0, 0)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("target"), std::string::npos) << r.err;
+}
+
+TEST(ExplainErrors, ShortVectorIsAUsageErrorNamingTheOption) {
+  const CommandResult r = runCommand("explain --eye 1,2");
+  EXPECT_EQ(r.exitCode, 64);
+  EXPECT_NE(r.err.find("--eye: expected x,y,z, got '1,2'"), std::string::npos) << r.err;
+}
+
+TEST(ExplainErrors, NonFiniteVectorIsAUsageError) {
+  const CommandResult r = runCommand("explain --target inf,0,0");
+  EXPECT_EQ(r.exitCode, 64);
+  EXPECT_NE(r.err.find("--target"), std::string::npos) << r.err;
+}
+
+TEST(ExplainErrors, NonFiniteAngleIsAUsageError) {
+  const CommandResult r = runCommand("explain --pitch nan");
+  EXPECT_EQ(r.exitCode, 64);
+  EXPECT_NE(r.err.find("--pitch"), std::string::npos) << r.err;
+}
+
+TEST(ExplainErrors, ZeroWorldUpExits2) {
+  const CommandResult r = runCommand("explain --world-up 0,0,0");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(countLines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("world up"), std::string::npos) << r.err;
+}
+
+TEST(ExplainErrors, OverflowingMoveExits2WithOneLine) {
+  const CommandResult r = runCommand("explain --forward 1e308 --forward 1e308");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(countLines(r.err), 1) << r.err;
+}
+
+TEST(ExplainErrors, EachMoveTakesOneValue) {
+  // CLI11 2.1 would otherwise read "--yaw 1 2" as two yaws.
+  EXPECT_EQ(runCommand("explain --yaw 1 2").exitCode, 64);
+}
+
+TEST(ExplainErrors, NegativeReorthonormalizeEveryIsAUsageError) {
+  EXPECT_EQ(runCommand("explain --reorthonormalize-every -1").exitCode, 64);
+}
+
+TEST(ExplainHelp, Exits0AndTeachesTheSenses) {
+  const CommandResult r = runCommand("explain --help");
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* text : {"--pitch", "looks up", "turns left", "Up toward Right", "degrees",
+                           "in the order given", "-1,0,1"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text;
+}
+
+// ---- the camera options ----------------------------------------------------------------------
+
+TEST(CameraOptions, MovesApplyInTheOrderGiven) {
+  const auto a = numbers(explainJson("--yaw 90 --pitch 30"), "out_final");
+  const auto b = numbers(explainJson("--pitch 30 --yaw 90"), "out_final");
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->size(), 3u);
+  ASSERT_EQ(b->size(), 3u);
+  double diff = 0;
+  for (int i = 0; i < 3; ++i) diff += std::abs((*a)[i] - (*b)[i]);
+  EXPECT_GT(diff, 0.1);
+  EXPECT_EQ(strings(explainJson("--yaw 90 --pitch 30"), "moves"),
+            (std::vector<std::string>{"yaw +90\u00b0", "pitch +30\u00b0"}));
+}
+
+TEST(CameraOptions, MovesAreInterleavedAcrossKinds) {
+  EXPECT_EQ(strings(explainJson("--pitch 1 --forward 2 --pitch -3 --roll 4 --forward 5"), "moves"),
+            (std::vector<std::string>{"pitch +1\u00b0", "forward +2", "pitch -3\u00b0",
+                                      "roll +4\u00b0", "forward +5"}));
+}
+
+TEST(CameraOptions, RepeatedYawsAddUp) {
+  const auto twice = numbers(explainJson("--yaw 10 --yaw 20"), "R_final");
+  const auto once = numbers(explainJson("--yaw 30"), "R_final");
+  ASSERT_TRUE(twice && once);
+  ASSERT_EQ(twice->size(), 9u);
+  for (std::size_t i = 0; i < 9; ++i) EXPECT_NEAR((*twice)[i], (*once)[i], kTol);
+}
+
+TEST(CameraOptions, PositivePitchLooksUp) {
+  expectNumbers(explainJson("--eye 0,0,0 --target 0,0,1 --pitch 30"), "out_final",
+                {0, 0.5, std::sqrt(3.0) / 2});
+}
+
+TEST(CameraOptions, AnyCameraOptionDropsTheImplicitPitch) {
+  const std::string j = explainJson("--eye -1,0,1");
+  EXPECT_TRUE(strings(j, "moves").empty());
+  EXPECT_EQ(boolean(j, "article_camera"), false);
+  expectNumbers(j, "target", {-2, 0, 2});  // unspecified target keeps the article's
+  expectNumbers(j, "R_final", {kS, 0, kS, 0, 1, 0, -kS, 0, kS});
+}
+
+TEST(CameraOptions, NoDefaultPointUnlessTheCameraIsTheArticles) {
+  const std::string j = explainJson("--eye 0,0,0 --target 0,0,1");
+  EXPECT_FALSE(hasKey(j, "point"));
+  EXPECT_FALSE(hasKey(j, "behind"));
+}
+
+TEST(CameraOptions, LookingStraightUpReportsFallbackAxisZ) {
+  const std::string j = explainJson("--eye 0,0,0 --target 0,5,0");
+  expectNumbers(j, "fallback_axis", {0, 0, 1});
+  expectNumbers(j, "out", {0, 1, 0});
+  EXPECT_EQ(boolean(j, "ok"), true);
+}
+
+// ---- the point and the behind-camera test ----------------------------------------------------
+
+TEST(ExplainPoint, PointBehindTheCameraIsBehind) {
+  const std::string j = explainJson("--eye 0,0,0 --target 0,0,1 --point 0,0,-5");
+  EXPECT_EQ(boolean(j, "behind"), true);
+  expectNumbers(j, "d", {-5});
+  expectNumbers(j, "point_view", {0, 0, -5});
+}
+
+TEST(ExplainPoint, PointOnThePlaneIsBehind) {
+  // Kept iff d > 0: d == 0 is culled.
+  const std::string j = explainJson("--eye 0,0,0 --target 0,0,1 --point 3,-2,0");
+  expectNumbers(j, "d", {0});
+  EXPECT_EQ(boolean(j, "behind"), true);
+}
+
+TEST(ExplainPoint, PointInFrontIsNotBehind) {
+  const std::string j = explainJson("--eye 0,0,0 --target 0,0,1 --point 1,1,0.001");
+  EXPECT_EQ(boolean(j, "behind"), false);
+}
+
+TEST(ExplainPoint, ExplicitPointWithTheArticlesCamera) {
+  // The eye itself plus 2 Out after the pitch: the verified point again, given by hand.
+  const std::string j = explainJson("--point -2,1.4142135623730951,2");
+  expectNumbers(j, "point_view", {0, 0, 2});
+}
+
+TEST(ExplainPoint, BadPointIsAUsageError) {
+  const CommandResult r = runCommand("explain --point 1,2,x");
+  EXPECT_EQ(r.exitCode, 64);
+  EXPECT_NE(r.err.find("--point"), std::string::npos) << r.err;
+}
+
+}  // namespace
