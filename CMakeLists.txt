@@ -26,7 +26,7 @@ target_compile_options(lookout_warnings INTERFACE -Wall -Wextra -Wshadow
                        -Wno-missing-field-initializers $<$<BOOL:${LOOKOUT_WERROR}>:-Werror>)
 
 # --- shaders: GLSL -> SPIR-V at build time, embedded as uint32 arrays (glslc -mfmt=num) -------
-set(LOOKOUT_SHADERS cull_points.comp points.vert points.frag)
+set(LOOKOUT_SHADERS cull_points.comp points.vert points.frag cull_objects.comp mesh.vert mesh.frag)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})
@@ -60,6 +60,10 @@ add_library(lookout_core STATIC
   host/gpu/draw_pass.cpp
   host/gpu/point_renderer.cpp
   host/scene/default_scene.cpp
+  host/scene/point_file.cpp
+  host/scene/meshes.cpp
+  host/cpu/cull_objects.cpp
+  host/gpu/object_renderer.cpp
   host/io/png_write.cpp
   host/io/atomic_file.cpp
 )
@@ -71,7 +75,8 @@ target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threa
                       PRIVATE lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
-set_source_files_properties(host/cpu/cull.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp PROPERTIES COMPILE_OPTIONS
+                            -ffp-contract=off)
 
 # --- the CLI ---------------------------------------------------------------------------------
 add_executable(lookout

@@ -13,6 +13,15 @@ constexpr uint32_t kPointsVert[] = {
 constexpr uint32_t kPointsFrag[] = {
 #include "points.frag.inc"
 };
+constexpr uint32_t kCullObjectsComp[] = {
+#include "cull_objects.comp.inc"
+};
+constexpr uint32_t kMeshVert[] = {
+#include "mesh.vert.inc"
+};
+constexpr uint32_t kMeshFrag[] = {
+#include "mesh.frag.inc"
+};
 }  // namespace
 
 std::span<const uint32_t> cullPointsComp() {

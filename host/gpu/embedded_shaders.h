@@ -10,5 +10,8 @@ namespace lookout::gpu::spirv {
 std::span<const uint32_t> cullPointsComp();
 std::span<const uint32_t> pointsVert();
 std::span<const uint32_t> pointsFrag();
+std::span<const uint32_t> cullObjectsComp();
+std::span<const uint32_t> meshVert();
+std::span<const uint32_t> meshFrag();
 
 }  // namespace lookout::gpu::spirv
