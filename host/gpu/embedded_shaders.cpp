@@ -33,5 +33,14 @@ std::span<const uint32_t> pointsVert() {
 std::span<const uint32_t> pointsFrag() {
   return kPointsFrag;
 }
+std::span<const uint32_t> cullObjectsComp() {
+  return kCullObjectsComp;
+}
+std::span<const uint32_t> meshVert() {
+  return kMeshVert;
+}
+std::span<const uint32_t> meshFrag() {
+  return kMeshFrag;
+}
 
 }  // namespace lookout::gpu::spirv
