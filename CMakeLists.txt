@@ -26,7 +26,8 @@ target_compile_options(lookout_warnings INTERFACE -Wall -Wextra -Wshadow
                        -Wno-missing-field-initializers $<$<BOOL:${LOOKOUT_WERROR}>:-Werror>)
 
 # --- shaders: GLSL -> SPIR-V at build time, embedded as uint32 arrays (glslc -mfmt=num) -------
-set(LOOKOUT_SHADERS cull_points.comp points.vert points.frag cull_objects.comp mesh.vert mesh.frag)
+set(LOOKOUT_SHADERS cull_points.comp cull_points_atomic.comp transform_points.comp points.vert
+                    points.frag cull_objects.comp mesh.vert mesh.frag)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})
@@ -39,6 +40,7 @@ foreach(shader ${LOOKOUT_SHADERS})
             -mfmt=num -o ${inc} ${LOOKOUT_SHADER_DIR}/${shader}
     # Every shader depends on the shared header, so editing it rebuilds them all.
     DEPENDS ${LOOKOUT_SHADER_DIR}/${shader} ${LOOKOUT_SHADER_DIR}/shared.h
+            ${LOOKOUT_SHADER_DIR}/cull_common.glsl
     COMMENT "glslc ${shader}"
     VERBATIM)
   list(APPEND LOOKOUT_SPV_INCS ${inc})
@@ -56,6 +58,7 @@ add_library(lookout_core STATIC
   host/gpu/resources.cpp
   host/gpu/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp
+  host/gpu/chunks.cpp
   host/gpu/cull_pass.cpp
   host/gpu/draw_pass.cpp
   host/gpu/point_renderer.cpp
@@ -85,6 +88,12 @@ add_executable(lookout
   host/app/cmd_render.cpp
   host/app/cmd_explain.cpp
   host/app/cmd_devices.cpp
+  host/app/report.cpp
+  host/app/cull_options.cpp
+  host/app/gpu_session.cpp
+  host/app/cmd_bench.cpp
+  host/app/cmd_cull.cpp
+  host/app/cmd_verify.cpp
 )
 target_link_libraries(lookout PRIVATE lookout_core CLI11::CLI11 lookout_warnings)
 

@@ -17,25 +17,56 @@ using uint = std::uint32_t;
 #define LOOKOUT_CONST const
 #endif
 
-// Threads per workgroup of the cull shaders.
+// The point cull. Each workgroup owns one segment of kPointsPerSegment consecutive input points
+// (each invocation kPointsPerInvocation of them, kept in registers) and compacts that segment's
+// survivors, in input order, to the start of the same segment of the survivors buffer. It writes
+// the segment's own DrawCmd (firstVertex = segment start, vertexCount = its survivors), so one
+// multi-draw over the segments draws every survivor in input order with no global atomic.
 LOOKOUT_CONST uint kCullWorkgroupSize = 64;
+LOOKOUT_CONST uint kPointsPerInvocation = 16;
+LOOKOUT_CONST uint kPointsPerSegment = 1024;  // kCullWorkgroupSize * kPointsPerInvocation
 
-// Descriptor bindings of the point-cull pipeline (set 0).
-LOOKOUT_CONST uint kBindingPointsIn = 0;       // vec4[]: world-space points, w = 1
-LOOKOUT_CONST uint kBindingSurvivors = 1;      // vec4[]: kept points in view space, w = 1
-LOOKOUT_CONST uint kBindingDrawCmd = 2;        // DrawCmd: vertexCount = number kept
-LOOKOUT_CONST uint kBindingCullStats = 3;      // CullStats
-LOOKOUT_CONST uint kBindingSurvivorIndex = 4;  // uint[]: input index of each survivor
+// Cull modes.
+LOOKOUT_CONST uint kModeBehind = 0;   // the article's test: keep iff (p - eye).Out > t
+LOOKOUT_CONST uint kModeFrustum = 1;  // and nearer than far, and inside the four side planes
 
-// Push constants of the point cull: everything a frame's camera decides.
+// Descriptor bindings of the point-cull pipelines (set 0).
+LOOKOUT_CONST uint kBindingCullParams = 0;     // uniform CullParams
+LOOKOUT_CONST uint kBindingPointsIn = 1;       // vec4[]: world-space points, w = 1 (this chunk)
+LOOKOUT_CONST uint kBindingSurvivors = 2;      // vec4[]: view-space survivors, w = 1 (this chunk)
+LOOKOUT_CONST uint kBindingDrawCmds = 3;       // DrawCmd[]: one per segment (this chunk)
+LOOKOUT_CONST uint kBindingSegmentStats = 4;   // SegmentStats[]: one per segment (this chunk)
+LOOKOUT_CONST uint kBindingSurvivorIndex = 5;  // uint[]: input index of each survivor (this chunk)
+
+// Uniform: everything a frame's camera decides.
 struct CullParams {
-  mat4 Tr;     // p_view = Tr * p (the article's transform matrix, R * T)
-  vec4 eye;    // xyz: the camera position (T translates by -eye); w unused
-  vec4 Out;    // xyz: Out, row 3 of R; w: the tolerance t (keep iff (p - eye).Out > t)
-  uint count;  // points in this dispatch
+  mat4 Tr;         // p_view = Tr * p (the article's transform matrix, R * T)
+  vec4 eye;        // xyz: the camera position (T translates by -eye); w unused
+  vec4 Out;        // xyz: Out, row 3 of R; w: the tolerance t (keep iff (p - eye).Out > t)
+  vec4 sides[4];   // frustum mode: inward side-plane normals n (keep iff (p - eye).n >= 0)
+  vec4 farPlane;   // frustum mode: x = far distance (keep iff (p - eye).Out < far)
+  uint mode;       // kModeBehind or kModeFrustum
   uint pad0;
   uint pad1;
   uint pad2;
+};
+
+// Push constants: which part of the input one dispatch covers (the host splits work larger than
+// one binding or one dispatch into chunks; each chunk's buffers are bound at its offset).
+struct CullChunk {
+  uint count;         // points in this chunk
+  uint firstPoint;    // global index of the chunk's first point (for survivor indices)
+  uint firstSegment;  // global index of the chunk's first segment (for DrawCmd.firstVertex)
+  uint flags;         // kChunkWriteIndex: also write each survivor's input index
+};
+LOOKOUT_CONST uint kChunkWriteIndex = 1;
+
+// Per segment: why points were removed. The host adds these up (no atomics on the GPU).
+struct SegmentStats {
+  uint nonFinite;     // a NaN or Inf coordinate
+  uint behind;        // d <= t: the article's "behind the camera" (or nearer than near)
+  uint beyondFar;     // frustum mode: d >= far
+  uint outsideSides;  // frustum mode: outside a side plane
 };
 
 // VkDrawIndirectCommand, written by the cull shader.
@@ -55,13 +86,6 @@ struct DrawIndexedCmd {
   uint firstInstance;
 };
 
-// Per-frame counters read back after the frame. `kept` mirrors DrawCmd.vertexCount.
-struct CullStats {
-  uint pointsIn;
-  uint kept;
-  uint culled;
-  uint nonFinite;  // culled points with a NaN or Inf coordinate
-};
 
 // Push constants of the point draw.
 struct DrawParams {
@@ -71,6 +95,84 @@ struct DrawParams {
   float pad0;
   float pad1;
   float pad2;
+};
+
+// ---- Objects mode (cull_objects.comp, mesh.vert/.frag, host/gpu/object_renderer) -------------
+// The article's "An Optimization" applied to objects: "a point in the centre and a tolerance equal
+// to the radius". An object is a bounding sphere vec4(c, r) plus a mesh id; it is kept iff
+// (c - eye).Out > t - r, i.e. skipped only when its centre is more than r behind the plane.
+
+// cull_objects.comp: each invocation owns kObjectsPerInvocation consecutive objects, a workgroup
+// one tile of kObjectTileSize (workgroup barriers are costly on CPU devices such as lavapipe: one
+// workgroup scan per 1024 objects instead of one per 64).
+LOOKOUT_CONST uint kObjectCullWorkgroupSize = 64;
+LOOKOUT_CONST uint kObjectsPerInvocation = 16;
+LOOKOUT_CONST uint kObjectTileSize = 1024;  // kObjectCullWorkgroupSize * kObjectsPerInvocation
+
+// ObjectCullParams.pass: the three dispatches of one stable compaction.
+LOOKOUT_CONST uint kObjectPassCount = 0;  // per tile: how many kept, how many non-finite
+LOOKOUT_CONST uint kObjectPassScan = 1;   // one workgroup: exclusive scan of the tiles' counts
+LOOKOUT_CONST uint kObjectPassWrite = 2;  // per tile: write the DrawIndexedCmds
+// ObjectCullParams.mode.
+LOOKOUT_CONST uint kObjectModeCompact = 0;    // kept objects' commands packed in input order
+LOOKOUT_CONST uint kObjectModePerObject = 1;  // one command per object, instanceCount 0 or 1
+
+// Descriptor bindings (set 0), one set shared by the cull and the draw.
+LOOKOUT_CONST uint kBindingObjectSpheres = 0;     // vec4[]: (c, r) per object (cull, mesh.vert)
+LOOKOUT_CONST uint kBindingObjectMeshIds = 1;     // uint[]: mesh id per object (cull, mesh.vert)
+LOOKOUT_CONST uint kBindingMeshRanges = 2;        // MeshRange[]: per mesh id
+LOOKOUT_CONST uint kBindingObjectTiles = 3;       // ObjectTile[]: per tile
+LOOKOUT_CONST uint kBindingObjectCmds = 4;        // DrawIndexedCmd[]
+LOOKOUT_CONST uint kBindingObjectDrawCounts = 5;  // uint[]: draw count of each indirect-count call
+LOOKOUT_CONST uint kBindingObjectStats = 6;       // ObjectStats
+
+// Where one mesh sits in the shared index and vertex buffers.
+struct MeshRange {
+  uint indexCount;
+  uint firstIndex;
+  int vertexOffset;
+  uint pad0;
+};
+
+// One tile's counts (pass Count) and where its kept objects start in the output (pass Scan).
+struct ObjectTile {
+  uint kept;
+  uint nonFinite;
+  uint offset;
+  uint pad0;
+};
+
+struct ObjectStats {
+  uint objectsIn;
+  uint kept;       // == the total of the draw counts in compact mode
+  uint culled;     // objectsIn - kept
+  uint nonFinite;  // culled with a NaN or Inf in the centre or the radius
+};
+
+// Push constants of cull_objects.comp.
+struct ObjectCullParams {
+  vec4 eye;                   // xyz: the camera position; w unused
+  vec4 Out;                   // xyz: Out, row 3 of R; w: the tolerance t
+  uint count;                 // objects
+  uint pass;                  // kObjectPass*
+  uint mode;                  // kObjectMode*
+  uint drawsPerCall;          // compact mode: draw counts are split into calls of at most this
+  uint firstInstanceIsIndex;  // 1: firstInstance = object index; 0: firstInstance = 0
+  uint meshCount;             // entries of MeshRange[]
+  uint pad0;
+  uint pad1;
+};
+
+// Push constants of mesh.vert: world -> view (Tr's rows) -> clip.
+struct MeshDrawParams {
+  mat4 projection;  // perspective, left-handed, depth 0..1, y flipped
+  vec4 TrRight;     // rows 1..3 of Tr: view x = dot(TrRight, vec4(p, 1)), etc.
+  vec4 TrUp;
+  vec4 TrOut;
+  float depthNear;  // view z mapped to the ends of the fog ramp
+  float depthFar;
+  uint objectBase;  // added to gl_InstanceIndex (the per-draw fallback without firstInstance)
+  uint pad0;
 };
 
 #ifdef __cplusplus

@@ -14,7 +14,7 @@ namespace {
 
 TEST(CpuCull, KeepsExactlyThePointsInFrontOfTheCamera) {
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
-  const gpu::CullParams p = gpu::makeCullParams(cam, 0.0f, 3);
+  const gpu::CullParams p = gpu::makeCullParams(cam, 0.0f);
   std::vector<glm::vec4> points = {{0, 0, 1, 1}, {0, 0, -1, 1}, {0, 0, 0, 1}};
   const cpu::CullResult r = cpu::cullPoints(points, p);
   EXPECT_EQ(r.keptIndices, std::vector<uint32_t>({0}));
@@ -24,7 +24,7 @@ TEST(CpuCull, KeepsExactlyThePointsInFrontOfTheCamera) {
 
 TEST(CpuCull, ToleranceIsTheNearDistanceAndStrict) {
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
-  const gpu::CullParams p = gpu::makeCullParams(cam, 2.0f, 3);
+  const gpu::CullParams p = gpu::makeCullParams(cam, 2.0f);
   std::vector<glm::vec4> points = {
       {0, 0, 2, 1}, {0, 0, std::nextafter(2.0f, 3.0f) /* the next float up */, 1}, {0, 0, 1.9f, 1}};
   EXPECT_EQ(cpu::cullPoints(points, p).keptIndices, std::vector<uint32_t>({1}));
@@ -34,7 +34,7 @@ TEST(CpuCull, NonFiniteIsCulledAndCounted) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
-  const gpu::CullParams p = gpu::makeCullParams(cam, 0.0f, 4);
+  const gpu::CullParams p = gpu::makeCullParams(cam, 0.0f);
   // (0,0,+Inf) has d = +Inf > 0: only the explicit finiteness check culls it.
   std::vector<glm::vec4> points = {{nan, 0, 1, 1}, {0, 0, inf, 1}, {-inf, 0, 1, 1}, {0, 0, 1, 1}};
   const cpu::CullResult r = cpu::cullPoints(points, p);
@@ -45,7 +45,7 @@ TEST(CpuCull, NonFiniteIsCulledAndCounted) {
 TEST(CpuCull, SurvivorsAreTrTimesPointInInputOrder) {
   Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
   pitch(cam, 3.14159265358979323846 / 4);
-  const gpu::CullParams p = gpu::makeCullParams(cam, 0.0f, 1);
+  const gpu::CullParams p = gpu::makeCullParams(cam, 0.0f);
   std::vector<glm::vec4> points = {{-2.0f, std::sqrt(2.0f), 2.0f, 1.0f}};
   const cpu::CullResult r = cpu::cullPoints(points, p);
   ASSERT_EQ(r.survivors.size(), 1u);
@@ -60,7 +60,7 @@ TEST(CpuCull, AgreesWithTheDoublePrecisionTestAwayFromThePlane) {
   // the plane; away from it they must agree.
   const auto points = randomPoints(20000, 3);
   const Camera cam = randomCamera(3);
-  const gpu::CullParams p = gpu::makeCullParams(cam, 0.0f, 20000);
+  const gpu::CullParams p = gpu::makeCullParams(cam, 0.0f);
   int compared = 0;
   for (const auto& q : points) {
     const double d = signedDistance(glm::dvec3(q), cam.eye, out(cam.R));

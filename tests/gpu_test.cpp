@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -16,55 +17,51 @@ namespace {
 
 using GpuCull = GpuTest;
 
-// Survivors of the GPU, reordered by input index (the atomic append order is arbitrary).
-struct Survivors {
-  std::vector<uint32_t> index;
-  std::vector<glm::vec4> view;
-};
-
-Survivors sortedByIndex(std::vector<glm::vec4> view, std::vector<uint32_t> index) {
-  std::vector<size_t> order(index.size());
-  std::iota(order.begin(), order.end(), size_t(0));
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return index[a] < index[b]; });
-  Survivors s;
-  for (size_t i : order) {
-    s.index.push_back(index[i]);
-    s.view.push_back(view[i]);
-  }
-  return s;
-}
-
 // Runs the GPU cull and the CPU reference on the same points and parameters and checks that they
-// keep exactly the same points, count them the same, and transform them alike.
-gpu::FrameResult expectGpuMatchesCpu(gpu::Context& ctx, const std::vector<glm::vec4>& points,
-                                     const gpu::CullParams& params) {
-  gpu::PointRenderer renderer(ctx);
-  renderer.setPoints(points);
-  std::vector<glm::vec4> view;
-  std::vector<uint32_t> index;
-  const gpu::FrameResult frame = renderer.cull(params, &view, &index);
+// keep exactly the same points in the same (input) order, count them the same, and transform
+// them alike. Returns the GPU's output for further checks.
+gpu::CullOutput expectGpuMatchesCpu(gpu::PointRenderer& renderer,
+                                    const std::vector<glm::vec4>& points,
+                                    const gpu::CullParams& params) {
+  gpu::CullOutput gpu;
+  const gpu::FrameResult frame = renderer.cull(params, &gpu);
   const cpu::CullResult ref = cpu::cullPoints(points, params);
 
-  EXPECT_EQ(frame.drawCmd.vertexCount, ref.stats.kept);
-  EXPECT_EQ(frame.drawCmd.instanceCount, 1u);
-  EXPECT_EQ(frame.drawCmd.firstVertex, 0u);
-  EXPECT_EQ(frame.drawCmd.firstInstance, 0u);
-  EXPECT_EQ(frame.stats.pointsIn, ref.stats.pointsIn);
-  EXPECT_EQ(frame.stats.kept, ref.stats.kept);
-  EXPECT_EQ(frame.stats.culled, ref.stats.culled);
-  EXPECT_EQ(frame.stats.nonFinite, ref.stats.nonFinite);
-
-  const Survivors gpu = sortedByIndex(view, index);
-  EXPECT_EQ(gpu.index, ref.keptIndices) << "the GPU kept a different set of points";
-  if (gpu.index != ref.keptIndices) return frame;
+  EXPECT_EQ(frame.stats, ref.stats);
+  EXPECT_EQ(gpu.indices, ref.keptIndices) << "the GPU kept other points or another order";
+  // Every segment has its own command: firstVertex at its start, at most a segment's points.
+  EXPECT_EQ(gpu.drawCmds.size(),
+            (points.size() + gpu::kPointsPerSegment - 1) / gpu::kPointsPerSegment);
+  for (size_t i = 0; i < gpu.drawCmds.size(); ++i) {
+    const gpu::DrawCmd& c = gpu.drawCmds[i];
+    EXPECT_EQ(c.firstVertex, i * gpu::kPointsPerSegment);
+    EXPECT_EQ(c.instanceCount, 1u);
+    EXPECT_EQ(c.firstInstance, 0u);
+    EXPECT_LE(c.vertexCount, gpu::kPointsPerSegment);
+  }
+  if (gpu.indices != ref.keptIndices) return gpu;
   // Values: the same float inputs; the GPU may fuse Tr*p's multiply-adds, so allow a few ulps of
   // the largest term (|Tr| <= 1 per entry, |p| <= 20 + |eye|).
   float worst = 0;
-  for (size_t i = 0; i < gpu.view.size(); ++i)
+  for (size_t i = 0; i < gpu.survivors.size(); ++i)
     for (int c = 0; c < 4; ++c)
-      worst = std::max(worst, std::abs(gpu.view[i][c] - ref.survivors[i][c]));
+      worst = std::max(worst, std::abs(gpu.survivors[i][c] - ref.survivors[i][c]));
   EXPECT_LE(worst, 1e-5f * 64.0f) << "largest |GPU - CPU| of a survivor coordinate";
-  return frame;
+  return gpu;
+}
+
+gpu::CullOutput expectGpuMatchesCpu(gpu::Context& ctx, const std::vector<glm::vec4>& points,
+                                    const gpu::CullParams& params) {
+  gpu::PointRenderer renderer(ctx);
+  renderer.setPoints(points);
+  return expectGpuMatchesCpu(renderer, points, params);
+}
+
+CullStats statsOf(gpu::Context& ctx, const std::vector<glm::vec4>& points,
+                  const gpu::CullParams& params) {
+  gpu::PointRenderer renderer(ctx);
+  renderer.setPoints(points);
+  return renderer.cull(params).stats;
 }
 
 TEST_F(GpuCull, ValidationIsOnAndReportsAnInvalidCall) {
@@ -92,10 +89,10 @@ TEST_F(GpuCull, RunsOnTheExpectedDevice) {
 }
 
 TEST_F(GpuCull, ZeroPointsKeepNothing) {
-  const gpu::CullParams params = gpu::makeCullParams(randomCamera(1), 0.0f, 0);
-  const gpu::FrameResult f = expectGpuMatchesCpu(ctx(), {}, params);
-  EXPECT_EQ(f.drawCmd.vertexCount, 0u);
-  EXPECT_EQ(f.stats.pointsIn, 0u);
+  const gpu::CullParams params = gpu::makeCullParams(randomCamera(1), 0.0f);
+  const gpu::CullOutput out = expectGpuMatchesCpu(ctx(), {}, params);
+  EXPECT_TRUE(out.survivors.empty());
+  EXPECT_TRUE(out.drawCmds.empty());
 }
 
 TEST_F(GpuCull, SurvivorsMatchCpuForSizesAroundTheWorkgroup) {
@@ -104,7 +101,7 @@ TEST_F(GpuCull, SurvivorsMatchCpuForSizesAroundTheWorkgroup) {
   for (uint32_t n : sizes) {
     SCOPED_TRACE("n = " + std::to_string(n));
     const auto points = randomPoints(n, n);
-    expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(randomCamera(n), 0.0f, n));
+    expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(randomCamera(n), 0.0f));
   }
 }
 
@@ -114,7 +111,7 @@ TEST_F(GpuCull, SurvivorsMatchCpuForManySeedsAndTolerances) {
     const uint32_t n = 20000 + seed * 37;
     const auto points = randomPoints(n, seed * 101);
     const float t = float(seed % 4) * 1.5f;  // 0, the article's test, and near distances
-    expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(randomCamera(seed), t, n));
+    expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(randomCamera(seed), t));
   }
 }
 
@@ -123,18 +120,18 @@ TEST_F(GpuCull, AllBehindAreCulled) {
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
   auto points = randomPoints(5000, 7);
   for (auto& p : points) p.z = -std::abs(p.z) - 0.001f;
-  const auto f = expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, 0.0f, 5000));
-  EXPECT_EQ(f.stats.kept, 0u);
-  EXPECT_EQ(f.stats.culled, 5000u);
+  const CullStats s = statsOf(ctx(), points, gpu::makeCullParams(cam, 0.0f));
+  expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, 0.0f));
+  EXPECT_EQ(s.kept, 0u);
+  EXPECT_EQ(s.behind, 5000u);
 }
 
 TEST_F(GpuCull, NoneInFrontAreCulled) {
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
   auto points = randomPoints(5000, 8);
   for (auto& p : points) p.z = std::abs(p.z) + 0.001f;
-  const auto f = expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, 0.0f, 5000));
-  EXPECT_EQ(f.stats.kept, 5000u);
-  EXPECT_EQ(f.stats.culled, 0u);
+  const gpu::CullOutput out = expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, 0.0f));
+  EXPECT_EQ(out.survivors.size(), 5000u);
 }
 
 TEST_F(GpuCull, PointsExactlyOnThePlaneAreCulled) {
@@ -146,8 +143,8 @@ TEST_F(GpuCull, PointsExactlyOnThePlaneAreCulled) {
     const float above = std::nextafter(t, inf), below = std::nextafter(t, -inf);
     std::vector<glm::vec4> points = {
         {1, 2, t, 1}, {-3, 0.5f, above, 1}, {0, 0, below, 1}, {5, 5, t, 1}, {0, 0, above, 1}};
-    const auto f = expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, t, 5));
-    EXPECT_EQ(f.stats.kept, 2u);
+    const gpu::CullOutput out = expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, t));
+    EXPECT_EQ(out.indices, std::vector<uint32_t>({1, 4}));
   }
 }
 
@@ -157,9 +154,10 @@ TEST_F(GpuCull, NonFinitePointsAreCulledAndCounted) {
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
   std::vector<glm::vec4> points = {{0, 0, 5, 1},   {nan, 0, 5, 1}, {0, nan, 5, 1},  {0, 0, nan, 1},
                                    {0, 0, inf, 1}, {inf, 0, 5, 1}, {0, -inf, 5, 1}, {1, 1, 1, 1}};
-  const auto f = expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, 0.0f, 8));
-  EXPECT_EQ(f.stats.kept, 2u);
-  EXPECT_EQ(f.stats.nonFinite, 6u);
+  expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, 0.0f));
+  const CullStats s = statsOf(ctx(), points, gpu::makeCullParams(cam, 0.0f));
+  EXPECT_EQ(s.kept, 2u);
+  EXPECT_EQ(s.nonFinite, 6u);
 }
 
 TEST_F(GpuCull, MorePointsThanOneDispatchOfGroups) {
@@ -170,32 +168,109 @@ TEST_F(GpuCull, MorePointsThanOneDispatchOfGroups) {
   const uint64_t n = perDispatch + 1000;
   if (n > fit) GTEST_FAIL() << "device binding too small for this test: " << fit;
   const auto points = randomPoints(n, 99);
-  expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(randomCamera(99), 0.0f, uint32_t(n)));
+  expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(randomCamera(99), 0.0f));
 }
 
-TEST_F(GpuCull, TooManyPointsForOneBindingIsAClearError) {
-  const uint64_t fit = ctx().properties.limits.maxStorageBufferRange / 16;
-  if (fit > (uint64_t(1) << 26)) GTEST_SKIP() << "binding range too large to exceed here";
-  std::vector<glm::vec4> points(fit + 1, glm::vec4(0, 0, 1, 1));
+TEST_F(GpuCull, ChunkSeamsAtLoweredLimitsKeepTheSameOutput) {
+  // Bindings of 3 segments and dispatches of 2 groups: a chunk seam every 3 segments and a
+  // grid-stride step inside each chunk. The output must not change at all.
+  const uint32_t n = 10 * gpu::kPointsPerSegment + 517;
+  const auto points = randomPoints(n, 2024);
+  const gpu::CullParams params = gpu::makeCullParams(randomCamera(2024), 0.5f);
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(points);
+  gpu::CullOutput whole;
+  renderer.cull(params, &whole);
+  gpu::CullLimits small = gpu::cullLimitsOf(ctx());
+  small.maxBindingBytes = 3 * gpu::chunkQuantum(small) * sizeof(glm::vec4);
+  small.maxGroups = 2;
+  renderer.setLimits(small);
+  EXPECT_GT(renderer.chunks().size(), 3u);
+  const gpu::CullOutput chunked = expectGpuMatchesCpu(renderer, points, params);
+  EXPECT_EQ(chunked.indices, whole.indices);
+  EXPECT_EQ(0, std::memcmp(chunked.survivors.data(), whole.survivors.data(),
+                           whole.survivors.size() * sizeof(glm::vec4)));
+}
+
+TEST_F(GpuCull, MorePointsThanOneBindingAreChunkedByTheDeviceLimit) {
+  // A real run past maxStorageBufferRange (128 MiB, 8.4M points on lavapipe), limits unlowered.
+  const uint64_t fit = ctx().properties.limits.maxStorageBufferRange / sizeof(glm::vec4);
+  const uint64_t n = fit + 12345;
+  ASSERT_LT(n, uint64_t(1) << 27) << "device binding range too large for this machine's test";
+  const auto points = randomPoints(n, 77);
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(points);
+  EXPECT_GE(renderer.chunks().size(), 2u);
+  expectGpuMatchesCpu(renderer, points, gpu::makeCullParams(randomCamera(77), 0.0f));
+}
+
+TEST_F(GpuCull, MoreThanDeviceMemoryIsAClearErrorBeforeVulkan) {
+  // A span that claims more points than the device can hold; setPoints must refuse it before
+  // reading any of it (the data pointer is never dereferenced).
+  const uint64_t tooMany = ctx().largestDeviceLocalHeap / sizeof(glm::vec4) + 1;
+  if (tooMany >= UINT32_MAX) GTEST_SKIP() << "device memory larger than 2^32 points";
+  glm::vec4 one(0, 0, 1, 1);
+  std::span<const glm::vec4> fake(&one, size_t(tooMany));
   gpu::PointRenderer renderer(ctx());
   try {
-    renderer.setPoints(points);
+    renderer.setPoints(fake);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("exceed one storage binding"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("of device memory"), std::string::npos) << e.what();
   }
 }
 
+TEST_F(GpuCull, SameInputGivesTheSameBytesOnEveryRun) {
+  const auto points = randomPoints(50000, 5);
+  const gpu::CullParams params = gpu::makeCullParams(randomCamera(5), 0.0f);
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(points);
+  gpu::CullOutput a, b;
+  renderer.cull(params, &a);
+  {
+    gpu::PointRenderer other(ctx());  // a fresh renderer too
+    other.setPoints(points);
+    other.cull(params, &b);
+  }
+  ASSERT_EQ(a.indices, b.indices);
+  EXPECT_EQ(0, std::memcmp(a.survivors.data(), b.survivors.data(), a.survivors.size() * 16));
+  EXPECT_EQ(0, std::memcmp(a.drawCmds.data(), b.drawCmds.data(), a.drawCmds.size() * 16));
+}
+
 TEST_F(GpuCull, RepeatedFramesGiveTheSameCount) {
-  // Reusing the renderer (counters reset each frame) must not accumulate.
   const auto points = randomPoints(30000, 5);
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(points);
-  const gpu::CullParams params = gpu::makeCullParams(randomCamera(5), 0.0f, 30000);
-  const uint32_t expected = cpu::cullPoints(points, params).stats.kept;
-  for (int i = 0; i < 3; ++i)
-    EXPECT_EQ(renderer.cull(params, nullptr, nullptr).stats.kept, expected);
+  const gpu::CullParams params = gpu::makeCullParams(randomCamera(5), 0.0f);
+  const uint64_t expected = cpu::cullPoints(points, params).stats.kept;
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(renderer.cull(params).stats.kept, expected);
+}
+
+TEST_F(GpuCull, FrustumModeMatchesCpuAndSaysWhy) {
+  const auto points = randomPoints(40000, 31);
+  const Camera cam = randomCamera(31);
+  const gpu::CullParams params = gpu::makeFrustumParams(cam, 0.1f, 12.0f, 1.0, 16.0 / 9.0);
+  expectGpuMatchesCpu(ctx(), points, params);
+  const CullStats s = statsOf(ctx(), points, params);
+  EXPECT_GT(s.behind, 0u);
+  EXPECT_GT(s.beyondFar, 0u);
+  EXPECT_GT(s.outsideSides, 0u);
+  EXPECT_EQ(s.kept + s.behind + s.beyondFar + s.outsideSides + s.nonFinite, s.pointsIn);
+  // Frustum mode keeps a subset of what behind mode keeps.
+  EXPECT_LT(s.kept, statsOf(ctx(), points, gpu::makeCullParams(cam, 0.1f)).kept);
+}
+
+TEST_F(GpuCull, FrustumPlanesPassThroughTheImageEdges) {
+  // Camera at the origin looking down +z with a 90 degree vertical field of view, aspect 1: the
+  // side planes are x = +-z and y = +-z. A point on a plane is inside (>= 0), just outside is not.
+  const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
+  const double fov = 3.14159265358979323846 / 2;
+  const gpu::CullParams params = gpu::makeFrustumParams(cam, 0.0f, 100.0f, fov, 1.0);
+  const float z = 4.0f, out = std::nextafter(4.0f, 5.0f);
+  std::vector<glm::vec4> points = {{0, 0, z, 1},    {z, 0, z, 1},   {out, 0, z, 1}, {0, -z, z, 1},
+                                   {0, -out, z, 1}, {0, 0, 100, 1}, {0, 0, 99, 1}};
+  const gpu::CullOutput o = expectGpuMatchesCpu(ctx(), points, params);
+  EXPECT_EQ(o.indices, std::vector<uint32_t>({0, 1, 3, 6}));
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ TEST_F(Render, ArticlePointLandsOnTheImageCentre) {
   std::vector<glm::vec4> points = {glm::vec4(-2.0f, std::sqrt(2.0f), 2.0f, 1.0f)};
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(points);
-  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f, 1), view);
+  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
   EXPECT_EQ(f.stats.kept, 1u);
   const auto pixels = litPixels(renderer.pixels(), view.width, view.height);
   ASSERT_EQ(pixels.size(), 1u);
@@ -86,7 +86,7 @@ TEST_F(Render, KnownPointsLandOnPredictedPixels) {
   points.emplace_back(glm::vec3(worldFromView(cam, {0.3, 0.2, -3.0})), 1.0f);
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(points);
-  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f, uint32_t(points.size())), view);
+  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
   EXPECT_EQ(f.stats.culled, 1u);
   auto pixels = litPixels(renderer.pixels(), view.width, view.height);
   auto expected = targets;
@@ -106,7 +106,7 @@ TEST_F(Render, UpAppearsUpAndRightAppearsRight) {
                                    glm::vec4(glm::vec3(worldFromView(cam, {1, 0, 4})), 1)};
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(points);
-  renderer.render(gpu::makeCullParams(cam, 0.0f, 2), view);
+  renderer.render(gpu::makeCullParams(cam, 0.0f), view);
   const auto pixels = litPixels(renderer.pixels(), view.width, view.height);
   ASSERT_EQ(pixels.size(), 2u);
   // Rows grow downward: the +Up point is above the centre row, on the centre column.
@@ -127,7 +127,7 @@ TEST_F(Render, NearerPointWinsTheDepthTest) {
                                    glm::vec4(glm::vec3(worldFromView(cam, {0, 0, 1})), 1)};
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(points);
-  renderer.render(gpu::makeCullParams(cam, 0.0f, 2), view);
+  renderer.render(gpu::makeCullParams(cam, 0.0f), view);
   const uint8_t* px = renderer.pixels().data() + (size_t(48) * view.width + 64) * 4;
   EXPECT_GT(px[0], px[2]) << "expected the near (warm) colour, got r=" << int(px[0])
                           << " b=" << int(px[2]);
@@ -140,7 +140,7 @@ TEST_F(Render, DefaultSceneCullsAboutHalfAndDrawsTheMarker) {
   view.depthFar = 40;
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(scene.points);
-  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f, renderer.pointCount()), view);
+  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
   EXPECT_EQ(f.stats.pointsIn, scene.points.size());
   EXPECT_EQ(f.stats.kept + f.stats.culled, f.stats.pointsIn);
   const double culledShare = double(f.stats.culled) / f.stats.pointsIn;

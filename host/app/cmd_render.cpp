@@ -2,6 +2,7 @@
 // and drawn on the GPU, written as a PNG.
 #include "app/camera_options.h"
 #include "app/commands.h"
+#include "app/report.h"
 #include "gpu/context.h"
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
@@ -23,6 +24,7 @@ struct RenderArgs {
   double fovDegrees = 60.0;
   double nearPlane = 0.05, farPlane = 500.0;
   double tolerance = 0.0;
+  std::string mode = "behind";
   float pointSize = 2.0f;
   std::string out = "lookout.png";
   std::string stats;
@@ -54,9 +56,12 @@ void writeStatsJson(const std::string& path, const CameraSetup& cam, const gpu::
     std::fprintf(out, "{\n  \"eye\": [%.17g, %.17g, %.17g],\n", cam.final.eye.x, cam.final.eye.y,
                  cam.final.eye.z);
     std::fprintf(out, "  \"out\": [%.17g, %.17g, %.17g],\n", o.x, o.y, o.z);
-    std::fprintf(out, "  \"points_in\": %u,\n  \"kept\": %u,\n  \"culled\": %u,\n",
-                 f.stats.pointsIn, f.stats.kept, f.stats.culled);
-    std::fprintf(out, "  \"non_finite\": %u,\n  \"stages_ms\": {", f.stats.nonFinite);
+    std::fprintf(out, "  \"stats\": %s,\n", cullStatsJson(f.stats).c_str());
+    if (f.gpu.valid)
+      std::fprintf(out, "  \"gpu_ms\": {\"cull\": %.3f, \"draw\": %.3f, \"copy\": %.3f},\n",
+                   f.gpu.cullMs, f.gpu.drawMs, f.gpu.copyMs);
+    std::fprintf(out, "  \"compute_invocations\": %llu,\n  \"stages_ms\": {",
+                 (unsigned long long)f.computeInvocations);
     for (size_t i = 0; i < stages.size(); ++i)
       std::fprintf(out, "%s\"%s\": %.3f", i ? ", " : "", stages[i].first, stages[i].second);
     std::fprintf(out, "}\n}\n");
@@ -77,6 +82,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   if (!(args.pointSize >= 1.0f && args.pointSize <= 64.0f))
     throw std::invalid_argument("--point-size: expected 1..64 pixels, got " +
                                 std::to_string(args.pointSize));
+  parseCullMode(args.mode);  // a bad --mode fails before any work
   if (args.scene != "default")
     throw std::invalid_argument("--scene: unknown scene '" + args.scene +
                                 "' (this version has: default)");
@@ -113,7 +119,11 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
 
   t = Clock::now();
   const gpu::CullParams params =
-      gpu::makeCullParams(cam.final, float(args.tolerance), renderer.pointCount());
+      parseCullMode(args.mode) == gpu::kModeFrustum
+          ? gpu::makeFrustumParams(cam.final, float(std::max(args.tolerance, args.nearPlane)),
+                                   float(args.farPlane), view.fovYRadians,
+                                   double(view.width) / view.height)
+          : gpu::makeCullParams(cam.final, float(args.tolerance));
   const gpu::FrameResult frame = renderer.render(params, view);
   stages.emplace_back("gpu_frame", msSince(t));
 
@@ -133,16 +143,11 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
                 cam.final.fallbackAxis->x, cam.final.fallbackAxis->y, cam.final.fallbackAxis->z);
   std::printf("device  %s%s\n", ctx.info().name.c_str(),
               ctx.validationEnabled() ? " (validation: core + synchronization)" : "");
-  std::printf("points  %u in, %u kept, %u culled behind the camera (%.1f%%), %u non-finite\n",
-              frame.stats.pointsIn, frame.stats.kept, frame.stats.culled,
-              frame.stats.pointsIn ? 100.0 * frame.stats.culled / frame.stats.pointsIn : 0.0,
-              frame.stats.nonFinite);
+  printCullStats(stdout, frame.stats);
   std::printf("time    ");
   for (const auto& [name, ms] : stages) std::printf("%s %.1f ms  ", name, ms);
   std::printf("\n");
-  if (frame.gpu.valid)
-    std::printf("gpu     cull %.2f ms  draw %.2f ms  copy %.2f ms (timestamps)\n", frame.gpu.cullMs,
-                frame.gpu.drawMs, frame.gpu.copyMs);
+  printGpuTimes(stdout, frame, true);
   stages.emplace_back("total", msSince(start));
   if (!args.stats.empty()) writeStatsJson(args.stats, cam, frame, stages);
   std::printf("wrote   %s (%ux%u) in %.0f ms\n", args.out.c_str(), view.width, view.height,
@@ -166,6 +171,10 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--tolerance", a.tolerance,
                   "Cull tolerance t: keep a point iff (p - eye).Out > t (the article's 0 = behind "
                   "the camera)")
+      ->capture_default_str();
+  cmd->add_option("--mode", a.mode,
+                  "Cull mode: behind (the article's test) or frustum (also the far plane and the "
+                  "four sides of the view; t is at least --near)")
       ->capture_default_str();
   cmd->add_option("--point-size", a.pointSize,
                   "Point size in pixels (clamped to the device's "

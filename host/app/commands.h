@@ -10,6 +10,9 @@ namespace lookout::app {
 void addRenderCommand(CLI::App& app, int& exitCode);
 void addExplainCommand(CLI::App& app, int& exitCode);
 void addDevicesCommand(CLI::App& app, int& exitCode);
+void addBenchCommand(CLI::App& app, int& exitCode);
+void addCullCommand(CLI::App& app, int& exitCode);
+void addVerifyCommand(CLI::App& app, int& exitCode);
 
 // `lookout` with no arguments: render the default scene with every default.
 int runDefaultRender();

@@ -12,7 +12,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   int exitCode = 0;
   lookout::app::addRenderCommand(app, exitCode);
+  lookout::app::addCullCommand(app, exitCode);
+  lookout::app::addVerifyCommand(app, exitCode);
   lookout::app::addExplainCommand(app, exitCode);
+  lookout::app::addBenchCommand(app, exitCode);
   lookout::app::addDevicesCommand(app, exitCode);
   try {
     app.parse(argc, argv);

@@ -4,33 +4,51 @@
 
 namespace lookout::cpu {
 
-float signedDistance(const glm::vec4& p, const gpu::CullParams& params) {
+float planeDistance(const glm::vec4& p, const gpu::CullParams& params, const glm::vec4& n) {
   const glm::vec4& e = params.eye;
-  const glm::vec4& o = params.Out;
-  return (p.x - e.x) * o.x + (p.y - e.y) * o.y + (p.z - e.z) * o.z;
+  return (p.x - e.x) * n.x + (p.y - e.y) * n.y + (p.z - e.z) * n.z;
 }
 
-bool finite(const glm::vec4& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+Verdict classify(const glm::vec4& p, const gpu::CullParams& params) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return Verdict::NonFinite;
+  const float d = planeDistance(p, params, params.Out);
+  if (d > params.Out.w) {
+    if (params.mode == gpu::kModeFrustum) {
+      if (d >= params.farPlane.x) return Verdict::BeyondFar;
+      for (const glm::vec4& side : params.sides)
+        if (planeDistance(p, params, side) < 0.0f) return Verdict::OutsideSides;
+    }
+    return Verdict::Kept;
+  }
+  return Verdict::Behind;
 }
 
-bool keep(const glm::vec4& p, const gpu::CullParams& params) {
-  return finite(p) && signedDistance(p, params) > params.Out.w;
-}
-
-CullResult cullPoints(std::span<const glm::vec4> points, const gpu::CullParams& params) {
+CullResult cullPoints(std::span<const glm::vec4> points, const gpu::CullParams& params,
+                      uint32_t firstIndex) {
   CullResult r;
-  r.stats.pointsIn = uint32_t(points.size());
+  r.stats.pointsIn = points.size();
   for (uint32_t i = 0; i < points.size(); ++i) {
     const glm::vec4& p = points[i];
-    if (keep(p, params)) {
-      r.keptIndices.push_back(i);
-      r.survivors.push_back(params.Tr * glm::vec4(glm::vec3(p), 1.0f));
-    } else if (!finite(p)) {
-      ++r.stats.nonFinite;
+    switch (classify(p, params)) {
+      case Verdict::Kept:
+        r.keptIndices.push_back(firstIndex + i);
+        r.survivors.push_back(params.Tr * glm::vec4(glm::vec3(p), 1.0f));
+        break;
+      case Verdict::NonFinite:
+        ++r.stats.nonFinite;
+        break;
+      case Verdict::Behind:
+        ++r.stats.behind;
+        break;
+      case Verdict::BeyondFar:
+        ++r.stats.beyondFar;
+        break;
+      case Verdict::OutsideSides:
+        ++r.stats.outsideSides;
+        break;
     }
   }
-  r.stats.kept = uint32_t(r.survivors.size());
+  r.stats.kept = r.survivors.size();
   r.stats.culled = r.stats.pointsIn - r.stats.kept;
   return r;
 }

@@ -256,6 +256,21 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     physical = pds[chosen];
     vkGetPhysicalDeviceProperties(physical, &properties);
     vkGetPhysicalDeviceMemoryProperties(physical, &memory);
+    {
+      VkPhysicalDeviceVulkan11Properties v11 = {
+          VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+      VkPhysicalDeviceVulkan13Properties v13 = {
+          VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES};
+      v11.pNext = &v13;
+      VkPhysicalDeviceProperties2 props2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+      props2.pNext = &v11;
+      vkGetPhysicalDeviceProperties2(physical, &props2);
+      maxMemoryAllocationSize = v11.maxMemoryAllocationSize;
+      maxBufferSize = v13.maxBufferSize;
+      for (uint32_t h = 0; h < memory.memoryHeapCount; ++h)
+        if (memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+          largestDeviceLocalHeap = std::max(largestDeviceLocalHeap, memory.memoryHeaps[h].size);
+    }
     queueFamily = uint32_t(findQueueFamily(physical));
     {
       uint32_t n = 0;
@@ -271,12 +286,14 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     features.multiDrawIndirect = available.core.features.multiDrawIndirect;
     features.pipelineStatisticsQuery = available.core.features.pipelineStatisticsQuery;
     features.drawIndirectCount = available.v12.drawIndirectCount;
+    features.drawIndirectFirstInstance = available.core.features.drawIndirectFirstInstance;
 
     FeatureChain enable;
     enable.core.features.largePoints = features.largePoints;
     enable.core.features.multiDrawIndirect = features.multiDrawIndirect;
     enable.core.features.pipelineStatisticsQuery = features.pipelineStatisticsQuery;
     enable.v12.drawIndirectCount = features.drawIndirectCount;
+    enable.core.features.drawIndirectFirstInstance = features.drawIndirectFirstInstance;
     enable.v13.synchronization2 = VK_TRUE;
     enable.v13.dynamicRendering = VK_TRUE;
     // glslc targeting Vulkan 1.3 (SPIR-V 1.6) declares the workgroup size as LocalSizeId, which

@@ -42,6 +42,9 @@ struct OptionalFeatures {
   bool largePoints = false;
   bool multiDrawIndirect = false;
   bool drawIndirectCount = false;
+  // Indirect commands with firstInstance != 0 (VUID-VkDrawIndexedIndirectCommand-
+  // firstInstance-00554): the objects draw passes each object's index there.
+  bool drawIndirectFirstInstance = false;
   bool pipelineStatisticsQuery = false;
 };
 
@@ -75,7 +78,10 @@ class Context {
   VkPhysicalDeviceProperties properties{};
   VkPhysicalDeviceMemoryProperties memory{};
   OptionalFeatures features;
-  uint32_t timestampValidBits = 0;  // of the queue family; 0: no timestamps
+  uint32_t timestampValidBits = 0;           // of the queue family; 0: no timestamps
+  VkDeviceSize maxMemoryAllocationSize = 0;  // Vulkan 1.1 property
+  VkDeviceSize maxBufferSize = 0;            // Vulkan 1.3 property
+  VkDeviceSize largestDeviceLocalHeap = 0;   // bytes
 
   const DeviceInfo& info() const { return devices[chosen]; }
   bool validationEnabled() const;

@@ -3,58 +3,67 @@
 #include "gpu/check.h"
 #include "gpu/embedded_shaders.h"
 
-#include <algorithm>
-#include <array>
+#include <string>
 
 namespace lookout::gpu {
 
+namespace {
+
+constexpr uint32_t kBindingCount = 6;
+
+struct Range {
+  VkDeviceSize offset, size;
+};
+
+}  // namespace
+
+const char* kernelName(CullKernel k) {
+  switch (k) {
+    case CullKernel::Stable:
+      return "stable";
+    case CullKernel::Atomic:
+      return "atomic";
+    case CullKernel::TransformOnly:
+      return "nocompact";
+  }
+  return "?";
+}
+
 CullPass::CullPass(const Context& ctx) : ctx_(ctx) {
+  // The stable kernel's prefix sum uses subgroup scans in compute shaders.
+  VkPhysicalDeviceSubgroupProperties subgroup = {
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 props = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  props.pNext = &subgroup;
+  vkGetPhysicalDeviceProperties2(ctx.physical, &props);
+  const VkSubgroupFeatureFlags need =
+      VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+      (subgroup.supportedOperations & need) != need)
+    throw std::runtime_error("device '" + ctx.info().name +
+                             "' lacks subgroup arithmetic in compute shaders (the stable cull's "
+                             "prefix sum needs it)");
   try {
-    std::array<VkDescriptorSetLayoutBinding, 5> bindings{};
-    const uint32_t numbers[] = {kBindingPointsIn, kBindingSurvivors, kBindingDrawCmd,
-                                kBindingCullStats, kBindingSurvivorIndex};
-    for (size_t i = 0; i < bindings.size(); ++i) {
-      bindings[i].binding = numbers[i];
-      bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    VkDescriptorSetLayoutBinding bindings[kBindingCount] = {};
+    for (uint32_t i = 0; i < kBindingCount; ++i) {
+      bindings[i].binding = i;
+      bindings[i].descriptorType = i == kBindingCullParams ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                           : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
       bindings[i].descriptorCount = 1;
       bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
     }
     VkDescriptorSetLayoutCreateInfo setInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = uint32_t(bindings.size());
-    setInfo.pBindings = bindings.data();
+    setInfo.bindingCount = kBindingCount;
+    setInfo.pBindings = bindings;
     VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &setLayout_));
 
-    VkPushConstantRange push = {VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(CullParams)};
+    VkPushConstantRange push = {VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(CullChunk)};
     VkPipelineLayoutCreateInfo layoutInfo = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layoutInfo.setLayoutCount = 1;
     layoutInfo.pSetLayouts = &setLayout_;
     layoutInfo.pushConstantRangeCount = 1;
     layoutInfo.pPushConstantRanges = &push;
     VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &layout_));
-
-    VkShaderModule module = createShaderModule(ctx.device, spirv::cullPointsComp());
-    VkComputePipelineCreateInfo info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    info.stage.module = module;
-    info.stage.pName = "main";
-    info.layout = layout_;
-    VkResult r =
-        vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
-    vkDestroyShaderModule(ctx.device, module, nullptr);
-    VK_CHECK(r);
-
-    VkDescriptorPoolSize size = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uint32_t(bindings.size())};
-    VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool_));
-    VkDescriptorSetAllocateInfo allocInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocInfo.descriptorPool = pool_;
-    allocInfo.descriptorSetCount = 1;
-    allocInfo.pSetLayouts = &setLayout_;
-    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &allocInfo, &set_));
   } catch (...) {
     release();
     throw;
@@ -67,45 +76,109 @@ CullPass::~CullPass() {
 
 void CullPass::release() {
   VkDevice d = ctx_.device;
-  if (pool_) vkDestroyDescriptorPool(d, pool_, nullptr);  // frees set_
-  if (pipeline_) vkDestroyPipeline(d, pipeline_, nullptr);
+  if (pool_) vkDestroyDescriptorPool(d, pool_, nullptr);  // frees the sets
+  for (VkPipeline& p : pipelines_) {
+    if (p) vkDestroyPipeline(d, p, nullptr);
+    p = VK_NULL_HANDLE;
+  }
   if (layout_) vkDestroyPipelineLayout(d, layout_, nullptr);
   if (setLayout_) vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
   pool_ = VK_NULL_HANDLE;
-  pipeline_ = VK_NULL_HANDLE;
   layout_ = VK_NULL_HANDLE;
   setLayout_ = VK_NULL_HANDLE;
+  sets_.clear();
 }
 
-void CullPass::bind(const Buffer& pointsIn, const Buffer& survivors, const Buffer& drawCmd,
-                    const Buffer& stats, const Buffer& survivorIndex) {
-  const Buffer* buffers[] = {&pointsIn, &survivors, &drawCmd, &stats, &survivorIndex};
-  const uint32_t numbers[] = {kBindingPointsIn, kBindingSurvivors, kBindingDrawCmd,
-                              kBindingCullStats, kBindingSurvivorIndex};
-  std::array<VkDescriptorBufferInfo, 5> infos{};
-  std::array<VkWriteDescriptorSet, 5> writes{};
-  for (size_t i = 0; i < writes.size(); ++i) {
-    infos[i] = {buffers[i]->handle, 0, VK_WHOLE_SIZE};
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = set_;
-    writes[i].dstBinding = numbers[i];
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
+VkPipeline CullPass::pipeline(CullKernel kernel) const {
+  VkPipeline& p = pipelines_[size_t(kernel)];
+  if (p) return p;
+  std::span<const uint32_t> code = kernel == CullKernel::Stable   ? spirv::cullPointsComp()
+                                   : kernel == CullKernel::Atomic ? spirv::cullPointsAtomicComp()
+                                                                  : spirv::transformPointsComp();
+  VkShaderModule module = createShaderModule(ctx_.device, code);
+  VkComputePipelineCreateInfo info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  info.stage.module = module;
+  info.stage.pName = "main";
+  info.layout = layout_;
+  VkResult r = vkCreateComputePipelines(ctx_.device, VK_NULL_HANDLE, 1, &info, nullptr, &p);
+  vkDestroyShaderModule(ctx_.device, module, nullptr);
+  VK_CHECK(r);
+  return p;
+}
+
+void CullPass::bind(const CullBindings& b, const std::vector<Chunk>& chunks) {
+  if (pool_) vkDestroyDescriptorPool(ctx_.device, pool_, nullptr);
+  pool_ = VK_NULL_HANDLE;
+  sets_.clear();
+  chunks_ = chunks;
+  if (chunks.empty()) return;
+
+  const uint32_t n = uint32_t(chunks.size());
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, n},
+                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, n * (kBindingCount - 1)}};
+  VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  poolInfo.maxSets = n;
+  poolInfo.poolSizeCount = 2;
+  poolInfo.pPoolSizes = sizes;
+  VK_CHECK(vkCreateDescriptorPool(ctx_.device, &poolInfo, nullptr, &pool_));
+  std::vector<VkDescriptorSetLayout> layouts(n, setLayout_);
+  VkDescriptorSetAllocateInfo allocInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  allocInfo.descriptorPool = pool_;
+  allocInfo.descriptorSetCount = n;
+  allocInfo.pSetLayouts = layouts.data();
+  sets_.resize(n);
+  VK_CHECK(vkAllocateDescriptorSets(ctx_.device, &allocInfo, sets_.data()));
+
+  for (uint32_t c = 0; c < n; ++c) {
+    const Chunk& k = chunks[c];
+    const Range ranges[kBindingCount] = {
+        {0, sizeof(CullParams)},
+        {VkDeviceSize(k.firstPoint) * sizeof(vec4), VkDeviceSize(k.count) * sizeof(vec4)},
+        {VkDeviceSize(k.firstPoint) * sizeof(vec4), VkDeviceSize(k.count) * sizeof(vec4)},
+        {VkDeviceSize(k.firstSegment) * sizeof(DrawCmd),
+         VkDeviceSize(k.segments) * sizeof(DrawCmd)},
+        {VkDeviceSize(k.firstSegment) * sizeof(SegmentStats),
+         VkDeviceSize(k.segments) * sizeof(SegmentStats)},
+        {VkDeviceSize(k.firstPoint) * sizeof(uint32_t), VkDeviceSize(k.count) * sizeof(uint32_t)},
+    };
+    const Buffer* buffers[kBindingCount] = {b.params,   b.points,       b.survivors,
+                                            b.drawCmds, b.segmentStats, b.survivorIndex};
+    VkDescriptorBufferInfo infos[kBindingCount];
+    VkWriteDescriptorSet writes[kBindingCount];
+    for (uint32_t i = 0; i < kBindingCount; ++i) {
+      infos[i] = {buffers[i]->handle, ranges[i].offset, ranges[i].size};
+      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      writes[i].dstSet = sets_[c];
+      writes[i].dstBinding = i;
+      writes[i].descriptorCount = 1;
+      writes[i].descriptorType = i == kBindingCullParams ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                         : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      writes[i].pBufferInfo = &infos[i];
+    }
+    vkUpdateDescriptorSets(ctx_.device, kBindingCount, writes, 0, nullptr);
   }
-  vkUpdateDescriptorSets(ctx_.device, uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 
-void CullPass::record(VkCommandBuffer cmd, const CullParams& params) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
-  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-  // Round up so the last partial group runs (the shader bounds-checks); cap at the device's
-  // limit and let the shader's grid-stride loop cover the rest.
-  const uint64_t needed = (uint64_t(params.count) + kCullWorkgroupSize - 1) / kCullWorkgroupSize;
-  const uint32_t groups =
-      uint32_t(std::min<uint64_t>(needed, ctx_.properties.limits.maxComputeWorkGroupCount[0]));
-  if (groups > 0) vkCmdDispatch(cmd, groups, 1, 1);
+void CullPass::record(VkCommandBuffer cmd, CullKernel kernel, bool writeIndex) const {
+  if (chunks_.empty()) return;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kernel));
+  for (size_t c = 0; c < chunks_.size(); ++c) {
+    const Chunk& k = chunks_[c];
+    const CullChunk push = {k.count, k.firstPoint, k.firstSegment,
+                            writeIndex ? kChunkWriteIndex : 0u};
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &sets_[c], 0,
+                            nullptr);
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+    // The stable and nocompact kernels take a segment per group; the atomic one a point per
+    // invocation. Rounded up; capped at the device limit (the shaders stride over the rest).
+    uint64_t groups = k.groups;
+    if (kernel == CullKernel::Atomic)
+      groups = std::min<uint64_t>((uint64_t(k.count) + kCullWorkgroupSize - 1) / kCullWorkgroupSize,
+                                  ctx_.properties.limits.maxComputeWorkGroupCount[0]);
+    vkCmdDispatch(cmd, uint32_t(groups), 1, 1);
+  }
 }
 
 }  // namespace lookout::gpu

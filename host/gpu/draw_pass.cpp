@@ -161,8 +161,8 @@ void DrawPass::release() {
   layout_ = VK_NULL_HANDLE;
 }
 
-void DrawPass::record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer& drawCmd,
-                      const DrawParams& params) const {
+void DrawPass::record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer& drawCmds,
+                      uint32_t drawCount, const DrawParams& params) const {
   const VkImageSubresourceRange colorRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
   const VkImageSubresourceRange depthRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
 
@@ -224,7 +224,13 @@ void DrawPass::record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer
   vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(p), &p);
   VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &survivors.handle, &offset);
-  vkCmdDrawIndirect(cmd, drawCmd.handle, 0, 1, sizeof(DrawCmd));
+  // One multi-draw when the device has multiDrawIndirect (at most maxDrawIndirectCount per
+  // call), else one call per command; draws run in order, so points stay in input order.
+  const uint32_t perCall =
+      ctx_.features.multiDrawIndirect ? ctx_.properties.limits.maxDrawIndirectCount : 1u;
+  for (uint32_t first = 0; first < drawCount; first += perCall)
+    vkCmdDrawIndirect(cmd, drawCmds.handle, VkDeviceSize(first) * sizeof(DrawCmd),
+                      std::min(perCall, drawCount - first), sizeof(DrawCmd));
   vkCmdEndRendering(cmd);
 
   // Colour attachment writes -> the copy's read of the image.

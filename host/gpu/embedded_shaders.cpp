@@ -7,6 +7,12 @@ namespace {
 constexpr uint32_t kCullPointsComp[] = {
 #include "cull_points.comp.inc"
 };
+constexpr uint32_t kCullPointsAtomicComp[] = {
+#include "cull_points_atomic.comp.inc"
+};
+constexpr uint32_t kTransformPointsComp[] = {
+#include "transform_points.comp.inc"
+};
 constexpr uint32_t kPointsVert[] = {
 #include "points.vert.inc"
 };
@@ -26,6 +32,12 @@ constexpr uint32_t kMeshFrag[] = {
 
 std::span<const uint32_t> cullPointsComp() {
   return kCullPointsComp;
+}
+std::span<const uint32_t> cullPointsAtomicComp() {
+  return kCullPointsAtomicComp;
+}
+std::span<const uint32_t> transformPointsComp() {
+  return kTransformPointsComp;
 }
 std::span<const uint32_t> pointsVert() {
   return kPointsVert;

@@ -8,12 +8,23 @@
 
 namespace lookout::gpu {
 
-static_assert(sizeof(CullParams) == 112);
+static_assert(sizeof(CullParams) == 192);
 static_assert(offsetof(CullParams, Tr) == 0);
 static_assert(offsetof(CullParams, eye) == 64);
 static_assert(offsetof(CullParams, Out) == 80);
-static_assert(offsetof(CullParams, count) == 96);
-static_assert(sizeof(CullParams) <= 128, "push constants: 128 bytes is the guaranteed minimum");
+static_assert(offsetof(CullParams, sides) == 96);
+static_assert(offsetof(CullParams, farPlane) == 160);
+static_assert(offsetof(CullParams, mode) == 176);
+static_assert(sizeof(CullParams) % 16 == 0, "std140 uniform: whole vec4s");
+
+static_assert(sizeof(CullChunk) == 16);
+static_assert(sizeof(CullChunk) <= 128, "push constants: 128 bytes is the guaranteed minimum");
+static_assert(offsetof(CullChunk, firstSegment) == 8);
+
+static_assert(sizeof(SegmentStats) == 16);
+static_assert(offsetof(SegmentStats, outsideSides) == 12);
+static_assert(kPointsPerSegment == kCullWorkgroupSize * kPointsPerInvocation);
+static_assert(kPointsPerInvocation <= 32, "the kept mask is one uint");
 
 static_assert(sizeof(DrawCmd) == sizeof(VkDrawIndirectCommand));
 static_assert(offsetof(DrawCmd, vertexCount) == offsetof(VkDrawIndirectCommand, vertexCount));
@@ -29,14 +40,34 @@ static_assert(offsetof(DrawIndexedCmd, vertexOffset) ==
 static_assert(offsetof(DrawIndexedCmd, firstInstance) ==
               offsetof(VkDrawIndexedIndirectCommand, firstInstance));
 
-static_assert(sizeof(CullStats) == 16);
-static_assert(offsetof(CullStats, nonFinite) == 12);
-
 static_assert(sizeof(DrawParams) == 96);
 static_assert(offsetof(DrawParams, depthRange) == 64);
 static_assert(offsetof(DrawParams, pointSize) == 80);
 static_assert(sizeof(DrawParams) <= 128);
 
 static_assert(sizeof(vec4) == 16 && sizeof(mat4) == 64, "GLM must not pad or align differently");
+
+// Objects mode.
+static_assert(kObjectTileSize == kObjectCullWorkgroupSize * kObjectsPerInvocation);
+static_assert(kObjectsPerInvocation <= 32, "cull_objects.comp keeps the decisions in a uint mask");
+static_assert(sizeof(MeshRange) == 16);
+static_assert(offsetof(MeshRange, vertexOffset) == 8);
+static_assert(sizeof(ObjectTile) == 16);
+static_assert(offsetof(ObjectTile, offset) == 8);
+static_assert(sizeof(ObjectStats) == 16);
+static_assert(offsetof(ObjectStats, nonFinite) == 12);
+static_assert(sizeof(ObjectCullParams) == 64);
+static_assert(offsetof(ObjectCullParams, Out) == 16);
+static_assert(offsetof(ObjectCullParams, count) == 32);
+static_assert(offsetof(ObjectCullParams, meshCount) == 52);
+static_assert(sizeof(MeshDrawParams) == 128, "push constants: 128 bytes is the guaranteed minimum");
+static_assert(offsetof(MeshDrawParams, TrRight) == 64);
+static_assert(offsetof(MeshDrawParams, TrOut) == 96);
+static_assert(offsetof(MeshDrawParams, depthNear) == 112);
+static_assert(offsetof(MeshDrawParams, objectBase) == 120);
+static_assert(offsetof(DrawIndexedCmd, instanceCount) ==
+              offsetof(VkDrawIndexedIndirectCommand, instanceCount));
+static_assert(offsetof(DrawIndexedCmd, firstIndex) ==
+              offsetof(VkDrawIndexedIndirectCommand, firstIndex));
 
 }  // namespace lookout::gpu

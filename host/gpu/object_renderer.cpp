@@ -1,1 +1,676 @@
-// placeholder
+#include "gpu/object_renderer.h"
+
+#include "gpu/check.h"
+#include "gpu/embedded_shaders.h"
+
+#include <glm/gtc/matrix_access.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace lookout::gpu {
+
+namespace {
+
+constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
+constexpr uint32_t kTimestampCount = 4;  // frame start, after cull, after draw, after copies
+constexpr VkDeviceSize kCmdSize = sizeof(DrawIndexedCmd);
+
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+  VkMemoryBarrier2 barrier = {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = srcStage;
+  barrier.srcAccessMask = srcAccess;
+  barrier.dstStageMask = dstStage;
+  barrier.dstAccessMask = dstAccess;
+  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize size) {
+  if (size == 0) return;
+  VkBufferCopy region = {0, 0, size};
+  vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region);
+}
+
+bool formatSupports(const Context& ctx, VkFormat format, VkFormatFeatureFlags need) {
+  VkFormatProperties p;
+  vkGetPhysicalDeviceFormatProperties(ctx.physical, format, &p);
+  return (p.optimalTilingFeatures & need) == need;
+}
+
+VkFormat pickDepthFormat(const Context& ctx) {
+  // The spec requires one of the first two as a depth attachment; prefer the float one.
+  for (VkFormat f : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D16_UNORM})
+    if (formatSupports(ctx, f, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)) return f;
+  throw std::runtime_error("device has no depth attachment format");
+}
+
+// A zero-size buffer is invalid (VUID-VkBufferCreateInfo-size-00912): at least `minimum` bytes.
+Buffer storage(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags extra,
+               VkDeviceSize minimum = 16) {
+  return Buffer(ctx, std::max(bytes, minimum), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | extra,
+                MemoryUse::DeviceLocal);
+}
+
+VkPipeline createComputePipeline(const Context& ctx, VkPipelineLayout layout) {
+  VkShaderModule module = createShaderModule(ctx.device, spirv::cullObjectsComp());
+  VkComputePipelineCreateInfo info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  info.stage.module = module;
+  info.stage.pName = "main";
+  info.layout = layout;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+  vkDestroyShaderModule(ctx.device, module, nullptr);
+  VK_CHECK(r);
+  return pipeline;
+}
+
+VkPipeline createDrawPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat depthFormat) {
+  VkShaderModule vert = createShaderModule(ctx.device, spirv::meshVert());
+  VkShaderModule frag = VK_NULL_HANDLE;
+  try {
+    frag = createShaderModule(ctx.device, spirv::meshFrag());
+  } catch (...) {
+    vkDestroyShaderModule(ctx.device, vert, nullptr);
+    throw;
+  }
+  VkPipelineShaderStageCreateInfo stages[2] = {
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = vert;
+  stages[0].pName = "main";
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = frag;
+  stages[1].pName = "main";
+
+  // Mesh positions are vec4 (w = 1) in the buffer; the shader reads xyz.
+  VkVertexInputBindingDescription binding = {0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription attribute = {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
+  VkPipelineVertexInputStateCreateInfo vertexInput = {
+      VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vertexInput.vertexBindingDescriptionCount = 1;
+  vertexInput.pVertexBindingDescriptions = &binding;
+  vertexInput.vertexAttributeDescriptionCount = 1;
+  vertexInput.pVertexAttributeDescriptions = &attribute;
+
+  VkPipelineInputAssemblyStateCreateInfo assembly = {
+      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+
+  VkPipelineViewportStateCreateInfo viewport = {
+      VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+
+  // Meshes are wound so cross(b - a, c - a) points outward (scene/meshes.h). Tr is a rotation
+  // plus a translation, the scale r > 0, and the projection flips y, so an outward-facing
+  // triangle in front of the eye is clockwise in framebuffer coordinates: cull the others.
+  VkPipelineRasterizationStateCreateInfo raster = {
+      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_BACK_BIT;
+  raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
+  raster.lineWidth = 1.0f;
+
+  VkPipelineMultisampleStateCreateInfo multisample = {
+      VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+
+  VkPipelineDepthStencilStateCreateInfo depth = {
+      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = VK_TRUE;
+  depth.depthWriteEnable = VK_TRUE;
+  depth.depthCompareOp = VK_COMPARE_OP_LESS;
+
+  VkPipelineColorBlendAttachmentState blendAttachment = {};
+  blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                   VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  VkPipelineColorBlendStateCreateInfo blend = {
+      VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend.attachmentCount = 1;
+  blend.pAttachments = &blendAttachment;
+
+  VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic = {VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = 2;
+  dynamic.pDynamicStates = dynamicStates;
+
+  VkPipelineRenderingCreateInfo rendering = {VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachmentFormats = &kColorFormat;
+  rendering.depthAttachmentFormat = depthFormat;
+
+  VkGraphicsPipelineCreateInfo info = {VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  info.pNext = &rendering;
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &vertexInput;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &depth;
+  info.pColorBlendState = &blend;
+  info.pDynamicState = &dynamic;
+  info.layout = layout;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+  vkDestroyShaderModule(ctx.device, vert, nullptr);
+  vkDestroyShaderModule(ctx.device, frag, nullptr);
+  VK_CHECK(r);
+  return pipeline;
+}
+
+constexpr uint32_t kBindingCount = 7;
+
+}  // namespace
+
+const char* drawPathName(DrawPath path) {
+  return path == DrawPath::IndirectCount ? "IndirectCount" : "PerObjectFallback";
+}
+
+ObjectFrameParams makeObjectFrameParams(const Camera& camera, float tolerance) {
+  ObjectFrameParams p;
+  p.Tr = glm::mat4(transformOf(camera));
+  p.eye = glm::vec4(glm::vec3(camera.eye), 1.0f);
+  p.Out = glm::vec4(glm::vec3(out(camera.R)), tolerance);
+  return p;
+}
+
+std::vector<MeshRange> meshRanges(const scene::MeshLibrary& meshes) {
+  std::vector<MeshRange> ranges;
+  for (const scene::Mesh& m : meshes.meshes)
+    ranges.push_back({m.indexCount, m.firstIndex, m.vertexOffset, 0});
+  return ranges;
+}
+
+ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& meshes,
+                               const ObjectRendererOptions& options)
+    : ctx_(ctx), submitter_(ctx) {
+  if (meshes.meshes.empty() || meshes.vertices.empty() || meshes.indices.empty())
+    throw std::runtime_error("ObjectRenderer: the mesh library is empty");
+  drawIndirectCount_ = options.useDrawIndirectCount && ctx.features.drawIndirectCount;
+  multiDraw_ = options.useMultiDrawIndirect && ctx.features.multiDrawIndirect;
+  firstInstance_ = options.useFirstInstance && ctx.features.drawIndirectFirstInstance;
+  // Without multiDrawIndirect a device's maxDrawIndirectCount is 1; honour that when the option
+  // pretends the feature away, too.
+  drawsPerCall_ = multiDraw_ ? std::max(1u, ctx.properties.limits.maxDrawIndirectCount) : 1u;
+  if (options.maxDrawsPerCall > 0) drawsPerCall_ = std::min(drawsPerCall_, options.maxDrawsPerCall);
+  maxWorkGroups_ = ctx.properties.limits.maxComputeWorkGroupCount[0];
+  if (options.maxWorkGroups > 0) maxWorkGroups_ = std::min(maxWorkGroups_, options.maxWorkGroups);
+  meshCount_ = uint32_t(meshes.meshes.size());
+  if (!formatSupports(ctx, kColorFormat,
+                      VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
+    throw std::runtime_error("device cannot render to R8G8B8A8_SRGB");
+  depthFormat_ = pickDepthFormat(ctx);
+  try {
+    for (const scene::Mesh& m : meshes.meshes)
+      if (uint64_t(m.firstIndex) + m.indexCount > meshes.indices.size() || m.vertexOffset < 0)
+        throw std::runtime_error("ObjectRenderer: mesh '" + m.name + "' is outside the buffers");
+    const std::vector<MeshRange> ranges = meshRanges(meshes);
+    vertices_ = Buffer(ctx, meshes.vertices.size() * sizeof(glm::vec4),
+                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       MemoryUse::DeviceLocal);
+    indices_ = Buffer(ctx, meshes.indices.size() * sizeof(uint32_t),
+                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                      MemoryUse::DeviceLocal);
+    meshRanges_ = storage(ctx, ranges.size() * sizeof(MeshRange), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    upload(ctx, submitter_, vertices_, std::as_bytes(std::span(meshes.vertices)));
+    upload(ctx, submitter_, indices_, std::as_bytes(std::span(meshes.indices)));
+    upload(ctx, submitter_, meshRanges_, std::as_bytes(std::span(ranges)));
+    stats_ = storage(ctx, sizeof(ObjectStats), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    statsReadback_ =
+        Buffer(ctx, sizeof(ObjectStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+
+    // One set for both pipelines: the cull reads and writes everything, the vertex shader reads
+    // the spheres and mesh ids (read-only, so vertexPipelineStoresAndAtomics is not needed).
+    std::array<VkDescriptorSetLayoutBinding, kBindingCount> bindings{};
+    const uint32_t numbers[kBindingCount] = {
+        kBindingObjectSpheres, kBindingObjectMeshIds,    kBindingMeshRanges, kBindingObjectTiles,
+        kBindingObjectCmds,    kBindingObjectDrawCounts, kBindingObjectStats};
+    for (uint32_t i = 0; i < kBindingCount; ++i) {
+      bindings[i].binding = numbers[i];
+      bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      bindings[i].descriptorCount = 1;
+      bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+      if (numbers[i] == kBindingObjectSpheres || numbers[i] == kBindingObjectMeshIds)
+        bindings[i].stageFlags |= VK_SHADER_STAGE_VERTEX_BIT;
+    }
+    VkDescriptorSetLayoutCreateInfo setInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = kBindingCount;
+    setInfo.pBindings = bindings.data();
+    VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &setLayout_));
+
+    VkDescriptorPoolSize size = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount};
+    VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = 1;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &size;
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool_));
+    VkDescriptorSetAllocateInfo allocInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocInfo.descriptorPool = pool_;
+    allocInfo.descriptorSetCount = 1;
+    allocInfo.pSetLayouts = &setLayout_;
+    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &allocInfo, &set_));
+
+    VkPushConstantRange cullPush = {VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(ObjectCullParams)};
+    VkPipelineLayoutCreateInfo layoutInfo = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout_;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &cullPush;
+    VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &cullLayout_));
+    VkPushConstantRange drawPush = {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(MeshDrawParams)};
+    layoutInfo.pPushConstantRanges = &drawPush;
+    VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &drawLayout_));
+
+    cullPipeline_ = createComputePipeline(ctx, cullLayout_);
+    drawPipeline_ = createDrawPipeline(ctx, drawLayout_, depthFormat_);
+
+    if (ctx.timestampValidBits > 0) {
+      VkQueryPoolCreateInfo info = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+      info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+      info.queryCount = kTimestampCount;
+      VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &timestamps_));
+    }
+    setObjects({}, {});
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+ObjectRenderer::~ObjectRenderer() {
+  release();
+}
+
+void ObjectRenderer::release() {
+  VkDevice d = ctx_.device;
+  if (timestamps_) vkDestroyQueryPool(d, timestamps_, nullptr);
+  if (drawPipeline_) vkDestroyPipeline(d, drawPipeline_, nullptr);
+  if (cullPipeline_) vkDestroyPipeline(d, cullPipeline_, nullptr);
+  if (drawLayout_) vkDestroyPipelineLayout(d, drawLayout_, nullptr);
+  if (cullLayout_) vkDestroyPipelineLayout(d, cullLayout_, nullptr);
+  if (pool_) vkDestroyDescriptorPool(d, pool_, nullptr);  // frees set_
+  if (setLayout_) vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
+  timestamps_ = VK_NULL_HANDLE;
+  drawPipeline_ = cullPipeline_ = VK_NULL_HANDLE;
+  drawLayout_ = cullLayout_ = VK_NULL_HANDLE;
+  pool_ = VK_NULL_HANDLE;
+  set_ = VK_NULL_HANDLE;
+  setLayout_ = VK_NULL_HANDLE;
+}
+
+bool ObjectRenderer::supports(DrawPath path) const {
+  if (path == DrawPath::IndirectCount) return drawIndirectCount_ && firstInstance_;
+  return true;
+}
+
+uint32_t ObjectRenderer::callCount() const {
+  return count_ / drawsPerCall_ + (count_ % drawsPerCall_ != 0 ? 1 : 0);
+}
+
+void ObjectRenderer::setObjects(std::span<const glm::vec4> spheres,
+                                std::span<const uint32_t> meshIds) {
+  if (spheres.size() != meshIds.size())
+    throw std::invalid_argument("setObjects: " + std::to_string(spheres.size()) + " spheres but " +
+                                std::to_string(meshIds.size()) + " mesh ids");
+  for (size_t i = 0; i < spheres.size(); ++i) {
+    if (meshIds[i] >= meshCount_)
+      throw std::invalid_argument("setObjects: object " + std::to_string(i) + " has mesh id " +
+                                  std::to_string(meshIds[i]) + "; the library has " +
+                                  std::to_string(meshCount_) + " meshes");
+    // A negative radius would draw the mesh point-reflected and inside out. NaN and Inf pass:
+    // the cull removes and counts them.
+    if (std::isfinite(spheres[i].w) && spheres[i].w < 0.0f)
+      throw std::invalid_argument("setObjects: object " + std::to_string(i) +
+                                  " has a negative radius " + std::to_string(spheres[i].w));
+  }
+  const VkDeviceSize range = ctx_.properties.limits.maxStorageBufferRange;
+  const uint64_t n = spheres.size();
+  // The largest binding per object is its command (20 bytes); the counts need 4 per call.
+  const uint64_t callsNeeded = n / drawsPerCall_ + 1;
+  if (n > UINT32_MAX || n * kCmdSize > range || callsNeeded * 4 > range)
+    throw std::runtime_error(std::to_string(n) + " objects need " + std::to_string(n * kCmdSize) +
+                             " bytes of commands, more than one storage binding holds on this " +
+                             "device (" + std::to_string(range) + " bytes, " +
+                             std::to_string(range / kCmdSize) + " objects)");
+  const uint32_t count = uint32_t(n);
+  const uint64_t tiles = (n + kObjectTileSize - 1) / kObjectTileSize;
+  if (spheres_.size < std::max<VkDeviceSize>(n * sizeof(glm::vec4), 16)) {
+    spheres_ = storage(ctx_, n * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    meshIds_ = storage(ctx_, n * sizeof(uint32_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    tiles_ = storage(ctx_, tiles * sizeof(ObjectTile), 0);
+    cmds_ =
+        storage(ctx_, n * kCmdSize,
+                VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, kCmdSize);
+    cmdsReadback_ = Buffer();
+  }
+  count_ = count;
+  const VkDeviceSize countBytes = VkDeviceSize(std::max(1u, callCount())) * sizeof(uint32_t);
+  if (drawCounts_.size < countBytes) {
+    drawCounts_ = storage(ctx_, countBytes,
+                          VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    countsReadback_ =
+        Buffer(ctx_, drawCounts_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+  }
+  upload(ctx_, submitter_, spheres_, std::as_bytes(spheres));
+  upload(ctx_, submitter_, meshIds_, std::as_bytes(meshIds));
+  bindDescriptors();
+}
+
+void ObjectRenderer::bindDescriptors() {
+  const Buffer* buffers[kBindingCount] = {&spheres_, &meshIds_,    &meshRanges_, &tiles_,
+                                          &cmds_,    &drawCounts_, &stats_};
+  const uint32_t numbers[kBindingCount] = {
+      kBindingObjectSpheres, kBindingObjectMeshIds,    kBindingMeshRanges, kBindingObjectTiles,
+      kBindingObjectCmds,    kBindingObjectDrawCounts, kBindingObjectStats};
+  std::array<VkDescriptorBufferInfo, kBindingCount> infos{};
+  std::array<VkWriteDescriptorSet, kBindingCount> writes{};
+  for (uint32_t i = 0; i < kBindingCount; ++i) {
+    infos[i] = {buffers[i]->handle, 0, VK_WHOLE_SIZE};
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstSet = set_;
+    writes[i].dstBinding = numbers[i];
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].pBufferInfo = &infos[i];
+  }
+  vkUpdateDescriptorSets(ctx_.device, kBindingCount, writes.data(), 0, nullptr);
+}
+
+void ObjectRenderer::makeTarget(uint32_t width, uint32_t height) {
+  const uint32_t maxDim = ctx_.properties.limits.maxImageDimension2D;
+  if (width == 0 || height == 0 || width > maxDim || height > maxDim)
+    throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is outside 1.." + std::to_string(maxDim) + " on this device");
+  color_ = Image(ctx_, width, height, kColorFormat,
+                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                 VK_IMAGE_ASPECT_COLOR_BIT);
+  depth_ = Image(ctx_, width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                 VK_IMAGE_ASPECT_DEPTH_BIT);
+  pixels_ = Buffer(ctx_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                   MemoryUse::Readback);
+}
+
+void ObjectRenderer::recordCull(VkCommandBuffer cmd, const ObjectFrameParams& params,
+                                DrawPath path) const {
+  // The previous frame's reads (indirect commands, copies) and writes (cull, copies into the
+  // readback buffers) -> this frame's cull and copy writes: write-after-read needs the execution
+  // dependency, write-after-write the memory one.
+  memoryBarrier(cmd,
+                VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+                    VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                    VK_ACCESS_2_TRANSFER_WRITE_BIT);
+
+  ObjectCullParams p{};
+  p.eye = params.eye;
+  p.Out = params.Out;
+  p.count = count_;
+  p.mode = path == DrawPath::IndirectCount ? kObjectModeCompact : kObjectModePerObject;
+  p.drawsPerCall = drawsPerCall_;
+  p.firstInstanceIsIndex = firstInstance_ ? 1u : 0u;
+  p.meshCount = meshCount_;
+  // Round up so the last partial tile runs (the shader bounds-checks); cap at the device's limit
+  // and let the shader's grid-stride loop cover the rest.
+  const uint64_t tiles = (uint64_t(count_) + kObjectTileSize - 1) / kObjectTileSize;
+  const uint32_t groups = uint32_t(std::min<uint64_t>(tiles, maxWorkGroups_));
+
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cullPipeline_);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cullLayout_, 0, 1, &set_, 0,
+                          nullptr);
+  p.pass = kObjectPassCount;
+  vkCmdPushConstants(cmd, cullLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+  if (groups > 0) vkCmdDispatch(cmd, groups, 1, 1);
+  // Count's per-tile counts (shader write) -> Scan's reads of them and its writes of the offsets.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  // Always runs, also for 0 objects: it writes the stats and the draw counts.
+  p.pass = kObjectPassScan;
+  vkCmdPushConstants(cmd, cullLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+  vkCmdDispatch(cmd, 1, 1, 1);
+  if (groups > 0) {
+    // Scan's tile offsets (shader write) -> Write's reads of them.
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    p.pass = kObjectPassWrite;
+    vkCmdPushConstants(cmd, cullLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+    vkCmdDispatch(cmd, groups, 1, 1);
+  }
+  // The cull's writes of the commands, draw counts and stats -> the indirect draw's reads of the
+  // commands and counts, and the copies of all three back to the host.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+}
+
+uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const ObjectFrameParams& params,
+                                    const ViewSettings& view, DrawPath path) const {
+  const VkImageSubresourceRange colorRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  const VkImageSubresourceRange depthRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+  VkImageMemoryBarrier2 toAttachment[2] = {{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2},
+                                           {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2}};
+  // The previous frame's copy read of the colour image -> this frame's clear (write-after-read:
+  // execution only); the old contents are discarded (UNDEFINED).
+  toAttachment[0].srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  toAttachment[0].srcAccessMask = 0;
+  toAttachment[0].dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  toAttachment[0].dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  toAttachment[0].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  toAttachment[0].newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  toAttachment[0].image = color_.handle;
+  toAttachment[0].subresourceRange = colorRange;
+  // The previous frame's depth writes -> this frame's depth clear and tests (write-after-write).
+  toAttachment[1].srcStageMask = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  toAttachment[1].srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  toAttachment[1].dstStageMask =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  toAttachment[1].dstAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  toAttachment[1].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  toAttachment[1].newLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  toAttachment[1].image = depth_.handle;
+  toAttachment[1].subresourceRange = depthRange;
+  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.imageMemoryBarrierCount = 2;
+  dep.pImageMemoryBarriers = toAttachment;
+  vkCmdPipelineBarrier2(cmd, &dep);
+
+  VkRenderingAttachmentInfo colorAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  colorAttachment.imageView = color_.view;
+  colorAttachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  colorAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  colorAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  colorAttachment.clearValue.color = {{0.004f, 0.004f, 0.012f, 1.0f}};  // mesh.frag's kBackground
+  VkRenderingAttachmentInfo depthAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depthAttachment.imageView = depth_.view;
+  depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depthAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depthAttachment.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering = {VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, {color_.width, color_.height}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &colorAttachment;
+  rendering.pDepthAttachment = &depthAttachment;
+  vkCmdBeginRendering(cmd, &rendering);
+
+  VkViewport viewport = {0, 0, float(color_.width), float(color_.height), 0.0f, 1.0f};
+  VkRect2D scissor = {{0, 0}, {color_.width, color_.height}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawLayout_, 0, 1, &set_, 0,
+                          nullptr);
+  VkDeviceSize zero = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices_.handle, &zero);
+  vkCmdBindIndexBuffer(cmd, indices_.handle, 0, VK_INDEX_TYPE_UINT32);
+  MeshDrawParams d{};
+  d.projection = projection(view);
+  d.TrRight = glm::row(params.Tr, 0);
+  d.TrUp = glm::row(params.Tr, 1);
+  d.TrOut = glm::row(params.Tr, 2);
+  d.depthNear = view.depthNear;
+  d.depthFar = view.depthFar > view.depthNear ? view.depthFar : view.depthNear + 1.0f;
+  d.objectBase = 0;
+  vkCmdPushConstants(cmd, drawLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(d), &d);
+
+  uint32_t calls = 0;
+  const uint32_t L = drawsPerCall_;
+  const uint32_t stride = uint32_t(kCmdSize);
+  if (path == DrawPath::IndirectCount) {
+    // Call k draws commands [k L, k L + L) and reads its count from drawCounts[k]: the GPU
+    // decides how many of the maxDrawCount slots are real.
+    for (uint32_t k = 0; k < callCount(); ++k, ++calls) {
+      const uint32_t first = k * L;
+      vkCmdDrawIndexedIndirectCount(cmd, cmds_.handle, first * kCmdSize, drawCounts_.handle,
+                                    k * sizeof(uint32_t), std::min(L, count_ - first), stride);
+    }
+  } else if (multiDraw_ && firstInstance_) {
+    // One command per object; the culled ones have instanceCount 0 and draw nothing.
+    for (uint32_t k = 0; k < callCount(); ++k, ++calls) {
+      const uint32_t first = k * L;
+      vkCmdDrawIndexedIndirect(cmd, cmds_.handle, first * kCmdSize, std::min(L, count_ - first),
+                               stride);
+    }
+  } else {
+    // No multi-draw (drawCount must be 0 or 1, VUID-vkCmdDrawIndexedIndirect-drawCount-02718),
+    // or no firstInstance: one call per object. Without firstInstance the object's index is
+    // pushed instead (objectBase), and firstInstance in the commands is 0.
+    for (uint32_t i = 0; i < count_; ++i, ++calls) {
+      if (!firstInstance_) {
+        d.objectBase = i;
+        vkCmdPushConstants(cmd, drawLayout_, VK_SHADER_STAGE_VERTEX_BIT,
+                           offsetof(MeshDrawParams, objectBase), sizeof(uint32_t), &d.objectBase);
+      }
+      vkCmdDrawIndexedIndirect(cmd, cmds_.handle, i * kCmdSize, 1, stride);
+    }
+  }
+  vkCmdEndRendering(cmd);
+
+  // Colour attachment writes -> the copy's read of the image.
+  VkImageMemoryBarrier2 toCopy = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  toCopy.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  toCopy.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+  toCopy.oldLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  toCopy.image = color_.handle;
+  toCopy.subresourceRange = colorRange;
+  dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.imageMemoryBarrierCount = 1;
+  dep.pImageMemoryBarriers = &toCopy;
+  vkCmdPipelineBarrier2(cmd, &dep);
+
+  VkBufferImageCopy region = {};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {color_.width, color_.height, 1};
+  vkCmdCopyImageToBuffer(cmd, color_.handle, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixels_.handle,
+                         1, &region);
+  return calls;
+}
+
+ObjectFrame ObjectRenderer::run(const ObjectFrameParams& params, const ViewSettings* view,
+                                DrawPath path, std::vector<DrawIndexedCmd>* commands) {
+  if (!supports(path))
+    throw std::runtime_error(
+        std::string("DrawPath::IndirectCount needs the drawIndirectCount (Vulkan 1.2) and "
+                    "drawIndirectFirstInstance features; ") +
+        (drawIndirectCount_ ? "drawIndirectFirstInstance" : "drawIndirectCount") +
+        " is not available on '" + ctx_.info().name +
+        "' (or was turned off): use DrawPath::PerObjectFallback");
+  if (view && (color_.width != view->width || color_.height != view->height))
+    makeTarget(view->width, view->height);
+  if (commands && cmdsReadback_.size < cmds_.size)
+    cmdsReadback_ = Buffer(ctx_, cmds_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+
+  VkCommandBuffer cmd = submitter_.begin();
+  if (timestamps_) {
+    vkCmdResetQueryPool(cmd, timestamps_, 0, kTimestampCount);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
+  }
+  recordCull(cmd, params, path);
+  if (timestamps_)
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, timestamps_, 1);
+  ObjectFrame frame;
+  if (view) frame.drawCalls = recordDraw(cmd, params, *view, path);
+  if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
+  const uint32_t calls = std::max(1u, callCount());
+  copyBuffer(cmd, stats_, statsReadback_, sizeof(ObjectStats));
+  copyBuffer(cmd, drawCounts_, countsReadback_, VkDeviceSize(calls) * sizeof(uint32_t));
+  // The whole command range: how many are packed is known on the host only afterwards.
+  if (commands) copyBuffer(cmd, cmds_, cmdsReadback_, VkDeviceSize(count_) * kCmdSize);
+  // The copies' writes (buffers and image) -> the host's reads after the fence.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, timestamps_, 3);
+
+  const auto start = std::chrono::steady_clock::now();
+  submitter_.submitAndWait();
+  frame.submitToFenceMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  std::memcpy(&frame.stats, statsReadback_.mapped, sizeof(ObjectStats));
+  const auto* counts = static_cast<const uint32_t*>(countsReadback_.mapped);
+  uint64_t total = 0;
+  for (uint32_t k = 0; k < calls; ++k) total += counts[k];
+  if (total != frame.stats.kept || frame.stats.kept > count_)
+    throw std::runtime_error("the objects cull reported " + std::to_string(frame.stats.kept) +
+                             " kept of " + std::to_string(count_) + " but draw counts adding to " +
+                             std::to_string(total));
+  frame.drawCount = uint32_t(total);
+  if (commands) {
+    const auto* data = static_cast<const DrawIndexedCmd*>(cmdsReadback_.mapped);
+    commands->assign(data, data + (path == DrawPath::IndirectCount ? frame.drawCount : count_));
+  }
+  if (timestamps_) {
+    uint64_t ticks[kTimestampCount] = {};
+    VK_CHECK(vkGetQueryPoolResults(ctx_.device, timestamps_, 0, kTimestampCount, sizeof(ticks),
+                                   ticks, sizeof(uint64_t),
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    const uint32_t bits = ctx_.timestampValidBits;
+    if (bits < 64)
+      for (uint64_t& t : ticks) t &= (uint64_t(1) << bits) - 1;
+    const double msPerTick = ctx_.properties.limits.timestampPeriod * 1e-6;
+    frame.gpu.valid = true;
+    frame.gpu.cullMs = double(ticks[1] - ticks[0]) * msPerTick;
+    frame.gpu.drawMs = double(ticks[2] - ticks[1]) * msPerTick;
+    frame.gpu.copyMs = double(ticks[3] - ticks[2]) * msPerTick;
+  }
+  return frame;
+}
+
+ObjectFrame ObjectRenderer::cull(const ObjectFrameParams& params, DrawPath path,
+                                 std::vector<DrawIndexedCmd>* commands) {
+  return run(params, nullptr, path, commands);
+}
+
+ObjectFrame ObjectRenderer::render(const ObjectFrameParams& params, const ViewSettings& view,
+                                   DrawPath path, std::vector<DrawIndexedCmd>* commands) {
+  return run(params, &view, path, commands);
+}
+
+std::span<const uint8_t> ObjectRenderer::pixels() const {
+  if (!pixels_.mapped) return {};
+  return {static_cast<const uint8_t*>(pixels_.mapped), size_t(pixels_.size)};
+}
+
+}  // namespace lookout::gpu

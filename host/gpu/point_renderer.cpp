@@ -4,7 +4,9 @@
 
 #include <glm/ext/matrix_clip_space.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -27,21 +29,41 @@ void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccess
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void copyWhole(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
-               VkDeviceSize size) {
+void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
+                VkDeviceSize size) {
   if (size == 0) return;
   VkBufferCopy region = {0, dstOffset, size};
   vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region);
 }
 
+std::string mib(uint64_t bytes) {
+  return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MiB";
+}
+
 }  // namespace
 
-CullParams makeCullParams(const Camera& camera, float tolerance, uint32_t count) {
+CullParams makeCullParams(const Camera& camera, float tolerance) {
   CullParams p{};
   p.Tr = glm::mat4(transformOf(camera));
   p.eye = glm::vec4(glm::vec3(camera.eye), 1.0f);
   p.Out = glm::vec4(glm::vec3(out(camera.R)), tolerance);
-  p.count = count;
+  p.mode = kModeBehind;
+  return p;
+}
+
+CullParams makeFrustumParams(const Camera& camera, float tolerance, float far, double fovY,
+                             double aspect) {
+  CullParams p = makeCullParams(camera, tolerance);
+  p.mode = kModeFrustum;
+  p.farPlane = glm::vec4(far, 0, 0, 0);
+  // A view-space point (x, y, z) is inside when |x| <= z tanX and |y| <= z tanY; with
+  // x = (p - eye).Right etc. each side is (p - eye).n >= 0 for n = tan Out -+ Right/Up.
+  const double tanY = std::tan(fovY / 2), tanX = tanY * aspect;
+  const glm::dvec3 o = out(camera.R), r = right(camera.R), u = up(camera.R);
+  p.sides[0] = glm::vec4(glm::vec3(tanX * o - r), 0);  // right edge
+  p.sides[1] = glm::vec4(glm::vec3(tanX * o + r), 0);  // left edge
+  p.sides[2] = glm::vec4(glm::vec3(tanY * o - u), 0);  // top edge
+  p.sides[3] = glm::vec4(glm::vec3(tanY * o + u), 0);  // bottom edge
   return p;
 }
 
@@ -61,116 +83,154 @@ DrawParams makeDrawParams(const ViewSettings& view) {
   return d;
 }
 
-PointRenderer::PointRenderer(const Context& ctx) : ctx_(ctx), submitter_(ctx), cull_(ctx) {
-  drawCmd_ = Buffer(ctx, sizeof(DrawCmd),
-                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
-                        VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                    MemoryUse::DeviceLocal);
-  stats_ = Buffer(ctx, sizeof(CullStats),
-                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                  MemoryUse::DeviceLocal);
-  results_ = Buffer(ctx, sizeof(DrawCmd) + sizeof(CullStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                    MemoryUse::Readback);
+PointRenderer::PointRenderer(const Context& ctx)
+    : ctx_(ctx), limits_(cullLimitsOf(ctx)), submitter_(ctx), cull_(ctx) {
+  params_ = Buffer(ctx, sizeof(CullParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
   if (ctx.timestampValidBits > 0) {
     VkQueryPoolCreateInfo info = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
     info.queryCount = kTimestampCount;
     VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &timestamps_));
   }
+  if (ctx.features.pipelineStatisticsQuery) {
+    VkQueryPoolCreateInfo info = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
+    info.queryCount = 1;
+    info.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT;
+    VkResult r = vkCreateQueryPool(ctx.device, &info, nullptr, &statistics_);
+    if (r != VK_SUCCESS && timestamps_) vkDestroyQueryPool(ctx.device, timestamps_, nullptr);
+    VK_CHECK(r);
+  }
   setPoints({});
 }
 
 PointRenderer::~PointRenderer() {
   if (timestamps_) vkDestroyQueryPool(ctx_.device, timestamps_, nullptr);
+  if (statistics_) vkDestroyQueryPool(ctx_.device, statistics_, nullptr);
+}
+
+void PointRenderer::setLimits(const CullLimits& limits) {
+  limits_ = limits;
+  chunks_ = planChunks(count_, limits_);
+  cull_.bind({&params_, &points_, &survivors_, &drawCmds_, &segmentStats_, &survivorIndex_},
+             chunks_);
+}
+
+uint32_t PointRenderer::segmentCount() const {
+  return uint32_t((uint64_t(count_) + kPointsPerSegment - 1) / kPointsPerSegment);
 }
 
 void PointRenderer::setPoints(std::span<const glm::vec4> points) {
-  const VkDeviceSize bytes = points.size_bytes();
-  const VkDeviceSize range = ctx_.properties.limits.maxStorageBufferRange;
-  if (bytes > range)
-    throw std::runtime_error(std::to_string(points.size()) + " points (" + std::to_string(bytes) +
-                             " bytes) exceed one storage binding on this device (" +
-                             std::to_string(range) + " bytes, " + std::to_string(range / 16) +
-                             " points)");
-  // A zero-size buffer is invalid (VUID-VkBufferCreateInfo-size-00912): keep one vec4 at least.
-  const VkDeviceSize size = std::max<VkDeviceSize>(bytes, sizeof(glm::vec4));
-  if (points_.size < size) {
-    points_ =
-        Buffer(ctx_, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+  // Check everything before Vulkan sees a request it cannot meet (streaming is later work).
+  const uint64_t n = points.size();
+  if (n > UINT32_MAX) throw std::runtime_error(std::to_string(n) + " points exceed 2^32");
+  const uint64_t segments = (n + kPointsPerSegment - 1) / kPointsPerSegment;
+  const uint64_t pointBytes = std::max<uint64_t>(n * sizeof(vec4), sizeof(vec4));
+  const uint64_t total = 2 * pointBytes + n * sizeof(uint32_t) +
+                         segments * (sizeof(DrawCmd) + sizeof(SegmentStats)) * 2;
+  if (ctx_.largestDeviceLocalHeap && total > ctx_.largestDeviceLocalHeap)
+    throw std::runtime_error(std::to_string(n) + " points need " + mib(total) +
+                             " of device memory; the largest heap of '" + ctx_.info().name +
+                             "' has " + mib(ctx_.largestDeviceLocalHeap));
+  const uint64_t oneBuffer =
+      std::min(ctx_.maxMemoryAllocationSize ? ctx_.maxMemoryAllocationSize : UINT64_MAX,
+               ctx_.maxBufferSize ? ctx_.maxBufferSize : UINT64_MAX);
+  if (pointBytes > oneBuffer)
+    throw std::runtime_error(std::to_string(n) + " points need a " + mib(pointBytes) +
+                             " buffer; '" + ctx_.info().name + "' allows at most " +
+                             mib(oneBuffer));
+
+  if (points_.size < pointBytes) {
+    const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    points_ = Buffer(ctx_, pointBytes, storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                     MemoryUse::DeviceLocal);
+    survivors_ =
+        Buffer(ctx_, pointBytes,
+               storage | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                MemoryUse::DeviceLocal);
-    survivors_ = Buffer(ctx_, size,
-                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
-                            VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                        MemoryUse::DeviceLocal);
-    survivorIndex_ = Buffer(ctx_, size / 4,
-                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+    survivorIndex_ = Buffer(ctx_, pointBytes / 4, storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                             MemoryUse::DeviceLocal);
     survivorsReadback_ = Buffer();
     indexReadback_ = Buffer();
-    cull_.bind(points_, survivors_, drawCmd_, stats_, survivorIndex_);
+  }
+  const VkDeviceSize cmdBytes = std::max<uint64_t>(segments, 1) * sizeof(DrawCmd);
+  if (drawCmds_.size < cmdBytes) {
+    drawCmds_ = Buffer(ctx_, cmdBytes,
+                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                           VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       MemoryUse::DeviceLocal);
+    segmentStats_ = Buffer(ctx_, cmdBytes,
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                           MemoryUse::DeviceLocal);
+    countsReadback_ =
+        Buffer(ctx_, 2 * cmdBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
   }
   upload(ctx_, submitter_, points_, std::as_bytes(points));
-  count_ = uint32_t(points.size());
+  count_ = uint32_t(n);
+  setLimits(limits_);
 }
 
-void PointRenderer::recordCull(VkCommandBuffer cmd, const CullParams& params) {
+FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* view,
+                               CullOutput* output, CullKernel kernel) {
+  if (view && (!draw_ || draw_->width() != view->width || draw_->height() != view->height))
+    draw_ = std::make_unique<DrawPass>(ctx_, view->width, view->height);
+  if (output && survivorsReadback_.size < survivors_.size) {
+    survivorsReadback_ =
+        Buffer(ctx_, survivors_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+    indexReadback_ =
+        Buffer(ctx_, survivorIndex_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+  }
+  // The previous frame has finished (its fence was waited for): the uniform can be rewritten.
+  std::memcpy(params_.mapped, &params, sizeof(params));
+  const uint32_t segments = segmentCount();
+  const VkDeviceSize cmdBytes = VkDeviceSize(segments) * sizeof(DrawCmd);
+
+  VkCommandBuffer cmd = submitter_.begin();
   if (timestamps_) {
     vkCmdResetQueryPool(cmd, timestamps_, 0, kTimestampCount);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
   }
-  // The previous frame's reads (indirect, vertex, copies) -> this frame's resets and compute
-  // writes (write-after-read: execution order only).
+  if (statistics_) vkCmdResetQueryPool(cmd, statistics_, 0, 1);
+  // The previous frame's reads of the cull's outputs (indirect, vertex, copies) -> this frame's
+  // writes of them (write-after-read: an execution dependency is enough).
   memoryBarrier(cmd,
                 VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
                     VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                 0);
-  const DrawCmd zeroDraw = {0, 1, 0, 0};
-  const CullStats zeroStats = {params.count, 0, 0, 0};
-  vkCmdUpdateBuffer(cmd, drawCmd_.handle, 0, sizeof(zeroDraw), &zeroDraw);
-  vkCmdUpdateBuffer(cmd, stats_.handle, 0, sizeof(zeroStats), &zeroStats);
-  // Counter resets (transfer write) -> the shader's atomics (read and write).
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-  cull_.record(cmd, params);
+  if (kernel == CullKernel::Atomic && segments > 0) {
+    // The atomic baseline counts into each chunk's first DrawCmd: start them at {0, 1, 0, 0}.
+    for (const Chunk& c : chunks_) {
+      const DrawCmd zero = {0, 1, 0, 0};
+      vkCmdUpdateBuffer(cmd, drawCmds_.handle, VkDeviceSize(c.firstSegment) * sizeof(DrawCmd),
+                        sizeof(zero), &zero);
+    }
+    // The counter resets (transfer write) -> the shader's atomics (read and write).
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  }
+  if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
+  cull_.record(cmd, kernel, output != nullptr);
+  if (statistics_) vkCmdEndQuery(cmd, statistics_, 0);
   if (timestamps_)
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, timestamps_, 1);
-  // The shader's writes of survivors and counts -> the indirect draw's command read, the vertex
-  // fetch of the survivors, and the copies of the counts (and survivors) back to the host.
+  // The cull's writes of survivors, DrawCmds and stats -> the indirect draw's command read, the
+  // vertex fetch of the survivors, and the copies back to the host.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
                     VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
                     VK_ACCESS_2_TRANSFER_READ_BIT);
-}
-
-FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* view,
-                               std::vector<glm::vec4>* survivors,
-                               std::vector<uint32_t>* survivorIndex) {
-  if (params.count > count_)
-    throw std::runtime_error("cull of " + std::to_string(params.count) + " points but only " +
-                             std::to_string(count_) + " are uploaded");
-  if (view && (!draw_ || draw_->width() != view->width || draw_->height() != view->height))
-    draw_ = std::make_unique<DrawPass>(ctx_, view->width, view->height);
-  if (survivors && survivorsReadback_.size < survivors_.size)
-    survivorsReadback_ =
-        Buffer(ctx_, survivors_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
-  if (survivorIndex && indexReadback_.size < survivorIndex_.size)
-    indexReadback_ =
-        Buffer(ctx_, survivorIndex_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
-
-  VkCommandBuffer cmd = submitter_.begin();
-  recordCull(cmd, params);
-  if (view) draw_->record(cmd, survivors_, drawCmd_, makeDrawParams(*view));
+  if (view) draw_->record(cmd, survivors_, drawCmds_, segments, makeDrawParams(*view));
   if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
-  copyWhole(cmd, drawCmd_, results_, 0, sizeof(DrawCmd));
-  copyWhole(cmd, stats_, results_, sizeof(DrawCmd), sizeof(CullStats));
-  // Survivors are copied whole (as many as could be kept): the count is not known on the host.
-  if (survivors) copyWhole(cmd, survivors_, survivorsReadback_, 0, VkDeviceSize(params.count) * 16);
-  if (survivorIndex)
-    copyWhole(cmd, survivorIndex_, indexReadback_, 0, VkDeviceSize(params.count) * 4);
+  copyBuffer(cmd, drawCmds_, countsReadback_, 0, cmdBytes);
+  copyBuffer(cmd, segmentStats_, countsReadback_, drawCmds_.size,
+             VkDeviceSize(segments) * sizeof(SegmentStats));
+  if (output) {
+    copyBuffer(cmd, survivors_, survivorsReadback_, 0, VkDeviceSize(count_) * sizeof(vec4));
+    copyBuffer(cmd, survivorIndex_, indexReadback_, 0, VkDeviceSize(count_) * sizeof(uint32_t));
+  }
   // The copies' writes -> the host's reads after the fence.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
@@ -181,22 +241,46 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
   FrameResult result;
   result.submitToFenceMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.segments = segments;
+  result.chunks = uint32_t(chunks_.size());
 
-  std::memcpy(&result.drawCmd, results_.mapped, sizeof(DrawCmd));
-  std::memcpy(&result.stats, static_cast<const char*>(results_.mapped) + sizeof(DrawCmd),
-              sizeof(CullStats));
-  if (result.drawCmd.vertexCount > params.count)
-    throw std::runtime_error("the cull reported " + std::to_string(result.drawCmd.vertexCount) +
-                             " survivors of " + std::to_string(params.count) + " points");
-  result.stats.kept = result.drawCmd.vertexCount;
-  result.stats.culled = result.stats.pointsIn - result.stats.kept;
-  if (survivors) {
-    const auto* data = static_cast<const glm::vec4*>(survivorsReadback_.mapped);
-    survivors->assign(data, data + result.drawCmd.vertexCount);
+  // Add up the segments. The stable kernel writes every segment; the atomic one only counts.
+  const auto* cmds = static_cast<const DrawCmd*>(countsReadback_.mapped);
+  const auto* why = reinterpret_cast<const SegmentStats*>(
+      static_cast<const char*>(countsReadback_.mapped) + drawCmds_.size);
+  CullStats& s = result.stats;
+  s.pointsIn = count_;
+  if (kernel == CullKernel::Stable) {
+    for (uint32_t i = 0; i < segments; ++i) {
+      if (cmds[i].vertexCount > kPointsPerSegment || cmds[i].firstVertex != i * kPointsPerSegment)
+        throw std::runtime_error("segment " + std::to_string(i) + " has an invalid DrawCmd (" +
+                                 std::to_string(cmds[i].vertexCount) + " at " +
+                                 std::to_string(cmds[i].firstVertex) + ")");
+      s.kept += cmds[i].vertexCount;
+      s.nonFinite += why[i].nonFinite;
+      s.behind += why[i].behind;
+      s.beyondFar += why[i].beyondFar;
+      s.outsideSides += why[i].outsideSides;
+    }
+  } else if (kernel == CullKernel::Atomic) {
+    for (const Chunk& c : chunks_) s.kept += cmds[c.firstSegment].vertexCount;
   }
-  if (survivorIndex) {
-    const auto* data = static_cast<const uint32_t*>(indexReadback_.mapped);
-    survivorIndex->assign(data, data + result.drawCmd.vertexCount);
+  s.culled = s.pointsIn - std::min(s.kept, s.pointsIn);
+
+  if (output && kernel == CullKernel::Stable) {
+    const auto* view4 = static_cast<const glm::vec4*>(survivorsReadback_.mapped);
+    const auto* index = static_cast<const uint32_t*>(indexReadback_.mapped);
+    output->drawCmds.assign(cmds, cmds + segments);
+    output->survivors.clear();
+    output->indices.clear();
+    output->survivors.reserve(s.kept);
+    output->indices.reserve(s.kept);
+    for (const DrawCmd& c : output->drawCmds) {
+      output->survivors.insert(output->survivors.end(), view4 + c.firstVertex,
+                               view4 + c.firstVertex + c.vertexCount);
+      output->indices.insert(output->indices.end(), index + c.firstVertex,
+                             index + c.firstVertex + c.vertexCount);
+    }
   }
   if (timestamps_) {
     uint64_t ticks[kTimestampCount] = {};
@@ -212,16 +296,22 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
     result.gpu.drawMs = double(ticks[2] - ticks[1]) * msPerTick;
     result.gpu.copyMs = double(ticks[3] - ticks[2]) * msPerTick;
   }
+  if (statistics_) {
+    uint64_t invocations = 0;
+    VK_CHECK(vkGetQueryPoolResults(ctx_.device, statistics_, 0, 1, sizeof(invocations),
+                                   &invocations, sizeof(uint64_t),
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    result.computeInvocations = invocations;
+  }
   return result;
 }
 
-FrameResult PointRenderer::cull(const CullParams& params, std::vector<glm::vec4>* survivors,
-                                std::vector<uint32_t>* survivorIndex) {
-  return run(params, nullptr, survivors, survivorIndex);
+FrameResult PointRenderer::cull(const CullParams& params, CullOutput* output, CullKernel kernel) {
+  return run(params, nullptr, output, kernel);
 }
 
 FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& view) {
-  return run(params, &view, nullptr, nullptr);
+  return run(params, &view, nullptr, CullKernel::Stable);
 }
 
 std::span<const uint8_t> PointRenderer::pixels() const {

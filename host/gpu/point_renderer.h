@@ -1,22 +1,29 @@
-// One frame of the GPU path, end to end: reset the counters, cull (compute), draw the survivors
-// indirectly (graphics), copy the image and the counters back. Device objects are made once and
-// reused across frames; points are uploaded once per setPoints.
+// One frame of the GPU path, end to end: write the camera's CullParams, cull (compute, one
+// dispatch per chunk), draw the survivors (one DrawCmd per segment), copy the image and the
+// per-segment counts back. Device objects are made once and reused across frames; points are
+// uploaded once per setPoints.
 #pragma once
 
+#include "gpu/chunks.h"
 #include "gpu/cull_pass.h"
+#include "gpu/cull_stats.h"
 #include "gpu/draw_pass.h"
 #include "math/camera.h"
 #include "shared.h"
 
 #include <memory>
-#include <optional>
 #include <span>
 #include <vector>
 
 namespace lookout::gpu {
 
-// What the camera decides for a frame, as the GPU reads it (float): Tr, eye, Out, t.
-CullParams makeCullParams(const Camera& camera, float tolerance, uint32_t count);
+// What the camera decides for a frame, as the GPU reads it (float). Behind mode: the article's
+// test with tolerance t.
+CullParams makeCullParams(const Camera& camera, float tolerance);
+// Frustum mode: also nearer than `far` and inside the four side planes of a vertical field of
+// view fovY at this aspect ratio (planes from R's rows: n = tan * Out -+ Right, tan * Out -+ Up).
+CullParams makeFrustumParams(const Camera& camera, float tolerance, float far, double fovY,
+                             double aspect);
 
 struct ViewSettings {
   uint32_t width = 1280, height = 720;
@@ -36,10 +43,19 @@ struct GpuTimes {
 };
 
 struct FrameResult {
-  DrawCmd drawCmd{};
-  CullStats stats{};  // pointsIn, kept (== drawCmd.vertexCount), culled, nonFinite
+  CullStats stats;
+  uint32_t segments = 0;            // DrawCmds written (one per kPointsPerSegment points)
+  uint32_t chunks = 0;              // dispatches
+  uint64_t computeInvocations = 0;  // pipeline statistics query; 0 when unsupported
   GpuTimes gpu;
   double submitToFenceMs = 0;  // host wall time of the submission
+};
+
+// The cull's output brought back to the host and gathered from the segments, in input order.
+struct CullOutput {
+  std::vector<glm::vec4> survivors;  // view space
+  std::vector<uint32_t> indices;     // input index of each survivor
+  std::vector<DrawCmd> drawCmds;     // as the GPU wrote them, one per segment
 };
 
 class PointRenderer {
@@ -49,34 +65,40 @@ class PointRenderer {
   PointRenderer(const PointRenderer&) = delete;
   PointRenderer& operator=(const PointRenderer&) = delete;
 
-  // Uploads the points (w must be 1). Throws if they exceed one storage binding
-  // (maxStorageBufferRange) or device memory; splitting into chunks is the cull issue's work.
+  // Tests lower the limits to put chunk seams every few segments; default: the device's.
+  void setLimits(const CullLimits& limits);
+  // Uploads the points (w = 1). Throws, before any allocation, if they need more than the
+  // device's memory, its largest allocation or buffer, or 2^32 points.
   void setPoints(std::span<const glm::vec4> points);
   uint32_t pointCount() const { return count_; }
+  const std::vector<Chunk>& chunks() const { return chunks_; }
 
-  // Cull only; the survivors (view space) and their input indices come back too, as many as
-  // drawCmd.vertexCount, in the order the GPU appended them.
-  FrameResult cull(const CullParams& params, std::vector<glm::vec4>* survivors,
-                   std::vector<uint32_t>* survivorIndex);
+  // Cull only. With `output`, the survivors and their indices come back, gathered in input
+  // order. `kernel` other than Stable is for the bench (their output is not gathered).
+  FrameResult cull(const CullParams& params, CullOutput* output = nullptr,
+                   CullKernel kernel = CullKernel::Stable);
   // Cull, then draw the survivors into a width x height image (pixels()).
   FrameResult render(const CullParams& params, const ViewSettings& view);
   std::span<const uint8_t> pixels() const;  // RGBA8 sRGB, row 0 at the top
 
  private:
-  FrameResult run(const CullParams& params, const ViewSettings* view,
-                  std::vector<glm::vec4>* survivors, std::vector<uint32_t>* survivorIndex);
-  void recordCull(VkCommandBuffer cmd, const CullParams& params);
+  FrameResult run(const CullParams& params, const ViewSettings* view, CullOutput* output,
+                  CullKernel kernel);
+  uint32_t segmentCount() const;
 
   const Context& ctx_;
+  CullLimits limits_;
   Submitter submitter_;
   CullPass cull_;
   std::unique_ptr<DrawPass> draw_;
-  Buffer points_, survivors_, survivorIndex_, drawCmd_, stats_;
-  Buffer results_;            // host copy of drawCmd_ and stats_
-  Buffer survivorsReadback_;  // host copies of survivors_ and survivorIndex_, made on first cull()
-  Buffer indexReadback_;
+  Buffer params_;  // CullParams, host-written each frame
+  Buffer points_, survivors_, survivorIndex_, drawCmds_, segmentStats_;
+  Buffer countsReadback_;  // drawCmds_ then segmentStats_
+  Buffer survivorsReadback_, indexReadback_;
+  std::vector<Chunk> chunks_;
   uint32_t count_ = 0;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;
+  VkQueryPool statistics_ = VK_NULL_HANDLE;
 };
 
 }  // namespace lookout::gpu

@@ -1,0 +1,168 @@
+// `lookout bench`: throughput of the point cull, the stable kernel against its two baselines
+// measured in the same run on the same data (the transform-only ceiling and the peers'
+// atomic-append cull), printed as a table and ratios, optionally as JSON.
+#include "app/commands.h"
+#include "app/gpu_session.h"
+#include "app/report.h"
+#include "cpu/cull.h"
+#include "gpu/point_renderer.h"
+#include "io/atomic_file.h"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+namespace lookout::app {
+
+namespace {
+
+struct BenchArgs {
+  uint64_t count = uint64_t(1) << 24;  // 16M points
+  int repeat = 7;
+  std::string json;
+  DeviceArgs device;
+};
+
+struct Row {
+  std::string name;
+  uint64_t n = 0;
+  double medianMs = 0, minMs = 0, maxMs = 0;
+  double pointsPerSecond() const { return medianMs > 0 ? double(n) / (medianMs * 1e-3) : 0; }
+};
+
+std::vector<glm::vec4> benchPoints(uint64_t n) {
+  // Uniform in a cube around the article's camera: the plane through the eye cuts it about in
+  // half, the case the targets are stated for (50% culled).
+  std::mt19937 rng(12345);
+  auto u = [&] { return float(rng() >> 8) * (40.0f / 16777216.0f) - 20.0f; };
+  std::vector<glm::vec4> points(n);
+  for (auto& p : points) p = glm::vec4(u(), u(), u(), 1.0f);
+  return points;
+}
+
+Row measure(gpu::PointRenderer& renderer, const gpu::CullParams& params, gpu::CullKernel kernel,
+            const std::string& name, int repeat) {
+  renderer.cull(params, nullptr, kernel);  // warm-up: pipeline JIT, first touch of memory
+  std::vector<double> ms;
+  for (int i = 0; i < repeat; ++i) {
+    const gpu::FrameResult f = renderer.cull(params, nullptr, kernel);
+    ms.push_back(f.gpu.valid ? f.gpu.cullMs : f.submitToFenceMs);
+  }
+  std::sort(ms.begin(), ms.end());
+  return {name, renderer.pointCount(), ms[ms.size() / 2], ms.front(), ms.back()};
+}
+
+void writeJson(const std::string& path, const std::vector<Row>& rows, double overNocompact,
+               double overAtomic, double frustumOverBehind, const std::string& device) {
+  io::writeAtomically(path, [&](std::FILE* f) {
+    std::fprintf(f, "{\n  \"device\": \"%s\",\n  \"results\": [\n", device.c_str());
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const Row& r = rows[i];
+      std::fprintf(f,
+                   "    {\"name\": \"%s\", \"n\": %" PRIu64
+                   ", \"points_per_s\": %.6g, "
+                   "\"ms_median\": %.4f, \"ms_min\": %.4f, \"ms_max\": %.4f}%s\n",
+                   r.name.c_str(), r.n, r.pointsPerSecond(), r.medianMs, r.minMs, r.maxMs,
+                   i + 1 < rows.size() ? "," : "");
+    }
+    std::fprintf(f,
+                 "  ],\n  \"ratios\": {\"stable_over_nocompact\": %.4f, \"stable_over_atomic\": "
+                 "%.4f, \"frustum_over_behind\": %.4f}\n}\n",
+                 overNocompact, overAtomic, frustumOverBehind);
+  });
+}
+
+int bench(const BenchArgs& args) {
+  if (args.count == 0 || args.count > UINT32_MAX)
+    throw std::invalid_argument("--count: expected 1..4294967295 points, got " +
+                                std::to_string(args.count));
+  if (args.repeat < 1 || args.repeat > 1000)
+    throw std::invalid_argument("--repeat: expected 1..1000, got " + std::to_string(args.repeat));
+  if (!args.json.empty()) io::checkWritable(args.json);
+
+  gpu::Context ctx(contextOptions(args.device));
+  std::printf("device  %s\n", ctx.info().name.c_str());
+  std::fprintf(stderr, "bench: generating %" PRIu64 " points...\n", args.count);
+  const std::vector<glm::vec4> points = benchPoints(args.count);
+  gpu::PointRenderer renderer(ctx);
+  renderer.setPoints(points);
+
+  Camera camera = makeCamera({-1, 0, 1}, {-2, 0, 2});
+  pitch(camera, 3.14159265358979323846 / 4);
+  const gpu::CullParams behind = gpu::makeCullParams(camera, 0.0f);
+  const gpu::CullParams frustum =
+      gpu::makeFrustumParams(camera, 0.05f, 30.0f, 3.14159265358979323846 / 3, 16.0 / 9.0);
+
+  // The stable kernel is checked against the CPU before it is timed: a fast wrong answer is no
+  // result.
+  {
+    gpu::CullOutput out;
+    const CullStats gpuStats = renderer.cull(behind, &out).stats;
+    const cpu::CullResult ref = cpu::cullPoints(points, behind);
+    if (!(gpuStats == ref.stats) || out.indices != ref.keptIndices)
+      throw std::runtime_error(
+          "the stable cull disagrees with the CPU reference; not benchmarking");
+    std::printf("check   stable cull == CPU reference (%" PRIu64 " of %" PRIu64
+                " kept, %.1f%% culled)\n",
+                ref.stats.kept, ref.stats.pointsIn,
+                100.0 * double(ref.stats.culled) / double(ref.stats.pointsIn));
+  }
+
+  std::vector<Row> rows;
+  const struct {
+    gpu::CullKernel kernel;
+    const gpu::CullParams* params;
+    const char* name;
+  } variants[] = {{gpu::CullKernel::TransformOnly, &behind, "nocompact"},
+                  {gpu::CullKernel::Atomic, &behind, "atomic"},
+                  {gpu::CullKernel::Stable, &behind, "stable"},
+                  {gpu::CullKernel::Stable, &frustum, "stable_frustum"}};
+  for (const auto& v : variants) {
+    std::fprintf(stderr, "bench: %s x %d...\n", v.name, args.repeat);
+    rows.push_back(measure(renderer, *v.params, v.kernel, v.name, args.repeat));
+  }
+  std::printf("\n%-16s %12s %14s %10s %10s %10s\n", "kernel", "points", "points/s", "median ms",
+              "min ms", "max ms");
+  for (const Row& r : rows)
+    std::printf("%-16s %12" PRIu64 " %14.4g %10.2f %10.2f %10.2f\n", r.name.c_str(), r.n,
+                r.pointsPerSecond(), r.medianMs, r.minMs, r.maxMs);
+  const double overNocompact = rows[2].pointsPerSecond() / rows[0].pointsPerSecond();
+  const double overAtomic = rows[2].pointsPerSecond() / rows[1].pointsPerSecond();
+  const double frustumOverBehind = rows[3].pointsPerSecond() / rows[2].pointsPerSecond();
+  std::printf("\nstable / nocompact = %.3f   (target >= 0.9)\n", overNocompact);
+  std::printf("stable / atomic    = %.3f   (target >= 3)\n", overAtomic);
+  std::printf("frustum / behind   = %.3f\n", frustumOverBehind);
+  std::printf(
+      "(GPU timestamps around the dispatches, median of %d after one warm-up run; %u "
+      "dispatch%s of %u segments)\n",
+      args.repeat, uint32_t(renderer.chunks().size()), renderer.chunks().size() == 1 ? "" : "es",
+      uint32_t((args.count + gpu::kPointsPerSegment - 1) / gpu::kPointsPerSegment));
+  if (!args.json.empty()) {
+    writeJson(args.json, rows, overNocompact, overAtomic, frustumOverBehind, ctx.info().name);
+    std::printf("wrote   %s\n", args.json.c_str());
+  }
+  return validationExitCode(ctx, 0);
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, int& exitCode) {
+  static BenchArgs args;
+  auto* cmd = app.add_subcommand(
+      "bench",
+      "Measure the point cull's throughput: the stable kernel lookout uses against a\n"
+      "transform-only kernel with no compaction (the device's ceiling) and the peers'\n"
+      "atomicAdd-per-point cull, on the same points in the same run. Times are GPU\n"
+      "timestamps around the dispatches; ratios are printed against the baselines.");
+  cmd->add_option("--count", args.count, "Points to cull (default 16M)")->capture_default_str();
+  cmd->add_option("--repeat", args.repeat, "Timed runs per kernel (the median is reported)")
+      ->capture_default_str();
+  cmd->add_option("--json", args.json, "Also write the results and ratios as JSON");
+  addDeviceOptions(*cmd, args.device);
+  cmd->callback([&exitCode] { exitCode = bench(args); });
+}
+
+}  // namespace lookout::app

@@ -1,0 +1,158 @@
+// `lookout verify`: the GPU cull against the CPU reference on generated data, chunk by chunk, so
+// any count fits in memory. Exit 1 on any difference in what was kept, in the order, in the
+// counts, or in a value beyond the stated tolerance.
+#include "app/camera_options.h"
+#include "app/commands.h"
+#include "app/cull_options.h"
+#include "app/gpu_session.h"
+#include "app/report.h"
+#include "cpu/cull.h"
+#include "gpu/point_renderer.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+namespace lookout::app {
+
+namespace {
+
+// |GPU - CPU| allowed per survivor coordinate: the GPU may fuse Tr*p's multiply-adds, which
+// moves the result by a few ulps of the largest term.
+constexpr double kValueTolerance = 1e-5;
+
+struct VerifyArgs {
+  uint64_t count = 1000000;
+  uint32_t seed = 1;
+  uint64_t chunk = uint64_t(1) << 22;
+  CameraArgs camera;
+  CullArgs cull;
+  DeviceArgs device;
+};
+
+// Points for one chunk: mostly uniform around the eye, plus the cases that break careless
+// culls: points within an ulp or two of each plane the mode tests, and NaN / Inf coordinates.
+std::vector<glm::vec4> makeChunk(uint64_t n, uint32_t seed, const Camera& cam,
+                                 const gpu::CullParams& params) {
+  std::mt19937 rng(seed);
+  auto unit = [&] { return double(rng() >> 5) * (1.0 / 134217728.0); };  // [0, 1)
+  const glm::dvec3 eye = cam.eye, o = out(cam.R), r = right(cam.R), u = up(cam.R);
+  const double t = params.Out.w;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<glm::vec4> points(n);
+  for (auto& p : points) {
+    const uint32_t kind = rng() % 100;
+    glm::dvec3 q;
+    if (kind < 6) {
+      // On the plane d == t, give or take the rounding to float.
+      q = eye + (t + (unit() - 0.5) * 1e-6) * o + (unit() - 0.5) * 40 * r + (unit() - 0.5) * 40 * u;
+    } else if (kind < 9 && params.mode == gpu::kModeFrustum) {
+      // On a side plane: (p - eye).n == 0 for one of the four normals.
+      const glm::dvec3 n4 = glm::dvec3(params.sides[rng() % 4]);
+      glm::dvec3 a = (unit() - 0.5) * 40 * r + (unit() - 0.5) * 40 * u + unit() * 30 * o;
+      q = eye + a - (glm::dot(a, n4) / glm::dot(n4, n4)) * n4;
+    } else if (kind < 10 && params.mode == gpu::kModeFrustum) {
+      q = eye + double(params.farPlane.x) * o + (unit() - 0.5) * 4 * r;  // on the far plane
+    } else {
+      q = eye + glm::dvec3(unit() - 0.5, unit() - 0.5, unit() - 0.5) * 40.0;
+    }
+    p = glm::vec4(glm::vec3(q), 1.0f);
+    if (kind == 99) p[rng() % 3] = (rng() % 3 == 0) ? nan : (rng() % 2 ? inf : -inf);
+  }
+  return points;
+}
+
+int verify(const VerifyArgs& args, const CameraSetup& cam) {
+  if (args.count > uint64_t(1) << 32)
+    throw std::invalid_argument("--count: at most 2^32, got " + std::to_string(args.count));
+  if (args.chunk < 1024 || args.chunk > (uint64_t(1) << 26))
+    throw std::invalid_argument("--chunk: expected 1024..67108864 points, got " +
+                                std::to_string(args.chunk));
+  const gpu::CullParams params = makeParams(cam.final, args.cull);
+  gpu::Context ctx(contextOptions(args.device));
+  gpu::PointRenderer renderer(ctx);
+  const bool tty = isatty(STDERR_FILENO);
+
+  CullStats gpuTotal, cpuTotal;
+  uint64_t indexMismatches = 0, valueMismatches = 0;
+  double worst = 0;
+  const uint64_t chunks = (args.count + args.chunk - 1) / args.chunk;
+  for (uint64_t c = 0; c < chunks; ++c) {
+    const uint64_t n = std::min(args.chunk, args.count - c * args.chunk);
+    const std::vector<glm::vec4> points =
+        makeChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params);
+    renderer.setPoints(points);
+    gpu::CullOutput gpu;
+    const CullStats g = renderer.cull(params, &gpu).stats;
+    const cpu::CullResult ref = cpu::cullPoints(points, params);
+    for (auto [total, s] : {std::pair{&gpuTotal, &g}, std::pair{&cpuTotal, &ref.stats}}) {
+      total->pointsIn += s->pointsIn;
+      total->kept += s->kept;
+      total->culled += s->culled;
+      total->nonFinite += s->nonFinite;
+      total->behind += s->behind;
+      total->beyondFar += s->beyondFar;
+      total->outsideSides += s->outsideSides;
+    }
+    // Indices: position by position (order matters), plus any length difference.
+    const size_t common = std::min(gpu.indices.size(), ref.keptIndices.size());
+    uint64_t bad = std::max(gpu.indices.size(), ref.keptIndices.size()) - common;
+    for (size_t i = 0; i < common; ++i) bad += gpu.indices[i] != ref.keptIndices[i];
+    indexMismatches += bad;
+    if (bad == 0)
+      for (size_t i = 0; i < common; ++i)
+        for (int k = 0; k < 4; ++k) {
+          const double e = std::abs(double(gpu.survivors[i][k]) - double(ref.survivors[i][k]));
+          worst = std::max(worst, e);
+          valueMismatches += e > kValueTolerance * (1.0 + std::abs(double(ref.survivors[i][k])));
+        }
+    if (tty)
+      std::fprintf(stderr, "\rverify: chunk %" PRIu64 "/%" PRIu64 " (%" PRIu64 " points)%s", c + 1,
+                   chunks, (c + 1) * args.chunk > args.count ? args.count : (c + 1) * args.chunk,
+                   c + 1 == chunks ? "\n" : "");
+  }
+
+  std::printf("verify  %" PRIu64 " points in %" PRIu64 " chunk%s, seed %u, mode %s, device %s\n",
+              args.count, chunks, chunks == 1 ? "" : "s", args.seed, args.cull.mode.c_str(),
+              ctx.info().name.c_str());
+  std::printf("gpu     ");
+  printCullStats(stdout, gpuTotal);
+  std::printf("cpu     ");
+  printCullStats(stdout, cpuTotal);
+  const bool statsMatch = gpuTotal == cpuTotal;
+  std::printf("result  %s: %" PRIu64 " kept-list mismatches, %" PRIu64
+              " values beyond tolerance, max |GPU - CPU| %.3g (tolerance %.0e x (1 + |v|))\n",
+              statsMatch && indexMismatches == 0 && valueMismatches == 0 ? "MATCH" : "MISMATCH",
+              indexMismatches, valueMismatches, worst, kValueTolerance);
+  const int code = statsMatch && indexMismatches == 0 && valueMismatches == 0 ? 0 : 1;
+  return validationExitCode(ctx, code);
+}
+
+}  // namespace
+
+void addVerifyCommand(CLI::App& app, int& exitCode) {
+  static VerifyArgs args;
+  auto* cmd = app.add_subcommand(
+      "verify",
+      "Run the GPU cull and the CPU reference on generated points (uniform, plus points within\n"
+      "an ulp of each plane and NaN/Inf coordinates) and compare: the kept lists must be equal\n"
+      "in content and order, the counts equal, and each survivor coordinate within 1e-5 x\n"
+      "(1 + |v|). Works chunk by chunk, so --count may be 100M or more. Exit 1 on a mismatch.");
+  cmd->add_option("--count", args.count, "Points to generate")->capture_default_str();
+  cmd->add_option("--seed", args.seed, "Seed of the generator")->capture_default_str();
+  cmd->add_option("--chunk", args.chunk, "Points generated and compared at a time")
+      ->capture_default_str();
+  addCullOptions(*cmd, args.cull);
+  addDeviceOptions(*cmd, args.device);
+  addCameraOptions(*cmd, args.camera);
+  cmd->callback([cmd, &exitCode] { exitCode = verify(args, buildCamera(*cmd, args.camera)); });
+}
+
+}  // namespace lookout::app

@@ -1,0 +1,49 @@
+#include "app/report.h"
+
+#include "shared.h"
+
+#include <cinttypes>
+#include <stdexcept>
+
+namespace lookout::app {
+
+void printCullStats(std::FILE* out, const CullStats& s) {
+  const double pct = s.pointsIn ? 100.0 * double(s.culled) / double(s.pointsIn) : 0.0;
+  std::fprintf(out,
+               "points  %" PRIu64 " in, %" PRIu64 " kept, %" PRIu64 " culled (%.1f%%): %" PRIu64
+               " behind the camera",
+               s.pointsIn, s.kept, s.culled, pct, s.behind);
+  if (s.beyondFar || s.outsideSides)
+    std::fprintf(out, ", %" PRIu64 " beyond far, %" PRIu64 " outside the sides", s.beyondFar,
+                 s.outsideSides);
+  std::fprintf(out, ", %" PRIu64 " non-finite\n", s.nonFinite);
+}
+
+std::string cullStatsJson(const CullStats& s) {
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "{\"points_in\": %" PRIu64 ", \"kept\": %" PRIu64 ", \"culled\": %" PRIu64
+                ", \"behind\": %" PRIu64 ", \"beyond_far\": %" PRIu64
+                ", \"outside_sides\": %" PRIu64 ", \"non_finite\": %" PRIu64 "}",
+                s.pointsIn, s.kept, s.culled, s.behind, s.beyondFar, s.outsideSides, s.nonFinite);
+  return buf;
+}
+
+void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew) {
+  if (!f.gpu.valid) return;
+  std::fprintf(out, "gpu     cull %.2f ms", f.gpu.cullMs);
+  if (drew) std::fprintf(out, "  draw %.2f ms", f.gpu.drawMs);
+  std::fprintf(out, "  copy %.2f ms (timestamps); %u dispatch%s, %u segments", f.gpu.copyMs,
+               f.chunks, f.chunks == 1 ? "" : "es", f.segments);
+  if (f.computeInvocations)
+    std::fprintf(out, ", %" PRIu64 " compute invocations", f.computeInvocations);
+  std::fprintf(out, "\n");
+}
+
+uint32_t parseCullMode(const std::string& text) {
+  if (text == "behind") return gpu::kModeBehind;
+  if (text == "frustum") return gpu::kModeFrustum;
+  throw std::invalid_argument("--mode: expected behind or frustum, got '" + text + "'");
+}
+
+}  // namespace lookout::app

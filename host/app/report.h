@@ -1,0 +1,22 @@
+// What the commands print about a cull: one format for render, cull, verify and bench.
+#pragma once
+
+#include "gpu/cull_stats.h"
+#include "gpu/point_renderer.h"
+
+#include <cstdio>
+#include <string>
+
+namespace lookout::app {
+
+// "points  N in, K kept, C culled (behind B, beyond far F, outside sides S, non-finite X)"
+void printCullStats(std::FILE* out, const CullStats& s);
+// {"points_in": N, "kept": K, ...} (one line, no trailing newline)
+std::string cullStatsJson(const CullStats& s);
+// "gpu     cull 1.23 ms  draw ...  (timestamps), N compute invocations"
+void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew);
+
+// Parses "behind" or "frustum"; throws std::invalid_argument naming --mode and the value.
+uint32_t parseCullMode(const std::string& text);
+
+}  // namespace lookout::app
