@@ -1,4 +1,193 @@
 #version 460
-// placeholder: the objects cull lands here
-layout(local_size_x = 64) in;
-void main() {}
+// The article's "An Optimization" for objects: "eliminate ... groups of polygons (objects) based
+// on a point in the center and a tolerance equal to the radius". An object (bounding sphere c, r)
+// is kept iff d = (c - eye).Out > t - r: skipped only when its centre is more than r behind the
+// plane at distance t in front of the eye.
+//
+// The kept objects' VkDrawIndexedIndirectCommands come out packed and in input order (a stable
+// compaction, no atomic append), so the same input gives the same bytes on every run. Three
+// dispatches of this one shader, selected by params.pass, with a barrier between each:
+//   Count: each workgroup owns tiles of kObjectTileSize objects (kObjectsPerInvocation
+//          consecutive ones per invocation) and writes per tile how many it keeps (and how many
+//          are non-finite);
+//   Scan:  one workgroup turns the tiles' counts into an exclusive prefix sum (each tile's first
+//          output slot), and writes the stats and the draw count of each indirect-count call;
+//   Write: each tile recomputes its decisions (the same code, so the same bits), scans the
+//          invocations' counts in shared memory and writes each kept object's command at
+//          tile offset + the invocation's prefix + its rank within the invocation's run.
+// Per-object mode (the fallback draw path) writes one command per object, at its own index, with
+// instanceCount 1 if kept and 0 if not; Count and Scan still run, for the stats.
+#include "shared.h"
+
+layout(local_size_x = kObjectCullWorkgroupSize) in;
+
+layout(push_constant) uniform Params { ObjectCullParams params; };
+
+layout(std430, binding = kBindingObjectSpheres) readonly buffer Spheres { vec4 spheres[]; };
+layout(std430, binding = kBindingObjectMeshIds) readonly buffer MeshIds { uint meshIds[]; };
+layout(std430, binding = kBindingMeshRanges) readonly buffer Meshes { MeshRange meshes[]; };
+layout(std430, binding = kBindingObjectTiles) buffer Tiles { ObjectTile tiles[]; };
+layout(std430, binding = kBindingObjectCmds) writeonly buffer Cmds { DrawIndexedCmd cmds[]; };
+layout(std430, binding = kBindingObjectDrawCounts) writeonly buffer DrawCounts {
+  uint drawCounts[];
+};
+layout(std430, binding = kBindingObjectStats) writeonly buffer Stats { ObjectStats stats; };
+
+shared uint scratch[kObjectCullWorkgroupSize];
+
+const uint kOutside = 0u;    // past the end of the input
+const uint kCulled = 1u;     // finite, and d <= t - r
+const uint kKept = 2u;       // d > t - r
+const uint kNonFinite = 3u;  // a NaN or Inf in the centre or the radius (culled)
+
+uint classify(uint i) {
+  if (i >= params.count) return kOutside;
+  const vec4 s = spheres[i];
+  // NaN fails d > t - r by itself, but an infinite centre (d = +Inf) or radius (t - r = -Inf) can
+  // pass it: non-finite objects are culled and counted explicitly.
+  if (any(isnan(s)) || any(isinf(s))) return kNonFinite;
+  const vec3 eye = params.eye.xyz;
+  const vec3 o = params.Out.xyz;
+  // Term by term and `precise` (no FMA contraction, no reordering): the CPU reference
+  // (host/cpu/cull_objects.cpp, -ffp-contract=off) computes the same d and t - r to the bit.
+  precise float d = (s.x - eye.x) * o.x + (s.y - eye.y) * o.y + (s.z - eye.z) * o.z;
+  precise float limit = params.Out.w - s.w;
+  // Exactly `d > t - r` (never `!(d <= t - r)`).
+  return d > limit ? kKept : kCulled;
+}
+
+// This invocation's run of a tile: kObjectsPerInvocation consecutive objects from `first`.
+uint runStart(uint tile) {
+  return tile * kObjectTileSize + gl_LocalInvocationIndex * kObjectsPerInvocation;
+}
+
+// The run's decisions: bit j set when object first + j is kept; nonFinite: how many are.
+uint classifyRun(uint first, out uint nonFinite) {
+  uint mask = 0u;
+  nonFinite = 0u;
+  for (uint j = 0u; j < kObjectsPerInvocation; ++j) {
+    const uint c = classify(first + j);
+    if (c == kKept) mask |= 1u << j;
+    if (c == kNonFinite) ++nonFinite;
+  }
+  return mask;
+}
+
+// Inclusive prefix sum of v over the workgroup (Hillis-Steele in shared memory, log2 of the
+// workgroup size steps), and the workgroup's total. Every invocation must call it: it has
+// barriers.
+uint inclusiveScan(uint v, out uint total) {
+  const uint lid = gl_LocalInvocationIndex;
+  scratch[lid] = v;
+  barrier();
+  for (uint offset = 1u; offset < kObjectCullWorkgroupSize; offset <<= 1u) {
+    const uint add = lid >= offset ? scratch[lid - offset] : 0u;
+    barrier();  // every read of this step before any write of it
+    scratch[lid] += add;
+    barrier();  // every write of this step before the next step's reads
+  }
+  const uint result = scratch[lid];
+  total = scratch[kObjectCullWorkgroupSize - 1u];
+  barrier();  // every read before the next call overwrites the scratch
+  return result;
+}
+
+DrawIndexedCmd command(uint i, uint instances) {
+  // Mesh ids are checked on the host; the clamp only keeps a bad one inside the table.
+  const MeshRange m = meshes[min(meshIds[i], params.meshCount - 1u)];
+  DrawIndexedCmd c;
+  c.indexCount = m.indexCount;
+  c.instanceCount = instances;
+  c.firstIndex = m.firstIndex;
+  c.vertexOffset = m.vertexOffset;
+  // gl_InstanceIndex in mesh.vert is firstInstance + 0: the object's index, to fetch its sphere.
+  c.firstInstance = params.firstInstanceIsIndex != 0u ? i : 0u;
+  return c;
+}
+
+uint tileCount() {
+  return params.count / kObjectTileSize + (params.count % kObjectTileSize != 0u ? 1u : 0u);
+}
+
+void passCount() {
+  // Grid-stride over tiles: the host caps the groups at maxComputeWorkGroupCount[0]. The loop
+  // bound depends only on the workgroup id, so the barriers inside stay in uniform control flow.
+  const uint n = tileCount();
+  for (uint tile = gl_WorkGroupID.x; tile < n; tile += gl_NumWorkGroups.x) {
+    uint nonFinite;
+    const uint kept = uint(bitCount(classifyRun(runStart(tile), nonFinite)));
+    // Kept in the low 16 bits, non-finite in the high 16 (at most kObjectTileSize each): one
+    // scan adds up both.
+    uint total;
+    inclusiveScan(kept | (nonFinite << 16u), total);
+    if (gl_LocalInvocationIndex == 0u) {
+      tiles[tile].kept = total & 0xFFFFu;
+      tiles[tile].nonFinite = total >> 16u;
+    }
+  }
+}
+
+void passScan() {
+  // One workgroup walks all tiles, kObjectCullWorkgroupSize at a time, carrying the running
+  // total.
+  const uint lid = gl_LocalInvocationIndex;
+  const uint n = tileCount();
+  uint carry = 0u;      // the same in every invocation (a sum of workgroup totals)
+  uint nonFinite = 0u;  // this invocation's share
+  for (uint base = 0u; base < n; base += kObjectCullWorkgroupSize) {
+    const uint tile = base + lid;
+    const uint kept = tile < n ? tiles[tile].kept : 0u;
+    if (tile < n) nonFinite += tiles[tile].nonFinite;
+    uint total;
+    const uint inclusive = inclusiveScan(kept, total);
+    if (tile < n) tiles[tile].offset = carry + inclusive - kept;
+    carry += total;
+  }
+  uint nonFiniteTotal;
+  inclusiveScan(nonFinite, nonFiniteTotal);
+  if (lid == 0u) {
+    stats.objectsIn = params.count;
+    stats.kept = carry;
+    stats.culled = params.count - carry;
+    stats.nonFinite = nonFiniteTotal;
+  }
+  // Indirect-count call k draws commands [k L, k L + L): its count is what of the total falls
+  // there, never above L (VUID-vkCmdDrawIndexedIndirectCount-countBuffer-02717: at most
+  // maxDrawIndirectCount, which the host folded into L).
+  const uint L = params.drawsPerCall;
+  const uint calls = max(1u, params.count / L + (params.count % L != 0u ? 1u : 0u));
+  for (uint k = lid; k < calls; k += kObjectCullWorkgroupSize) {
+    const uint first = k * L;
+    drawCounts[k] = carry > first ? min(L, carry - first) : 0u;
+  }
+}
+
+void passWrite() {
+  const uint n = tileCount();
+  for (uint tile = gl_WorkGroupID.x; tile < n; tile += gl_NumWorkGroups.x) {
+    const uint first = runStart(tile);
+    uint nonFinite;
+    const uint mask = classifyRun(first, nonFinite);
+    if (params.mode == kObjectModePerObject) {
+      // Input order by construction: command i draws object i, zero or one instance.
+      for (uint j = 0u; j < kObjectsPerInvocation && first + j < params.count; ++j)
+        cmds[first + j] = command(first + j, (mask >> j) & 1u);
+    } else {
+      // params.mode is uniform, so this branch (and the scan's barriers) is too.
+      const uint kept = uint(bitCount(mask));
+      uint total;
+      uint slot = tiles[tile].offset + inclusiveScan(kept, total) - kept;
+      for (uint j = 0u; j < kObjectsPerInvocation; ++j)
+        if ((mask & (1u << j)) != 0u) cmds[slot++] = command(first + j, 1u);
+    }
+  }
+}
+
+void main() {
+  if (params.pass == kObjectPassCount)
+    passCount();
+  else if (params.pass == kObjectPassScan)
+    passScan();
+  else
+    passWrite();
+}

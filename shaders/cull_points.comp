@@ -2,77 +2,55 @@
 // The article's "An Optimization", in bulk: transform every point by Tr and keep it only if it is
 // in front of the camera, (p - eye).Out > t (and, in frustum mode, inside the other five planes).
 //
-// Stable compaction without global atomics (see shared.h): workgroup w owns segment w of
-// kPointsPerSegment points. Each invocation classifies kPointsPerInvocation consecutive points,
-// keeping the transformed survivors in registers; a workgroup prefix sum of the per-invocation
-// counts (subgroup scan, then the subgroups' totals through shared memory) gives every survivor
-// its slot, in input order, inside the segment. The segment's DrawCmd and SegmentStats are
-// written by one invocation. Same input, same bytes, on every run and device.
+// Stable compaction without global atomics, shared memory or barriers: each subgroup owns whole
+// segments of kPointsPerSegment consecutive points (shared.h). It walks a segment in steps of
+// gl_SubgroupSize consecutive points, one per lane; a ballot gives each kept point its slot, in
+// input order, from the segment's start, and the segment's DrawCmd and SegmentStats are written
+// by one lane at the end. Same input, same bytes, on every run and device.
+//
+// Measured on lavapipe (lookout bench): one point per lane per step, in a loop that is not
+// unrolled, ran 2.7x faster than 16 points per invocation unrolled into registers, and needing
+// no barrier (no cross-subgroup prefix) saves the rest.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #extension GL_EXT_control_flow_attributes : require
 #include "cull_common.glsl"
 
+// Full subgroups are required at pipeline creation (REQUIRE_FULL_SUBGROUPS).
 layout(local_size_x = kCullWorkgroupSize) in;
-
-shared uint subgroupKept[kCullWorkgroupSize];
-shared uvec4 subgroupRemoved[kCullWorkgroupSize];
 
 void main() {
   const uint segments = (chunk.count + kPointsPerSegment - 1u) / kPointsPerSegment;
-  // Grid-stride over segments: the host may dispatch fewer groups than segments.
-  for (uint segment = gl_WorkGroupID.x; segment < segments; segment += gl_NumWorkGroups.x) {
-    const uint first = segment * kPointsPerSegment + gl_LocalInvocationID.x * kPointsPerInvocation;
-    vec4 view[kPointsPerInvocation];
-    uint keptMask = 0u;
-    uvec4 removed = uvec4(0u);  // nonFinite, behind, beyondFar, outsideSides
-    [[unroll]] for (uint k = 0u; k < kPointsPerInvocation; ++k) {
-      view[k] = vec4(0.0);
-      const uint i = first + k;
+  const uint stride = gl_NumWorkGroups.x * gl_NumSubgroups;
+  for (uint segment = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID; segment < segments;
+       segment += stride) {
+    const uint start = segment * kPointsPerSegment;
+    uint slot = start;
+    uvec4 removed = uvec4(0u);  // this lane's: nonFinite, behind, beyondFar, outsideSides
+    [[dont_unroll]] for (uint step = 0u; step < kPointsPerSegment; step += gl_SubgroupSize) {
+      const uint i = start + step + gl_SubgroupInvocationID;
+      bool kept = false;
+      vec4 view = vec4(0.0);
       if (i < chunk.count) {
         const vec4 p = pointsIn[i];
         const uint r = classify(p);
-        if (r == kKept) {
-          keptMask |= 1u << k;
-          view[k] = params.Tr * vec4(p.xyz, 1.0);
-        } else {
-          removed[r - 1u] += 1u;
-        }
+        kept = r == kKept;
+        if (kept) view = params.Tr * vec4(p.xyz, 1.0);
+        else removed[r - 1u] += 1u;
       }
+      const uvec4 ballot = subgroupBallot(kept);
+      if (kept) {
+        const uint at = slot + subgroupBallotExclusiveBitCount(ballot);
+        survivors[at] = view;
+        if ((chunk.flags & kChunkWriteIndex) != 0u) survivorIndex[at] = chunk.firstPoint + i;
+      }
+      slot += subgroupBallotBitCount(ballot);
     }
-
-    const uint myKept = bitCount(keptMask);
-    const uint before = subgroupExclusiveAdd(myKept);
-    const uint subgroupTotal = subgroupAdd(myKept);
-    const uvec4 subgroupRemovedTotal = subgroupAdd(removed);
+    const uvec4 why = subgroupAdd(removed);
     if (subgroupElect()) {
-      subgroupKept[gl_SubgroupID] = subgroupTotal;
-      subgroupRemoved[gl_SubgroupID] = subgroupRemovedTotal;
-    }
-    // Shared writes of the subgroup totals -> every invocation's reads of them.
-    barrier();
-
-    uint slot = segment * kPointsPerSegment + before;
-    for (uint s = 0u; s < gl_SubgroupID; ++s) slot += subgroupKept[s];
-    [[unroll]] for (uint k = 0u; k < kPointsPerInvocation; ++k) {
-      if ((keptMask & (1u << k)) != 0u) {
-        survivors[slot] = view[k];
-        if ((chunk.flags & kChunkWriteIndex) != 0u) survivorIndex[slot] = chunk.firstPoint + first + k;
-        ++slot;
-      }
-    }
-
-    if (gl_LocalInvocationIndex == 0u) {
-      uint total = 0u;
-      uvec4 why = uvec4(0u);
-      for (uint s = 0u; s < gl_NumSubgroups; ++s) {
-        total += subgroupKept[s];
-        why += subgroupRemoved[s];
-      }
-      drawCmds[segment] = DrawCmd(total, 1u, (chunk.firstSegment + segment) * kPointsPerSegment, 0u);
+      drawCmds[segment] = DrawCmd(slot - start, 1u, chunk.firstSegment * kPointsPerSegment + start, 0u);
       segmentStats[segment] = SegmentStats(why.x, why.y, why.z, why.w);
     }
-    // This segment's reads of the shared totals -> the next segment's writes of them.
-    barrier();
   }
 }

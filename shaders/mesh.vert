@@ -1,3 +1,47 @@
 #version 460
-// placeholder
-void main() { gl_Position = vec4(0.0); }
+// Draws one object: its mesh (unit-sphere vertices) scaled by the radius and moved to the centre
+// of its bounding sphere, then world -> view with the rows of Tr (x = Right, y = Up, z = distance
+// along Out) -> clip with the projection.
+#include "shared.h"
+
+layout(push_constant) uniform Params { MeshDrawParams params; };
+
+layout(std430, binding = kBindingObjectSpheres) readonly buffer Spheres { vec4 spheres[]; };
+layout(std430, binding = kBindingObjectMeshIds) readonly buffer MeshIds { uint meshIds[]; };
+
+layout(location = 0) in vec3 meshPosition;
+layout(location = 0) out vec3 viewPos;
+layout(location = 1) out float depth01;
+layout(location = 2) flat out vec3 baseColor;
+
+// A small integer hash (lowbias32, C. Wellons) for a per-object brightness: objects next to each
+// other in a crowd stay tellable apart.
+uint hash(uint x) {
+  x ^= x >> 16u;
+  x *= 0x7feb352du;
+  x ^= x >> 15u;
+  x *= 0x846ca68bu;
+  x ^= x >> 16u;
+  return x;
+}
+
+vec3 meshColor(uint id) {
+  if (id == 0u) return vec3(0.95, 0.50, 0.15);  // cube: amber
+  if (id == 1u) return vec3(0.15, 0.75, 0.65);  // octahedron: teal
+  return vec3(0.60, 0.40, 0.95);                // icosahedron: violet
+}
+
+void main() {
+  // gl_InstanceIndex includes firstInstance, which the cull set to the object's index (or 0 on
+  // the per-draw fallback, which pushes the index as objectBase instead).
+  const uint object = params.objectBase + uint(gl_InstanceIndex);
+  const vec4 s = spheres[object];
+  const vec4 world = vec4(s.xyz + s.w * meshPosition, 1.0);
+  const vec3 view = vec3(dot(params.TrRight, world), dot(params.TrUp, world),
+                         dot(params.TrOut, world));
+  gl_Position = params.projection * vec4(view, 1.0);
+  viewPos = view;
+  depth01 = clamp((view.z - params.depthNear) / (params.depthFar - params.depthNear), 0.0, 1.0);
+  const float brightness = 0.75 + 0.25 * float(hash(object) & 0xFFu) / 255.0;
+  baseColor = meshColor(meshIds[object]) * brightness;
+}

@@ -17,14 +17,13 @@ using uint = std::uint32_t;
 #define LOOKOUT_CONST const
 #endif
 
-// The point cull. Each workgroup owns one segment of kPointsPerSegment consecutive input points
-// (each invocation kPointsPerInvocation of them, kept in registers) and compacts that segment's
-// survivors, in input order, to the start of the same segment of the survivors buffer. It writes
-// the segment's own DrawCmd (firstVertex = segment start, vertexCount = its survivors), so one
-// multi-draw over the segments draws every survivor in input order with no global atomic.
+// The point cull. Each subgroup owns whole segments of kPointsPerSegment consecutive input points
+// and compacts a segment's survivors, in input order, to the start of the same segment of the
+// survivors buffer. It writes the segment's own DrawCmd (firstVertex = segment start,
+// vertexCount = its survivors), so one multi-draw over the segments draws every survivor in
+// input order with no global atomic. Subgroups of up to kPointsPerSegment lanes are supported.
 LOOKOUT_CONST uint kCullWorkgroupSize = 64;
-LOOKOUT_CONST uint kPointsPerInvocation = 16;
-LOOKOUT_CONST uint kPointsPerSegment = 1024;  // kCullWorkgroupSize * kPointsPerInvocation
+LOOKOUT_CONST uint kPointsPerSegment = 128;
 
 // Cull modes.
 LOOKOUT_CONST uint kModeBehind = 0;   // the article's test: keep iff (p - eye).Out > t

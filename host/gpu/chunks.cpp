@@ -10,8 +10,9 @@ namespace lookout::gpu {
 
 CullLimits cullLimitsOf(const Context& ctx) {
   const VkPhysicalDeviceLimits& l = ctx.properties.limits;
-  return {l.maxStorageBufferRange, l.maxComputeWorkGroupCount[0],
-          l.minStorageBufferOffsetAlignment};
+  const uint32_t subgroup = std::max(ctx.subgroupSize, 1u);
+  return {l.maxStorageBufferRange, l.maxComputeWorkGroupCount[0], l.minStorageBufferOffsetAlignment,
+          std::max(kCullWorkgroupSize / subgroup, 1u)};
 }
 
 uint64_t chunkQuantum(const CullLimits& limits) {
@@ -36,7 +37,8 @@ std::vector<Chunk> planChunks(uint64_t count, const CullLimits& limits) {
     c.count = uint32_t(std::min(perChunk, count - first));
     c.firstSegment = uint32_t(first / kPointsPerSegment);
     c.segments = (c.count + kPointsPerSegment - 1) / kPointsPerSegment;
-    c.groups = std::min(c.segments, limits.maxGroups);
+    const uint32_t per = std::max(limits.segmentsPerGroup, 1u);
+    c.groups = std::min((c.segments + per - 1) / per, limits.maxGroups);
     chunks.push_back(c);
   }
   return chunks;

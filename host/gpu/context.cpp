@@ -267,6 +267,8 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
       vkGetPhysicalDeviceProperties2(physical, &props2);
       maxMemoryAllocationSize = v11.maxMemoryAllocationSize;
       maxBufferSize = v13.maxBufferSize;
+      maxSubgroupSize = v13.maxSubgroupSize;
+      subgroupSize = v11.subgroupSize;
       for (uint32_t h = 0; h < memory.memoryHeapCount; ++h)
         if (memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
           largestDeviceLocalHeap = std::max(largestDeviceLocalHeap, memory.memoryHeaps[h].size);
@@ -299,6 +301,9 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     // glslc targeting Vulkan 1.3 (SPIR-V 1.6) declares the workgroup size as LocalSizeId, which
     // needs maintenance4 (VUID-RuntimeSpirv-LocalSizeId-06434); every 1.3 device supports it.
     enable.v13.maintenance4 = VK_TRUE;
+    // REQUIRE_FULL_SUBGROUPS on the stable cull (both are required features of Vulkan 1.3).
+    enable.v13.subgroupSizeControl = VK_TRUE;
+    enable.v13.computeFullSubgroups = VK_TRUE;
 
     float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo = {VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -82,6 +82,8 @@ class Context {
   VkDeviceSize maxMemoryAllocationSize = 0;  // Vulkan 1.1 property
   VkDeviceSize maxBufferSize = 0;            // Vulkan 1.3 property
   VkDeviceSize largestDeviceLocalHeap = 0;   // bytes
+  uint32_t maxSubgroupSize = 0;              // Vulkan 1.3 subgroup size control
+  uint32_t subgroupSize = 0;                 // the default subgroup size
 
   const DeviceInfo& info() const { return devices[chosen]; }
   bool validationEnabled() const;

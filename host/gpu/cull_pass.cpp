@@ -30,19 +30,27 @@ const char* kernelName(CullKernel k) {
 }
 
 CullPass::CullPass(const Context& ctx) : ctx_(ctx) {
-  // The stable kernel's prefix sum uses subgroup scans in compute shaders.
+  // The stable kernel compacts with subgroup ballots and sums its stats with subgroupAdd.
   VkPhysicalDeviceSubgroupProperties subgroup = {
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
   VkPhysicalDeviceProperties2 props = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
   props.pNext = &subgroup;
   vkGetPhysicalDeviceProperties2(ctx.physical, &props);
-  const VkSubgroupFeatureFlags need =
-      VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+  const VkSubgroupFeatureFlags need = VK_SUBGROUP_FEATURE_BASIC_BIT |
+                                      VK_SUBGROUP_FEATURE_ARITHMETIC_BIT |
+                                      VK_SUBGROUP_FEATURE_BALLOT_BIT;
   if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
       (subgroup.supportedOperations & need) != need)
     throw std::runtime_error("device '" + ctx.info().name +
-                             "' lacks subgroup arithmetic in compute shaders (the stable cull's "
-                             "prefix sum needs it)");
+                             "' lacks subgroup arithmetic and ballot in compute shaders (the "
+                             "stable cull compacts with them)");
+  // REQUIRE_FULL_SUBGROUPS needs the workgroup to be a multiple of the largest subgroup size
+  // (VUID-VkPipelineShaderStageCreateInfo-flags-02759); a segment must hold a whole subgroup step.
+  if (ctx.maxSubgroupSize == 0 || kCullWorkgroupSize % ctx.maxSubgroupSize != 0 ||
+      ctx.maxSubgroupSize > kPointsPerSegment)
+    throw std::runtime_error("device '" + ctx.info().name + "' has subgroups of up to " +
+                             std::to_string(ctx.maxSubgroupSize) + " lanes; the cull needs a " +
+                             "divisor of " + std::to_string(kCullWorkgroupSize));
   try {
     VkDescriptorSetLayoutBinding bindings[kBindingCount] = {};
     for (uint32_t i = 0; i < kBindingCount; ++i) {
@@ -101,6 +109,9 @@ VkPipeline CullPass::pipeline(CullKernel kernel) const {
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = module;
   info.stage.pName = "main";
+  // The stable kernel maps points to (subgroup, lane): every subgroup must be full.
+  if (kernel == CullKernel::Stable)
+    info.stage.flags = VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT;
   info.layout = layout_;
   VkResult r = vkCreateComputePipelines(ctx_.device, VK_NULL_HANDLE, 1, &info, nullptr, &p);
   vkDestroyShaderModule(ctx_.device, module, nullptr);

@@ -23,8 +23,8 @@ static_assert(offsetof(CullChunk, firstSegment) == 8);
 
 static_assert(sizeof(SegmentStats) == 16);
 static_assert(offsetof(SegmentStats, outsideSides) == 12);
-static_assert(kPointsPerSegment == kCullWorkgroupSize * kPointsPerInvocation);
-static_assert(kPointsPerInvocation <= 32, "the kept mask is one uint");
+static_assert((kPointsPerSegment & (kPointsPerSegment - 1)) == 0,
+              "a power of two, so every subgroup size up to it divides it");
 
 static_assert(sizeof(DrawCmd) == sizeof(VkDrawIndirectCommand));
 static_assert(offsetof(DrawCmd, vertexCount) == offsetof(VkDrawIndirectCommand, vertexCount));
@@ -50,6 +50,7 @@ static_assert(sizeof(vec4) == 16 && sizeof(mat4) == 64, "GLM must not pad or ali
 // Objects mode.
 static_assert(kObjectTileSize == kObjectCullWorkgroupSize * kObjectsPerInvocation);
 static_assert(kObjectsPerInvocation <= 32, "cull_objects.comp keeps the decisions in a uint mask");
+static_assert(kObjectTileSize < 65536, "cull_objects.comp packs two tile counts in 16 bits each");
 static_assert(sizeof(MeshRange) == 16);
 static_assert(offsetof(MeshRange, vertexOffset) == 8);
 static_assert(sizeof(ObjectTile) == 16);

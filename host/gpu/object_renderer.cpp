@@ -341,15 +341,17 @@ void ObjectRenderer::setObjects(std::span<const glm::vec4> spheres,
   const VkDeviceSize range = ctx_.properties.limits.maxStorageBufferRange;
   const uint64_t n = spheres.size();
   // The largest binding per object is its command (20 bytes); the counts need 4 per call.
-  const uint64_t callsNeeded = n / drawsPerCall_ + 1;
-  if (n > UINT32_MAX || n * kCmdSize > range || callsNeeded * 4 > range)
+  const uint64_t calls = std::max<uint64_t>(1, n / drawsPerCall_ + (n % drawsPerCall_ != 0));
+  if (n > UINT32_MAX || n * kCmdSize > range || calls * sizeof(uint32_t) > range)
     throw std::runtime_error(std::to_string(n) + " objects need " + std::to_string(n * kCmdSize) +
                              " bytes of commands, more than one storage binding holds on this " +
                              "device (" + std::to_string(range) + " bytes, " +
                              std::to_string(range / kCmdSize) + " objects)");
   const uint32_t count = uint32_t(n);
   const uint64_t tiles = (n + kObjectTileSize - 1) / kObjectTileSize;
-  if (spheres_.size < std::max<VkDeviceSize>(n * sizeof(glm::vec4), 16)) {
+  count_ = 0;  // until the new objects are all in place: a throw below leaves an empty renderer
+  // cmds_ is made last, so a throw part-way through leaves it small and the next call remakes all.
+  if (cmds_.size < std::max<VkDeviceSize>(n * kCmdSize, kCmdSize)) {
     spheres_ = storage(ctx_, n * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     meshIds_ = storage(ctx_, n * sizeof(uint32_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     tiles_ = storage(ctx_, tiles * sizeof(ObjectTile), 0);
@@ -358,8 +360,7 @@ void ObjectRenderer::setObjects(std::span<const glm::vec4> spheres,
                 VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, kCmdSize);
     cmdsReadback_ = Buffer();
   }
-  count_ = count;
-  const VkDeviceSize countBytes = VkDeviceSize(std::max(1u, callCount())) * sizeof(uint32_t);
+  const VkDeviceSize countBytes = calls * sizeof(uint32_t);
   if (drawCounts_.size < countBytes) {
     drawCounts_ = storage(ctx_, countBytes,
                           VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
@@ -369,6 +370,7 @@ void ObjectRenderer::setObjects(std::span<const glm::vec4> spheres,
   upload(ctx_, submitter_, spheres_, std::as_bytes(spheres));
   upload(ctx_, submitter_, meshIds_, std::as_bytes(meshIds));
   bindDescriptors();
+  count_ = count;
 }
 
 void ObjectRenderer::bindDescriptors() {
