@@ -83,5 +83,82 @@ TEST(Cli, HelpTeachesTheCommands) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
 }
 
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(Cli, CullWritesTheSameCsvOnGpuAndCpu) {
+  const fs::path dir = scratchDir("cull");
+  std::ofstream(dir / "p.xyz") << "# x y z\n0 0 5\n1,2,3\n-1 -1 -1\nnan 0 0\n-2 1.41421356 2\n";
+  const CommandResult g = runCommand("cull --points p.xyz --out g.csv", dir.string());
+  ASSERT_EQ(g.exitCode, 0) << g.err;
+  const CommandResult c = runCommand("cull --points p.xyz --backend cpu --out c.csv", dir.string());
+  ASSERT_EQ(c.exitCode, 0) << c.err;
+  const std::string csv = readFile(dir / "g.csv");
+  EXPECT_EQ(csv, readFile(dir / "c.csv"));
+  // Header, then the kept points in input order: 0, 1 and the article's point 4 (at z = 2).
+  EXPECT_EQ(csv.substr(0, 12), "index,x,y,z\n");
+  EXPECT_NE(csv.find("\n0,"), std::string::npos);
+  EXPECT_NE(csv.find("\n1,"), std::string::npos);
+  EXPECT_NE(csv.find("\n4,0,"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find("\n2,"), std::string::npos) << "a point behind the camera was kept";
+  EXPECT_NE(g.out.find("1 non-finite"), std::string::npos) << g.out;
+}
+
+TEST(Cli, CullBadFileNamesTheLine) {
+  const fs::path dir = scratchDir("cullbad");
+  std::ofstream(dir / "bad.xyz") << "1 2 3\n4 5\n";
+  const CommandResult r = runCommand("cull --points bad.xyz", dir.string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("bad.xyz:2:"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CullObjectsKeepsSpheresStraddlingThePlane) {
+  const fs::path dir = scratchDir("cullobjects");
+  // Camera at the origin looking down +z: a sphere centred 0.5 behind with radius 1 straddles
+  // the plane and is kept; one 3 behind with radius 1 is culled.
+  std::ofstream(dir / "s.txt") << "0 0 5 1\n0 0 -0.5 1\n0 0 -3 1\n";
+  const std::string camera = " --eye 0,0,0 --target 0,0,1";
+  for (const char* backend : {"gpu", "cpu"}) {
+    const CommandResult r = runCommand(
+        std::string("cull --objects --points s.txt --out o.csv --backend ") + backend + camera,
+        dir.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(readFile(dir / "o.csv"), "index,x,y,z\n0,0,0,5\n1,0,0,-0.5\n") << backend;
+  }
+}
+
+TEST(Cli, VerifyMatchesOnBoundaryDataInBothModes) {
+  const fs::path dir = scratchDir("verify");
+  for (const char* mode : {"behind", "frustum"}) {
+    const CommandResult r =
+        runCommand(std::string("verify --count 300000 --chunk 65536 --mode ") + mode, dir.string());
+    EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("MATCH: 0 kept-list mismatches"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("in 5 chunks"), std::string::npos) << r.out;
+  }
+}
+
+TEST(Cli, VerifyObjectsMatchesOnEveryDrawPath) {
+  const CommandResult r =
+      runCommand("verify --objects --count 100000", scratchDir("verifyobj").string());
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("MATCH"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("PerObjectFallback"), std::string::npos) << r.out;
+}
+
+TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
+  const fs::path dir = scratchDir("bench");
+  const CommandResult r = runCommand("bench --count 200000 --repeat 1 --json b.json", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string json = readFile(dir / "b.json");
+  for (const char* key :
+       {"\"results\"", "\"points_per_s\"", "\"ms_median\"", "\"ms_min\"", "\"ms_max\"",
+        "\"stable_over_nocompact\"", "\"stable_over_atomic\"", "\"name\": \"stable\"",
+        "\"name\": \"atomic\"", "\"name\": \"nocompact\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key << " missing in " << json;
+}
+
 }  // namespace
 }  // namespace lookout::test

@@ -6,6 +6,8 @@
 #include "app/gpu_session.h"
 #include "app/report.h"
 #include "cpu/cull.h"
+#include "cpu/cull_objects.h"
+#include "gpu/object_renderer.h"
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
 #include "scene/point_file.h"
@@ -101,6 +103,70 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   return code;
 }
 
+// --objects: rows are bounding spheres; the objects cull keeps (c - eye).Out > t - r.
+int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
+  if (args.backend != "gpu" && args.backend != "cpu")
+    throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
+  if (parseCullMode(args.cull.mode) != gpu::kModeBehind)
+    throw std::invalid_argument("--mode: the objects cull has the article's test only (behind)");
+  if (!args.out.empty()) io::checkWritable(args.out);
+  auto t = Clock::now();
+  const std::vector<glm::vec4> spheres = scene::loadSpheres(args.points);
+  const double loadMs = msSince(t);
+  const gpu::ObjectFrameParams params =
+      gpu::makeObjectFrameParams(cam.final, float(args.cull.tolerance));
+
+  std::vector<uint32_t> kept;
+  int code = 0;
+  t = Clock::now();
+  if (args.backend == "cpu") {
+    const cpu::ObjectCullResult r = cpu::cullObjects(spheres, params.eye, params.Out);
+    kept = r.keptIndices;
+    std::printf("backend cpu (the reference)\nobjects %u in, %u kept, %u culled, %u non-finite\n",
+                r.stats.objectsIn, r.stats.kept, r.stats.culled, r.stats.nonFinite);
+  } else {
+    gpu::Context ctx(contextOptions(args.device));
+    gpu::ObjectRenderer renderer(ctx, scene::makeMeshLibrary());
+    const std::vector<uint32_t> meshIds(spheres.size(), 0);
+    renderer.setObjects(spheres, meshIds);
+    const gpu::DrawPath path = renderer.supports(gpu::DrawPath::IndirectCount)
+                                   ? gpu::DrawPath::IndirectCount
+                                   : gpu::DrawPath::PerObjectFallback;
+    std::vector<gpu::DrawIndexedCmd> commands;
+    const gpu::ObjectFrame f = renderer.cull(params, path, &commands);
+    for (uint32_t i = 0; i < commands.size(); ++i)
+      if (commands[i].instanceCount == 1)
+        kept.push_back(path == gpu::DrawPath::IndirectCount ? commands[i].firstInstance : i);
+    std::printf("backend gpu, device %s, draw path %s\n", ctx.info().name.c_str(),
+                gpu::drawPathName(path));
+    std::printf("objects %u in, %u kept, %u culled, %u non-finite\n", f.stats.objectsIn,
+                f.stats.kept, f.stats.culled, f.stats.nonFinite);
+    std::printf("draw    %s: %u VkDrawIndexedIndirectCommands, draw count %u\n",
+                path == gpu::DrawPath::IndirectCount ? "vkCmdDrawIndexedIndirectCount"
+                                                     : "vkCmdDrawIndexedIndirect",
+                uint32_t(commands.size()), f.drawCount);
+    for (size_t i = 0; i < std::min<size_t>(commands.size(), 4); ++i) {
+      const gpu::DrawIndexedCmd& c = commands[i];
+      std::printf(
+          "        [%zu] {indexCount %u, instanceCount %u, firstIndex %u, vertexOffset %d, "
+          "firstInstance %u}\n",
+          i, c.indexCount, c.instanceCount, c.firstIndex, c.vertexOffset, c.firstInstance);
+    }
+    if (f.gpu.valid) std::printf("gpu     cull %.2f ms (timestamps)\n", f.gpu.cullMs);
+    code = validationExitCode(ctx, 0);
+  }
+  std::printf("time    load %.1f ms  cull %.1f ms\n", loadMs, msSince(t));
+  if (!args.out.empty()) {
+    // View-space centres from the same float Tr on both backends, so their rows are identical.
+    std::vector<glm::vec4> view;
+    for (uint32_t i : kept) view.push_back(params.Tr * glm::vec4(glm::vec3(spheres[i]), 1.0f));
+    writeCsv(args.out, kept, view);
+    std::printf("wrote   %s (%zu rows: index,x,y,z of the kept spheres' centres in view space)\n",
+                args.out.c_str(), kept.size());
+  }
+  return code;
+}
+
 }  // namespace
 
 void addCullCommand(CLI::App& app, int& exitCode) {
@@ -116,11 +182,16 @@ void addCullCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--points", args.points, "Point file to cull")->required();
   cmd->add_option("--backend", args.backend, "gpu or cpu")->capture_default_str();
   cmd->add_option("--out", args.out, "Write the survivors as CSV (atomically)");
+  cmd->add_flag("--objects", args.objects,
+                "Rows are bounding spheres 'x y z r' or 'x,y,z,r': keep an object unless its "
+                "centre is more than r behind the plane, (c - eye).Out > t - r");
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);
-  cmd->callback(
-      [cmd, &exitCode] { exitCode = cullPointsCommand(args, buildCamera(*cmd, args.camera)); });
+  cmd->callback([cmd, &exitCode] {
+    const CameraSetup cam = buildCamera(*cmd, args.camera);
+    exitCode = args.objects ? cullObjectsCommand(args, cam) : cullPointsCommand(args, cam);
+  });
 }
 
 }  // namespace lookout::app

@@ -7,7 +7,10 @@
 #include "app/gpu_session.h"
 #include "app/report.h"
 #include "cpu/cull.h"
+#include "cpu/cull_objects.h"
+#include "gpu/object_renderer.h"
 #include "gpu/point_renderer.h"
+#include "scene/meshes.h"
 
 #include <unistd.h>
 
@@ -15,6 +18,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -31,6 +35,7 @@ struct VerifyArgs {
   uint64_t count = 1000000;
   uint32_t seed = 1;
   uint64_t chunk = uint64_t(1) << 22;
+  bool objects = false;
   CameraArgs camera;
   CullArgs cull;
   DeviceArgs device;
@@ -69,7 +74,82 @@ std::vector<glm::vec4> makeChunk(uint64_t n, uint32_t seed, const Camera& cam,
   return points;
 }
 
+// Spheres for one chunk: uniform, plus spheres straddling the plane (centre behind it by less
+// than the radius: kept), exactly at d == t - r give or take float rounding, and NaN / Inf.
+std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& cam, double t) {
+  std::mt19937 rng(seed);
+  auto unit = [&] { return double(rng() >> 5) * (1.0 / 134217728.0); };
+  const glm::dvec3 eye = cam.eye, o = out(cam.R), r = right(cam.R), u = up(cam.R);
+  std::vector<glm::vec4> spheres(n);
+  for (auto& s : spheres) {
+    const uint32_t kind = rng() % 100;
+    const double radius = 0.05 + unit();
+    glm::dvec3 c;
+    if (kind < 10)  // straddling: d in (t - r, t)
+      c = eye + (t - unit() * radius) * o + (unit() - 0.5) * 40 * r + (unit() - 0.5) * 40 * u;
+    else if (kind < 16)  // on the limit d == t - r
+      c = eye + (t - radius + (unit() - 0.5) * 1e-6) * o + (unit() - 0.5) * 40 * r;
+    else
+      c = eye + glm::dvec3(unit() - 0.5, unit() - 0.5, unit() - 0.5) * 40.0;
+    s = glm::vec4(glm::vec3(c), float(radius));
+    if (kind == 99)
+      s[rng() % 4] = rng() % 2 ? std::numeric_limits<float>::quiet_NaN()
+                               : std::numeric_limits<float>::infinity();
+  }
+  return spheres;
+}
+
+int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
+  if (parseCullMode(args.cull.mode) != gpu::kModeBehind)
+    throw std::invalid_argument("--mode: the objects cull has the article's test only (behind)");
+  const gpu::ObjectFrameParams params =
+      gpu::makeObjectFrameParams(cam.final, float(args.cull.tolerance));
+  gpu::Context ctx(contextOptions(args.device));
+  const scene::MeshLibrary meshes = scene::makeMeshLibrary();
+  const std::vector<gpu::MeshRange> ranges = gpu::meshRanges(meshes);
+  gpu::ObjectRenderer renderer(ctx, meshes);
+  const uint64_t chunk = std::min<uint64_t>(args.chunk, uint64_t(1) << 20);
+  const uint64_t chunks = (args.count + chunk - 1) / chunk;
+  uint64_t mismatches = 0, kept = 0, nonFinite = 0;
+  std::vector<gpu::DrawPath> paths = {gpu::DrawPath::PerObjectFallback};
+  if (renderer.supports(gpu::DrawPath::IndirectCount))
+    paths.push_back(gpu::DrawPath::IndirectCount);
+  for (uint64_t c = 0; c < chunks; ++c) {
+    const uint64_t n = std::min(chunk, args.count - c * chunk);
+    const auto spheres =
+        makeSphereChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params.Out.w);
+    std::vector<uint32_t> meshIds(n);
+    for (uint64_t i = 0; i < n; ++i) meshIds[i] = uint32_t(i % ranges.size());
+    renderer.setObjects(spheres, meshIds);
+    const cpu::ObjectCullResult ref = cpu::cullObjects(spheres, params.eye, params.Out);
+    kept += ref.stats.kept;
+    nonFinite += ref.stats.nonFinite;
+    for (gpu::DrawPath path : paths) {
+      std::vector<gpu::DrawIndexedCmd> gpuCmds;
+      const gpu::ObjectFrame f = renderer.cull(params, path, &gpuCmds);
+      const auto cpuCmds =
+          cpu::objectCommands(ref, meshIds, ranges, path == gpu::DrawPath::IndirectCount);
+      const bool same = gpuCmds.size() == cpuCmds.size() &&
+                        std::memcmp(gpuCmds.data(), cpuCmds.data(),
+                                    cpuCmds.size() * sizeof(gpu::DrawIndexedCmd)) == 0 &&
+                        f.stats.kept == ref.stats.kept && f.stats.nonFinite == ref.stats.nonFinite;
+      mismatches += !same;
+    }
+  }
+  std::printf("verify  %" PRIu64 " objects in %" PRIu64 " chunk%s, seed %u, draw paths:",
+              args.count, chunks, chunks == 1 ? "" : "s", args.seed);
+  for (gpu::DrawPath p : paths) std::printf(" %s", gpu::drawPathName(p));
+  std::printf("\ncpu     %" PRIu64 " kept, %" PRIu64 " culled, %" PRIu64 " non-finite\n", kept,
+              args.count - kept, nonFinite);
+  std::printf("result  %s: %" PRIu64
+              " chunk/path comparisons differ from the CPU's commands "
+              "(byte for byte)\n",
+              mismatches ? "MISMATCH" : "MATCH", mismatches);
+  return validationExitCode(ctx, mismatches ? 1 : 0);
+}
+
 int verify(const VerifyArgs& args, const CameraSetup& cam) {
+  if (args.objects) return verifyObjects(args, cam);
   if (args.count > uint64_t(1) << 32)
     throw std::invalid_argument("--count: at most 2^32, got " + std::to_string(args.count));
   if (args.chunk < 1024 || args.chunk > (uint64_t(1) << 26))
@@ -149,6 +229,9 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--seed", args.seed, "Seed of the generator")->capture_default_str();
   cmd->add_option("--chunk", args.chunk, "Points generated and compared at a time")
       ->capture_default_str();
+  cmd->add_flag("--objects", args.objects,
+                "Verify the objects cull instead: spheres (uniform, straddling the plane, on the "
+                "limit d == t - r, NaN/Inf), every draw path, commands compared byte for byte");
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);
