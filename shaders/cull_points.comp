@@ -26,9 +26,11 @@ void main() {
   for (uint segment = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID; segment < segments;
        segment += stride) {
     const uint start = segment * kPointsPerSegment;
-    uint slot = start;
+    const uint valid = min(kPointsPerSegment, chunk.count - start);
+    uint slot = start;               // next survivor, from the front
+    uint junk = start + valid - 1u;  // next culled point's value, from the back; never read
     uvec4 removed = uvec4(0u);  // this lane's: nonFinite, behind, beyondFar, outsideSides
-    [[dont_unroll]] for (uint step = 0u; step < kPointsPerSegment; step += gl_SubgroupSize) {
+    [[dont_unroll]] for (uint step = 0u; step < valid; step += gl_SubgroupSize) {
       const uint i = start + step + gl_SubgroupInvocationID;
       bool kept = false;
       vec4 view = vec4(0.0);
@@ -36,16 +38,21 @@ void main() {
         const vec4 p = pointsIn[i];
         const uint r = classify(p);
         kept = r == kKept;
-        if (kept) view = params.Tr * vec4(p.xyz, 1.0);
-        else removed[r - 1u] += 1u;
+        view = params.Tr * vec4(p.xyz, 1.0);
+        if (!kept) removed[r - 1u] += 1u;
       }
       const uvec4 ballot = subgroupBallot(kept);
-      if (kept) {
-        const uint at = slot + subgroupBallotExclusiveBitCount(ballot);
+      const uint keptBefore = subgroupBallotExclusiveBitCount(ballot);
+      // Every point is stored, kept or not: lavapipe pays far more for a store under divergent
+      // control flow than for one more store (lookout bench).
+      if (i < chunk.count) {
+        const uint at = kept ? slot + keptBefore : junk - (gl_SubgroupInvocationID - keptBefore);
         survivors[at] = view;
         if ((chunk.flags & kChunkWriteIndex) != 0u) survivorIndex[at] = chunk.firstPoint + i;
       }
-      slot += subgroupBallotBitCount(ballot);
+      const uint keptHere = subgroupBallotBitCount(ballot);
+      slot += keptHere;
+      junk -= min(gl_SubgroupSize, valid - step) - keptHere;
     }
     const uvec4 why = subgroupAdd(removed);
     if (subgroupElect()) {
