@@ -25,6 +25,7 @@ struct CullCmdArgs {
   std::string points;
   std::string backend = "gpu";
   std::string out;
+  std::string stats;
   bool objects = false;
   CameraArgs camera;
   CullArgs cull;
@@ -50,6 +51,7 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
   const gpu::CullParams params = makeParams(cam.final, args.cull);
   if (!args.out.empty()) io::checkWritable(args.out);
+  if (!args.stats.empty()) io::checkWritable(args.stats);
 
   auto t = Clock::now();
   const std::vector<glm::vec4> points = scene::loadPoints(args.points);
@@ -67,6 +69,10 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     stats = r.stats;
     std::printf("backend cpu (the reference: the shader's decision, term by term)\n");
     printCullStats(stdout, stats);
+    if (!args.stats.empty())
+      io::writeAtomically(args.stats, [&](std::FILE* file) {
+        std::fprintf(file, "{\"backend\": \"cpu\", \"stats\": %s}\n", cullStatsJson(stats).c_str());
+      });
   } else {
     gpu::Context ctx(contextOptions(args.device));
     gpu::PointRenderer renderer(ctx);
@@ -91,6 +97,16 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     }
     if (out.drawCmds.size() > 4) std::printf("        ...\n");
     printGpuTimes(stdout, f, false);
+    if (!args.stats.empty())
+      io::writeAtomically(args.stats, [&](std::FILE* file) {
+        std::fprintf(file,
+                     "{\"backend\": \"gpu\", \"stats\": %s, \"segments\": %u, \"dispatches\": %u, "
+                     "\"compute_invocations\": %" PRIu64
+                     ", \"gpu_ms\": {\"cull\": %.4f, "
+                     "\"copy\": %.4f}}\n",
+                     cullStatsJson(stats).c_str(), f.segments, f.chunks, f.computeInvocations,
+                     f.gpu.cullMs, f.gpu.copyMs);
+      });
     code = validationExitCode(ctx, 0);
   }
   const double cullMs = msSince(t);
@@ -182,6 +198,9 @@ void addCullCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--points", args.points, "Point file to cull")->required();
   cmd->add_option("--backend", args.backend, "gpu or cpu")->capture_default_str();
   cmd->add_option("--out", args.out, "Write the survivors as CSV (atomically)");
+  cmd->add_option("--stats", args.stats,
+                  "Write the counts (and, on the GPU, compute invocations and dispatch time) as "
+                  "JSON");
   cmd->add_flag("--objects", args.objects,
                 "Rows are bounding spheres 'x y z r' or 'x,y,z,r': keep an object unless its "
                 "centre is more than r behind the plane, (c - eye).Out > t - r");

@@ -2,6 +2,7 @@
 // and drawn on the GPU, written as a PNG.
 #include "app/camera_options.h"
 #include "app/commands.h"
+#include "app/gpu_session.h"
 #include "app/report.h"
 #include "gpu/context.h"
 #include "gpu/point_renderer.h"
@@ -28,8 +29,7 @@ struct RenderArgs {
   float pointSize = 2.0f;
   std::string out = "lookout.png";
   std::string stats;
-  std::string device;
-  bool validate = false;
+  DeviceArgs device;
   CameraArgs camera;
 };
 
@@ -106,10 +106,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
                                               glm::abs(scene.boundsMax - eye)));
 
   t = Clock::now();
-  gpu::ContextOptions options = gpu::contextOptionsFromEnvironment();
-  if (!args.device.empty()) options.device = args.device;
-  options.validation = options.validation || args.validate;
-  gpu::Context ctx(options);
+  gpu::Context ctx(contextOptions(args.device));
   gpu::PointRenderer renderer(ctx);
   stages.emplace_back("vulkan_init", msSince(t));
 
@@ -153,12 +150,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   std::printf("wrote   %s (%ux%u) in %.0f ms\n", args.out.c_str(), view.width, view.height,
               msSince(start));
 
-  if (ctx.validationEnabled() && ctx.validationMessages() > 0) {
-    std::fprintf(stderr, "lookout: %u Vulkan validation messages (see above)\n",
-                 ctx.validationMessages());
-    return 3;
-  }
-  return 0;
+  return validationExitCode(ctx, 0);
 }
 
 void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
@@ -177,15 +169,11 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
                   "four sides of the view; t is at least --near)")
       ->capture_default_str();
   cmd->add_option("--point-size", a.pointSize,
-                  "Point size in pixels (clamped to the device's "
-                  "range)")
+                  "Point size in pixels (clamped to the device's range)")
       ->capture_default_str();
   cmd->add_option("--out", a.out, "Output PNG (written atomically)")->capture_default_str();
   cmd->add_option("--stats", a.stats, "Also write counts and per-stage times as JSON");
-  cmd->add_option("--device", a.device, "Part of the Vulkan device name (or LOOKOUT_DEVICE)");
-  cmd->add_flag("--validate", a.validate,
-                "Run with the Khronos validation layer (core + synchronization); exit 3 on any "
-                "message. Also LOOKOUT_VALIDATION=1");
+  addDeviceOptions(*cmd, a.device);
   addCameraOptions(*cmd, a.camera);
 }
 
