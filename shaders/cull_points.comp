@@ -21,12 +21,18 @@
 layout(local_size_x = kCullWorkgroupSize) in;
 
 void main() {
-  const uint segments = (chunk.count + kPointsPerSegment - 1u) / kPointsPerSegment;
+  const View v = loadView();
+  // Push constants too are read once (see loadView).
+  const uint count = chunk.count;
+  const uint firstPoint = chunk.firstPoint;
+  const uint firstSegment = chunk.firstSegment;
+  const bool writeIndex = (chunk.flags & kChunkWriteIndex) != 0u;
+  const uint segments = (count + kPointsPerSegment - 1u) / kPointsPerSegment;
   const uint stride = gl_NumWorkGroups.x * gl_NumSubgroups;
   for (uint segment = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID; segment < segments;
        segment += stride) {
     const uint start = segment * kPointsPerSegment;
-    const uint valid = min(kPointsPerSegment, chunk.count - start);
+    const uint valid = min(kPointsPerSegment, count - start);
     uint slot = start;               // next survivor, from the front
     uint junk = start + valid - 1u;  // next culled point's value, from the back; never read
     uvec4 removed = uvec4(0u);  // this lane's: nonFinite, behind, beyondFar, outsideSides
@@ -34,21 +40,21 @@ void main() {
       const uint i = start + step + gl_SubgroupInvocationID;
       bool kept = false;
       vec4 view = vec4(0.0);
-      if (i < chunk.count) {
+      if (i < count) {
         const vec4 p = pointsIn[i];
-        const uint r = classify(p);
+        const uint r = classify(p, v);
         kept = r == kKept;
-        view = params.Tr * vec4(p.xyz, 1.0);
+        view = v.Tr * vec4(p.xyz, 1.0);
         if (!kept) removed[r - 1u] += 1u;
       }
       const uvec4 ballot = subgroupBallot(kept);
       const uint keptBefore = subgroupBallotExclusiveBitCount(ballot);
       // Every point is stored, kept or not: lavapipe pays far more for a store under divergent
       // control flow than for one more store (lookout bench).
-      if (i < chunk.count) {
+      if (i < count) {
         const uint at = kept ? slot + keptBefore : junk - (gl_SubgroupInvocationID - keptBefore);
         survivors[at] = view;
-        if ((chunk.flags & kChunkWriteIndex) != 0u) survivorIndex[at] = chunk.firstPoint + i;
+        if (writeIndex) survivorIndex[at] = firstPoint + i;
       }
       const uint keptHere = subgroupBallotBitCount(ballot);
       slot += keptHere;
@@ -56,7 +62,7 @@ void main() {
     }
     const uvec4 why = subgroupAdd(removed);
     if (subgroupElect()) {
-      drawCmds[segment] = DrawCmd(slot - start, 1u, chunk.firstSegment * kPointsPerSegment + start, 0u);
+      drawCmds[segment] = DrawCmd(slot - start, 1u, firstSegment * kPointsPerSegment + start, 0u);
       segmentStats[segment] = SegmentStats(why.x, why.y, why.z, why.w);
     }
   }

@@ -7,12 +7,13 @@
 layout(local_size_x = kCullWorkgroupSize) in;
 
 void main() {
+  const View v = loadView();
   const uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
   for (uint i = gl_GlobalInvocationID.x; i < chunk.count; i += stride) {
     const vec4 p = pointsIn[i];
-    if (classify(p) == kKept) {
+    if (classify(p, v) == kKept) {
       const uint slot = atomicAdd(drawCmds[0].vertexCount, 1u);
-      survivors[slot] = params.Tr * vec4(p.xyz, 1.0);
+      survivors[slot] = v.Tr * vec4(p.xyz, 1.0);
     }
   }
 }
