@@ -8,9 +8,12 @@
 // input order, from the segment's start, and the segment's DrawCmd and SegmentStats are written
 // by one lane at the end. Same input, same bytes, on every run and device.
 //
-// Measured on lavapipe (lookout bench): one point per lane per step, in a loop that is not
-// unrolled, ran 2.7x faster than 16 points per invocation unrolled into registers, and needing
-// no barrier (no cross-subgroup prefix) saves the rest.
+// Measured on lavapipe with `lookout bench` (2 cores, 16M points, half culled), each choice
+// against the one before it: one point per lane per step in a loop that is not unrolled, 2.7x
+// faster than 16 points per invocation unrolled into registers; a subgroup per segment, so no
+// barrier and no shared memory; the camera uniform and push constants read once before the loop
+// (else they are reloaded after every storage write), 1.45x; every point stored, culled ones at
+// the back of the segment, rather than a store under divergent control flow, 1.1x.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
