@@ -59,6 +59,7 @@ add_library(lookout_core STATIC
   host/gpu/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp
   host/gpu/chunks.cpp
+  host/gpu/pipeline_cache.cpp
   host/gpu/cull_pass.cpp
   host/gpu/draw_pass.cpp
   host/gpu/point_renderer.cpp
@@ -69,6 +70,8 @@ add_library(lookout_core STATIC
   host/gpu/object_renderer.cpp
   host/io/png_write.cpp
   host/io/atomic_file.cpp
+  host/io/png_queue.cpp
+  host/scene/camera_path.cpp
 )
 target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
                            PRIVATE ${LOOKOUT_SPV_DIR})
@@ -92,6 +95,7 @@ add_executable(lookout
   host/app/cull_options.cpp
   host/app/gpu_session.cpp
   host/app/cmd_bench.cpp
+  host/app/bench_render.cpp
   host/app/cmd_cull.cpp
   host/app/cmd_verify.cpp
 )

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace lookout::test {
 namespace {
@@ -158,6 +160,114 @@ TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
         "\"stable_over_nocompact\"", "\"stable_over_atomic\"", "\"name\": \"stable\"",
         "\"name\": \"atomic\"", "\"name\": \"nocompact\""})
     EXPECT_NE(json.find(key), std::string::npos) << key << " missing in " << json;
+}
+
+// --- render --path, --scene FILE, --background ----------------------------------------------
+
+// Five points around the origin, seen from (0, 0, -5): all in front of the camera.
+const char* const kFivePoints = "0 0 0\n0.5 0 0\n0 0.5 0\n-0.5 0 0\n0 -0.5 0\n";
+const char* const kLookAtOrigin = " --eye 0,0,-5 --target 0,0,0";
+
+size_t countOf(const std::string& text, const std::string& word) {
+  size_t n = 0;
+  for (size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
+  return n;
+}
+
+TEST(Cli, RenderPathWritesExactlyTheNumberedFrames) {
+  const fs::path dir = scratchDir("path");
+  std::ofstream(dir / "walk.path") << "# three frames\nlookat 0,0,-5 0,0,0\nyaw 2\nframes 1\n";
+  std::ofstream(dir / "p.xyz") << kFivePoints;
+  const CommandResult r = runCommand(
+      "render --scene p.xyz --size 64x48 --path walk.path --out walk.png", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::set<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir)) files.insert(entry.path().filename());
+  const std::set<std::string> expected = {"walk.path", "p.xyz", "walk_0001.png", "walk_0002.png",
+                                          "walk_0003.png"};
+  EXPECT_EQ(files, expected) << "missing frames or stray (temporary) files";
+  const io::PngImage png = io::readPng((dir / "walk_0003.png").string());
+  EXPECT_EQ(png.width, 64u);
+  EXPECT_EQ(png.height, 48u);
+  // Not a terminal: one plain line per frame.
+  EXPECT_NE(r.out.find("frame   3/3  walk_0003.png  5 kept"), std::string::npos) << r.out;
+}
+
+TEST(Cli, RenderPathParseErrorNamesFileAndLine) {
+  const fs::path dir = scratchDir("pathbad");
+  std::ofstream(dir / "bad.path") << "yaw 1\n\nfly 2\n";
+  const CommandResult r = runCommand("render --size 64x48 --path bad.path", dir.string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("bad.path:3: unknown command 'fly'"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line: " << r.err;
+  EXPECT_EQ(r.out.find("kept"), std::string::npos) << "rendered before parsing the path";
+}
+
+TEST(Cli, RenderSceneFileDrawsAndCountsItsPoints) {
+  const fs::path dir = scratchDir("scenefile");
+  std::ofstream(dir / "p.xyz") << kFivePoints;
+  const CommandResult r = runCommand(
+      std::string("render --scene p.xyz --size 64x48 --out p.png") + kLookAtOrigin, dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("points  5 in, 5 kept, 0 culled"), std::string::npos) << r.out;
+  // The centre point lands on the image centre and is drawn (brighter than the background).
+  const io::PngImage png = io::readPng((dir / "p.png").string());
+  const size_t centre = (size_t(24) * 64 + 32) * 4, corner = 0;
+  EXPECT_GT(png.rgba[centre] + png.rgba[centre + 1] + png.rgba[centre + 2],
+            png.rgba[corner] + png.rgba[corner + 1] + png.rgba[corner + 2]);
+}
+
+TEST(Cli, RenderUnknownSceneNamesTheOptionAndTheValue) {
+  const CommandResult r = runCommand("render --scene nowhere.ply", scratchDir("noscene").string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--scene"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nowhere.ply"), std::string::npos) << r.err;
+}
+
+TEST(Cli, RenderBackgroundSetsTheCornerPixel) {
+  const fs::path dir = scratchDir("background");
+  std::ofstream(dir / "p.xyz") << kFivePoints;
+  const std::string base = std::string("render --scene p.xyz --size 64x48") + kLookAtOrigin;
+  ASSERT_EQ(runCommand(base + " --out d.png", dir.string()).exitCode, 0);
+  const CommandResult r = runCommand(base + " --background 1,0.5,0 --out b.png", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const io::PngImage d = io::readPng((dir / "d.png").string());
+  const io::PngImage b = io::readPng((dir / "b.png").string());
+  // The value is the colour as it appears in the PNG (sRGB): 0.5 -> 128 give or take one.
+  EXPECT_EQ(b.rgba[0], 255);
+  EXPECT_NEAR(b.rgba[1], 128, 1);
+  EXPECT_EQ(b.rgba[2], 0);
+  EXPECT_NE(d.rgba[0], b.rgba[0]);
+  const CommandResult bad = runCommand(base + " --background 2,0,0", dir.string());
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.err.find("--background"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, RenderStatsWithPathHasOneEntryPerFrame) {
+  const fs::path dir = scratchDir("pathstats");
+  std::ofstream(dir / "p.path") << "forward 0\nforward 0.5\nframes 2\n";
+  std::ofstream(dir / "p.xyz") << kFivePoints;
+  const CommandResult r = runCommand(std::string("render --scene p.xyz --size 64x48 --path p.path "
+                                                 "--out f.png --stats s.json") +
+                                         kLookAtOrigin,
+                                     dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string json = readFile(dir / "s.json");
+  EXPECT_NE(json.find("\"frames\": ["), std::string::npos) << json;
+  EXPECT_EQ(countOf(json, "\"frame\": "), 4u) << json;
+  EXPECT_EQ(countOf(json, "\"points_in\": 5"), 4u) << json;
+  EXPECT_NE(json.find("\"file\": \"f_0004.png\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"stages_ms\""), std::string::npos) << json;
+}
+
+TEST(Cli, RenderPathToUnwritableDirectoryFailsBeforeAnyWork) {
+  const fs::path dir = scratchDir("pathunwritable");
+  std::ofstream(dir / "p.path") << "yaw 1\n";
+  const CommandResult r =
+      runCommand("render --path p.path --out /nonexistent-dir/w.png", dir.string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("/nonexistent-dir"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("kept"), std::string::npos) << "rendered before checking the path";
 }
 
 }  // namespace

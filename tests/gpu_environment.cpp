@@ -11,6 +11,8 @@ struct GpuTestEnvironment {
     setenv("VK_ICD_FILENAMES", LOOKOUT_TEST_ICD, 1);  // loaders before 1.3.234
     setenv("LOOKOUT_DEVICE", LOOKOUT_TEST_DEVICE, 1);
     setenv("LOOKOUT_VALIDATION", "1", 1);
+    // Tests keep their pipeline cache in the build tree, not in the user's home.
+    setenv("XDG_CACHE_HOME", LOOKOUT_TEST_OUT "/cache", 1);
   }
 };
 

@@ -1,6 +1,7 @@
 // The GPU cull (cull_points.comp) against the CPU reference (host/cpu), under validation.
 #include "cpu/cull.h"
 #include "gpu/check.h"
+#include "gpu/pipeline_cache.h"
 #include "gpu/point_renderer.h"
 #include "gpu_fixture.h"
 #include "test_data.h"
@@ -9,6 +10,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <numeric>
 
@@ -271,6 +274,66 @@ TEST_F(GpuCull, FrustumPlanesPassThroughTheImageEdges) {
                                    {0, -out, z, 1}, {0, 0, 100, 1}, {0, 0, 99, 1}};
   const gpu::CullOutput o = expectGpuMatchesCpu(ctx(), points, params);
   EXPECT_EQ(o.indices, std::vector<uint32_t>({0, 1, 3, 6}));
+}
+
+}  // namespace
+}  // namespace lookout::test
+
+namespace lookout::test {
+namespace {
+
+// A cache directory of the test's own: tests run in parallel, and one of them writes junk.
+std::string privateCachePath(const std::string& name, const VkPhysicalDeviceProperties& device) {
+  const std::string dir = std::string(LOOKOUT_TEST_OUT) + "/cache-" + name;
+  std::filesystem::remove_all(dir);
+  setenv("XDG_CACHE_HOME", dir.c_str(), 1);
+  return gpu::pipelineCachePath(device);
+}
+
+gpu::ContextOptions validatedOptions() {
+  gpu::ContextOptions o = gpu::contextOptionsFromEnvironment();
+  o.validation = true;
+  return o;
+}
+
+TEST_F(GpuCull, PipelineCacheIsSavedAndTrustedOnlyForThisDevice) {
+  const std::string path = privateCachePath("saved", ctx().properties);
+  ASSERT_FALSE(path.empty()) << "no cache path (XDG_CACHE_HOME is set by the test environment)";
+  {
+    gpu::Context first(validatedOptions());
+    gpu::PointRenderer renderer(first);
+    renderer.cull(gpu::makeCullParams(randomCamera(1), 0.0f));
+    EXPECT_EQ(first.validationMessages(), 0u);
+  }  // saved here
+  std::vector<std::byte> data;
+  {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (char c : bytes) data.push_back(std::byte(c));
+  }
+  ASSERT_TRUE(gpu::pipelineCacheMatches(data, ctx().properties));
+  {
+    gpu::Context second(validatedOptions());
+    EXPECT_EQ(second.pipelineCacheBytesLoaded, data.size());
+  }
+  // Another device's header (one byte of the UUID changed) is not trusted.
+  VkPhysicalDeviceProperties other = ctx().properties;
+  other.pipelineCacheUUID[0] ^= 1;
+  EXPECT_FALSE(gpu::pipelineCacheMatches(data, other));
+}
+
+TEST_F(GpuCull, CorruptPipelineCacheIsIgnored) {
+  const std::string path = privateCachePath("corrupt", ctx().properties);
+  ASSERT_FALSE(path.empty());
+  for (const std::string& junk :
+       {std::string("not a cache"), std::string(64, '\xff'), std::string()}) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << junk;
+    gpu::Context fresh(validatedOptions());
+    EXPECT_EQ(fresh.pipelineCacheBytesLoaded, 0u);
+    gpu::PointRenderer renderer(fresh);  // pipelines still build
+    EXPECT_EQ(renderer.cull(gpu::makeCullParams(randomCamera(2), 0.0f)).stats.pointsIn, 0u);
+    EXPECT_EQ(fresh.validationMessages(), 0u);
+  }
 }
 
 }  // namespace

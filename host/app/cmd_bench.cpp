@@ -1,6 +1,7 @@
 // `lookout bench`: throughput of the point cull, the stable kernel against its two baselines
 // measured in the same run on the same data (the transform-only ceiling and the peers'
 // atomic-append cull), printed as a table and ratios, optionally as JSON.
+#include "app/bench_render.h"
 #include "app/commands.h"
 #include "app/gpu_session.h"
 #include "app/report.h"
@@ -24,6 +25,8 @@ struct BenchArgs {
   int repeat = 7;
   std::string json;
   DeviceArgs device;
+  RenderBenchArgs render;
+  bool skipRender = false;
 };
 
 struct Row {
@@ -56,7 +59,8 @@ Row measure(gpu::PointRenderer& renderer, const gpu::CullParams& params, gpu::Cu
 }
 
 void writeJson(const std::string& path, const std::vector<Row>& rows, double overNocompact,
-               double overAtomic, double frustumOverBehind, const std::string& device) {
+               double overAtomic, double frustumOverBehind, const std::string& device,
+               const std::string& render) {
   io::writeAtomically(path, [&](std::FILE* f) {
     std::fprintf(f, "{\n  \"device\": \"%s\",\n  \"results\": [\n", device.c_str());
     for (size_t i = 0; i < rows.size(); ++i) {
@@ -70,8 +74,9 @@ void writeJson(const std::string& path, const std::vector<Row>& rows, double ove
     }
     std::fprintf(f,
                  "  ],\n  \"ratios\": {\"stable_over_nocompact\": %.4f, \"stable_over_atomic\": "
-                 "%.4f, \"frustum_over_behind\": %.4f}\n}\n",
-                 overNocompact, overAtomic, frustumOverBehind);
+                 "%.4f, \"frustum_over_behind\": %.4f},\n  \"render\": %s\n}\n",
+                 overNocompact, overAtomic, frustumOverBehind,
+                 render.empty() ? "null" : render.c_str());
   });
 }
 
@@ -82,6 +87,12 @@ int bench(const BenchArgs& args) {
   if (args.repeat < 1 || args.repeat > 1000)
     throw std::invalid_argument("--repeat: expected 1..1000, got " + std::to_string(args.repeat));
   if (!args.json.empty()) io::checkWritable(args.json);
+  if (args.render.frames < 1 || args.render.frames > 1000)
+    throw std::invalid_argument("--render-frames: expected 1..1000, got " +
+                                std::to_string(args.render.frames));
+  if (args.render.points == 0 || args.render.points > UINT32_MAX)
+    throw std::invalid_argument("--render-points: expected 1..4294967295, got " +
+                                std::to_string(args.render.points));
 
   gpu::Context ctx(contextOptions(args.device));
   std::printf("device  %s\n", ctx.info().name.c_str());
@@ -140,8 +151,16 @@ int bench(const BenchArgs& args) {
       "dispatch%s of %u segments)\n",
       args.repeat, uint32_t(renderer.chunks().size()), renderer.chunks().size() == 1 ? "" : "es",
       uint32_t((args.count + gpu::kPointsPerSegment - 1) / gpu::kPointsPerSegment));
+  std::string renderJson;
+  if (!args.skipRender) {
+    std::fprintf(stderr, "bench: render...\n");
+    const RenderBench r = benchRender(args.render, args.device);
+    printRenderBench(r);
+    renderJson = renderBenchJson(r);
+  }
   if (!args.json.empty()) {
-    writeJson(args.json, rows, overNocompact, overAtomic, frustumOverBehind, ctx.info().name);
+    writeJson(args.json, rows, overNocompact, overAtomic, frustumOverBehind, ctx.info().name,
+              renderJson);
     std::printf("wrote   %s\n", args.json.c_str());
   }
   return validationExitCode(ctx, 0);
@@ -161,6 +180,11 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--repeat", args.repeat, "Timed runs per kernel (the median is reported)")
       ->capture_default_str();
   cmd->add_option("--json", args.json, "Also write the results and ratios as JSON");
+  cmd->add_option("--render-points", args.render.points, "Points in the render rows")
+      ->capture_default_str();
+  cmd->add_option("--render-frames", args.render.frames, "Timed frames in the render rows")
+      ->capture_default_str();
+  cmd->add_flag("--no-render", args.skipRender, "Skip the render rows");
   addDeviceOptions(*cmd, args.device);
   cmd->callback([&exitCode] { exitCode = bench(args); });
 }

@@ -1,5 +1,11 @@
-// `lookout render` (and `lookout` with no arguments): the default scene from the camera, culled
-// and drawn on the GPU, written as a PNG.
+// `lookout render` (and `lookout` with no arguments): a scene (the embedded default or a point
+// file) culled and drawn on the GPU from the camera, written as a PNG; with --path, a numbered
+// sequence of PNGs along a camera path (scene/camera_path.h).
+//
+// A sequence reuses one Context and one PointRenderer: the device, pipelines, buffers and
+// command buffers are made once and the points uploaded once; each frame only rewrites the
+// camera uniform and re-records the commands. PNG encoding runs on a writer thread
+// (io/png_queue.h), so encoding frame k overlaps culling and drawing frame k+1.
 #include "app/camera_options.h"
 #include "app/commands.h"
 #include "app/gpu_session.h"
@@ -7,12 +13,20 @@
 #include "gpu/context.h"
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
+#include "io/png_queue.h"
 #include "io/png_write.h"
+#include "scene/camera_path.h"
 #include "scene/default_scene.h"
+#include "scene/point_file.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 namespace lookout::app {
@@ -27,7 +41,9 @@ struct RenderArgs {
   double tolerance = 0.0;
   std::string mode = "behind";
   float pointSize = 2.0f;
+  std::string background;  // "" = ViewSettings' default
   std::string out = "lookout.png";
+  std::string path;
   std::string stats;
   DeviceArgs device;
   CameraArgs camera;
@@ -37,6 +53,7 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
+using Stages = std::vector<std::pair<const char*, double>>;
 
 void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
   unsigned long pw = 0, ph = 0;
@@ -49,27 +66,30 @@ void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
   h = uint32_t(ph);
 }
 
-void writeStatsJson(const std::string& path, const CameraSetup& cam, const gpu::FrameResult& f,
-                    const std::vector<std::pair<const char*, double>>& stages) {
-  io::writeAtomically(path, [&](std::FILE* out) {
-    const glm::dvec3 o = lookout::out(cam.final.R);
-    std::fprintf(out, "{\n  \"eye\": [%.17g, %.17g, %.17g],\n", cam.final.eye.x, cam.final.eye.y,
-                 cam.final.eye.z);
-    std::fprintf(out, "  \"out\": [%.17g, %.17g, %.17g],\n", o.x, o.y, o.z);
-    std::fprintf(out, "  \"stats\": %s,\n", cullStatsJson(f.stats).c_str());
-    if (f.gpu.valid)
-      std::fprintf(out, "  \"gpu_ms\": {\"cull\": %.3f, \"draw\": %.3f, \"copy\": %.3f},\n",
-                   f.gpu.cullMs, f.gpu.drawMs, f.gpu.copyMs);
-    std::fprintf(out, "  \"compute_invocations\": %llu,\n  \"stages_ms\": {",
-                 (unsigned long long)f.computeInvocations);
-    for (size_t i = 0; i < stages.size(); ++i)
-      std::fprintf(out, "%s\"%s\": %.3f", i ? ", " : "", stages[i].first, stages[i].second);
-    std::fprintf(out, "}\n}\n");
-  });
+// --background takes the colour as it appears in the PNG (sRGB-encoded, 0..1, like a colour
+// picker's value / 255); the clear colour of the sRGB attachment is linear, so decode it here.
+const char* const kBackgroundProblem = "expected r,g,b, each 0..1 as it appears in the PNG";
+
+CLI::Validator backgroundCheck() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          const glm::dvec3 c = parseVec3("--background", text);
+          for (int i = 0; i < 3; ++i)
+            if (!(c[i] >= 0.0 && c[i] <= 1.0)) throw CLI::ValidationError("range");
+        } catch (const CLI::ValidationError&) {
+          return std::string(kBackgroundProblem) + ", got '" + text + "'";
+        }
+        return "";
+      },
+      "", "R,G,B");
 }
 
-int render(const RenderArgs& args, const CameraSetup& cam) {
-  const auto start = Clock::now();
+float srgbToLinear(double v) {
+  return float(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+}
+
+gpu::ViewSettings viewSettings(const RenderArgs& args) {
   gpu::ViewSettings view;
   parseSize(args.size, view.width, view.height);
   if (!(args.fovDegrees > 0.0 && args.fovDegrees < 180.0))
@@ -83,27 +103,370 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
     throw std::invalid_argument("--point-size: expected 1..64 pixels, got " +
                                 std::to_string(args.pointSize));
   parseCullMode(args.mode);  // a bad --mode fails before any work
-  if (args.scene != "default")
-    throw std::invalid_argument("--scene: unknown scene '" + args.scene +
-                                "' (this version has: default)");
   view.fovYRadians = args.fovDegrees * 3.14159265358979323846 / 180.0;
   view.nearPlane = float(args.nearPlane);
   view.farPlane = float(args.farPlane);
   view.pointSize = args.pointSize;
-  // Fail on an unwritable output before any GPU work.
-  io::checkWritable(args.out);
+  if (!args.background.empty()) {
+    const glm::dvec3 c = parseVec3("--background", args.background);
+    view.background = glm::vec4(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), 1.0f);
+  }
+  return view;
+}
+
+gpu::CullParams cullParams(const RenderArgs& args, const Camera& camera,
+                           const gpu::ViewSettings& view) {
+  return parseCullMode(args.mode) == gpu::kModeFrustum
+             ? gpu::makeFrustumParams(camera, float(std::max(args.tolerance, args.nearPlane)),
+                                      float(args.farPlane), view.fovYRadians,
+                                      double(view.width) / view.height)
+             : gpu::makeCullParams(camera, float(args.tolerance));
+}
+
+// --- the scene -------------------------------------------------------------------------------
+
+struct SceneSource {
+  scene::PointScene scene;
+  bool fromFile = false;
+};
+
+// "default", else a point file (the loaders `lookout cull` uses). The name wins over a file
+// called "default".
+SceneSource loadScene(const std::string& name) {
+  SceneSource s;
+  if (name == "default") {
+    s.scene = scene::makeDefaultScene();
+    return s;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(name, ec))
+    throw std::invalid_argument("--scene: '" + name +
+                                "' is neither a scene name (this version has: default) nor a "
+                                "point file (.ply .xyz .csv .txt .f32)");
+  s.fromFile = true;
+  s.scene.name = name;
+  s.scene.points = scene::loadPoints(name);
+  // Bounds of the finite points: a NaN or Inf point is culled, and must not stretch the ramp.
+  bool any = false;
+  for (const glm::vec4& p : s.scene.points) {
+    const glm::vec3 v(p);
+    if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) continue;
+    s.scene.boundsMin = any ? glm::min(s.scene.boundsMin, v) : v;
+    s.scene.boundsMax = any ? glm::max(s.scene.boundsMax, v) : v;
+    any = true;
+  }
+  return s;
+}
+
+// The depth colour ramp spans the scene as seen from the eye. The default scene surrounds the
+// camera and most of what is visible lies well inside the farthest corner of its bounds; a
+// file is usually an object seen from outside, so its ramp runs from the nearest to the
+// farthest corner of its bounds along Out.
+void setDepthRamp(gpu::ViewSettings& view, const SceneSource& s, const Camera& camera) {
+  const glm::vec3 eye(camera.eye), lo = s.scene.boundsMin, hi = s.scene.boundsMax;
+  if (!s.fromFile) {
+    view.depthNear = 0.0f;
+    view.depthFar = 0.6f * glm::length(glm::max(glm::abs(lo - eye), glm::abs(hi - eye)));
+    return;
+  }
+  const glm::vec3 o(out(camera.R));
+  float zMin = INFINITY, zMax = -INFINITY;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+    const float z = glm::dot(corner - eye, o);
+    zMin = std::min(zMin, z);
+    zMax = std::max(zMax, z);
+  }
+  view.depthNear = std::max(zMin, 0.0f);
+  view.depthFar = std::max(zMax, view.depthNear + 1e-3f);  // never a zero-width ramp
+}
+
+// --- output ----------------------------------------------------------------------------------
+
+void printCamera(const char* label, const Camera& c) {
+  const glm::dvec3 o = lookout::out(c.R), u = lookout::up(c.R), r = lookout::right(c.R);
+  std::printf(
+      "%s  eye (%.4g, %.4g, %.4g)  Out (%.4f, %.4f, %.4f)  Up (%.4f, %.4f, %.4f)  "
+      "Right (%.4f, %.4f, %.4f)\n",
+      label, c.eye.x, c.eye.y, c.eye.z, o.x, o.y, o.z, u.x, u.y, u.z, r.x, r.y, r.z);
+  if (c.fallbackAxis)
+    std::printf("note    World Up was parallel to Out; used (%g, %g, %g) instead\n",
+                c.fallbackAxis->x, c.fallbackAxis->y, c.fallbackAxis->z);
+}
+
+std::string jsonString(const std::string& s) {
+  std::string q = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      q += '\\';
+      q += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      q += buf;
+    } else {
+      q += c;
+    }
+  }
+  return q + "\"";
+}
+
+void printStagesJson(std::FILE* out, const Stages& stages) {
+  std::fprintf(out, "{");
+  for (size_t i = 0; i < stages.size(); ++i)
+    std::fprintf(out, "%s\"%s\": %.3f", i ? ", " : "", stages[i].first, stages[i].second);
+  std::fprintf(out, "}");
+}
+
+// The keys one frame shares between the single-frame file and each entry of a sequence's
+// "frames" array: eye, out, stats, gpu_ms, compute_invocations.
+void printFrameJson(std::FILE* out, const char* indent, const Camera& camera,
+                    const gpu::FrameResult& f) {
+  const glm::dvec3 o = lookout::out(camera.R);
+  std::fprintf(out, "%s\"eye\": [%.17g, %.17g, %.17g],\n", indent, camera.eye.x, camera.eye.y,
+               camera.eye.z);
+  std::fprintf(out, "%s\"out\": [%.17g, %.17g, %.17g],\n", indent, o.x, o.y, o.z);
+  std::fprintf(out, "%s\"stats\": %s,\n", indent, cullStatsJson(f.stats).c_str());
+  if (f.gpu.valid)
+    std::fprintf(out, "%s\"gpu_ms\": {\"cull\": %.3f, \"draw\": %.3f, \"copy\": %.3f},\n", indent,
+                 f.gpu.cullMs, f.gpu.drawMs, f.gpu.copyMs);
+  std::fprintf(out, "%s\"compute_invocations\": %llu,\n", indent,
+               (unsigned long long)f.computeInvocations);
+}
+
+void writeStatsJson(const std::string& path, const Camera& camera, const gpu::FrameResult& f,
+                    const Stages& stages) {
+  io::writeAtomically(path, [&](std::FILE* out) {
+    std::fprintf(out, "{\n");
+    printFrameJson(out, "  ", camera, f);
+    std::fprintf(out, "  \"stages_ms\": ");
+    printStagesJson(out, stages);
+    std::fprintf(out, "\n}\n");
+  });
+}
+
+// --- one frame -------------------------------------------------------------------------------
+
+struct Gpu {
+  gpu::Context& ctx;
+  gpu::PointRenderer& renderer;
+};
+
+int renderOne(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSettings view,
+              const SceneSource& source, Gpu g, Stages& stages, Clock::time_point start) {
+  setDepthRamp(view, source, cam.final);
+  auto t = Clock::now();
+  const gpu::FrameResult frame = g.renderer.render(cullParams(args, cam.final, view), view);
+  stages.emplace_back("gpu_frame", msSince(t));
+
+  t = Clock::now();
+  io::writePng(args.out, g.renderer.pixels(), view.width, view.height);
+  stages.emplace_back("png", msSince(t));
+
+  printCamera("camera", cam.final);
+  std::printf("device  %s%s\n", g.ctx.info().name.c_str(),
+              g.ctx.validationEnabled() ? " (validation: core + synchronization)" : "");
+  printCullStats(stdout, frame.stats);
+  std::printf("time    ");
+  for (const auto& [name, ms] : stages) std::printf("%s %.1f ms  ", name, ms);
+  std::printf("\n");
+  printGpuTimes(stdout, frame, true);
+  stages.emplace_back("total", msSince(start));
+  if (!args.stats.empty()) writeStatsJson(args.stats, cam.final, frame, stages);
+  std::printf("wrote   %s (%ux%u) in %.0f ms\n", args.out.c_str(), view.width, view.height,
+              msSince(start));
+  return validationExitCode(g.ctx, 0);
+}
+
+// --- a sequence along a path -----------------------------------------------------------------
+
+// "walk.png" -> "walk_0001.png": the number has at least 4 digits, more when the sequence needs
+// them, so the names sort in frame order.
+std::string frameName(const std::string& out, uint64_t number, int digits) {
+  std::string stem = out;
+  if (stem.size() >= 4) {
+    std::string ext = stem.substr(stem.size() - 4);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](char c) { return char(std::tolower(c)); });
+    if (ext == ".png") stem.resize(stem.size() - 4);
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "_%0*llu.png", digits, (unsigned long long)number);
+  return stem + buf;
+}
+
+int digitsFor(uint64_t frames) {
+  int d = 1;
+  for (uint64_t n = frames; n >= 10; n /= 10) ++d;
+  return std::max(d, 4);
+}
+
+// Walks the whole path on the CPU before any GPU work, so a camera the math refuses (a lookat
+// with no line of sight, a move that overflows the eye, Tr overflowing) fails at once, naming
+// the line, instead of after some frames were written.
+void checkPath(const std::string& file, const std::vector<scene::PathStep>& steps, Camera c) {
+  for (const scene::PathStep& step : steps) {
+    for (uint32_t i = 0; i < step.frames; ++i) {
+      try {
+        scene::applyStep(c, step);
+      } catch (const MathError& e) {
+        throw scene::CameraPathError(file + ":" + std::to_string(step.line) + ": " + e.what());
+      }
+      const glm::dvec4 t = transformOf(c) * glm::dvec4(0, 0, 0, 1);
+      if (!(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z)))
+        throw scene::CameraPathError(file + ":" + std::to_string(step.line) +
+                                     ": the eye goes too far out: Tr overflows");
+    }
+  }
+}
+
+struct FrameRecord {
+  std::string file;
+  size_t line = 0;
+  Camera camera;
+  gpu::FrameResult result;
+  double renderMs = 0;   // host wall time of PointRenderer::render (cull, draw, readback)
+  double pngWaitMs = 0;  // blocked on the writer queue (the writer was behind)
+};
+
+// A progress bar when stdout is a terminal (redrawn in place), else one plain line per frame
+// (for logs and pipes).
+class Progress {
+ public:
+  explicit Progress(uint64_t total) : total_(total), tty_(::isatty(STDOUT_FILENO) == 1) {}
+  void frame(uint64_t done, const FrameRecord& f, double msPerFrame) {
+    if (!tty_) {
+      std::printf("frame   %llu/%llu  %s  %llu kept  %.1f ms\n", (unsigned long long)done,
+                  (unsigned long long)total_, f.file.c_str(),
+                  (unsigned long long)f.result.stats.kept, f.renderMs + f.pngWaitMs);
+      return;
+    }
+    const int width = 30, filled = int(width * done / std::max<uint64_t>(total_, 1));
+    std::printf("\r[%s%s] %llu/%llu  %.1f ms/frame  ", std::string(filled, '#').c_str(),
+                std::string(width - filled, '.').c_str(), (unsigned long long)done,
+                (unsigned long long)total_, msPerFrame);
+    std::fflush(stdout);
+  }
+  void end() {
+    if (tty_) std::printf("\n");
+  }
+
+ private:
+  uint64_t total_;
+  bool tty_;
+};
+
+void writePathStatsJson(const std::string& path, const std::string& pathFile,
+                        const std::vector<FrameRecord>& frames, const std::vector<double>& pngMs,
+                        const Stages& stages) {
+  io::writeAtomically(path, [&](std::FILE* out) {
+    std::fprintf(out, "{\n  \"path\": %s,\n  \"frame_count\": %zu,\n  \"stages_ms\": ",
+                 jsonString(pathFile).c_str(), frames.size());
+    printStagesJson(out, stages);
+    std::fprintf(out, ",\n  \"frames\": [\n");
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const FrameRecord& f = frames[i];
+      std::fprintf(out, "    {\n      \"frame\": %zu,\n      \"file\": %s,\n      \"line\": %zu,\n",
+                   i + 1, jsonString(f.file).c_str(), f.line);
+      printFrameJson(out, "      ", f.camera, f.result);
+      std::fprintf(out,
+                   "      \"stages_ms\": {\"gpu_frame\": %.3f, \"png_wait\": %.3f, \"png\": %.3f}\n"
+                   "    }%s\n",
+                   f.renderMs, f.pngWaitMs, i < pngMs.size() ? pngMs[i] : 0.0,
+                   i + 1 < frames.size() ? "," : "");
+    }
+    std::fprintf(out, "  ]\n}\n");
+  });
+}
+
+int renderPath(const RenderArgs& args, const CameraSetup& cam,
+               const std::vector<scene::PathStep>& steps, gpu::ViewSettings view,
+               const SceneSource& source, Gpu g, Stages& stages, Clock::time_point start) {
+  const uint64_t total = scene::frameCount(steps);
+  const int digits = digitsFor(total);
+  printCamera("start ", cam.final);
+  std::printf("device  %s%s\n", g.ctx.info().name.c_str(),
+              g.ctx.validationEnabled() ? " (validation: core + synchronization)" : "");
+  std::printf("path    %s: %zu commands, %llu frames -> %s .. %s\n", args.path.c_str(),
+              steps.size(), (unsigned long long)total, frameName(args.out, 1, digits).c_str(),
+              frameName(args.out, total, digits).c_str());
+
+  std::vector<FrameRecord> frames;
+  frames.reserve(size_t(total));
+  io::PngQueue writer(2);  // two frames in flight: one being encoded, one waiting
+  Progress progress(total);
+  Camera camera = cam.final;
+  const auto loopStart = Clock::now();
+  bool writerFailed = false;
+  for (const scene::PathStep& step : steps) {
+    for (uint32_t i = 0; i < step.frames && !writerFailed; ++i) {
+      scene::applyStep(camera, step);  // checked by checkPath: cannot throw here
+      setDepthRamp(view, source, camera);
+      FrameRecord f;
+      f.file = frameName(args.out, frames.size() + 1, digits);
+      f.line = step.line;
+      f.camera = camera;
+      const auto t = Clock::now();
+      f.result = g.renderer.render(cullParams(args, camera, view), view);
+      f.renderMs = msSince(t);
+      // pixels() is overwritten by the next render: the queue takes a copy.
+      writerFailed =
+          !writer.push(f.file, g.renderer.pixels(), view.width, view.height, &f.pngWaitMs);
+      frames.push_back(std::move(f));
+      progress.frame(frames.size(), frames.back(), msSince(loopStart) / double(frames.size()));
+    }
+  }
+  const double loopMs = msSince(loopStart);
+  progress.end();
+  auto t = Clock::now();
+  writer.finish();  // throws the writer's first error: one line, exit 2 (main)
+  const double drainMs = msSince(t);
+  stages.emplace_back("frames", loopMs);
+  stages.emplace_back("png_drain", drainMs);
+  stages.emplace_back("total", msSince(start));
+
+  double renderSum = 0, waitSum = 0, pngSum = 0;
+  const std::vector<double> pngMs = writer.writeMs();
+  for (const FrameRecord& f : frames) {
+    renderSum += f.renderMs;
+    waitSum += f.pngWaitMs;
+  }
+  for (const double ms : pngMs) pngSum += ms;
+  const double n = double(std::max<size_t>(frames.size(), 1));
+  printCamera("end   ", camera);
+  printCullStats(stdout, frames.back().result.stats);  // the last frame
+  std::printf("time    ");
+  for (const auto& [name, ms] : stages) std::printf("%s %.1f ms  ", name, ms);
+  std::printf("\n");
+  std::printf(
+      "frame   %.1f ms each: gpu frame %.1f ms + waiting for the PNG writer %.1f ms; PNG encode "
+      "%.1f ms on the writer thread, overlapped\n",
+      loopMs / n, renderSum / n, waitSum / n, pngSum / n);
+  if (!args.stats.empty()) writePathStatsJson(args.stats, args.path, frames, pngMs, stages);
+  std::printf("wrote   %zu frames %s .. %s (%ux%u) in %.0f ms\n", frames.size(),
+              frames.front().file.c_str(), frames.back().file.c_str(), view.width, view.height,
+              msSince(start));
+  return validationExitCode(g.ctx, 0);
+}
+
+// --- the command -----------------------------------------------------------------------------
+
+int render(const RenderArgs& args, const CameraSetup& cam) {
+  const auto start = Clock::now();
+  const gpu::ViewSettings view = viewSettings(args);
+  std::vector<scene::PathStep> steps;
+  if (!args.path.empty()) {
+    steps = scene::loadCameraPath(args.path);  // a parse error names file:line
+    checkPath(args.path, steps, cam.final);
+  }
+  // Fail on an unwritable output before any GPU work. The frames of a sequence share one
+  // directory: checking the first name checks them all.
+  io::checkWritable(steps.empty() ? args.out : frameName(args.out, 1, 4));
   if (!args.stats.empty()) io::checkWritable(args.stats);
 
-  std::vector<std::pair<const char*, double>> stages;
+  Stages stages;
   auto t = Clock::now();
-  const scene::PointScene scene = scene::makeDefaultScene();
+  const SceneSource source = loadScene(args.scene);
   stages.emplace_back("scene", msSince(t));
-  // The colour ramp spans the scene as seen from the eye; most of what is visible lies well
-  // inside the farthest corner of the bounds.
-  const glm::vec3 eye(cam.final.eye);
-  view.depthNear = 0.0f;
-  view.depthFar = 0.6f * glm::length(glm::max(glm::abs(scene.boundsMin - eye),
-                                              glm::abs(scene.boundsMax - eye)));
 
   t = Clock::now();
   gpu::Context ctx(contextOptions(args.device));
@@ -111,50 +474,31 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   stages.emplace_back("vulkan_init", msSince(t));
 
   t = Clock::now();
-  renderer.setPoints(scene.points);
+  renderer.setPoints(source.scene.points);  // once, also for a sequence: the scene is static
   stages.emplace_back("upload", msSince(t));
 
-  t = Clock::now();
-  const gpu::CullParams params =
-      parseCullMode(args.mode) == gpu::kModeFrustum
-          ? gpu::makeFrustumParams(cam.final, float(std::max(args.tolerance, args.nearPlane)),
-                                   float(args.farPlane), view.fovYRadians,
-                                   double(view.width) / view.height)
-          : gpu::makeCullParams(cam.final, float(args.tolerance));
-  const gpu::FrameResult frame = renderer.render(params, view);
-  stages.emplace_back("gpu_frame", msSince(t));
-
-  t = Clock::now();
-  io::writePng(args.out, renderer.pixels(), view.width, view.height);
-  stages.emplace_back("png", msSince(t));
-
-  const glm::dvec3 o = lookout::out(cam.final.R), u = lookout::up(cam.final.R),
-                   r = lookout::right(cam.final.R);
-  std::printf(
-      "camera  eye (%.4g, %.4g, %.4g)  Out (%.4f, %.4f, %.4f)  Up (%.4f, %.4f, %.4f)  "
-      "Right (%.4f, %.4f, %.4f)\n",
-      cam.final.eye.x, cam.final.eye.y, cam.final.eye.z, o.x, o.y, o.z, u.x, u.y, u.z, r.x, r.y,
-      r.z);
-  if (cam.final.fallbackAxis)
-    std::printf("note    World Up was parallel to Out; used (%g, %g, %g) instead\n",
-                cam.final.fallbackAxis->x, cam.final.fallbackAxis->y, cam.final.fallbackAxis->z);
-  std::printf("device  %s%s\n", ctx.info().name.c_str(),
-              ctx.validationEnabled() ? " (validation: core + synchronization)" : "");
-  printCullStats(stdout, frame.stats);
-  std::printf("time    ");
-  for (const auto& [name, ms] : stages) std::printf("%s %.1f ms  ", name, ms);
-  std::printf("\n");
-  printGpuTimes(stdout, frame, true);
-  stages.emplace_back("total", msSince(start));
-  if (!args.stats.empty()) writeStatsJson(args.stats, cam, frame, stages);
-  std::printf("wrote   %s (%ux%u) in %.0f ms\n", args.out.c_str(), view.width, view.height,
-              msSince(start));
-
-  return validationExitCode(ctx, 0);
+  const Gpu g{ctx, renderer};
+  if (steps.empty()) return renderOne(args, cam, view, source, g, stages, start);
+  return renderPath(args, cam, steps, view, source, g, stages, start);
 }
 
+const char* const kPathFooter =
+    "Path (--path FILE): one command per line, '#' starts a comment:\n"
+    "  lookat ex,ey,ez tx,ty,tz   a new camera at e looking at t (World Up as given)\n"
+    "  yaw D  pitch D  roll D     rotate by D degrees, as --yaw/--pitch/--roll\n"
+    "  forward N  strafe N  rise N   move by N units, as --forward/--strafe/--rise\n"
+    "  frames N                   the previous command N more times (1..100000)\n"
+    "The camera starts as the camera options above make it (with none: the article's\n"
+    "camera, pitched 45). Every command except frames applies once and renders one frame;\n"
+    "frames N renders N more (after a lookat: the same view held). The starting camera\n"
+    "itself is not rendered: begin with 'forward 0' to include it. Frames go to --out with\n"
+    "a number: --out walk.png writes walk_0001.png, walk_0002.png, ... (each atomically;\n"
+    "existing files are replaced). --stats then holds one entry per frame.";
+
 void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
-  cmd->add_option("--scene", a.scene, "Scene to draw (this version: default)")
+  cmd->add_option("--scene", a.scene,
+                  "Scene to draw: default (the embedded lattice), or a point file read as "
+                  "`lookout cull --points` reads it (.ply .xyz .csv .txt .f32)")
       ->capture_default_str();
   cmd->add_option("--size", a.size, "Image size WxH in pixels")->capture_default_str();
   cmd->add_option("--fov", a.fovDegrees, "Vertical field of view, degrees")->capture_default_str();
@@ -171,10 +515,20 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--point-size", a.pointSize,
                   "Point size in pixels (clamped to the device's range)")
       ->capture_default_str();
-  cmd->add_option("--out", a.out, "Output PNG (written atomically)")->capture_default_str();
-  cmd->add_option("--stats", a.stats, "Also write counts and per-stage times as JSON");
+  cmd->add_option("--background", a.background,
+                  "Background colour r,g,b, each 0..1 as it appears in the PNG (sRGB): 1,1,1 is "
+                  "white, 0.5,0.5,0.5 mid grey (default: near-black, 0.05,0.05,0.11)")
+      ->check(backgroundCheck());
+  cmd->add_option("--out", a.out,
+                  "Output PNG (written atomically); with --path the frames' names: NAME_0001.png")
+      ->capture_default_str();
+  cmd->add_option("--path", a.path, "Render a numbered sequence along a camera path (see below)")
+      ->type_name("FILE");
+  cmd->add_option("--stats", a.stats,
+                  "Also write counts and per-stage times as JSON (with --path: per frame)");
   addDeviceOptions(*cmd, a.device);
   addCameraOptions(*cmd, a.camera);
+  cmd->footer(cmd->get_footer() + "\n\n" + kPathFooter);
 }
 
 }  // namespace
@@ -183,9 +537,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   static RenderArgs args;
   auto* cmd = app.add_subcommand(
       "render",
-      "Cull and draw the scene on the GPU from the camera and write a PNG.\n"
-      "The host builds R and Tr as the article does; cull_points.comp keeps points with\n"
-      "(p - eye).Out > t and writes a VkDrawIndirectCommand; the draw reads it directly.");
+      "Cull and draw the scene on the GPU from the camera and write a PNG (or, with --path, a\n"
+      "numbered sequence). The host builds R and Tr as the article does; cull_points.comp\n"
+      "keeps points with (p - eye).Out > t and writes a VkDrawIndirectCommand; the draw reads\n"
+      "it directly.");
   addRenderOptions(cmd, args);
   cmd->callback([cmd, &exitCode] { exitCode = render(args, buildCamera(*cmd, args.camera)); });
 }

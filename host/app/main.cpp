@@ -3,7 +3,20 @@
 #include <cstdio>
 #include <exception>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  // llvmpipe allocates and frees tens of MiB per frame (binning, fragment tiles). With glibc's
+  // defaults a free() returns that memory to the kernel (trim above 128 KiB of free top, large
+  // blocks mmap'd and unmapped), and the next frame faults it all in again: a 100k-point frame
+  // went from 30 ms to 83 ms. Large thresholds keep the memory in the process across frames.
+  // (32 MiB is the largest mmap threshold glibc accepts on 64-bit.)
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+#endif
   CLI::App app{
       "lookout: the article \"The Mathematics of the 3D Rotation Matrix\" as a Vulkan pipeline.\n"
       "The host builds the camera's R and Tr as the article does; a compute shader transforms\n"

@@ -1,6 +1,7 @@
 #include "gpu/context.h"
 
 #include "gpu/check.h"
+#include "gpu/pipeline_cache.h"
 
 #include <algorithm>
 #include <cctype>
@@ -317,6 +318,14 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     VK_CHECK(vkCreateDevice(physical, &info, nullptr, &device));
     vkGetDeviceQueue(device, queueFamily, 0, &queue);
 
+    pipelineCacheFile = pipelineCachePath(properties);
+    const std::vector<std::byte> cached = loadPipelineCache(pipelineCacheFile, properties);
+    VkPipelineCacheCreateInfo cacheInfo = {VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    cacheInfo.initialDataSize = cached.size();
+    cacheInfo.pInitialData = cached.empty() ? nullptr : cached.data();
+    VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &pipelineCache));
+    pipelineCacheBytesLoaded = cached.size();
+
     VkCommandPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = queueFamily;
@@ -335,6 +344,10 @@ void Context::release() {
   if (device) {
     vkDeviceWaitIdle(device);
     if (commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
+    if (pipelineCache) {
+      savePipelineCache(device, pipelineCache, pipelineCacheFile);
+      vkDestroyPipelineCache(device, pipelineCache, nullptr);
+    }
     vkDestroyDevice(device, nullptr);
   }
   if (messenger_) {
@@ -345,6 +358,7 @@ void Context::release() {
   if (instance) vkDestroyInstance(instance, nullptr);
   device = VK_NULL_HANDLE;
   commandPool = VK_NULL_HANDLE;
+  pipelineCache = VK_NULL_HANDLE;
   messenger_ = VK_NULL_HANDLE;
   instance = VK_NULL_HANDLE;
 }

@@ -84,6 +84,11 @@ class Context {
   VkDeviceSize largestDeviceLocalHeap = 0;   // bytes
   uint32_t maxSubgroupSize = 0;              // Vulkan 1.3 subgroup size control
   uint32_t subgroupSize = 0;                 // the default subgroup size
+  // Every pipeline is created through this cache, loaded from and saved to the user's cache
+  // directory (gpu/pipeline_cache.h).
+  VkPipelineCache pipelineCache = VK_NULL_HANDLE;
+  std::string pipelineCacheFile;        // "" when not persisted
+  size_t pipelineCacheBytesLoaded = 0;  // 0: started cold
 
   const DeviceInfo& info() const { return devices[chosen]; }
   bool validationEnabled() const;

@@ -113,7 +113,7 @@ VkPipeline CullPass::pipeline(CullKernel kernel) const {
   if (kernel == CullKernel::Stable)
     info.stage.flags = VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT;
   info.layout = layout_;
-  VkResult r = vkCreateComputePipelines(ctx_.device, VK_NULL_HANDLE, 1, &info, nullptr, &p);
+  VkResult r = vkCreateComputePipelines(ctx_.device, ctx_.pipelineCache, 1, &info, nullptr, &p);
   vkDestroyShaderModule(ctx_.device, module, nullptr);
   VK_CHECK(r);
   return p;

@@ -111,7 +111,7 @@ VkPipeline createPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat 
   info.pColorBlendState = &blend;
   info.pDynamicState = &dynamic;
   info.layout = layout;
-  r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+  r = vkCreateGraphicsPipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline);
   vkDestroyShaderModule(ctx.device, vert, nullptr);
   vkDestroyShaderModule(ctx.device, frag, nullptr);
   VK_CHECK(r);
@@ -162,7 +162,8 @@ void DrawPass::release() {
 }
 
 void DrawPass::record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer& drawCmds,
-                      uint32_t drawCount, const DrawParams& params) const {
+                      uint32_t drawCount, const DrawParams& params,
+                      const vec4& background) const {
   const VkImageSubresourceRange colorRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
   const VkImageSubresourceRange depthRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
 
@@ -199,7 +200,7 @@ void DrawPass::record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer
   colorAttachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   colorAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   colorAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  colorAttachment.clearValue.color = {{0.004f, 0.004f, 0.012f, 1.0f}};
+  colorAttachment.clearValue.color = {{background.r, background.g, background.b, background.a}};
   VkRenderingAttachmentInfo depthAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depthAttachment.imageView = depth_.view;
   depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;

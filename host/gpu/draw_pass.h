@@ -18,11 +18,12 @@ class DrawPass {
   DrawPass(const DrawPass&) = delete;
   DrawPass& operator=(const DrawPass&) = delete;
 
-  // Records: clear, draw the survivors with one DrawCmd per segment (in segment order, so in
-  // input order), copy the image to the readback buffer and make it visible to the host. The
-  // caller barriers the cull's writes before this.
+  // Records: clear to `background` (linear RGBA; the sRGB image stores it encoded), draw the
+  // survivors with one DrawCmd per segment (in segment order, so in input order), copy the image
+  // to the readback buffer and make it visible to the host. The caller barriers the cull's
+  // writes before this.
   void record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer& drawCmds,
-              uint32_t drawCount, const DrawParams& params) const;
+              uint32_t drawCount, const DrawParams& params, const vec4& background) const;
 
   // RGBA8, sRGB-encoded, row 0 at the top, valid after the submission completed.
   std::span<const uint8_t> pixels() const;

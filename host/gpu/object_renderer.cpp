@@ -70,7 +70,7 @@ VkPipeline createComputePipeline(const Context& ctx, VkPipelineLayout layout) {
   info.stage.pName = "main";
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+  VkResult r = vkCreateComputePipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline);
   vkDestroyShaderModule(ctx.device, module, nullptr);
   VK_CHECK(r);
   return pipeline;
@@ -166,7 +166,7 @@ VkPipeline createDrawPipeline(const Context& ctx, VkPipelineLayout layout, VkFor
   info.pDynamicState = &dynamic;
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+  VkResult r = vkCreateGraphicsPipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline);
   vkDestroyShaderModule(ctx.device, vert, nullptr);
   vkDestroyShaderModule(ctx.device, frag, nullptr);
   VK_CHECK(r);

@@ -222,7 +222,7 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
                     VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
                     VK_ACCESS_2_TRANSFER_READ_BIT);
-  if (view) draw_->record(cmd, survivors_, drawCmds_, segments, makeDrawParams(*view));
+  if (view) draw_->record(cmd, survivors_, drawCmds_, segments, makeDrawParams(*view), view->background);
   if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
   copyBuffer(cmd, drawCmds_, countsReadback_, 0, cmdBytes);
   copyBuffer(cmd, segmentStats_, countsReadback_, drawCmds_.size,

@@ -31,6 +31,8 @@ struct ViewSettings {
   float nearPlane = 0.05f, farPlane = 500.0f;
   float pointSize = 2.0f;
   float depthNear = 0.0f, depthFar = 50.0f;  // view z mapped to the colour ramp's ends
+  // The clear colour, linear RGBA (the sRGB image stores it encoded); default near-black.
+  glm::vec4 background{0.004f, 0.004f, 0.012f, 1.0f};
 };
 // Perspective, left-handed, depth 0..1, with y flipped so +Up appears up in the image (Vulkan's
 // framebuffer y points down).
