@@ -152,13 +152,16 @@ TEST(Cli, VerifyObjectsMatchesOnEveryDrawPath) {
 
 TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
   const fs::path dir = scratchDir("bench");
-  const CommandResult r = runCommand("bench --count 200000 --repeat 1 --json b.json", dir.string());
+  const CommandResult r = runCommand(
+      "bench --count 200000 --repeat 1 --render-points 20000 --render-frames 1 --json b.json",
+      dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string json = readFile(dir / "b.json");
   for (const char* key :
        {"\"results\"", "\"points_per_s\"", "\"ms_median\"", "\"ms_min\"", "\"ms_max\"",
         "\"stable_over_nocompact\"", "\"stable_over_atomic\"", "\"name\": \"stable\"",
-        "\"name\": \"atomic\"", "\"name\": \"nocompact\""})
+        "\"name\": \"atomic\"", "\"name\": \"nocompact\"", "\"render\": {", "\"fps\"",
+        "\"startup_cold_ms\"", "\"startup_cached_ms\"", "\"default_run_ms\""})
     EXPECT_NE(json.find(key), std::string::npos) << key << " missing in " << json;
 }
 
@@ -178,8 +181,8 @@ TEST(Cli, RenderPathWritesExactlyTheNumberedFrames) {
   const fs::path dir = scratchDir("path");
   std::ofstream(dir / "walk.path") << "# three frames\nlookat 0,0,-5 0,0,0\nyaw 2\nframes 1\n";
   std::ofstream(dir / "p.xyz") << kFivePoints;
-  const CommandResult r = runCommand(
-      "render --scene p.xyz --size 64x48 --path walk.path --out walk.png", dir.string());
+  const CommandResult r =
+      runCommand("render --scene p.xyz --size 64x48 --path walk.path --out walk.png", dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::set<std::string> files;
   for (const auto& entry : fs::directory_iterator(dir)) files.insert(entry.path().filename());

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 namespace lookout::test {
@@ -17,6 +18,13 @@ fs::path scratchDir(const std::string& name) {
   return dir;
 }
 
+// snprintf, not "f" + std::to_string(i): GCC 12 warns -Wrestrict on that (a false positive).
+std::string frameFile(const fs::path& dir, int i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "f%d.png", i);
+  return (dir / name).string();
+}
+
 TEST(PngQueue, WritesEveryPushedImageFromItsOwnCopy) {
   const fs::path dir = scratchDir("write");
   std::vector<uint8_t> rgba(4 * 3 * 2);
@@ -24,7 +32,7 @@ TEST(PngQueue, WritesEveryPushedImageFromItsOwnCopy) {
     io::PngQueue queue(2);
     for (uint8_t i = 0; i < 5; ++i) {
       std::fill(rgba.begin(), rgba.end(), uint8_t(10 * i));
-      ASSERT_TRUE(queue.push((dir / ("f" + std::to_string(i) + ".png")).string(), rgba, 3, 2));
+      ASSERT_TRUE(queue.push(frameFile(dir, i), rgba, 3, 2));
       // Overwriting the caller's buffer at once must not change what is written.
       std::fill(rgba.begin(), rgba.end(), uint8_t(255));
     }
@@ -32,7 +40,7 @@ TEST(PngQueue, WritesEveryPushedImageFromItsOwnCopy) {
     EXPECT_EQ(queue.writeMs().size(), 5u);
   }
   for (int i = 0; i < 5; ++i) {
-    const io::PngImage png = io::readPng((dir / ("f" + std::to_string(i) + ".png")).string());
+    const io::PngImage png = io::readPng(frameFile(dir, i));
     EXPECT_EQ(png.width, 3u);
     EXPECT_EQ(png.rgba[0], 10 * i) << i;
   }

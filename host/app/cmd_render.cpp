@@ -286,7 +286,8 @@ std::string frameName(const std::string& out, uint64_t number, int digits) {
   std::string stem = out;
   if (stem.size() >= 4) {
     std::string ext = stem.substr(stem.size() - 4);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](char c) { return char(std::tolower(c)); });
     if (ext == ".png") stem.resize(stem.size() - 4);
   }
   char buf[32];
@@ -390,8 +391,14 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
               steps.size(), (unsigned long long)total, frameName(args.out, 1, digits).c_str(),
               frameName(args.out, total, digits).c_str());
 
+  // Every frame's record is kept only for --stats (a long path would otherwise hold them all);
+  // the summary needs the sums and the last one.
+  const bool keep = !args.stats.empty();
   std::vector<FrameRecord> frames;
-  frames.reserve(size_t(total));
+  if (keep) frames.reserve(size_t(total));
+  FrameRecord last;
+  uint64_t done = 0;
+  double renderSum = 0, waitSum = 0;
   io::PngQueue writer(2);  // two frames in flight: one being encoded, one waiting
   Progress progress(total);
   Camera camera = cam.final;
@@ -402,7 +409,7 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
       scene::applyStep(camera, step);  // checked by checkPath: cannot throw here
       setDepthRamp(view, source, camera);
       FrameRecord f;
-      f.file = frameName(args.out, frames.size() + 1, digits);
+      f.file = frameName(args.out, ++done, digits);
       f.line = step.line;
       f.camera = camera;
       const auto t = Clock::now();
@@ -411,8 +418,11 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
       // pixels() is overwritten by the next render: the queue takes a copy.
       writerFailed =
           !writer.push(f.file, g.renderer.pixels(), view.width, view.height, &f.pngWaitMs);
-      frames.push_back(std::move(f));
-      progress.frame(frames.size(), frames.back(), msSince(loopStart) / double(frames.size()));
+      renderSum += f.renderMs;
+      waitSum += f.pngWaitMs;
+      progress.frame(done, f, msSince(loopStart) / double(done));
+      if (keep) frames.push_back(f);
+      last = std::move(f);
     }
   }
   const double loopMs = msSince(loopStart);
@@ -424,16 +434,12 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
   stages.emplace_back("png_drain", drainMs);
   stages.emplace_back("total", msSince(start));
 
-  double renderSum = 0, waitSum = 0, pngSum = 0;
+  double pngSum = 0;
   const std::vector<double> pngMs = writer.writeMs();
-  for (const FrameRecord& f : frames) {
-    renderSum += f.renderMs;
-    waitSum += f.pngWaitMs;
-  }
   for (const double ms : pngMs) pngSum += ms;
-  const double n = double(std::max<size_t>(frames.size(), 1));
+  const double n = double(std::max<uint64_t>(done, 1));
   printCamera("end   ", camera);
-  printCullStats(stdout, frames.back().result.stats);  // the last frame
+  printCullStats(stdout, last.result.stats);  // the last frame
   std::printf("time    ");
   for (const auto& [name, ms] : stages) std::printf("%s %.1f ms  ", name, ms);
   std::printf("\n");
@@ -441,9 +447,9 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
       "frame   %.1f ms each: gpu frame %.1f ms + waiting for the PNG writer %.1f ms; PNG encode "
       "%.1f ms on the writer thread, overlapped\n",
       loopMs / n, renderSum / n, waitSum / n, pngSum / n);
-  if (!args.stats.empty()) writePathStatsJson(args.stats, args.path, frames, pngMs, stages);
-  std::printf("wrote   %zu frames %s .. %s (%ux%u) in %.0f ms\n", frames.size(),
-              frames.front().file.c_str(), frames.back().file.c_str(), view.width, view.height,
+  if (keep) writePathStatsJson(args.stats, args.path, frames, pngMs, stages);
+  std::printf("wrote   %llu frames %s .. %s (%ux%u) in %.0f ms\n", (unsigned long long)done,
+              frameName(args.out, 1, digits).c_str(), last.file.c_str(), view.width, view.height,
               msSince(start));
   return validationExitCode(g.ctx, 0);
 }
@@ -484,10 +490,10 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
 
 const char* const kPathFooter =
     "Path (--path FILE): one command per line, '#' starts a comment:\n"
-    "  lookat ex,ey,ez tx,ty,tz   a new camera at e looking at t (World Up as given)\n"
-    "  yaw D  pitch D  roll D     rotate by D degrees, as --yaw/--pitch/--roll\n"
-    "  forward N  strafe N  rise N   move by N units, as --forward/--strafe/--rise\n"
-    "  frames N                   the previous command N more times (1..100000)\n"
+    "  lookat ex,ey,ez tx,ty,tz       a new camera at e looking at t (World Up as given)\n"
+    "  yaw D | pitch D | roll D       rotate by D degrees, as --yaw/--pitch/--roll\n"
+    "  forward N | strafe N | rise N  move by N units, as --forward/--strafe/--rise\n"
+    "  frames N                       the previous command N more times (1..100000)\n"
     "The camera starts as the camera options above make it (with none: the article's\n"
     "camera, pitched 45). Every command except frames applies once and renders one frame;\n"
     "frames N renders N more (after a lookat: the same view held). The starting camera\n"
@@ -499,6 +505,7 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--scene", a.scene,
                   "Scene to draw: default (the embedded lattice), or a point file read as "
                   "`lookout cull --points` reads it (.ply .xyz .csv .txt .f32)")
+      ->type_name("NAME|FILE")
       ->capture_default_str();
   cmd->add_option("--size", a.size, "Image size WxH in pixels")->capture_default_str();
   cmd->add_option("--fov", a.fovDegrees, "Vertical field of view, degrees")->capture_default_str();
@@ -518,6 +525,7 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--background", a.background,
                   "Background colour r,g,b, each 0..1 as it appears in the PNG (sRGB): 1,1,1 is "
                   "white, 0.5,0.5,0.5 mid grey (default: near-black, 0.05,0.05,0.11)")
+      ->type_name("r,g,b")
       ->check(backgroundCheck());
   cmd->add_option("--out", a.out,
                   "Output PNG (written atomically); with --path the frames' names: NAME_0001.png")
@@ -525,7 +533,8 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--path", a.path, "Render a numbered sequence along a camera path (see below)")
       ->type_name("FILE");
   cmd->add_option("--stats", a.stats,
-                  "Also write counts and per-stage times as JSON (with --path: per frame)");
+                  "Also write counts and per-stage times as JSON (with --path: per frame)")
+      ->type_name("F.json");
   addDeviceOptions(*cmd, a.device);
   addCameraOptions(*cmd, a.camera);
   cmd->footer(cmd->get_footer() + "\n\n" + kPathFooter);

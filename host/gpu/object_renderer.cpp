@@ -22,19 +22,6 @@ constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
 constexpr uint32_t kTimestampCount = 4;  // frame start, after cull, after draw, after copies
 constexpr VkDeviceSize kCmdSize = sizeof(DrawIndexedCmd);
 
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  VkMemoryBarrier2 barrier = {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = srcStage;
-  barrier.srcAccessMask = srcAccess;
-  barrier.dstStageMask = dstStage;
-  barrier.dstAccessMask = dstAccess;
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dep);
-}
-
 void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize size) {
   if (size == 0) return;
   VkBufferCopy region = {0, 0, size};
@@ -70,7 +57,8 @@ VkPipeline createComputePipeline(const Context& ctx, VkPipelineLayout layout) {
   info.stage.pName = "main";
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  VkResult r = vkCreateComputePipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline);
+  VkResult r =
+      vkCreateComputePipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline);
   vkDestroyShaderModule(ctx.device, module, nullptr);
   VK_CHECK(r);
   return pipeline;
@@ -166,7 +154,8 @@ VkPipeline createDrawPipeline(const Context& ctx, VkPipelineLayout layout, VkFor
   info.pDynamicState = &dynamic;
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  VkResult r = vkCreateGraphicsPipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline);
+  VkResult r =
+      vkCreateGraphicsPipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline);
   vkDestroyShaderModule(ctx.device, vert, nullptr);
   vkDestroyShaderModule(ctx.device, frag, nullptr);
   VK_CHECK(r);

@@ -16,19 +16,6 @@ namespace {
 
 constexpr uint32_t kTimestampCount = 4;  // frame start, after cull, after draw, after copies
 
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  VkMemoryBarrier2 barrier = {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = srcStage;
-  barrier.srcAccessMask = srcAccess;
-  barrier.dstStageMask = dstStage;
-  barrier.dstAccessMask = dstAccess;
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dep);
-}
-
 void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
                 VkDeviceSize size) {
   if (size == 0) return;
@@ -222,7 +209,8 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
                     VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
                     VK_ACCESS_2_TRANSFER_READ_BIT);
-  if (view) draw_->record(cmd, survivors_, drawCmds_, segments, makeDrawParams(*view), view->background);
+  if (view)
+    draw_->record(cmd, survivors_, drawCmds_, segments, makeDrawParams(*view), view->background);
   if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
   copyBuffer(cmd, drawCmds_, countsReadback_, 0, cmdBytes);
   copyBuffer(cmd, segmentStats_, countsReadback_, drawCmds_.size,

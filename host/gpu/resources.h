@@ -80,4 +80,8 @@ void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
 
 VkShaderModule createShaderModule(VkDevice device, std::span<const uint32_t> spirv);
 
+// One global memory barrier (synchronization2): `src` writes made available and visible to `dst`.
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
 }  // namespace lookout::gpu

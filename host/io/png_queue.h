@@ -30,8 +30,8 @@ class PngQueue {
 
   // Queues rgba (width * height * 4 bytes, copied) to be written to path. Returns false, without
   // queueing, once a write has failed. `waitedMs`, if given, receives the time spent blocked.
-  bool push(const std::string& path, std::span<const uint8_t> rgba, uint32_t width,
-            uint32_t height, double* waitedMs = nullptr);
+  bool push(const std::string& path, std::span<const uint8_t> rgba, uint32_t width, uint32_t height,
+            double* waitedMs = nullptr);
   // Waits until every queued image is written. Throws std::runtime_error with the first
   // failure's message (one line, naming the path).
   void finish();
@@ -50,7 +50,7 @@ class PngQueue {
   const PngOptions options_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<Job> pending_;           // queued, oldest first
+  std::deque<Job> pending_;                 // queued, oldest first
   std::vector<std::vector<uint8_t>> free_;  // buffers ready for the next push
   std::vector<double> writeMs_;
   size_t pushed_ = 0, busy_ = 0;  // busy_: jobs taken by the thread and not yet done

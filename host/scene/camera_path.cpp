@@ -20,8 +20,8 @@ struct CommandName {
   PathStep::Kind kind;
 };
 constexpr CommandName kCommands[] = {
-    {"lookat", PathStep::LookAt},   {"yaw", PathStep::Yaw},         {"pitch", PathStep::Pitch},
-    {"roll", PathStep::Roll},       {"forward", PathStep::Forward}, {"strafe", PathStep::Strafe},
+    {"lookat", PathStep::LookAt}, {"yaw", PathStep::Yaw},         {"pitch", PathStep::Pitch},
+    {"roll", PathStep::Roll},     {"forward", PathStep::Forward}, {"strafe", PathStep::Strafe},
     {"rise", PathStep::Rise},
 };
 

@@ -24,7 +24,7 @@ namespace lookout::scene {
 
 struct PathStep {
   enum Kind { LookAt, Yaw, Pitch, Roll, Forward, Strafe, Rise } kind = Yaw;
-  double amount = 0;            // degrees (Yaw, Pitch, Roll) or units (Forward, Strafe, Rise)
+  double amount = 0;             // degrees (Yaw, Pitch, Roll) or units (Forward, Strafe, Rise)
   glm::dvec3 eye{0}, target{0};  // LookAt only
   uint32_t frames = 1;           // times the step is applied, each followed by a frame
   size_t line = 0;               // 1-based line in the file it came from
