@@ -27,7 +27,8 @@ target_compile_options(lookout_warnings INTERFACE -Wall -Wextra -Wshadow
 
 # --- shaders: GLSL -> SPIR-V at build time, embedded as uint32 arrays (glslc -mfmt=num) -------
 set(LOOKOUT_SHADERS cull_points.comp cull_points_atomic.comp transform_points.comp points.vert
-                    points.frag cull_objects.comp mesh.vert mesh.frag)
+                    points.frag cull_objects.comp mesh.vert mesh.frag observer_points.vert
+                    observer_lines.vert observer.frag)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})
@@ -40,7 +41,7 @@ foreach(shader ${LOOKOUT_SHADERS})
             -mfmt=num -o ${inc} ${LOOKOUT_SHADER_DIR}/${shader}
     # Every shader depends on the shared header, so editing it rebuilds them all.
     DEPENDS ${LOOKOUT_SHADER_DIR}/${shader} ${LOOKOUT_SHADER_DIR}/shared.h
-            ${LOOKOUT_SHADER_DIR}/cull_common.glsl
+            ${LOOKOUT_SHADER_DIR}/cull_common.glsl ${LOOKOUT_SHADER_DIR}/cull_classify.glsl
     COMMENT "glslc ${shader}"
     VERBATIM)
   list(APPEND LOOKOUT_SPV_INCS ${inc})
@@ -61,9 +62,14 @@ add_library(lookout_core STATIC
   host/gpu/chunks.cpp
   host/gpu/pipeline_cache.cpp
   host/gpu/cull_pass.cpp
+  host/gpu/render_target.cpp
+  host/gpu/graphics_pipeline.cpp
   host/gpu/draw_pass.cpp
+  host/gpu/observer_view.cpp
+  host/gpu/observer_pass.cpp
   host/gpu/point_renderer.cpp
   host/scene/default_scene.cpp
+  host/scene/procedural.cpp
   host/scene/point_file.cpp
   host/scene/meshes.cpp
   host/cpu/cull_objects.cpp

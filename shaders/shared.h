@@ -39,12 +39,12 @@ LOOKOUT_CONST uint kBindingSurvivorIndex = 5;  // uint[]: input index of each su
 
 // Uniform: everything a frame's camera decides.
 struct CullParams {
-  mat4 Tr;         // p_view = Tr * p (the article's transform matrix, R * T)
-  vec4 eye;        // xyz: the camera position (T translates by -eye); w unused
-  vec4 Out;        // xyz: Out, row 3 of R; w: the tolerance t (keep iff (p - eye).Out > t)
-  vec4 sides[4];   // frustum mode: inward side-plane normals n (keep iff (p - eye).n >= 0)
-  vec4 farPlane;   // frustum mode: x = far distance (keep iff (p - eye).Out < far)
-  uint mode;       // kModeBehind or kModeFrustum
+  mat4 Tr;        // p_view = Tr * p (the article's transform matrix, R * T)
+  vec4 eye;       // xyz: the camera position (T translates by -eye); w unused
+  vec4 Out;       // xyz: Out, row 3 of R; w: the tolerance t (keep iff (p - eye).Out > t)
+  vec4 sides[4];  // frustum mode: inward side-plane normals n (keep iff (p - eye).n >= 0)
+  vec4 farPlane;  // frustum mode: x = far distance (keep iff (p - eye).Out < far)
+  uint mode;      // kModeBehind or kModeFrustum
   uint pad0;
   uint pad1;
   uint pad2;
@@ -85,7 +85,6 @@ struct DrawIndexedCmd {
   uint firstInstance;
 };
 
-
 // Push constants of the point draw.
 struct DrawParams {
   mat4 projection;  // perspective, left-handed, depth 0..1 (view space -> clip space)
@@ -95,6 +94,28 @@ struct DrawParams {
   float pad1;
   float pad2;
 };
+
+// ---- Observer view (observer_points.vert, observer_lines.vert, host/gpu/observer_pass) -------
+// A second camera draws every input point coloured by the main camera's classify() (the
+// main camera's CullParams, uniform at kBindingCullParams), and the main camera's Out vector
+// and frustum as world-space lines: the article's Figures 8 and 9 from real data.
+
+// observer_lines.vert: a line vertex is vec4(world xyz, colour), colour one of these.
+LOOKOUT_CONST uint kObserverLineOut = 0;      // the main camera's Out vector
+LOOKOUT_CONST uint kObserverLineFrustum = 1;  // the view frustum's edges
+LOOKOUT_CONST uint kObserverLineRight = 2;    // the eye's Right axis
+LOOKOUT_CONST uint kObserverLineUp = 3;       // the eye's Up axis
+LOOKOUT_CONST uint kObserverLinePlane = 4;    // the cull plane (p - eye).Out = t, a square
+
+// Push constants of both observer draws.
+struct ObserverDrawParams {
+  mat4 viewProjection;  // the observer's projection * Tr (world space -> clip space)
+  float pointSize;
+  float pixelX;  // the size of one pixel in clip space, 2 / width and 2 / height: the lines
+  float pixelY;  // are drawn as kObserverLineInstances copies a pixel apart, to be 2 pixels wide
+  float pad0;
+};
+LOOKOUT_CONST uint kObserverLineInstances = 4;
 
 // ---- Objects mode (cull_objects.comp, mesh.vert/.frag, host/gpu/object_renderer) -------------
 // The article's "An Optimization" applied to objects: "a point in the centre and a tolerance equal

@@ -263,6 +263,31 @@ TEST(Cli, RenderStatsWithPathHasOneEntryPerFrame) {
   EXPECT_NE(json.find("\"stages_ms\""), std::string::npos) << json;
 }
 
+TEST(Cli, RenderObserverSideBySideIsTwiceAsWide) {
+  const fs::path dir = scratchDir("observer");
+  CommandResult r =
+      runCommand("render --observer side-by-side --size 64x48 --out sbs.png", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("observer  eye"), std::string::npos) << r.out;
+  io::PngImage png = io::readPng((dir / "sbs.png").string());
+  EXPECT_EQ(png.width, 128u);
+  EXPECT_EQ(png.height, 48u);
+  // --observer alone: the observer's view only, the camera's size.
+  r = runCommand("render --observer --size 64x48 --out only.png", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  png = io::readPng((dir / "only.png").string());
+  EXPECT_EQ(png.width, 64u);
+  EXPECT_EQ(png.height, 48u);
+}
+
+TEST(Cli, RenderObserverUnknownModeNamesTheOption) {
+  const CommandResult r =
+      runCommand("render --observer sideways --size 64x48", scratchDir("observer_bad").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("--observer"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sideways"), std::string::npos) << r.err;
+}
+
 TEST(Cli, RenderPathToUnwritableDirectoryFailsBeforeAnyWork) {
   const fs::path dir = scratchDir("pathunwritable");
   std::ofstream(dir / "p.path") << "yaw 1\n";

@@ -11,6 +11,7 @@
 #include "app/gpu_session.h"
 #include "app/report.h"
 #include "gpu/context.h"
+#include "gpu/observer_view.h"
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
 #include "io/png_queue.h"
@@ -27,6 +28,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 namespace lookout::app {
@@ -45,6 +47,7 @@ struct RenderArgs {
   std::string out = "lookout.png";
   std::string path;
   std::string stats;
+  std::string observer;  // "" = none, "only" or "side-by-side"
   DeviceArgs device;
   CameraArgs camera;
 };
@@ -245,6 +248,36 @@ void writeStatsJson(const std::string& path, const Camera& camera, const gpu::Fr
   });
 }
 
+// --- the observer (--observer) ---------------------------------------------------------------
+
+std::optional<gpu::ObserverView> observerFor(const RenderArgs& args, const Camera& camera,
+                                             const gpu::CullParams& cull,
+                                             const gpu::ViewSettings& view, const SceneSource& s) {
+  if (args.observer.empty()) return std::nullopt;
+  return gpu::makeObserverView(camera, cull, view, s.scene.boundsMin, s.scene.boundsMax);
+}
+
+// What --out receives: the camera's view; with --observer the observer's; with
+// --observer side-by-side both in one image of width 2W (left the camera's, right the observer's),
+// composed in `scratch`.
+struct OutImage {
+  std::span<const uint8_t> pixels;
+  uint32_t width, height;
+};
+OutImage outImage(const RenderArgs& args, const gpu::PointRenderer& renderer,
+                  const gpu::ViewSettings& view, std::vector<uint8_t>& scratch) {
+  if (args.observer.empty()) return {renderer.pixels(), view.width, view.height};
+  if (args.observer == "only") return {renderer.observerPixels(), view.width, view.height};
+  const size_t row = size_t(view.width) * 4;
+  const std::span<const uint8_t> left = renderer.pixels(), right = renderer.observerPixels();
+  scratch.resize(2 * row * view.height);
+  for (size_t y = 0; y < view.height; ++y) {
+    std::copy_n(left.data() + y * row, row, scratch.data() + 2 * y * row);
+    std::copy_n(right.data() + y * row, row, scratch.data() + (2 * y + 1) * row);
+  }
+  return {scratch, 2 * view.width, view.height};
+}
+
 // --- one frame -------------------------------------------------------------------------------
 
 struct Gpu {
@@ -255,15 +288,22 @@ struct Gpu {
 int renderOne(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSettings view,
               const SceneSource& source, Gpu g, Stages& stages, Clock::time_point start) {
   setDepthRamp(view, source, cam.final);
+  const gpu::CullParams cull = cullParams(args, cam.final, view);
+  const std::optional<gpu::ObserverView> observer =
+      observerFor(args, cam.final, cull, view, source);
   auto t = Clock::now();
-  const gpu::FrameResult frame = g.renderer.render(cullParams(args, cam.final, view), view);
+  const gpu::FrameResult frame =
+      observer ? g.renderer.render(cull, view, *observer) : g.renderer.render(cull, view);
   stages.emplace_back("gpu_frame", msSince(t));
 
   t = Clock::now();
-  io::writePng(args.out, g.renderer.pixels(), view.width, view.height);
+  std::vector<uint8_t> scratch;
+  const OutImage image = outImage(args, g.renderer, view, scratch);
+  io::writePng(args.out, image.pixels, image.width, image.height);
   stages.emplace_back("png", msSince(t));
 
   printCamera("camera", cam.final);
+  if (observer) printCamera("observer", observer->camera);
   std::printf("device  %s%s\n", g.ctx.info().name.c_str(),
               g.ctx.validationEnabled() ? " (validation: core + synchronization)" : "");
   printCullStats(stdout, frame.stats);
@@ -273,7 +313,10 @@ int renderOne(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSettings 
   printGpuTimes(stdout, frame, true);
   stages.emplace_back("total", msSince(start));
   if (!args.stats.empty()) writeStatsJson(args.stats, cam.final, frame, stages);
-  std::printf("wrote   %s (%ux%u) in %.0f ms\n", args.out.c_str(), view.width, view.height,
+  std::printf("wrote   %s (%ux%u%s) in %.0f ms\n", args.out.c_str(), image.width, image.height,
+              observer ? (args.observer == "only" ? ", the observer's view"
+                                                  : ", the camera's view | the observer's")
+                       : "",
               msSince(start));
   return validationExitCode(g.ctx, 0);
 }
@@ -404,6 +447,7 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
   Camera camera = cam.final;
   const auto loopStart = Clock::now();
   bool writerFailed = false;
+  std::vector<uint8_t> scratch;  // --observer side-by-side: the composed frame
   for (const scene::PathStep& step : steps) {
     for (uint32_t i = 0; i < step.frames && !writerFailed; ++i) {
       scene::applyStep(camera, step);  // checked by checkPath: cannot throw here
@@ -412,12 +456,16 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
       f.file = frameName(args.out, ++done, digits);
       f.line = step.line;
       f.camera = camera;
+      const gpu::CullParams cull = cullParams(args, camera, view);
+      const std::optional<gpu::ObserverView> observer =
+          observerFor(args, camera, cull, view, source);
       const auto t = Clock::now();
-      f.result = g.renderer.render(cullParams(args, camera, view), view);
+      f.result =
+          observer ? g.renderer.render(cull, view, *observer) : g.renderer.render(cull, view);
       f.renderMs = msSince(t);
       // pixels() is overwritten by the next render: the queue takes a copy.
-      writerFailed =
-          !writer.push(f.file, g.renderer.pixels(), view.width, view.height, &f.pngWaitMs);
+      const OutImage image = outImage(args, g.renderer, view, scratch);
+      writerFailed = !writer.push(f.file, image.pixels, image.width, image.height, &f.pngWaitMs);
       renderSum += f.renderMs;
       waitSum += f.pngWaitMs;
       progress.frame(done, f, msSince(loopStart) / double(done));
@@ -449,7 +497,8 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
       loopMs / n, renderSum / n, waitSum / n, pngSum / n);
   if (keep) writePathStatsJson(args.stats, args.path, frames, pngMs, stages);
   std::printf("wrote   %llu frames %s .. %s (%ux%u) in %.0f ms\n", (unsigned long long)done,
-              frameName(args.out, 1, digits).c_str(), last.file.c_str(), view.width, view.height,
+              frameName(args.out, 1, digits).c_str(), last.file.c_str(),
+              args.observer == "side-by-side" ? 2 * view.width : view.width, view.height,
               msSince(start));
   return validationExitCode(g.ctx, 0);
 }
@@ -532,6 +581,17 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
       ->capture_default_str();
   cmd->add_option("--path", a.path, "Render a numbered sequence along a camera path (see below)")
       ->type_name("FILE");
+  cmd->add_option("--observer", a.observer,
+                  "Write what a second camera, behind, above and beside this one, sees: every "
+                  "point coloured by this camera's cull (kept orange, behind blue, other reasons "
+                  "purple) and this camera's Out vector (green), Right/Up axes, cull plane (blue) "
+                  "and frustum (white) as lines: the article's Figures 8 and 9. Alone: the "
+                  "observer's view only; side-by-side: the camera's view left and the observer's "
+                  "right, in one image twice as wide")
+      ->expected(0, 1)
+      ->default_str("only")
+      ->check(CLI::IsMember({"only", "side-by-side"}))
+      ->type_name("[only|side-by-side]");
   cmd->add_option("--stats", a.stats,
                   "Also write counts and per-stage times as JSON (with --path: per frame)")
       ->type_name("F.json");

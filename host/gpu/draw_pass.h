@@ -1,8 +1,9 @@
 // The graphics pass: draws the cull's survivors (view-space vec4s) as points with
-// vkCmdDrawIndirect into an offscreen colour + depth image, then copies the colour image into a
-// host-visible buffer. Dynamic rendering; no render pass objects, no swapchain.
+// vkCmdDrawIndirect into an offscreen colour + depth target (RenderTarget), then copies the
+// colour image into a host-visible buffer.
 #pragma once
 
+#include "gpu/render_target.h"
 #include "gpu/resources.h"
 #include "shared.h"
 
@@ -26,16 +27,15 @@ class DrawPass {
               uint32_t drawCount, const DrawParams& params, const vec4& background) const;
 
   // RGBA8, sRGB-encoded, row 0 at the top, valid after the submission completed.
-  std::span<const uint8_t> pixels() const;
-  uint32_t width() const { return color_.width; }
-  uint32_t height() const { return color_.height; }
+  std::span<const uint8_t> pixels() const { return target_.pixels(); }
+  uint32_t width() const { return target_.width(); }
+  uint32_t height() const { return target_.height(); }
   // The point sizes the device can draw ([1, 1] without largePoints).
   float maxPointSize() const { return maxPointSize_; }
 
  private:
   const Context& ctx_;
-  Image color_, depth_;
-  Buffer readback_;
+  RenderTarget target_;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
   float maxPointSize_ = 1.0f;

@@ -28,6 +28,15 @@ constexpr uint32_t kMeshVert[] = {
 constexpr uint32_t kMeshFrag[] = {
 #include "mesh.frag.inc"
 };
+constexpr uint32_t kObserverPointsVert[] = {
+#include "observer_points.vert.inc"
+};
+constexpr uint32_t kObserverLinesVert[] = {
+#include "observer_lines.vert.inc"
+};
+constexpr uint32_t kObserverFrag[] = {
+#include "observer.frag.inc"
+};
 }  // namespace
 
 std::span<const uint32_t> cullPointsComp() {
@@ -53,6 +62,15 @@ std::span<const uint32_t> meshVert() {
 }
 std::span<const uint32_t> meshFrag() {
   return kMeshFrag;
+}
+std::span<const uint32_t> observerPointsVert() {
+  return kObserverPointsVert;
+}
+std::span<const uint32_t> observerLinesVert() {
+  return kObserverLinesVert;
+}
+std::span<const uint32_t> observerFrag() {
+  return kObserverFrag;
 }
 
 }  // namespace lookout::gpu::spirv

@@ -15,5 +15,8 @@ std::span<const uint32_t> pointsFrag();
 std::span<const uint32_t> cullObjectsComp();
 std::span<const uint32_t> meshVert();
 std::span<const uint32_t> meshFrag();
+std::span<const uint32_t> observerPointsVert();
+std::span<const uint32_t> observerLinesVert();
+std::span<const uint32_t> observerFrag();
 
 }  // namespace lookout::gpu::spirv

@@ -44,6 +44,8 @@ static_assert(sizeof(DrawParams) == 96);
 static_assert(offsetof(DrawParams, depthRange) == 64);
 static_assert(offsetof(DrawParams, pointSize) == 80);
 static_assert(sizeof(DrawParams) <= 128);
+static_assert(sizeof(ObserverDrawParams) == 80);
+static_assert(offsetof(ObserverDrawParams, pointSize) == 64);
 
 static_assert(sizeof(vec4) == 16 && sizeof(mat4) == 64, "GLM must not pad or align differently");
 

@@ -1,6 +1,7 @@
 #include "gpu/point_renderer.h"
 
 #include "gpu/check.h"
+#include "gpu/observer_pass.h"
 
 #include <glm/ext/matrix_clip_space.hpp>
 
@@ -129,7 +130,9 @@ void PointRenderer::setPoints(std::span<const glm::vec4> points) {
 
   if (points_.size < pointBytes) {
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    points_ = Buffer(ctx_, pointBytes, storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+    // Also a vertex buffer: the observer view draws every input point.
+    points_ = Buffer(ctx_, pointBytes,
+                     storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                      MemoryUse::DeviceLocal);
     survivors_ =
         Buffer(ctx_, pointBytes,
@@ -158,9 +161,13 @@ void PointRenderer::setPoints(std::span<const glm::vec4> points) {
 }
 
 FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* view,
-                               CullOutput* output, CullKernel kernel) {
+                               CullOutput* output, CullKernel kernel,
+                               const ObserverView* observer) {
   if (view && (!draw_ || draw_->width() != view->width || draw_->height() != view->height))
     draw_ = std::make_unique<DrawPass>(ctx_, view->width, view->height);
+  if (observer && (!observer_ || observer_->width() != observer->view.width ||
+                   observer_->height() != observer->view.height))
+    observer_ = std::make_unique<ObserverPass>(ctx_, observer->view.width, observer->view.height);
   if (output && survivorsReadback_.size < survivors_.size) {
     survivorsReadback_ =
         Buffer(ctx_, survivors_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
@@ -211,6 +218,8 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
                     VK_ACCESS_2_TRANSFER_READ_BIT);
   if (view)
     draw_->record(cmd, survivors_, drawCmds_, segments, makeDrawParams(*view), view->background);
+  // The observer reads the input points (written before this frame) and its own buffers only.
+  if (observer) observer_->record(cmd, points_, count_, params, *observer);
   if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
   copyBuffer(cmd, drawCmds_, countsReadback_, 0, cmdBytes);
   copyBuffer(cmd, segmentStats_, countsReadback_, drawCmds_.size,
@@ -300,6 +309,16 @@ FrameResult PointRenderer::cull(const CullParams& params, CullOutput* output, Cu
 
 FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& view) {
   return run(params, &view, nullptr, CullKernel::Stable);
+}
+
+FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& view,
+                                  const ObserverView& observer) {
+  return run(params, &view, nullptr, CullKernel::Stable, &observer);
+}
+
+std::span<const uint8_t> PointRenderer::observerPixels() const {
+  if (!observer_) return {};
+  return observer_->pixels();
 }
 
 std::span<const uint8_t> PointRenderer::pixels() const {

@@ -17,6 +17,9 @@
 
 namespace lookout::gpu {
 
+class ObserverPass;
+struct ObserverView;
+
 // What the camera decides for a frame, as the GPU reads it (float). Behind mode: the article's
 // test with tolerance t.
 CullParams makeCullParams(const Camera& camera, float tolerance);
@@ -81,11 +84,16 @@ class PointRenderer {
                    CullKernel kernel = CullKernel::Stable);
   // Cull, then draw the survivors into a width x height image (pixels()).
   FrameResult render(const CullParams& params, const ViewSettings& view);
-  std::span<const uint8_t> pixels() const;  // RGBA8 sRGB, row 0 at the top
+  // The same, and in the same submission the observer's view of every input point coloured by
+  // this frame's decision, with the main camera's lines (observerPixels(), observer.view's size).
+  FrameResult render(const CullParams& params, const ViewSettings& view,
+                     const ObserverView& observer);
+  std::span<const uint8_t> pixels() const;          // RGBA8 sRGB, row 0 at the top
+  std::span<const uint8_t> observerPixels() const;  // as pixels(); empty before an observer frame
 
  private:
   FrameResult run(const CullParams& params, const ViewSettings* view, CullOutput* output,
-                  CullKernel kernel);
+                  CullKernel kernel, const ObserverView* observer = nullptr);
   uint32_t segmentCount() const;
 
   const Context& ctx_;
@@ -93,6 +101,7 @@ class PointRenderer {
   Submitter submitter_;
   CullPass cull_;
   std::unique_ptr<DrawPass> draw_;
+  std::unique_ptr<ObserverPass> observer_;
   Buffer params_;  // CullParams, host-written each frame
   Buffer points_, survivors_, survivorIndex_, drawCmds_, segmentStats_;
   Buffer countsReadback_;  // drawCmds_ then segmentStats_

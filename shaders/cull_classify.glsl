@@ -1,0 +1,49 @@
+// The keep/cull decision, classify(), on its own: included by cull_common.glsl (the cull
+// pipelines) and by observer_points.vert (which colours every input point by the main camera's
+// decision). The including shader declares `params`, a CullParams uniform. host/cpu/cull.cpp
+// mirrors classify() term by term; both must decide the same for every point, even within an
+// ulp of a plane.
+#ifndef LOOKOUT_CULL_CLASSIFY_GLSL
+#define LOOKOUT_CULL_CLASSIFY_GLSL
+
+// classify() results: kKept, or 1 + the SegmentStats member that counts the removal.
+const uint kKept = 0u;
+const uint kRemovedNonFinite = 1u;
+const uint kRemovedBehind = 2u;
+const uint kRemovedBeyondFar = 3u;
+const uint kRemovedOutsideSides = 4u;
+
+// The camera's values, read from the uniform once per invocation: read inside the loop, the
+// compiler reloads them after every storage write it cannot prove does not alias them.
+struct View {
+  mat4 Tr;
+  vec3 eye;
+  vec4 Out;  // w: t
+  uint mode;
+};
+View loadView() { return View(params.Tr, params.eye.xyz, params.Out, params.mode); }
+
+// (p - eye).n, term by term, `precise`: no FMA contraction and a fixed order, so the CPU
+// reference (built with -ffp-contract=off) computes the same float.
+float planeDistance(vec4 p, vec3 eye, vec4 n) {
+  precise float d = (p.x - eye.x) * n.x + (p.y - eye.y) * n.y + (p.z - eye.z) * n.z;
+  return d;
+}
+
+uint classify(vec4 p, View v) {
+  // NaN fails d > t by itself, but an Inf can pass it (d = +Inf): reject non-finite first.
+  if (any(isnan(p.xyz)) || any(isinf(p.xyz))) return kRemovedNonFinite;
+  const float d = planeDistance(p, v.eye, v.Out);
+  // The article's test, exactly `d > t` (never `!(d <= t)`).
+  if (d > v.Out.w) {
+    if (v.mode == kModeFrustum) {
+      if (d >= params.farPlane.x) return kRemovedBeyondFar;
+      for (uint s = 0u; s < 4u; ++s)
+        if (planeDistance(p, v.eye, params.sides[s]) < 0.0) return kRemovedOutsideSides;
+    }
+    return kKept;
+  }
+  return kRemovedBehind;
+}
+
+#endif  // LOOKOUT_CULL_CLASSIFY_GLSL

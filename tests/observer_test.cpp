@@ -1,0 +1,157 @@
+// The observer view (--observer): every input point coloured by the main camera's cull, and the
+// main camera's Out vector drawn as a line, where the observer's projection puts them.
+#include "gpu/observer_view.h"
+#include "gpu/point_renderer.h"
+#include "gpu_fixture.h"
+#include "scene/default_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace lookout::test {
+namespace {
+
+using Observer = GpuTest;
+
+struct Pixel {
+  int col, row;
+};
+
+const uint8_t* at(std::span<const uint8_t> rgba, uint32_t width, Pixel p) {
+  return rgba.data() + (size_t(p.row) * width + p.col) * 4;
+}
+bool lit(const uint8_t* px) {
+  return px[0] > 40 || px[1] > 40 || px[2] > 40;  // the clear colour is near black
+}
+
+Camera articleCamera() {
+  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
+  pitch(cam, 3.14159265358979323846 / 4);
+  return cam;
+}
+
+gpu::ViewSettings smallView() {
+  gpu::ViewSettings v;
+  v.width = 129;
+  v.height = 97;
+  v.pointSize = 1.0f;
+  return v;
+}
+
+// World point at view depth z in `cam` whose projection is the centre of pixel p (DESIGN.md:
+// col = (x / (z tan(fov/2) aspect) + 1) / 2 * W, row = (1 - y / (z tan(fov/2))) / 2 * H).
+glm::dvec3 worldAtPixelCentre(const Camera& cam, const gpu::ViewSettings& v, Pixel p, double z) {
+  const double t = std::tan(v.fovYRadians / 2), aspect = double(v.width) / v.height;
+  const double x = (2.0 * (p.col + 0.5) / v.width - 1.0) * z * t * aspect;
+  const double y = (1.0 - 2.0 * (p.row + 0.5) / v.height) * z * t;
+  return cam.eye + x * right(cam.R) + y * up(cam.R) + z * out(cam.R);
+}
+
+// An observer 10 units to the main camera's right, looking back at its eye, with no lines.
+gpu::ObserverView sideObserver(const Camera& main) {
+  gpu::ObserverView ov;
+  ov.camera = makeCamera(main.eye + 10.0 * right(main.R), main.eye, up(main.R));
+  ov.view = smallView();
+  return ov;
+}
+
+TEST_F(Observer, KeptAndCulledPointsGetTheirColoursWherePredicted) {
+  const Camera cam = articleCamera();
+  const gpu::ObserverView ov = sideObserver(cam);
+  const Pixel front = {90, 50}, behind = {40, 48};
+  const glm::dvec3 pf = worldAtPixelCentre(ov.camera, ov.view, front, 10.0);
+  const glm::dvec3 pb = worldAtPixelCentre(ov.camera, ov.view, behind, 10.0);
+  // The article's test, on the CPU: one in front of the main camera, one behind it.
+  ASSERT_GT(glm::dot(pf - cam.eye, out(cam.R)), 0.5);
+  ASSERT_LT(glm::dot(pb - cam.eye, out(cam.R)), -0.5);
+  const std::vector<glm::vec4> points = {glm::vec4(glm::vec3(pf), 1.0f),
+                                         glm::vec4(glm::vec3(pb), 1.0f)};
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(points);
+  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), smallView(), ov);
+  EXPECT_EQ(f.stats.kept, 1u);
+  EXPECT_EQ(f.stats.behind, 1u);
+
+  const auto rgba = renderer.observerPixels();
+  ASSERT_EQ(rgba.size(), size_t(ov.view.width) * ov.view.height * 4);
+  int litCount = 0;
+  for (int r = 0; r < int(ov.view.height); ++r)
+    for (int c = 0; c < int(ov.view.width); ++c) litCount += lit(at(rgba, ov.view.width, {c, r}));
+  EXPECT_EQ(litCount, 2);
+  const uint8_t* k = at(rgba, ov.view.width, front);
+  const uint8_t* b = at(rgba, ov.view.width, behind);
+  EXPECT_TRUE(k[0] > 200 && k[2] < 80)
+      << "kept: warm, got " << int(k[0]) << "," << int(k[1]) << "," << int(k[2]);
+  EXPECT_TRUE(b[2] > 60 && b[0] < 40)
+      << "behind: dim blue, got " << int(b[0]) << "," << int(b[1]) << "," << int(b[2]);
+}
+
+TEST_F(Observer, OutVectorIsDrawnAlongItsProjection) {
+  const Camera cam = articleCamera();
+  const gpu::CullParams cull = gpu::makeCullParams(cam, 0.0f);
+  gpu::ViewSettings view = smallView();
+  view.width = 320;
+  view.height = 240;
+  const gpu::ObserverView ov =
+      gpu::makeObserverView(cam, cull, view, glm::vec3(-10), glm::vec3(10));
+  gpu::PointRenderer renderer(ctx());  // no points: only the lines
+  renderer.render(cull, view, ov);
+  const auto rgba = renderer.observerPixels();
+  // The Out segment is the first line whose colour is kObserverLineOut: eye .. tip.
+  glm::vec3 tip{0};
+  for (size_t i = 0; i + 1 < ov.lines.size(); i += 2)
+    if (uint32_t(ov.lines[i].w) == gpu::kObserverLineOut) {
+      tip = glm::vec3(ov.lines[i + 1]);
+      break;
+    }
+  const glm::mat4 clip = gpu::projection(ov.view) * glm::mat4(transformOf(ov.camera));
+  int found = 0, samples = 0;
+  for (double s = 0.45; s <= 0.9; s += 0.05, ++samples) {
+    const glm::vec3 p = glm::mix(glm::vec3(cam.eye), tip, float(s));
+    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+    const int col = int((c.x / c.w + 1) / 2 * view.width),
+              row = int((c.y / c.w + 1) / 2 * view.height);
+    bool hit = false;  // a 2-pixel-wide line within a pixel of the projected point
+    for (int dr = -2; dr <= 2 && !hit; ++dr)
+      for (int dc = -2; dc <= 2 && !hit; ++dc) {
+        const Pixel q = {std::clamp(col + dc, 0, int(view.width) - 1),
+                         std::clamp(row + dr, 0, int(view.height) - 1)};
+        const uint8_t* px = at(rgba, view.width, q);
+        hit = px[1] > 200 && px[0] < 200 && px[2] < 150;  // the Out colour: bright green
+      }
+    found += hit;
+  }
+  EXPECT_EQ(found, samples);
+}
+
+TEST_F(Observer, TheCameraViewIsTheSameWithAnObserver) {
+  const Camera cam = articleCamera();
+  scene::DefaultSceneOptions small;
+  small.latticeHalfCount = 2;
+  small.pointsPerSphere = 64;
+  const scene::PointScene scene = scene::makeDefaultScene(small);
+  const gpu::CullParams cull = gpu::makeCullParams(cam, 0.0f);
+  const gpu::ViewSettings view = smallView();
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(scene.points);
+  renderer.render(cull, view);
+  const std::vector<uint8_t> plain(renderer.pixels().begin(), renderer.pixels().end());
+  const auto f = renderer.render(
+      cull, view, gpu::makeObserverView(cam, cull, view, scene.boundsMin, scene.boundsMax));
+  EXPECT_EQ(f.stats.pointsIn, scene.points.size());
+  const std::vector<uint8_t> withObserver(renderer.pixels().begin(), renderer.pixels().end());
+  EXPECT_EQ(plain, withObserver);
+  // And the observer saw both kinds of point.
+  int warm = 0, blue = 0;
+  const auto rgba = renderer.observerPixels();
+  for (size_t i = 0; i < rgba.size(); i += 4) {
+    warm += rgba[i] > 200 && rgba[i + 2] < 80;
+    blue += rgba[i + 2] > 60 && rgba[i] < 40;
+  }
+  EXPECT_GT(warm, 20);
+  EXPECT_GT(blue, 20);
+}
+
+}  // namespace
+}  // namespace lookout::test
