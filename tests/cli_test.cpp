@@ -298,5 +298,17 @@ TEST(Cli, RenderPathToUnwritableDirectoryFailsBeforeAnyWork) {
   EXPECT_EQ(r.out.find("kept"), std::string::npos) << "rendered before checking the path";
 }
 
+TEST(Cli, NamedScenesRenderAndCountTheirPoints) {
+  const fs::path dir = scratchDir("named");
+  const CommandResult cloud = runCommand("render --scene cloud:5000 --size 64x48 --out c.png", dir.string());
+  ASSERT_EQ(cloud.exitCode, 0) << cloud.err;
+  EXPECT_NE(cloud.out.find("5000 in"), std::string::npos) << cloud.out;
+  // The grid lies below the eye: looking level, about half of it is behind the camera.
+  const CommandResult grid = runCommand(
+      "render --scene grid --eye 0,0,0 --target 0,-0.3,1 --size 64x48 --out g.png", dir.string());
+  ASSERT_EQ(grid.exitCode, 0) << grid.err;
+  EXPECT_NE(grid.out.find("culled (4"), std::string::npos) << grid.out;
+}
+
 }  // namespace
 }  // namespace lookout::test

@@ -18,6 +18,7 @@
 #include "io/png_write.h"
 #include "scene/camera_path.h"
 #include "scene/default_scene.h"
+#include "scene/procedural.h"
 #include "scene/point_file.h"
 
 #include <unistd.h>
@@ -133,19 +134,19 @@ struct SceneSource {
   bool fromFile = false;
 };
 
-// "default", else a point file (the loaders `lookout cull` uses). The name wins over a file
-// called "default".
+// An embedded scene by name (scene/procedural.h), else a point file (the loaders `lookout cull`
+// uses). A name wins over a file of the same name.
 SceneSource loadScene(const std::string& name) {
   SceneSource s;
-  if (name == "default") {
-    s.scene = scene::makeDefaultScene();
+  if (std::optional<scene::PointScene> named = scene::makeNamedScene(name)) {
+    s.scene = std::move(*named);
     return s;
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(name, ec))
-    throw std::invalid_argument("--scene: '" + name +
-                                "' is neither a scene name (this version has: default) nor a "
-                                "point file (.ply .xyz .csv .txt .f32)");
+    throw std::invalid_argument("--scene: '" + name + "' is neither a scene name (" +
+                                scene::sceneNames() +
+                                ") nor a point file (.ply .xyz .csv .txt .f32)");
   s.fromFile = true;
   s.scene.name = name;
   s.scene.points = scene::loadPoints(name);
@@ -552,8 +553,10 @@ const char* const kPathFooter =
 
 void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--scene", a.scene,
-                  "Scene to draw: default (the embedded lattice), or a point file read as "
-                  "`lookout cull --points` reads it (.ply .xyz .csv .txt .f32)")
+                  "Scene to draw: default (a lattice of point spheres around the article's "
+                  "camera), grid (a ground grid; try --pitch -20), cloud or cloud:N (N points in a "
+                  "ball, 1M by default), or a point file read as `lookout cull --points` reads it "
+                  "(.ply .xyz .csv .txt .f32)")
       ->type_name("NAME|FILE")
       ->capture_default_str();
   cmd->add_option("--size", a.size, "Image size WxH in pixels")->capture_default_str();
