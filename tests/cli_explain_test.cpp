@@ -114,23 +114,23 @@ TEST(ExplainJson, ReproducesTheArticlesLookAt) {
   expectNumbers(j, "target", {-2, 0, 2});
   expectNumbers(j, "world_up", {0, 1, 0});
   expectNumbers(j, "out_norm", {std::sqrt(2.0)});
-  expectNumbers(j, "out", {-kS, 0, kS});
-  expectNumbers(j, "up", {0, 1, 0});
-  expectNumbers(j, "right", {kS, 0, kS});
-  expectNumbers(j, "R", {kS, 0, kS, 0, 1, 0, -kS, 0, kS});
+  expectNumbers(j, "lookat_out", {-kS, 0, kS});
+  expectNumbers(j, "lookat_up", {0, 1, 0});
+  expectNumbers(j, "lookat_right", {kS, 0, kS});
+  expectNumbers(j, "lookat_R", {kS, 0, kS, 0, 1, 0, -kS, 0, kS});
 }
 
 TEST(ExplainJson, ReproducesTheArticlesTAndTr) {
   const std::string j = explainJson("");
-  expectNumbers(j, "T", {1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, -1, 0, 0, 0, 1});
-  expectNumbers(j, "Tr", {kS, 0, kS, 0, 0, 1, 0, 0, -kS, 0, kS, -std::sqrt(2.0), 0, 0, 0, 1});
+  expectNumbers(j, "lookat_T", {1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, -1, 0, 0, 0, 1});
+  expectNumbers(j, "lookat_Tr", {kS, 0, kS, 0, 0, 1, 0, 0, -kS, 0, kS, -std::sqrt(2.0), 0, 0, 0, 1});
 }
 
 TEST(ExplainJson, ReproducesTheArticlesPitchUp45) {
   const std::string j = explainJson("");
   EXPECT_EQ(strings(j, "moves"), std::vector<std::string>{"pitch +45\u00b0"});
-  expectNumbers(j, "R_final", {kS, 0, kS, 0.5, kS, -0.5, -0.5, kS, 0.5});
-  expectNumbers(j, "Tr_final", {kS, 0, kS, 0, 0.5, kS, -0.5, 1, -0.5, kS, 0.5, -1, 0, 0, 0, 1});
+  expectNumbers(j, "R", {kS, 0, kS, 0.5, kS, -0.5, -0.5, kS, 0.5});
+  expectNumbers(j, "Tr", {kS, 0, kS, 0, 0.5, kS, -0.5, 1, -0.5, kS, 0.5, -1, 0, 0, 0, 1});
   EXPECT_EQ(boolean(j, "ok"), true);
   expectNumbers(j, "det", {1.0});
 }
@@ -254,8 +254,8 @@ TEST(ExplainHelp, Exits0AndTeachesTheSenses) {
 // ---- the camera options ----------------------------------------------------------------------
 
 TEST(CameraOptions, MovesApplyInTheOrderGiven) {
-  const auto a = numbers(explainJson("--yaw 90 --pitch 30"), "out_final");
-  const auto b = numbers(explainJson("--pitch 30 --yaw 90"), "out_final");
+  const auto a = numbers(explainJson("--yaw 90 --pitch 30"), "out");
+  const auto b = numbers(explainJson("--pitch 30 --yaw 90"), "out");
   ASSERT_TRUE(a && b);
   ASSERT_EQ(a->size(), 3u);
   ASSERT_EQ(b->size(), 3u);
@@ -273,15 +273,15 @@ TEST(CameraOptions, MovesAreInterleavedAcrossKinds) {
 }
 
 TEST(CameraOptions, RepeatedYawsAddUp) {
-  const auto twice = numbers(explainJson("--yaw 10 --yaw 20"), "R_final");
-  const auto once = numbers(explainJson("--yaw 30"), "R_final");
+  const auto twice = numbers(explainJson("--yaw 10 --yaw 20"), "R");
+  const auto once = numbers(explainJson("--yaw 30"), "R");
   ASSERT_TRUE(twice && once);
   ASSERT_EQ(twice->size(), 9u);
   for (std::size_t i = 0; i < 9; ++i) EXPECT_NEAR((*twice)[i], (*once)[i], kTol);
 }
 
 TEST(CameraOptions, PositivePitchLooksUp) {
-  expectNumbers(explainJson("--eye 0,0,0 --target 0,0,1 --pitch 30"), "out_final",
+  expectNumbers(explainJson("--eye 0,0,0 --target 0,0,1 --pitch 30"), "out",
                 {0, 0.5, std::sqrt(3.0) / 2});
 }
 
@@ -290,7 +290,7 @@ TEST(CameraOptions, AnyCameraOptionDropsTheImplicitPitch) {
   EXPECT_TRUE(strings(j, "moves").empty());
   EXPECT_EQ(boolean(j, "article_camera"), false);
   expectNumbers(j, "target", {-2, 0, 2});  // unspecified target keeps the article's
-  expectNumbers(j, "R_final", {kS, 0, kS, 0, 1, 0, -kS, 0, kS});
+  expectNumbers(j, "R", {kS, 0, kS, 0, 1, 0, -kS, 0, kS});
 }
 
 TEST(CameraOptions, NoDefaultPointUnlessTheCameraIsTheArticles) {
@@ -302,7 +302,7 @@ TEST(CameraOptions, NoDefaultPointUnlessTheCameraIsTheArticles) {
 TEST(CameraOptions, LookingStraightUpReportsFallbackAxisZ) {
   const std::string j = explainJson("--eye 0,0,0 --target 0,5,0");
   expectNumbers(j, "fallback_axis", {0, 0, 1});
-  expectNumbers(j, "out", {0, 1, 0});
+  expectNumbers(j, "lookat_out", {0, 1, 0});
   EXPECT_EQ(boolean(j, "ok"), true);
 }
 

@@ -282,23 +282,23 @@ void explainJson(const CameraSetup& s, const std::optional<glm::dvec3>& point) {
   j.add("out_unnormalized", jvec(los));
   j.add("out_norm", jnum(norm(los)));
   j.add("d_world_up", jnum(glm::dot(out(c0.R), upW)));
-  j.add("out", jvec(out(c0.R)));
-  j.add("up", jvec(up(c0.R)));
-  j.add("right", jvec(right(c0.R)));
-  j.add("R", jrows3(c0.R));
-  j.add("T", jrows4(translation(-s.eye)));
-  j.add("Tr", jrows4(transformOf(c0)));
+  j.add("lookat_out", jvec(out(c0.R)));
+  j.add("lookat_up", jvec(up(c0.R)));
+  j.add("lookat_right", jvec(right(c0.R)));
+  j.add("lookat_R", jrows3(c0.R));
+  j.add("lookat_T", jrows4(translation(-s.eye)));
+  j.add("lookat_Tr", jrows4(transformOf(c0)));
   // After the relative moves (the article's R' and final Tr).
   std::string moves = "[";
   for (const Move& m : s.moves) moves += (moves.size() > 1 ? "," : "") + jstr(describe(m));
   j.add("moves", moves + "]");
   j.add("eye_final", jvec(c.eye));
-  j.add("out_final", jvec(out(c.R)));
-  j.add("up_final", jvec(up(c.R)));
-  j.add("right_final", jvec(right(c.R)));
-  j.add("R_final", jrows3(c.R));
-  j.add("T_final", jrows4(translation(-c.eye)));
-  j.add("Tr_final", jrows4(transformOf(c)));
+  j.add("out", jvec(out(c.R)));
+  j.add("up", jvec(up(c.R)));
+  j.add("right", jvec(right(c.R)));
+  j.add("R", jrows3(c.R));
+  j.add("T", jrows4(translation(-c.eye)));
+  j.add("Tr", jrows4(transformOf(c)));
   const RotationCheck check = checkRotation(c.R, kCheckTolerance);
   JsonObject jc;
   jc.add("max_norm_error", jnum(check.maxNormError));
@@ -332,7 +332,10 @@ void addExplainCommand(CLI::App& app, int& exitCode) {
                                       "its verified point -2,sqrt(2),2)")
                           ->type_name("x,y,z")
                           ->check(vec3Check());
-  cmd->add_flag("--json", args->json, "print one JSON object instead of the walkthrough");
+  cmd->add_flag("--json", args->json,
+                "print one JSON object instead of the walkthrough: out, up, right, R (3 rows of 3), "
+                "T, Tr (4 rows of 4) are the camera after every move; lookat_* the same before "
+                "the moves; fallback_axis, check, and with a point: point, point_view, d, behind");
   cmd->callback([cmd, args, &exitCode] {
     const CameraSetup s = buildCamera(*cmd, args->camera);
     std::optional<glm::dvec3> point;
