@@ -16,6 +16,7 @@ find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(tinyobjloader REQUIRED)
 
 # One place for the warning set; no fast-math anywhere (the cull relies on NaN comparisons).
 # -Wno-missing-field-initializers: the Vulkan idiom `VkXxxCreateInfo info = {VK_STRUCTURE_TYPE_..};`
@@ -72,6 +73,8 @@ add_library(lookout_core STATIC
   host/scene/procedural.cpp
   host/scene/point_file.cpp
   host/scene/meshes.cpp
+  host/scene/obj_mesh.cpp
+  host/scene/object_scenes.cpp
   host/cpu/cull_objects.cpp
   host/gpu/object_renderer.cpp
   host/io/png_write.cpp
@@ -84,7 +87,7 @@ target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
 target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE
                            GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
-                      PRIVATE lookout_warnings)
+                      PRIVATE tinyobjloader::tinyobjloader lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
 set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp PROPERTIES COMPILE_OPTIONS

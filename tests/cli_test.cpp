@@ -300,7 +300,8 @@ TEST(Cli, RenderPathToUnwritableDirectoryFailsBeforeAnyWork) {
 
 TEST(Cli, NamedScenesRenderAndCountTheirPoints) {
   const fs::path dir = scratchDir("named");
-  const CommandResult cloud = runCommand("render --scene cloud:5000 --size 64x48 --out c.png", dir.string());
+  const CommandResult cloud =
+      runCommand("render --scene cloud:5000 --size 64x48 --out c.png", dir.string());
   ASSERT_EQ(cloud.exitCode, 0) << cloud.err;
   EXPECT_NE(cloud.out.find("5000 in"), std::string::npos) << cloud.out;
   // The grid lies below the eye: looking level, about half of it is behind the camera.
@@ -308,6 +309,105 @@ TEST(Cli, NamedScenesRenderAndCountTheirPoints) {
       "render --scene grid --eye 0,0,0 --target 0,-0.3,1 --size 64x48 --out g.png", dir.string());
   ASSERT_EQ(grid.exitCode, 0) << grid.err;
   EXPECT_NE(grid.out.find("culled (4"), std::string::npos) << grid.out;
+}
+
+// ---- scenes with objects ---------------------------------------------------------------------
+
+bool has(const std::string& text, const std::string& what) {
+  return text.find(what) != std::string::npos;
+}
+
+TEST(Cli, ObjectsSceneRendersAndPrintsTheCountsAndTheDrawPath) {
+  const fs::path dir = scratchDir("objects");
+  const CommandResult r = runCommand(
+      "render --scene objects:500 --size 96x64 --out o.png --stats s.json", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "objects 500 in, ")) << r.out;
+  EXPECT_TRUE(has(r.out, "draw path IndirectCount")) << r.out;  // lavapipe has drawIndirectCount
+  EXPECT_FALSE(has(r.out, "points  ")) << "an objects-only scene printed points: " << r.out;
+  const io::PngImage png = io::readPng((dir / "o.png").string());
+  EXPECT_EQ(png.width, 96u);
+  std::ifstream in(dir / "s.json");
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(has(json, "\"objects_in\": 500")) << json;
+  EXPECT_TRUE(has(json, "\"draw_path\": \"IndirectCount\"")) << json;
+}
+
+TEST(Cli, DrawPathPerObjectDrawsTheSameImage) {
+  const fs::path dir = scratchDir("drawpath");
+  const std::string common = "render --scene objects:800 --size 80x60 --yaw 30";
+  const CommandResult a = runCommand(common + " --draw-path count --out a.png", dir.string());
+  const CommandResult b = runCommand(common + " --draw-path per-object --out b.png", dir.string());
+  ASSERT_EQ(a.exitCode, 0) << a.err;
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+  EXPECT_TRUE(has(b.out, "draw path PerObjectFallback")) << b.out;
+  EXPECT_TRUE(io::readPng((dir / "a.png").string()).rgba ==
+              io::readPng((dir / "b.png").string()).rgba);
+  const CommandResult bad = runCommand(common + " --draw-path sideways", dir.string());
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_TRUE(has(bad.err, "--draw-path")) << bad.err;
+}
+
+TEST(Cli, MixSceneDrawsPointsAndMeshesInOneImage) {
+  const fs::path dir = scratchDir("mix");
+  const CommandResult r =
+      runCommand("render --scene mix --size 160x90 --pitch -45 --yaw 20 --out m.png", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "points  ")) << r.out;
+  EXPECT_TRUE(has(r.out, "objects 1500 in, ")) << r.out;
+  EXPECT_FALSE(has(r.out, " 0 kept")) << "expected points and objects in view: " << r.out;
+}
+
+TEST(Cli, ObjSceneLoadsAndRendersTheMesh) {
+  const fs::path dir = scratchDir("obj");
+  const std::string obj = std::string(LOOKOUT_TEST_DATA) + "/tetra.obj";
+  const CommandResult r =
+      runCommand("render --scene " + obj + " --eye 0,0,-5 --target 0,0,0 --size 64x48 --out t.png",
+                 dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "4 triangles")) << r.out;
+  EXPECT_TRUE(has(r.out, "objects 1 in, 1 kept")) << r.out;
+  const io::PngImage png = io::readPng((dir / "t.png").string());
+  const size_t centre = (24 * 64 + 32) * 4;
+  EXPECT_GT(int(png.rgba[centre]) + png.rgba[centre + 1] + png.rgba[centre + 2], 60)
+      << "the tetrahedron is not at the image centre";
+  const CommandResult field = runCommand(
+      "render --scene objects:300 --mesh " + obj + " --size 64x48 --out f.png", dir.string());
+  ASSERT_EQ(field.exitCode, 0) << field.err;
+  EXPECT_TRUE(has(field.out, "scaled to each object's radius")) << field.out;
+}
+
+TEST(Cli, MalformedObjIsOneLineNamingTheFile) {
+  const fs::path dir = scratchDir("badobj");
+  const CommandResult r =
+      runCommand("render --scene " + std::string(LOOKOUT_TEST_DATA) + "/bad_face.obj --out x.png",
+                 dir.string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(has(r.err, "bad_face.obj")) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST(Cli, ObjectScenesRefuseWhatTheyCannotDo) {
+  const fs::path dir = scratchDir("objrefuse");
+  const CommandResult observer = runCommand("render --scene objects --observer", dir.string());
+  EXPECT_EQ(observer.exitCode, 2);
+  EXPECT_TRUE(has(observer.err, "--observer")) << observer.err;
+  const CommandResult mesh = runCommand(
+      "render --scene grid --mesh " + std::string(LOOKOUT_TEST_DATA) + "/tetra.obj", dir.string());
+  EXPECT_EQ(mesh.exitCode, 2);
+  EXPECT_TRUE(has(mesh.err, "--mesh")) << mesh.err;
+}
+
+TEST(Cli, ObjectsSceneRendersAlongAPath) {
+  const fs::path dir = scratchDir("objpath");
+  std::ofstream(dir / "p.txt") << "yaw 10\nframes 2\n";
+  const CommandResult r =
+      runCommand("render --scene objects:200 --size 48x32 --path p.txt --out w.png", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "objects 200 in")) << r.out;
+  for (const char* f : {"w_0001.png", "w_0002.png", "w_0003.png"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
 }
 
 }  // namespace

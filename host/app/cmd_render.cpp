@@ -1,6 +1,8 @@
-// `lookout render` (and `lookout` with no arguments): a scene (the embedded default or a point
-// file) culled and drawn on the GPU from the camera, written as a PNG; with --path, a numbered
-// sequence of PNGs along a camera path (scene/camera_path.h).
+// `lookout render` (and `lookout` with no arguments): a scene (an embedded one, a point file or
+// an OBJ mesh) culled and drawn on the GPU from the camera, written as a PNG; with --path, a
+// numbered sequence of PNGs along a camera path (scene/camera_path.h). Scenes with objects
+// (objects, mix, FILE.obj) add an ObjectRenderer whose cull and draw PointRenderer records into
+// the same frame: points and meshes in one image with one depth buffer.
 //
 // A sequence reuses one Context and one PointRenderer: the device, pipelines, buffers and
 // command buffers are made once and the points uploaded once; each frame only rewrites the
@@ -11,6 +13,7 @@
 #include "app/gpu_session.h"
 #include "app/report.h"
 #include "gpu/context.h"
+#include "gpu/object_renderer.h"
 #include "gpu/observer_view.h"
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
@@ -18,8 +21,10 @@
 #include "io/png_write.h"
 #include "scene/camera_path.h"
 #include "scene/default_scene.h"
-#include "scene/procedural.h"
+#include "scene/obj_mesh.h"
+#include "scene/object_scenes.h"
 #include "scene/point_file.h"
+#include "scene/procedural.h"
 
 #include <unistd.h>
 
@@ -49,6 +54,8 @@ struct RenderArgs {
   std::string path;
   std::string stats;
   std::string observer;  // "" = none, "only" or "side-by-side"
+  std::string mesh;      // --mesh FILE.obj: the mesh of every object of an object scene
+  std::string drawPath = "auto";
   DeviceArgs device;
   CameraArgs camera;
 };
@@ -130,23 +137,71 @@ gpu::CullParams cullParams(const RenderArgs& args, const Camera& camera,
 // --- the scene -------------------------------------------------------------------------------
 
 struct SceneSource {
-  scene::PointScene scene;
+  scene::PointScene scene;  // the points (none for objects, FILE.obj); bounds include objects
   bool fromFile = false;
+  bool hasObjects = false;
+  scene::MeshLibrary meshes;
+  scene::ObjectField objects;
+  std::optional<scene::ObjMesh> objMesh;  // the mesh loaded from --mesh or --scene FILE.obj
+  std::string objPath;
 };
 
-// An embedded scene by name (scene/procedural.h), else a point file (the loaders `lookout cull`
-// uses). A name wins over a file of the same name.
-SceneSource loadScene(const std::string& name) {
+SceneSource fromObjectScene(scene::ObjectScene&& o) {
+  SceneSource s;
+  s.scene = std::move(o.points);
+  s.scene.name = o.name;
+  s.hasObjects = true;
+  s.meshes = std::move(o.meshes);
+  s.objects = std::move(o.objects);
+  return s;
+}
+
+// An embedded scene by name (scene/procedural.h, scene/object_scenes.h), else an OBJ mesh
+// (.obj), else a point file (the loaders `lookout cull` uses). A name wins over a file of the
+// same name. `mesh` (--mesh) replaces the meshes of an object scene.
+SceneSource loadScene(const std::string& name, const std::string& mesh) {
   SceneSource s;
   if (std::optional<scene::PointScene> named = scene::makeNamedScene(name)) {
+    if (!mesh.empty())
+      throw std::invalid_argument("--mesh: scene '" + name + "' has no objects; use it with " +
+                                  scene::objectSceneNames());
     s.scene = std::move(*named);
     return s;
+  }
+  if (std::optional<scene::ObjectScene> objects = scene::makeNamedObjectScene(name)) {
+    if (!mesh.empty()) {
+      const scene::ObjMesh m = scene::addObjMesh(objects->meshes, mesh);
+      scene::useMesh(*objects, m.meshId);
+      s = fromObjectScene(std::move(*objects));
+      s.objMesh = m;
+      s.objPath = mesh;
+      return s;
+    }
+    return fromObjectScene(std::move(*objects));
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(name, ec))
     throw std::invalid_argument("--scene: '" + name + "' is neither a scene name (" +
-                                scene::sceneNames() +
-                                ") nor a point file (.ply .xyz .csv .txt .f32)");
+                                scene::sceneNames() + ", " + scene::objectSceneNames() +
+                                ") nor a point file (.ply .xyz .csv .txt .f32) or mesh (.obj)");
+  if (scene::isObjFile(name)) {
+    if (!mesh.empty())
+      throw std::invalid_argument("--mesh: --scene " + name +
+                                  " is a mesh already; --mesh is for object scenes (" +
+                                  scene::objectSceneNames() + ")");
+    scene::ObjectScene o = scene::makeMeshFileScene(name);
+    const uint32_t id = o.objects.meshIds.front();
+    const size_t triangles = o.meshes.meshes[id].indexCount / 3;
+    s = fromObjectScene(std::move(o));
+    s.fromFile = true;
+    s.objMesh =
+        scene::ObjMesh{id, triangles, glm::vec3(s.objects.spheres[0]), s.objects.spheres[0].w};
+    s.objPath = name;
+    return s;
+  }
+  if (!mesh.empty())
+    throw std::invalid_argument("--mesh: scene '" + name + "' has no objects; use it with " +
+                                scene::objectSceneNames());
   s.fromFile = true;
   s.scene.name = name;
   s.scene.points = scene::loadPoints(name);
@@ -224,13 +279,33 @@ void printStagesJson(std::FILE* out, const Stages& stages) {
 
 // The keys one frame shares between the single-frame file and each entry of a sequence's
 // "frames" array: eye, out, stats, gpu_ms, compute_invocations.
-void printFrameJson(std::FILE* out, const char* indent, const Camera& camera,
-                    const gpu::FrameResult& f) {
+std::string objectStatsJson(const gpu::ObjectFrame& o, gpu::DrawPath path) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "{\"objects_in\": %u, \"kept\": %u, \"culled\": %u, \"non_finite\": %u, "
+                "\"draw_path\": \"%s\", \"draw_calls\": %u}",
+                o.stats.objectsIn, o.stats.kept, o.stats.culled, o.stats.nonFinite,
+                gpu::drawPathName(path), o.drawCalls);
+  return buf;
+}
+
+// A frame of any scene: the points' counts and times, and the objects' counts when it has some.
+struct Frame {
+  gpu::FrameResult points;
+  std::optional<gpu::ObjectFrame> objects;
+  gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
+};
+
+void printFrameJson(std::FILE* out, const char* indent, const Camera& camera, const Frame& frame) {
+  const gpu::FrameResult& f = frame.points;
   const glm::dvec3 o = lookout::out(camera.R);
   std::fprintf(out, "%s\"eye\": [%.17g, %.17g, %.17g],\n", indent, camera.eye.x, camera.eye.y,
                camera.eye.z);
   std::fprintf(out, "%s\"out\": [%.17g, %.17g, %.17g],\n", indent, o.x, o.y, o.z);
   std::fprintf(out, "%s\"stats\": %s,\n", indent, cullStatsJson(f.stats).c_str());
+  if (frame.objects)
+    std::fprintf(out, "%s\"objects\": %s,\n", indent,
+                 objectStatsJson(*frame.objects, frame.path).c_str());
   if (f.gpu.valid)
     std::fprintf(out, "%s\"gpu_ms\": {\"cull\": %.3f, \"draw\": %.3f, \"copy\": %.3f},\n", indent,
                  f.gpu.cullMs, f.gpu.drawMs, f.gpu.copyMs);
@@ -238,7 +313,7 @@ void printFrameJson(std::FILE* out, const char* indent, const Camera& camera,
                (unsigned long long)f.computeInvocations);
 }
 
-void writeStatsJson(const std::string& path, const Camera& camera, const gpu::FrameResult& f,
+void writeStatsJson(const std::string& path, const Camera& camera, const Frame& f,
                     const Stages& stages) {
   io::writeAtomically(path, [&](std::FILE* out) {
     std::fprintf(out, "{\n");
@@ -284,7 +359,49 @@ OutImage outImage(const RenderArgs& args, const gpu::PointRenderer& renderer,
 struct Gpu {
   gpu::Context& ctx;
   gpu::PointRenderer& renderer;
+  gpu::ObjectRenderer* objects;  // null for a scene of points only
+  gpu::DrawPath path;
 };
+
+Frame renderFrame(const RenderArgs& args, Gpu g, const Camera& camera, const gpu::CullParams& cull,
+                  const gpu::ViewSettings& view, const std::optional<gpu::ObserverView>& observer) {
+  Frame f;
+  f.path = g.path;
+  if (g.objects) {
+    f.objects.emplace();
+    f.points = g.renderer.render(cull, view, *g.objects,
+                                 gpu::makeObjectFrameParams(camera, float(args.tolerance)), g.path,
+                                 *f.objects);
+  } else {
+    f.points = observer ? g.renderer.render(cull, view, *observer) : g.renderer.render(cull, view);
+  }
+  return f;
+}
+
+// "objects 10000 in, 5120 kept, 4880 culled (48.8%): ..., 0 non-finite; draw path IndirectCount,
+// 1 indirect call"
+void printObjectStats(const gpu::ObjectFrame& o, gpu::DrawPath path) {
+  const double pct = o.stats.objectsIn ? 100.0 * o.stats.culled / o.stats.objectsIn : 0.0;
+  std::printf(
+      "objects %u in, %u kept, %u culled (%.1f%%): (c - eye).Out <= t - r, %u non-finite; draw "
+      "path %s, %u indirect call%s\n",
+      o.stats.objectsIn, o.stats.kept, o.stats.culled, pct, o.stats.nonFinite,
+      gpu::drawPathName(path), o.drawCalls, o.drawCalls == 1 ? "" : "s");
+}
+
+void printFrameStats(const SceneSource& source, const Frame& f) {
+  if (!source.hasObjects || !source.scene.points.empty()) printCullStats(stdout, f.points.stats);
+  if (f.objects) printObjectStats(*f.objects, f.path);
+}
+
+void printSceneNote(const SceneSource& s) {
+  if (s.objMesh)
+    std::printf(
+        "mesh    %s: %zu triangles, bounding sphere centre (%.4g, %.4g, %.4g) radius %.4g%s\n",
+        s.objPath.c_str(), s.objMesh->triangles, s.objMesh->centre.x, s.objMesh->centre.y,
+        s.objMesh->centre.z, s.objMesh->radius,
+        s.fromFile ? "" : "; scaled to each object's radius");
+}
 
 int renderOne(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSettings view,
               const SceneSource& source, Gpu g, Stages& stages, Clock::time_point start) {
@@ -293,8 +410,7 @@ int renderOne(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSettings 
   const std::optional<gpu::ObserverView> observer =
       observerFor(args, cam.final, cull, view, source);
   auto t = Clock::now();
-  const gpu::FrameResult frame =
-      observer ? g.renderer.render(cull, view, *observer) : g.renderer.render(cull, view);
+  const Frame frame = renderFrame(args, g, cam.final, cull, view, observer);
   stages.emplace_back("gpu_frame", msSince(t));
 
   t = Clock::now();
@@ -307,11 +423,12 @@ int renderOne(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSettings 
   if (observer) printCamera("observer", observer->camera);
   std::printf("device  %s%s\n", g.ctx.info().name.c_str(),
               g.ctx.validationEnabled() ? " (validation: core + synchronization)" : "");
-  printCullStats(stdout, frame.stats);
+  printSceneNote(source);
+  printFrameStats(source, frame);
   std::printf("time    ");
   for (const auto& [name, ms] : stages) std::printf("%s %.1f ms  ", name, ms);
   std::printf("\n");
-  printGpuTimes(stdout, frame, true);
+  printGpuTimes(stdout, frame.points, true);
   stages.emplace_back("total", msSince(start));
   if (!args.stats.empty()) writeStatsJson(args.stats, cam.final, frame, stages);
   std::printf("wrote   %s (%ux%u%s) in %.0f ms\n", args.out.c_str(), image.width, image.height,
@@ -368,7 +485,7 @@ struct FrameRecord {
   std::string file;
   size_t line = 0;
   Camera camera;
-  gpu::FrameResult result;
+  Frame result;
   double renderMs = 0;   // host wall time of PointRenderer::render (cull, draw, readback)
   double pngWaitMs = 0;  // blocked on the writer queue (the writer was behind)
 };
@@ -380,9 +497,11 @@ class Progress {
   explicit Progress(uint64_t total) : total_(total), tty_(::isatty(STDOUT_FILENO) == 1) {}
   void frame(uint64_t done, const FrameRecord& f, double msPerFrame) {
     if (!tty_) {
-      std::printf("frame   %llu/%llu  %s  %llu kept  %.1f ms\n", (unsigned long long)done,
+      std::printf("frame   %llu/%llu  %s  %llu kept", (unsigned long long)done,
                   (unsigned long long)total_, f.file.c_str(),
-                  (unsigned long long)f.result.stats.kept, f.renderMs + f.pngWaitMs);
+                  (unsigned long long)f.result.points.stats.kept);
+      if (f.result.objects) std::printf(", %u objects kept", f.result.objects->stats.kept);
+      std::printf("  %.1f ms\n", f.renderMs + f.pngWaitMs);
       return;
     }
     const int width = 30, filled = int(width * done / std::max<uint64_t>(total_, 1));
@@ -461,8 +580,7 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
       const std::optional<gpu::ObserverView> observer =
           observerFor(args, camera, cull, view, source);
       const auto t = Clock::now();
-      f.result =
-          observer ? g.renderer.render(cull, view, *observer) : g.renderer.render(cull, view);
+      f.result = renderFrame(args, g, camera, cull, view, observer);
       f.renderMs = msSince(t);
       // pixels() is overwritten by the next render: the queue takes a copy.
       const OutImage image = outImage(args, g.renderer, view, scratch);
@@ -488,7 +606,8 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
   for (const double ms : pngMs) pngSum += ms;
   const double n = double(std::max<uint64_t>(done, 1));
   printCamera("end   ", camera);
-  printCullStats(stdout, last.result.stats);  // the last frame
+  printSceneNote(source);
+  printFrameStats(source, last.result);  // the last frame
   std::printf("time    ");
   for (const auto& [name, ms] : stages) std::printf("%s %.1f ms  ", name, ms);
   std::printf("\n");
@@ -520,20 +639,45 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   if (!args.stats.empty()) io::checkWritable(args.stats);
 
   Stages stages;
+  if (args.drawPath != "auto" && args.drawPath != "count" && args.drawPath != "per-object")
+    throw std::invalid_argument("--draw-path: expected auto, count or per-object, got '" +
+                                args.drawPath + "'");
   auto t = Clock::now();
-  const SceneSource source = loadScene(args.scene);
+  const SceneSource source = loadScene(args.scene, args.mesh);
   stages.emplace_back("scene", msSince(t));
+  if (source.hasObjects && !args.observer.empty())
+    throw std::invalid_argument("--observer: draws points only; scene '" + args.scene +
+                                "' has objects (use a point scene: " + scene::sceneNames() + ")");
+  if (source.hasObjects && parseCullMode(args.mode) == gpu::kModeFrustum)
+    throw std::invalid_argument("--mode frustum: culls points only; scene '" + args.scene +
+                                "' has objects, which the article's test culls (--mode behind)");
 
   t = Clock::now();
   gpu::Context ctx(contextOptions(args.device));
   gpu::PointRenderer renderer(ctx);
+  std::optional<gpu::ObjectRenderer> objects;
+  gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
+  if (source.hasObjects) {
+    objects.emplace(ctx, source.meshes);
+    path = args.drawPath == "count" ||
+                   (args.drawPath == "auto" && objects->supports(gpu::DrawPath::IndirectCount))
+               ? gpu::DrawPath::IndirectCount
+               : gpu::DrawPath::PerObjectFallback;
+    try {
+      objects->checkPath(path);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(std::string("--draw-path count: ") + e.what() +
+                               " (--draw-path per-object)");
+    }
+  }
   stages.emplace_back("vulkan_init", msSince(t));
 
   t = Clock::now();
   renderer.setPoints(source.scene.points);  // once, also for a sequence: the scene is static
+  if (objects) objects->setObjects(source.objects.spheres, source.objects.meshIds);
   stages.emplace_back("upload", msSince(t));
 
-  const Gpu g{ctx, renderer};
+  const Gpu g{ctx, renderer, objects ? &*objects : nullptr, path};
   if (steps.empty()) return renderOne(args, cam, view, source, g, stages, start);
   return renderPath(args, cam, steps, view, source, g, stages, start);
 }
@@ -555,9 +699,23 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--scene", a.scene,
                   "Scene to draw: default (a lattice of point spheres around the article's "
                   "camera), grid (a ground grid; try --pitch -20), cloud or cloud:N (N points in a "
-                  "ball, 1M by default), or a point file read as `lookout cull --points` reads it "
-                  "(.ply .xyz .csv .txt .f32)")
+                  "ball, 1M by default), objects or objects:N (an object field of instanced "
+                  "meshes culled by their bounding spheres, 10000 by default), mix (the grid, a "
+                  "point cloud and 1500 objects in one image and one depth buffer; try --pitch "
+                  "-10), a point file read as `lookout cull --points` reads it (.ply .xyz .csv "
+                  ".txt .f32), or an OBJ mesh (.obj) drawn once where the file puts it")
       ->type_name("NAME|FILE")
+      ->capture_default_str();
+  cmd->add_option("--mesh", a.mesh,
+                  "With --scene objects, objects:N or mix: draw every object as this OBJ mesh "
+                  "(tinyobjloader; polygons triangulated), scaled so its bounding sphere is the "
+                  "object's")
+      ->type_name("FILE.obj");
+  cmd->add_option("--draw-path", a.drawPath,
+                  "How objects are drawn: count (vkCmdDrawIndexedIndirectCount with a GPU-written "
+                  "draw count; needs drawIndirectCount), per-object (one command per object, "
+                  "instanceCount 0 or 1; every device), or auto (count when the device has it)")
+      ->type_name("auto|count|per-object")
       ->capture_default_str();
   cmd->add_option("--size", a.size, "Image size WxH in pixels")->capture_default_str();
   cmd->add_option("--fov", a.fovDegrees, "Vertical field of view, degrees")->capture_default_str();

@@ -44,6 +44,12 @@ void DrawPass::release() {
 void DrawPass::record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer& drawCmds,
                       uint32_t drawCount, const DrawParams& params, const vec4& background) const {
   target_.begin(cmd, background);
+  recordPoints(cmd, survivors, drawCmds, drawCount, params);
+  target_.end(cmd);
+}
+
+void DrawPass::recordPoints(VkCommandBuffer cmd, const Buffer& survivors, const Buffer& drawCmds,
+                            uint32_t drawCount, const DrawParams& params) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   DrawParams p = params;
   p.pointSize = std::min(p.pointSize, maxPointSize_);
@@ -57,7 +63,6 @@ void DrawPass::record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer
   for (uint32_t first = 0; first < drawCount; first += perCall)
     vkCmdDrawIndirect(cmd, drawCmds.handle, VkDeviceSize(first) * sizeof(DrawCmd),
                       std::min(perCall, drawCount - first), sizeof(DrawCmd));
-  target_.end(cmd);
 }
 
 }  // namespace lookout::gpu

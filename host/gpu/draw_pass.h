@@ -25,6 +25,11 @@ class DrawPass {
   // writes before this.
   void record(VkCommandBuffer cmd, const Buffer& survivors, const Buffer& drawCmds,
               uint32_t drawCount, const DrawParams& params, const vec4& background) const;
+  // Only the draw of the survivors, for a frame that begins and ends target() itself and draws
+  // more into it (PointRenderer's mixed frame).
+  void recordPoints(VkCommandBuffer cmd, const Buffer& survivors, const Buffer& drawCmds,
+                    uint32_t drawCount, const DrawParams& params) const;
+  const RenderTarget& target() const { return target_; }
 
   // RGBA8, sRGB-encoded, row 0 at the top, valid after the submission completed.
   std::span<const uint8_t> pixels() const { return target_.pixels(); }

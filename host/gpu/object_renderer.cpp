@@ -382,20 +382,6 @@ void ObjectRenderer::bindDescriptors() {
   vkUpdateDescriptorSets(ctx_.device, kBindingCount, writes.data(), 0, nullptr);
 }
 
-void ObjectRenderer::makeTarget(uint32_t width, uint32_t height) {
-  const uint32_t maxDim = ctx_.properties.limits.maxImageDimension2D;
-  if (width == 0 || height == 0 || width > maxDim || height > maxDim)
-    throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                             " is outside 1.." + std::to_string(maxDim) + " on this device");
-  color_ = Image(ctx_, width, height, kColorFormat,
-                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                 VK_IMAGE_ASPECT_COLOR_BIT);
-  depth_ = Image(ctx_, width, height, depthFormat_, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                 VK_IMAGE_ASPECT_DEPTH_BIT);
-  pixels_ = Buffer(ctx_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                   MemoryUse::Readback);
-}
-
 void ObjectRenderer::recordCull(VkCommandBuffer cmd, const ObjectFrameParams& params,
                                 DrawPath path) const {
   // The previous frame's reads (indirect commands, copies) and writes (cull, copies into the
@@ -451,62 +437,16 @@ void ObjectRenderer::recordCull(VkCommandBuffer cmd, const ObjectFrameParams& pa
                 VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
-uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const ObjectFrameParams& params,
-                                    const ViewSettings& view, DrawPath path) const {
-  const VkImageSubresourceRange colorRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  const VkImageSubresourceRange depthRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  VkImageMemoryBarrier2 toAttachment[2] = {{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2},
-                                           {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2}};
-  // The previous frame's copy read of the colour image -> this frame's clear (write-after-read:
-  // execution only); the old contents are discarded (UNDEFINED).
-  toAttachment[0].srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toAttachment[0].srcAccessMask = 0;
-  toAttachment[0].dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  toAttachment[0].dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  toAttachment[0].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  toAttachment[0].newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  toAttachment[0].image = color_.handle;
-  toAttachment[0].subresourceRange = colorRange;
-  // The previous frame's depth writes -> this frame's depth clear and tests (write-after-write).
-  toAttachment[1].srcStageMask = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  toAttachment[1].srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  toAttachment[1].dstStageMask =
-      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  toAttachment[1].dstAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  toAttachment[1].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  toAttachment[1].newLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  toAttachment[1].image = depth_.handle;
-  toAttachment[1].subresourceRange = depthRange;
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 2;
-  dep.pImageMemoryBarriers = toAttachment;
-  vkCmdPipelineBarrier2(cmd, &dep);
-
-  VkRenderingAttachmentInfo colorAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  colorAttachment.imageView = color_.view;
-  colorAttachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  colorAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  colorAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  colorAttachment.clearValue.color = {{0.004f, 0.004f, 0.012f, 1.0f}};  // mesh.frag's kBackground
-  VkRenderingAttachmentInfo depthAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depthAttachment.imageView = depth_.view;
-  depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depthAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  depthAttachment.clearValue.depthStencil = {1.0f, 0};
-  VkRenderingInfo rendering = {VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, {color_.width, color_.height}};
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &colorAttachment;
-  rendering.pDepthAttachment = &depthAttachment;
-  vkCmdBeginRendering(cmd, &rendering);
-
-  VkViewport viewport = {0, 0, float(color_.width), float(color_.height), 0.0f, 1.0f};
-  VkRect2D scissor = {{0, 0}, {color_.width, color_.height}};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& target,
+                                    const ObjectFrameParams& params, const ViewSettings& view,
+                                    DrawPath path) const {
+  checkPath(path);
+  // The pipeline was made for RenderTarget's formats (the same choice: sRGB colour, the first
+  // depth format the device has of D32, X8_D24, D16).
+  if (target.colorFormat() != kColorFormat || target.depthFormat() != depthFormat_)
+    throw std::runtime_error(
+        "ObjectRenderer: the render target's formats differ from the mesh "
+        "pipeline's");
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawLayout_, 0, 1, &set_, 0,
                           nullptr);
@@ -554,33 +494,10 @@ uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const ObjectFrameParams
       vkCmdDrawIndexedIndirect(cmd, cmds_.handle, i * kCmdSize, 1, stride);
     }
   }
-  vkCmdEndRendering(cmd);
-
-  // Colour attachment writes -> the copy's read of the image.
-  VkImageMemoryBarrier2 toCopy = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  toCopy.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  toCopy.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-  toCopy.oldLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  toCopy.image = color_.handle;
-  toCopy.subresourceRange = colorRange;
-  dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 1;
-  dep.pImageMemoryBarriers = &toCopy;
-  vkCmdPipelineBarrier2(cmd, &dep);
-
-  VkBufferImageCopy region = {};
-  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {color_.width, color_.height, 1};
-  vkCmdCopyImageToBuffer(cmd, color_.handle, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pixels_.handle,
-                         1, &region);
   return calls;
 }
 
-ObjectFrame ObjectRenderer::run(const ObjectFrameParams& params, const ViewSettings* view,
-                                DrawPath path, std::vector<DrawIndexedCmd>* commands) {
+void ObjectRenderer::checkPath(DrawPath path) const {
   if (!supports(path))
     throw std::runtime_error(
         std::string("DrawPath::IndirectCount needs the drawIndirectCount (Vulkan 1.2) and "
@@ -588,38 +505,20 @@ ObjectFrame ObjectRenderer::run(const ObjectFrameParams& params, const ViewSetti
         (drawIndirectCount_ ? "drawIndirectFirstInstance" : "drawIndirectCount") +
         " is not available on '" + ctx_.info().name +
         "' (or was turned off): use DrawPath::PerObjectFallback");
-  if (view && (color_.width != view->width || color_.height != view->height))
-    makeTarget(view->width, view->height);
-  if (commands && cmdsReadback_.size < cmds_.size)
-    cmdsReadback_ = Buffer(ctx_, cmds_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+}
 
-  VkCommandBuffer cmd = submitter_.begin();
-  if (timestamps_) {
-    vkCmdResetQueryPool(cmd, timestamps_, 0, kTimestampCount);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
-  }
-  recordCull(cmd, params, path);
-  if (timestamps_)
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, timestamps_, 1);
-  ObjectFrame frame;
-  if (view) frame.drawCalls = recordDraw(cmd, params, *view, path);
-  if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
+void ObjectRenderer::recordReadback(VkCommandBuffer cmd, bool commands) const {
   const uint32_t calls = std::max(1u, callCount());
   copyBuffer(cmd, stats_, statsReadback_, sizeof(ObjectStats));
   copyBuffer(cmd, drawCounts_, countsReadback_, VkDeviceSize(calls) * sizeof(uint32_t));
   // The whole command range: how many are packed is known on the host only afterwards.
   if (commands) copyBuffer(cmd, cmds_, cmdsReadback_, VkDeviceSize(count_) * kCmdSize);
-  // The copies' writes (buffers and image) -> the host's reads after the fence.
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, timestamps_, 3);
+}
 
-  const auto start = std::chrono::steady_clock::now();
-  submitter_.submitAndWait();
-  frame.submitToFenceMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
+ObjectFrame ObjectRenderer::readback(DrawPath path, std::vector<DrawIndexedCmd>* commands) const {
+  ObjectFrame frame;
   std::memcpy(&frame.stats, statsReadback_.mapped, sizeof(ObjectStats));
+  const uint32_t calls = std::max(1u, callCount());
   const auto* counts = static_cast<const uint32_t*>(countsReadback_.mapped);
   uint64_t total = 0;
   for (uint32_t k = 0; k < calls; ++k) total += counts[k];
@@ -632,6 +531,50 @@ ObjectFrame ObjectRenderer::run(const ObjectFrameParams& params, const ViewSetti
     const auto* data = static_cast<const DrawIndexedCmd*>(cmdsReadback_.mapped);
     commands->assign(data, data + (path == DrawPath::IndirectCount ? frame.drawCount : count_));
   }
+  return frame;
+}
+
+void ObjectRenderer::prepareCommandsReadback() {
+  if (cmdsReadback_.size < cmds_.size)
+    cmdsReadback_ = Buffer(ctx_, cmds_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+}
+
+ObjectFrame ObjectRenderer::run(const ObjectFrameParams& params, const ViewSettings* view,
+                                DrawPath path, std::vector<DrawIndexedCmd>* commands) {
+  checkPath(path);
+  if (view && (!target_ || target_->width() != view->width || target_->height() != view->height))
+    target_ = std::make_unique<RenderTarget>(ctx_, view->width, view->height);
+  if (commands) prepareCommandsReadback();
+
+  VkCommandBuffer cmd = submitter_.begin();
+  if (timestamps_) {
+    vkCmdResetQueryPool(cmd, timestamps_, 0, kTimestampCount);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
+  }
+  recordCull(cmd, params, path);
+  if (timestamps_)
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, timestamps_, 1);
+  uint32_t drawCalls = 0;
+  if (view) {
+    target_->begin(cmd, view->background);
+    drawCalls = recordDraw(cmd, *target_, params, *view, path);
+    target_->end(cmd);
+  }
+  if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
+  recordReadback(cmd, commands != nullptr);
+  // The copies' writes (buffers and image) -> the host's reads after the fence.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, timestamps_, 3);
+
+  const auto start = std::chrono::steady_clock::now();
+  submitter_.submitAndWait();
+  const double submitMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  ObjectFrame frame = readback(path, commands);
+  frame.drawCalls = drawCalls;
+  frame.submitToFenceMs = submitMs;
   if (timestamps_) {
     uint64_t ticks[kTimestampCount] = {};
     VK_CHECK(vkGetQueryPoolResults(ctx_.device, timestamps_, 0, kTimestampCount, sizeof(ticks),
@@ -660,8 +603,16 @@ ObjectFrame ObjectRenderer::render(const ObjectFrameParams& params, const ViewSe
 }
 
 std::span<const uint8_t> ObjectRenderer::pixels() const {
-  if (!pixels_.mapped) return {};
-  return {static_cast<const uint8_t*>(pixels_.mapped), size_t(pixels_.size)};
+  if (!target_) return {};
+  return target_->pixels();
+}
+
+uint32_t ObjectRenderer::width() const {
+  return target_ ? target_->width() : 0;
+}
+
+uint32_t ObjectRenderer::height() const {
+  return target_ ? target_->height() : 0;
 }
 
 }  // namespace lookout::gpu

@@ -1,8 +1,10 @@
 // The objects mode, one frame end to end: cull every object's bounding sphere on the GPU with
 // the article's tolerance (cull_objects.comp: keep iff (c - eye).Out > t - r), write the
 // VkDrawIndexedIndirectCommands the draw reads, draw the meshes (mesh.vert/.frag) into an
-// offscreen colour + depth image, and copy the image, the stats, the draw counts and (when asked)
-// the commands back. Pipelines, buffers and the descriptor set are made once and reused.
+// offscreen colour + depth image (its own RenderTarget), and copy the image, the stats, the draw
+// counts and (when asked) the commands back. Pipelines, buffers and the descriptor set are made
+// once and reused. The record*() calls put the same cull and draw into a caller's command buffer
+// and RenderTarget instead (PointRenderer's mixed frame: points and objects in one image).
 //
 // Two draw paths, which draw the same image:
 // - IndirectCount: the kept objects' commands packed in input order plus a GPU-written draw
@@ -16,12 +18,14 @@
 #pragma once
 
 #include "gpu/point_renderer.h"  // ViewSettings, projection()
+#include "gpu/render_target.h"
 #include "gpu/resources.h"
 #include "math/camera.h"
 #include "scene/meshes.h"
 #include "shared.h"
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -94,16 +98,33 @@ class ObjectRenderer {
   ObjectFrame render(const ObjectFrameParams& params, const ViewSettings& view, DrawPath path,
                      std::vector<DrawIndexedCmd>* commands = nullptr);
   std::span<const uint8_t> pixels() const;  // RGBA8 sRGB, row 0 at the top; empty before render
-  uint32_t width() const { return color_.width; }
-  uint32_t height() const { return color_.height; }
+  uint32_t width() const;                   // of the last render's image; 0 before
+  uint32_t height() const;
+
+  // --- the same frame recorded into a caller's command buffer (one submission, one target) ---
+  // Throws std::runtime_error when the path is not supported (the message says which feature).
+  void checkPath(DrawPath path) const;
+  // The cull, with its own barriers: the previous frame's reads of its buffers -> its writes, and
+  // its writes of the commands, counts and stats -> the indirect draw's reads and the copies.
+  void recordCull(VkCommandBuffer cmd, const ObjectFrameParams& params, DrawPath path) const;
+  // The draw of the kept objects, between target.begin() and target.end(), after recordCull in
+  // the same command buffer. Returns the indirect calls recorded. Throws if the target's formats
+  // are not the pipeline's.
+  uint32_t recordDraw(VkCommandBuffer cmd, const RenderTarget& target,
+                      const ObjectFrameParams& params, const ViewSettings& view,
+                      DrawPath path) const;
+  // The copies of the stats and draw counts (and, with `commands`, the commands; call
+  // prepareCommandsReadback() before recording) to host-visible buffers. The caller records the
+  // copy -> host barrier after them.
+  void prepareCommandsReadback();
+  void recordReadback(VkCommandBuffer cmd, bool commands = false) const;
+  // After the submission's fence: the counts (checked against each other), drawCalls and the
+  // times left 0.
+  ObjectFrame readback(DrawPath path, std::vector<DrawIndexedCmd>* commands = nullptr) const;
 
  private:
   ObjectFrame run(const ObjectFrameParams& params, const ViewSettings* view, DrawPath path,
                   std::vector<DrawIndexedCmd>* commands);
-  void recordCull(VkCommandBuffer cmd, const ObjectFrameParams& params, DrawPath path) const;
-  uint32_t recordDraw(VkCommandBuffer cmd, const ObjectFrameParams& params,
-                      const ViewSettings& view, DrawPath path) const;
-  void makeTarget(uint32_t width, uint32_t height);
   void bindDescriptors();
   uint32_t callCount() const;  // indirect calls for count_ draws of at most drawsPerCall_
   void release();
@@ -119,8 +140,7 @@ class ObjectRenderer {
   Buffer vertices_, indices_, meshRanges_;
   Buffer spheres_, meshIds_, tiles_, cmds_, drawCounts_, stats_;
   Buffer statsReadback_, countsReadback_, cmdsReadback_;
-  Image color_, depth_;
-  Buffer pixels_;
+  std::unique_ptr<RenderTarget> target_;  // render()'s image, made at the first render's size
   VkFormat depthFormat_ = VK_FORMAT_UNDEFINED;
 
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;

@@ -1,6 +1,7 @@
 #include "gpu/point_renderer.h"
 
 #include "gpu/check.h"
+#include "gpu/object_renderer.h"
 #include "gpu/observer_pass.h"
 
 #include <glm/ext/matrix_clip_space.hpp>
@@ -29,6 +30,13 @@ std::string mib(uint64_t bytes) {
 }
 
 }  // namespace
+
+struct ObjectLayer {
+  ObjectRenderer& renderer;
+  const ObjectFrameParams& params;
+  DrawPath path;
+  ObjectFrame& result;  // written after the fence
+};
 
 CullParams makeCullParams(const Camera& camera, float tolerance) {
   CullParams p{};
@@ -161,8 +169,9 @@ void PointRenderer::setPoints(std::span<const glm::vec4> points) {
 }
 
 FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* view,
-                               CullOutput* output, CullKernel kernel,
-                               const ObserverView* observer) {
+                               CullOutput* output, CullKernel kernel, const ObserverView* observer,
+                               const ObjectLayer* objects) {
+  if (objects) objects->renderer.checkPath(objects->path);
   if (view && (!draw_ || draw_->width() != view->width || draw_->height() != view->height))
     draw_ = std::make_unique<DrawPass>(ctx_, view->width, view->height);
   if (observer && (!observer_ || observer_->width() != observer->view.width ||
@@ -207,6 +216,9 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
   if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
   cull_.record(cmd, kernel, output != nullptr);
   if (statistics_) vkCmdEndQuery(cmd, statistics_, 0);
+  // The objects' cull carries its own barriers (its previous reads -> its writes; its writes of
+  // commands, counts and stats -> the indirect draw and the copies); it touches no point buffer.
+  if (objects) objects->renderer.recordCull(cmd, objects->params, objects->path);
   if (timestamps_)
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, timestamps_, 1);
   // The cull's writes of survivors, DrawCmds and stats -> the indirect draw's command read, the
@@ -216,14 +228,26 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
                     VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
                     VK_ACCESS_2_TRANSFER_READ_BIT);
-  if (view)
+  uint32_t objectCalls = 0;
+  if (view && objects) {
+    // One target, one depth buffer: the points, then the meshes tested against their depth.
+    // Both draws are in one rendering scope, so attachment writes are ordered by rasterization
+    // order and need no barrier between them.
+    draw_->target().begin(cmd, view->background);
+    draw_->recordPoints(cmd, survivors_, drawCmds_, segments, makeDrawParams(*view));
+    objectCalls =
+        objects->renderer.recordDraw(cmd, draw_->target(), objects->params, *view, objects->path);
+    draw_->target().end(cmd);
+  } else if (view) {
     draw_->record(cmd, survivors_, drawCmds_, segments, makeDrawParams(*view), view->background);
+  }
   // The observer reads the input points (written before this frame) and its own buffers only.
   if (observer) observer_->record(cmd, points_, count_, params, *observer);
   if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
   copyBuffer(cmd, drawCmds_, countsReadback_, 0, cmdBytes);
   copyBuffer(cmd, segmentStats_, countsReadback_, drawCmds_.size,
              VkDeviceSize(segments) * sizeof(SegmentStats));
+  if (objects) objects->renderer.recordReadback(cmd);
   if (output) {
     copyBuffer(cmd, survivors_, survivorsReadback_, 0, VkDeviceSize(count_) * sizeof(vec4));
     copyBuffer(cmd, survivorIndex_, indexReadback_, 0, VkDeviceSize(count_) * sizeof(uint32_t));
@@ -240,6 +264,11 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.segments = segments;
   result.chunks = uint32_t(chunks_.size());
+  if (objects) {
+    objects->result = objects->renderer.readback(objects->path);
+    objects->result.drawCalls = objectCalls;
+    objects->result.submitToFenceMs = result.submitToFenceMs;
+  }
 
   // Add up the segments. The stable kernel writes every segment; the atomic one only counts.
   const auto* cmds = static_cast<const DrawCmd*>(countsReadback_.mapped);
@@ -314,6 +343,13 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
 FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& view,
                                   const ObserverView& observer) {
   return run(params, &view, nullptr, CullKernel::Stable, &observer);
+}
+
+FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& view,
+                                  ObjectRenderer& objects, const ObjectFrameParams& objectParams,
+                                  DrawPath path, ObjectFrame& objectFrame) {
+  const ObjectLayer layer{objects, objectParams, path, objectFrame};
+  return run(params, &view, nullptr, CullKernel::Stable, nullptr, &layer);
 }
 
 std::span<const uint8_t> PointRenderer::observerPixels() const {

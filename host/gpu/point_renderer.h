@@ -19,6 +19,11 @@ namespace lookout::gpu {
 
 class ObserverPass;
 struct ObserverView;
+class ObjectRenderer;
+struct ObjectFrameParams;
+struct ObjectFrame;
+enum class DrawPath;
+struct ObjectLayer;  // point_renderer.cpp: the objects of a mixed frame
 
 // What the camera decides for a frame, as the GPU reads it (float). Behind mode: the article's
 // test with tolerance t.
@@ -88,12 +93,20 @@ class PointRenderer {
   // this frame's decision, with the main camera's lines (observerPixels(), observer.view's size).
   FrameResult render(const CullParams& params, const ViewSettings& view,
                      const ObserverView& observer);
+  // Points and objects in one image with one depth buffer (a mixed scene), in one submission:
+  // the point cull, the objects' cull (objects.recordCull), then in one RenderTarget the points
+  // and the kept objects, each depth-tested against the other. `objectFrame` receives the
+  // objects' counts and drawCalls. Throws std::runtime_error when `path` is not supported.
+  FrameResult render(const CullParams& params, const ViewSettings& view, ObjectRenderer& objects,
+                     const ObjectFrameParams& objectParams, DrawPath path,
+                     ObjectFrame& objectFrame);
   std::span<const uint8_t> pixels() const;          // RGBA8 sRGB, row 0 at the top
   std::span<const uint8_t> observerPixels() const;  // as pixels(); empty before an observer frame
 
  private:
   FrameResult run(const CullParams& params, const ViewSettings* view, CullOutput* output,
-                  CullKernel kernel, const ObserverView* observer = nullptr);
+                  CullKernel kernel, const ObserverView* observer = nullptr,
+                  const ObjectLayer* objects = nullptr);
   uint32_t segmentCount() const;
 
   const Context& ctx_;
