@@ -6,9 +6,9 @@
 layout(location = 0) in vec3 viewPos;
 layout(location = 1) in float depth01;
 layout(location = 2) flat in vec3 baseColor;
+layout(location = 3) flat in vec3 fogColor;  // the background (linear), from the draw params
 layout(location = 0) out vec4 color;
 
-const vec3 kBackground = vec3(0.004, 0.004, 0.012);  // the clear colour (linear)
 const vec3 kToLight = vec3(-0.408248, 0.816497, -0.408248);  // unit: up, left, toward the eye
 
 void main() {
@@ -19,5 +19,5 @@ void main() {
   if (dot(n, viewPos) > 0.0) n = -n;
   const float diffuse = max(dot(n, kToLight), 0.0);
   const vec3 lit = baseColor * (0.15 + 0.85 * diffuse);
-  color = vec4(mix(lit, kBackground, 0.85 * depth01), 1.0);
+  color = vec4(mix(lit, fogColor, 0.85 * depth01), 1.0);
 }

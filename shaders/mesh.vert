@@ -13,6 +13,7 @@ layout(location = 0) in vec3 meshPosition;
 layout(location = 0) out vec3 viewPos;
 layout(location = 1) out float depth01;
 layout(location = 2) flat out vec3 baseColor;
+layout(location = 3) flat out vec3 fogColor;
 
 // A small integer hash (lowbias32, C. Wellons) for a per-object brightness: objects next to each
 // other in a crowd stay tellable apart.
@@ -44,4 +45,6 @@ void main() {
   depth01 = clamp((view.z - params.depthNear) / (params.depthFar - params.depthNear), 0.0, 1.0);
   const float brightness = 0.75 + 0.25 * float(hash(object) & 0xFFu) / 255.0;
   baseColor = meshColor(meshIds[object]) * brightness;
+  // 0 keeps the exact default clear colour (8 bits cannot hold 0.004 and 0.012 exactly).
+  fogColor = params.fogColor == 0u ? vec3(0.004, 0.004, 0.012) : unpackUnorm4x8(params.fogColor).rgb;
 }

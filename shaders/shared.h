@@ -192,7 +192,7 @@ struct MeshDrawParams {
   float depthNear;  // view z mapped to the ends of the fog ramp
   float depthFar;
   uint objectBase;  // added to gl_InstanceIndex (the per-draw fallback without firstInstance)
-  uint pad0;
+  uint fogColor;    // linear RGBA8 (unpackUnorm4x8) the far meshes fade to; 0: the default clear
 };
 
 #ifdef __cplusplus

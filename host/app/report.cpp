@@ -33,8 +33,11 @@ void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew) {
   if (!f.gpu.valid) return;
   std::fprintf(out, "gpu     cull %.2f ms", f.gpu.cullMs);
   if (drew) std::fprintf(out, "  draw %.2f ms", f.gpu.drawMs);
-  std::fprintf(out, "  copy %.2f ms (timestamps); %u dispatch%s, %u segments", f.gpu.copyMs,
-               f.chunks, f.chunks == 1 ? "" : "es", f.segments);
+  std::fprintf(out, "  copy %.2f ms (timestamps)", f.gpu.copyMs);
+  // Scenes of objects only have no point dispatch to report.
+  if (f.chunks > 0)
+    std::fprintf(out, "; %u point dispatch%s, %u segments", f.chunks, f.chunks == 1 ? "" : "es",
+                 f.segments);
   if (f.computeInvocations)
     std::fprintf(out, ", %" PRIu64 " compute invocations", f.computeInvocations);
   std::fprintf(out, "\n");

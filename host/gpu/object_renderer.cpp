@@ -4,6 +4,7 @@
 #include "gpu/embedded_shaders.h"
 
 #include <glm/gtc/matrix_access.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include <algorithm>
 #include <array>
@@ -461,6 +462,11 @@ uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& tar
   d.depthNear = view.depthNear;
   d.depthFar = view.depthFar > view.depthNear ? view.depthFar : view.depthNear + 1.0f;
   d.objectBase = 0;
+  // Far meshes fade to the background; the default one is sent as 0 so its exact value is kept.
+  if (view.background != ViewSettings{}.background) {
+    const glm::vec4 c = glm::clamp(view.background, 0.0f, 1.0f);
+    d.fogColor = glm::packUnorm4x8(glm::vec4(glm::vec3(c), 1.0f));
+  }
   vkCmdPushConstants(cmd, drawLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(d), &d);
 
   uint32_t calls = 0;
