@@ -29,7 +29,7 @@ VkPipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
   stages[1].pName = "main";
 
   VkVertexInputBindingDescription binding = {0, sizeof(vec4), VK_VERTEX_INPUT_RATE_VERTEX};
-  VkVertexInputAttributeDescription attribute = {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0};
+  VkVertexInputAttributeDescription attribute = {0, 0, desc.attributeFormat, 0};
   VkPipelineVertexInputStateCreateInfo vertexInput = {
       VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vertexInput.vertexBindingDescriptionCount = 1;
@@ -49,7 +49,8 @@ VkPipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
   VkPipelineRasterizationStateCreateInfo raster = {
       VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;
+  raster.cullMode = desc.cullMode;
+  raster.frontFace = desc.frontFace;
   raster.lineWidth = 1.0f;
 
   VkPipelineMultisampleStateCreateInfo multisample = {
