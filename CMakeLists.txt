@@ -61,6 +61,7 @@ add_library(lookout_core STATIC
   host/gpu/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp
   host/gpu/chunks.cpp
+  host/gpu/frame_timer.cpp
   host/gpu/pipeline_cache.cpp
   host/gpu/cull_pass.cpp
   host/gpu/render_target.cpp

@@ -21,7 +21,6 @@ namespace lookout::gpu {
 namespace {
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
-constexpr uint32_t kTimestampCount = 4;  // frame start, after cull, after draw, after copies
 constexpr VkDeviceSize kCmdSize = sizeof(DrawIndexedCmd);
 
 void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize size) {
@@ -192,7 +191,7 @@ ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& mes
     if (ctx.timestampValidBits > 0) {
       VkQueryPoolCreateInfo info = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
       info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-      info.queryCount = kTimestampCount;
+      info.queryCount = kFrameTimestamps;
       VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &timestamps_));
     }
     setObjects({}, {});
@@ -474,7 +473,7 @@ ObjectFrame ObjectRenderer::run(const ObjectFrameParams& params, const ViewSetti
 
   VkCommandBuffer cmd = submitter_.begin();
   if (timestamps_) {
-    vkCmdResetQueryPool(cmd, timestamps_, 0, kTimestampCount);
+    vkCmdResetQueryPool(cmd, timestamps_, 0, kFrameTimestamps);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
   }
   recordCull(cmd, params, path);
@@ -502,18 +501,7 @@ ObjectFrame ObjectRenderer::run(const ObjectFrameParams& params, const ViewSetti
   frame.drawCalls = drawCalls;
   frame.submitToFenceMs = submitMs;
   if (timestamps_) {
-    uint64_t ticks[kTimestampCount] = {};
-    VK_CHECK(vkGetQueryPoolResults(ctx_.device, timestamps_, 0, kTimestampCount, sizeof(ticks),
-                                   ticks, sizeof(uint64_t),
-                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-    const uint32_t bits = ctx_.timestampValidBits;
-    if (bits < 64)
-      for (uint64_t& t : ticks) t &= (uint64_t(1) << bits) - 1;
-    const double msPerTick = ctx_.properties.limits.timestampPeriod * 1e-6;
-    frame.gpu.valid = true;
-    frame.gpu.cullMs = double(ticks[1] - ticks[0]) * msPerTick;
-    frame.gpu.drawMs = double(ticks[2] - ticks[1]) * msPerTick;
-    frame.gpu.copyMs = double(ticks[3] - ticks[2]) * msPerTick;
+    frame.gpu = readFrameTimes(ctx_, timestamps_);
   }
   return frame;
 }

@@ -54,10 +54,7 @@ struct ObjectRendererOptions {
   uint32_t maxWorkGroups = 0;
 };
 
-struct ObjectTimes {
-  bool valid = false;  // false when the queue has no timestamps
-  double cullMs = 0, drawMs = 0, copyMs = 0;
-};
+using ObjectTimes = GpuTimes;  // gpu/frame_timer.h
 
 struct ObjectFrame {
   ObjectStats stats{};     // objectsIn, kept, culled, nonFinite, as the GPU counted them

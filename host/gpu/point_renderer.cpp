@@ -16,8 +16,6 @@ namespace lookout::gpu {
 
 namespace {
 
-constexpr uint32_t kTimestampCount = 4;  // frame start, after cull, after draw, after copies
-
 void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
                 VkDeviceSize size) {
   if (size == 0) return;
@@ -85,7 +83,7 @@ PointRenderer::PointRenderer(const Context& ctx)
   if (ctx.timestampValidBits > 0) {
     VkQueryPoolCreateInfo info = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = kTimestampCount;
+    info.queryCount = kFrameTimestamps;
     VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &timestamps_));
   }
   if (ctx.features.pipelineStatisticsQuery) {
@@ -190,7 +188,7 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
 
   VkCommandBuffer cmd = submitter_.begin();
   if (timestamps_) {
-    vkCmdResetQueryPool(cmd, timestamps_, 0, kTimestampCount);
+    vkCmdResetQueryPool(cmd, timestamps_, 0, kFrameTimestamps);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
   }
   if (statistics_) vkCmdResetQueryPool(cmd, statistics_, 0, 1);
@@ -309,18 +307,7 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
     }
   }
   if (timestamps_) {
-    uint64_t ticks[kTimestampCount] = {};
-    VK_CHECK(vkGetQueryPoolResults(ctx_.device, timestamps_, 0, kTimestampCount, sizeof(ticks),
-                                   ticks, sizeof(uint64_t),
-                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-    const uint32_t bits = ctx_.timestampValidBits;
-    if (bits < 64)
-      for (uint64_t& t : ticks) t &= (uint64_t(1) << bits) - 1;
-    const double msPerTick = ctx_.properties.limits.timestampPeriod * 1e-6;
-    result.gpu.valid = true;
-    result.gpu.cullMs = double(ticks[1] - ticks[0]) * msPerTick;
-    result.gpu.drawMs = double(ticks[2] - ticks[1]) * msPerTick;
-    result.gpu.copyMs = double(ticks[3] - ticks[2]) * msPerTick;
+    result.gpu = readFrameTimes(ctx_, timestamps_);
   }
   if (statistics_) {
     uint64_t invocations = 0;

@@ -8,6 +8,7 @@
 #include "gpu/cull_pass.h"
 #include "gpu/cull_stats.h"
 #include "gpu/draw_pass.h"
+#include "gpu/frame_timer.h"
 #include "math/camera.h"
 #include "shared.h"
 
@@ -46,11 +47,6 @@ struct ViewSettings {
 // framebuffer y points down).
 glm::mat4 projection(const ViewSettings& view);
 DrawParams makeDrawParams(const ViewSettings& view);
-
-struct GpuTimes {
-  bool valid = false;  // false when the queue has no timestamps
-  double cullMs = 0, drawMs = 0, copyMs = 0;
-};
 
 struct FrameResult {
   CullStats stats;
