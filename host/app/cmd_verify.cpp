@@ -148,8 +148,7 @@ int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
   return validationExitCode(ctx, mismatches ? 1 : 0);
 }
 
-int verify(const VerifyArgs& args, const CameraSetup& cam) {
-  if (args.objects) return verifyObjects(args, cam);
+int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
   if (args.count > uint64_t(1) << 32)
     throw std::invalid_argument("--count: at most 2^32, got " + std::to_string(args.count));
   if (args.chunk < 1024 || args.chunk > (uint64_t(1) << 26))
@@ -215,6 +214,19 @@ int verify(const VerifyArgs& args, const CameraSetup& cam) {
   return validationExitCode(ctx, code);
 }
 
+// Points, then (in behind mode, the objects cull's only mode) spheres: one run covers both culls.
+int verify(const VerifyArgs& args, const CameraSetup& cam) {
+  if (args.objects) return verifyObjects(args, cam);
+  const int points = verifyPoints(args, cam);
+  if (parseCullMode(args.cull.mode) != gpu::kModeBehind) {
+    std::printf("objects skipped: the objects cull has the behind mode only\n");
+    return points;
+  }
+  VerifyArgs spheres = args;
+  spheres.count = std::min<uint64_t>(args.count, uint64_t(1) << 20);
+  return std::max(points, verifyObjects(spheres, cam));
+}
+
 }  // namespace
 
 void addVerifyCommand(CLI::App& app, int& exitCode) {
@@ -224,14 +236,18 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
       "Run the GPU cull and the CPU reference on generated points (uniform, plus points within\n"
       "an ulp of each plane and NaN/Inf coordinates) and compare: the kept lists must be equal\n"
       "in content and order, the counts equal, and each survivor coordinate within 1e-5 x\n"
-      "(1 + |v|). Works chunk by chunk, so --count may be 100M or more. Exit 1 on a mismatch.");
+      "(1 + |v|). Works chunk by chunk, so --count may be 100M or more. Then the objects cull\n"
+      "on spheres (straddling the plane, on the limit d == t - r, NaN/Inf), every draw path,\n"
+      "commands compared byte for byte. Exit 1 on any mismatch.");
   cmd->add_option("--count", args.count, "Points to generate")->capture_default_str();
   cmd->add_option("--seed", args.seed, "Seed of the generator")->capture_default_str();
   cmd->add_option("--chunk", args.chunk, "Points generated and compared at a time")
       ->capture_default_str();
-  cmd->add_flag("--objects", args.objects,
-                "Verify the objects cull instead: spheres (uniform, straddling the plane, on the "
-                "limit d == t - r, NaN/Inf), every draw path, commands compared byte for byte");
+  cmd->add_flag(
+      "--objects", args.objects,
+      "Verify only the objects cull: spheres (uniform, straddling the plane, on the limit "
+      "d == t - r, NaN/Inf), every draw path, commands compared byte for byte. Without "
+      "it, verify runs the points and then up to 1M spheres (behind mode)");
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);
