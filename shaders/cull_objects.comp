@@ -53,7 +53,21 @@ uint classify(uint i) {
   precise float d = (s.x - eye.x) * o.x + (s.y - eye.y) * o.y + (s.z - eye.z) * o.z;
   precise float limit = params.Out.w - s.w;
   // Exactly `d > t - r` (never `!(d <= t - r)`).
-  return d > limit ? kKept : kCulled;
+  if (d > limit) {
+    if (params.cullMode == kModeFrustum) {
+      // The same tolerance for the other planes: culled only when the whole sphere is beyond the
+      // far plane (d >= far + r) or outside a side plane (distance < -r; the normals are unit).
+      precise float farLimit = params.eye.w + s.w;
+      if (d >= farLimit) return kCulled;
+      for (uint k = 0u; k < 4u; ++k) {
+        const vec3 n = params.sides[k].xyz;
+        precise float side = (s.x - eye.x) * n.x + (s.y - eye.y) * n.y + (s.z - eye.z) * n.z;
+        if (side < -s.w) return kCulled;
+      }
+    }
+    return kKept;
+  }
+  return kCulled;
 }
 
 // This invocation's run of a tile: kObjectsPerInvocation consecutive objects from `first`.

@@ -171,15 +171,16 @@ struct ObjectStats {
 
 // Push constants of cull_objects.comp.
 struct ObjectCullParams {
-  vec4 eye;                   // xyz: the camera position; w unused
+  vec4 eye;                   // xyz: the camera position; w: frustum mode's far distance
   vec4 Out;                   // xyz: Out, row 3 of R; w: the tolerance t
+  vec4 sides[4];              // frustum mode: unit inward side-plane normals
   uint count;                 // objects
   uint pass;                  // kObjectPass*
   uint mode;                  // kObjectMode*
   uint drawsPerCall;          // compact mode: draw counts are split into calls of at most this
   uint firstInstanceIsIndex;  // 1: firstInstance = object index; 0: firstInstance = 0
   uint meshCount;             // entries of MeshRange[]
-  uint pad0;
+  uint cullMode;              // kModeBehind or kModeFrustum
   uint pad1;
 };
 

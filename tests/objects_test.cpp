@@ -59,7 +59,7 @@ gpu::ObjectFrame expectGpuMatchesCpu(gpu::ObjectRenderer& renderer, const Fixtur
                                      const gpu::ObjectFrameParams& params, DrawPath path) {
   std::vector<DrawIndexedCmd> gpuCmds;
   const gpu::ObjectFrame frame = renderer.cull(params, path, &gpuCmds);
-  const cpu::ObjectCullResult ref = cpu::cullObjects(field.spheres, params.eye, params.Out);
+  const cpu::ObjectCullResult ref = cpu::cullObjects(field.spheres, gpu::objectCullParams(params));
   EXPECT_EQ(frame.stats.objectsIn, ref.stats.objectsIn);
   EXPECT_EQ(frame.stats.kept, ref.stats.kept);
   EXPECT_EQ(frame.stats.culled, ref.stats.culled);
@@ -513,6 +513,52 @@ TEST_F(Objects, SetObjectsRejectsBadInput) {
   EXPECT_THROW(renderer.setObjects(negative, std::vector<uint32_t>{0, 0}), std::invalid_argument);
   EXPECT_NO_THROW(renderer.setObjects(spheres, std::vector<uint32_t>{0, 2}));
   EXPECT_EQ(renderer.objectCount(), 2u);
+}
+
+TEST_F(Objects, FrustumModeMatchesCpuOnEveryPath) {
+  const Fixture f;
+  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE("seed = " + std::to_string(seed));
+    scene::ObjectFieldOptions o;
+    o.count = 20000;
+    o.seed = seed;
+    o.extent = 15;
+    const scene::ObjectField field = scene::makeObjectField(o);
+    renderer.setObjects(field.spheres, field.meshIds);
+    const auto params = gpu::makeObjectFrustumParams(fieldCamera(seed), 0.1f, 9.0f, 1.0, 1.5);
+    for (DrawPath path : {DrawPath::IndirectCount, DrawPath::PerObjectFallback})
+      expectGpuMatchesCpu(renderer, f, field, params, path);
+    // Frustum mode keeps a strict subset of what behind mode keeps, here.
+    const auto frustum = cpu::cullObjects(field.spheres, gpu::objectCullParams(params));
+    const auto behind = cpu::cullObjects(field.spheres, params.eye, params.Out);
+    EXPECT_LT(frustum.stats.kept, behind.stats.kept);
+    EXPECT_GT(frustum.stats.kept, 0u);
+  }
+}
+
+TEST_F(Objects, FrustumKeepsASphereUntilItIsWhollyOutside) {
+  // Camera at the origin looking down +z, 90 degree field of view, aspect 1: the right side plane
+  // is x = z (unit normal (-1, 0, 1)/sqrt 2). A sphere of radius 1 centred sqrt 2 outside it,
+  // less a little, still touches the frustum; a little more and it is wholly outside. Far = 10:
+  // a sphere at z = 10.5 with r = 1 reaches back inside; at z = 11.5 it does not.
+  const Fixture f;
+  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
+  const auto params =
+      gpu::makeObjectFrustumParams(cam, 0.0f, 10.0f, 3.14159265358979323846 / 2, 1.0);
+  const float s2 = std::sqrt(2.0f);
+  scene::ObjectField field;
+  field.spheres = {{5.0f + s2 * 0.99f, 0, 5, 1},
+                   {5.0f + s2 * 1.01f, 0, 5, 1},
+                   {0, 0, 10.5f, 1},
+                   {0, 0, 11.5f, 1},
+                   {0, 0, 5, 1}};
+  field.meshIds = {0, 0, 0, 0, 0};
+  renderer.setObjects(field.spheres, field.meshIds);
+  expectGpuMatchesCpu(renderer, f, field, params, DrawPath::IndirectCount);
+  const auto kept = cpu::cullObjects(field.spheres, gpu::objectCullParams(params)).keptIndices;
+  EXPECT_EQ(kept, std::vector<uint32_t>({0, 2, 4}));
 }
 
 }  // namespace

@@ -123,20 +123,17 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
 int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
     throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
-  if (parseCullMode(args.cull.mode) != gpu::kModeBehind)
-    throw std::invalid_argument("--mode: the objects cull has the article's test only (behind)");
   if (!args.out.empty()) io::checkWritable(args.out);
   auto t = Clock::now();
   const std::vector<glm::vec4> spheres = scene::loadSpheres(args.points);
   const double loadMs = msSince(t);
-  const gpu::ObjectFrameParams params =
-      gpu::makeObjectFrameParams(cam.final, float(args.cull.tolerance));
+  const gpu::ObjectFrameParams params = makeObjectParams(cam.final, args.cull);
 
   std::vector<uint32_t> kept;
   int code = 0;
   t = Clock::now();
   if (args.backend == "cpu") {
-    const cpu::ObjectCullResult r = cpu::cullObjects(spheres, params.eye, params.Out);
+    const cpu::ObjectCullResult r = cpu::cullObjects(spheres, gpu::objectCullParams(params));
     kept = r.keptIndices;
     std::printf("backend cpu (the reference)\nobjects %u in, %u kept, %u culled, %u non-finite\n",
                 r.stats.objectsIn, r.stats.kept, r.stats.culled, r.stats.nonFinite);

@@ -332,10 +332,11 @@ void addExplainCommand(CLI::App& app, int& exitCode) {
                                       "its verified point -2,sqrt(2),2)")
                           ->type_name("x,y,z")
                           ->check(vec3Check());
-  cmd->add_flag("--json", args->json,
-                "print one JSON object instead of the walkthrough: out, up, right, R (3 rows of 3), "
-                "T, Tr (4 rows of 4) are the camera after every move; lookat_* the same before "
-                "the moves; fallback_axis, check, and with a point: point, point_view, d, behind");
+  cmd->add_flag(
+      "--json", args->json,
+      "print one JSON object instead of the walkthrough: out, up, right, R (3 rows of 3), "
+      "T, Tr (4 rows of 4) are the camera after every move; lookat_* the same before "
+      "the moves; fallback_axis, check, and with a point: point, point_view, d, behind");
   cmd->callback([cmd, args, &exitCode] {
     const CameraSetup s = buildCamera(*cmd, args->camera);
     std::optional<glm::dvec3> point;

@@ -134,6 +134,16 @@ gpu::CullParams cullParams(const RenderArgs& args, const Camera& camera,
              : gpu::makeCullParams(camera, float(args.tolerance));
 }
 
+// The objects' cull for the same frame: the same mode, planes and tolerance as the points'.
+gpu::ObjectFrameParams objectParams(const RenderArgs& args, const Camera& camera,
+                                    const gpu::ViewSettings& view) {
+  return parseCullMode(args.mode) == gpu::kModeFrustum
+             ? gpu::makeObjectFrustumParams(camera, float(std::max(args.tolerance, args.nearPlane)),
+                                            float(args.farPlane), view.fovYRadians,
+                                            double(view.width) / view.height)
+             : gpu::makeObjectFrameParams(camera, float(args.tolerance));
+}
+
 // --- the scene -------------------------------------------------------------------------------
 
 struct SceneSource {
@@ -369,8 +379,7 @@ Frame renderFrame(const RenderArgs& args, Gpu g, const Camera& camera, const gpu
   f.path = g.path;
   if (g.objects) {
     f.objects.emplace();
-    f.points = g.renderer.render(cull, view, *g.objects,
-                                 gpu::makeObjectFrameParams(camera, float(args.tolerance)), g.path,
+    f.points = g.renderer.render(cull, view, *g.objects, objectParams(args, camera, view), g.path,
                                  *f.objects);
   } else {
     f.points = observer ? g.renderer.render(cull, view, *observer) : g.renderer.render(cull, view);
@@ -378,13 +387,13 @@ Frame renderFrame(const RenderArgs& args, Gpu g, const Camera& camera, const gpu
   return f;
 }
 
-// "objects 10000 in, 5120 kept, 4880 culled (48.8%): ..., 0 non-finite; draw path IndirectCount,
-// 1 indirect call"
+// "objects 10000 in, 5120 kept, 4880 culled (48.8%, ...), 0 non-finite; draw path
+// IndirectCount, 1 indirect call"
 void printObjectStats(const gpu::ObjectFrame& o, gpu::DrawPath path) {
   const double pct = o.stats.objectsIn ? 100.0 * o.stats.culled / o.stats.objectsIn : 0.0;
   std::printf(
-      "objects %u in, %u kept, %u culled (%.1f%%): (c - eye).Out <= t - r, %u non-finite; draw "
-      "path %s, %u indirect call%s\n",
+      "objects %u in, %u kept, %u culled (%.1f%%, the whole sphere outside), %u non-finite; "
+      "draw path %s, %u indirect call%s\n",
       o.stats.objectsIn, o.stats.kept, o.stats.culled, pct, o.stats.nonFinite,
       gpu::drawPathName(path), o.drawCalls, o.drawCalls == 1 ? "" : "s");
 }
@@ -648,9 +657,6 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   if (source.hasObjects && !args.observer.empty())
     throw std::invalid_argument("--observer: draws points only; scene '" + args.scene +
                                 "' has objects (use a point scene: " + scene::sceneNames() + ")");
-  if (source.hasObjects && parseCullMode(args.mode) == gpu::kModeFrustum)
-    throw std::invalid_argument("--mode frustum: culls points only; scene '" + args.scene +
-                                "' has objects, which the article's test culls (--mode behind)");
 
   t = Clock::now();
   gpu::Context ctx(contextOptions(args.device));

@@ -76,7 +76,10 @@ std::vector<glm::vec4> makeChunk(uint64_t n, uint32_t seed, const Camera& cam,
 
 // Spheres for one chunk: uniform, plus spheres straddling the plane (centre behind it by less
 // than the radius: kept), exactly at d == t - r give or take float rounding, and NaN / Inf.
-std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& cam, double t) {
+std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& cam,
+                                       const gpu::ObjectFrameParams& params) {
+  const double t = params.Out.w;
+  const bool frustum = params.mode == gpu::kModeFrustum;
   std::mt19937 rng(seed);
   auto unit = [&] { return double(rng() >> 5) * (1.0 / 134217728.0); };
   const glm::dvec3 eye = cam.eye, o = out(cam.R), r = right(cam.R), u = up(cam.R);
@@ -89,6 +92,13 @@ std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& 
       c = eye + (t - unit() * radius) * o + (unit() - 0.5) * 40 * r + (unit() - 0.5) * 40 * u;
     else if (kind < 16)  // on the limit d == t - r
       c = eye + (t - radius + (unit() - 0.5) * 1e-6) * o + (unit() - 0.5) * 40 * r;
+    else if (kind < 24 && frustum) {  // a side plane's limit: distance == -r
+      const glm::dvec3 nk = glm::dvec3(params.sides[rng() % 4]);
+      const glm::dvec3 a = (unit() - 0.5) * 40 * r + (unit() - 0.5) * 40 * u + unit() * 30 * o;
+      c = eye + a - (glm::dot(a, nk) + radius + (unit() - 0.5) * 1e-6) * nk;
+    } else if (kind < 28 && frustum)  // the far plane's limit: d == far + r
+      c = eye + (double(params.eye.w) + radius + (unit() - 0.5) * 1e-6) * o +
+          (unit() - 0.5) * 4 * r;
     else
       c = eye + glm::dvec3(unit() - 0.5, unit() - 0.5, unit() - 0.5) * 40.0;
     s = glm::vec4(glm::vec3(c), float(radius));
@@ -100,10 +110,7 @@ std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& 
 }
 
 int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
-  if (parseCullMode(args.cull.mode) != gpu::kModeBehind)
-    throw std::invalid_argument("--mode: the objects cull has the article's test only (behind)");
-  const gpu::ObjectFrameParams params =
-      gpu::makeObjectFrameParams(cam.final, float(args.cull.tolerance));
+  const gpu::ObjectFrameParams params = makeObjectParams(cam.final, args.cull);
   gpu::Context ctx(contextOptions(args.device));
   const scene::MeshLibrary meshes = scene::makeMeshLibrary();
   const std::vector<gpu::MeshRange> ranges = gpu::meshRanges(meshes);
@@ -116,12 +123,11 @@ int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
     paths.push_back(gpu::DrawPath::IndirectCount);
   for (uint64_t c = 0; c < chunks; ++c) {
     const uint64_t n = std::min(chunk, args.count - c * chunk);
-    const auto spheres =
-        makeSphereChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params.Out.w);
+    const auto spheres = makeSphereChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params);
     std::vector<uint32_t> meshIds(n);
     for (uint64_t i = 0; i < n; ++i) meshIds[i] = uint32_t(i % ranges.size());
     renderer.setObjects(spheres, meshIds);
-    const cpu::ObjectCullResult ref = cpu::cullObjects(spheres, params.eye, params.Out);
+    const cpu::ObjectCullResult ref = cpu::cullObjects(spheres, gpu::objectCullParams(params));
     kept += ref.stats.kept;
     nonFinite += ref.stats.nonFinite;
     for (gpu::DrawPath path : paths) {
@@ -214,14 +220,10 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
   return validationExitCode(ctx, code);
 }
 
-// Points, then (in behind mode, the objects cull's only mode) spheres: one run covers both culls.
+// Points, then spheres: one run covers both culls, in the same mode.
 int verify(const VerifyArgs& args, const CameraSetup& cam) {
   if (args.objects) return verifyObjects(args, cam);
   const int points = verifyPoints(args, cam);
-  if (parseCullMode(args.cull.mode) != gpu::kModeBehind) {
-    std::printf("objects skipped: the objects cull has the behind mode only\n");
-    return points;
-  }
   VerifyArgs spheres = args;
   spheres.count = std::min<uint64_t>(args.count, uint64_t(1) << 20);
   return std::max(points, verifyObjects(spheres, cam));
@@ -247,7 +249,7 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
       "--objects", args.objects,
       "Verify only the objects cull: spheres (uniform, straddling the plane, on the limit "
       "d == t - r, NaN/Inf), every draw path, commands compared byte for byte. Without "
-      "it, verify runs the points and then up to 1M spheres (behind mode)");
+      "it, verify runs the points and then up to 1M spheres");
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);

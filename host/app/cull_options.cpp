@@ -42,4 +42,11 @@ gpu::CullParams makeParams(const Camera& camera, const CullArgs& a) {
                                 a.fovDegrees * 3.14159265358979323846 / 180.0, a.aspect);
 }
 
+gpu::ObjectFrameParams makeObjectParams(const Camera& camera, const CullArgs& a) {
+  const gpu::CullParams p = makeParams(camera, a);  // validates the options
+  if (p.mode == gpu::kModeBehind) return gpu::makeObjectFrameParams(camera, float(a.tolerance));
+  return gpu::makeObjectFrustumParams(camera, float(a.tolerance), float(a.far),
+                                      a.fovDegrees * 3.14159265358979323846 / 180.0, a.aspect);
+}
+
 }  // namespace lookout::app

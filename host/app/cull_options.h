@@ -2,6 +2,7 @@
 // mode, the view the frustum belongs to (--fov, --aspect, --far).
 #pragma once
 
+#include "gpu/object_renderer.h"
 #include "math/camera.h"
 #include "shared.h"
 
@@ -22,5 +23,7 @@ struct CullArgs {
 void addCullOptions(CLI::App& cmd, CullArgs& args);
 // The CullParams for this camera; throws std::invalid_argument naming a bad option.
 gpu::CullParams makeParams(const Camera& camera, const CullArgs& args);
+// The same for the objects cull (the radius is the tolerance on every plane).
+gpu::ObjectFrameParams makeObjectParams(const Camera& camera, const CullArgs& args);
 
 }  // namespace lookout::app

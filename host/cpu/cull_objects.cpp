@@ -14,17 +14,35 @@ bool finiteSphere(const glm::vec4& s) {
   return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) && std::isfinite(s.w);
 }
 
-bool keepObject(const glm::vec4& s, const glm::vec4& eye, const glm::vec4& out) {
-  const float limit = out.w - s.w;  // t - r, rounded to float as the shader does
-  return finiteSphere(s) && objectDistance(s, eye, out) > limit;
+bool keepObject(const glm::vec4& s, const gpu::ObjectCullParams& p) {
+  if (!finiteSphere(s)) return false;
+  const float d = objectDistance(s, p.eye, p.Out);
+  const float limit = p.Out.w - s.w;  // t - r, rounded to float as the shader does
+  if (d > limit) {
+    if (p.cullMode == gpu::kModeFrustum) {
+      const float farLimit = p.eye.w + s.w;
+      if (d >= farLimit) return false;
+      for (const glm::vec4& n : p.sides)
+        if (objectDistance(s, p.eye, n) < -s.w) return false;
+    }
+    return true;
+  }
+  return false;
 }
 
-ObjectCullResult cullObjects(std::span<const glm::vec4> spheres, const glm::vec4& eye,
-                             const glm::vec4& out) {
+bool keepObject(const glm::vec4& s, const glm::vec4& eye, const glm::vec4& out) {
+  gpu::ObjectCullParams p{};
+  p.eye = eye;
+  p.Out = out;
+  p.cullMode = gpu::kModeBehind;
+  return keepObject(s, p);
+}
+
+ObjectCullResult cullObjects(std::span<const glm::vec4> spheres, const gpu::ObjectCullParams& p) {
   ObjectCullResult r;
   r.stats.objectsIn = uint32_t(spheres.size());
   for (uint32_t i = 0; i < spheres.size(); ++i) {
-    if (keepObject(spheres[i], eye, out))
+    if (keepObject(spheres[i], p))
       r.keptIndices.push_back(i);
     else if (!finiteSphere(spheres[i]))
       ++r.stats.nonFinite;
@@ -32,6 +50,15 @@ ObjectCullResult cullObjects(std::span<const glm::vec4> spheres, const glm::vec4
   r.stats.kept = uint32_t(r.keptIndices.size());
   r.stats.culled = r.stats.objectsIn - r.stats.kept;
   return r;
+}
+
+ObjectCullResult cullObjects(std::span<const glm::vec4> spheres, const glm::vec4& eye,
+                             const glm::vec4& out) {
+  gpu::ObjectCullParams p{};
+  p.eye = eye;
+  p.Out = out;
+  p.cullMode = gpu::kModeBehind;
+  return cullObjects(spheres, p);
 }
 
 std::vector<gpu::DrawIndexedCmd> objectCommands(const ObjectCullResult& result,

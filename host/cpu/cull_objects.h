@@ -20,11 +20,16 @@ bool finiteSphere(const glm::vec4& sphere);
 // exactly so (never !(d <= t - r)). A non-finite centre or radius is culled: NaN fails d > t - r
 // by itself, but an infinite centre or radius can pass it.
 bool keepObject(const glm::vec4& sphere, const glm::vec4& eye, const glm::vec4& out);
+// The same with the shader's whole parameter block: in frustum mode (cullMode == kModeFrustum)
+// also culled when d >= far + r (far = eye.w) or a side distance < -r (unit normals in sides).
+bool keepObject(const glm::vec4& sphere, const gpu::ObjectCullParams& params);
 
 struct ObjectCullResult {
   std::vector<uint32_t> keptIndices;  // input indices of the kept objects, in input order
   gpu::ObjectStats stats{};           // objectsIn, kept, culled, nonFinite
 };
+ObjectCullResult cullObjects(std::span<const glm::vec4> spheres,
+                             const gpu::ObjectCullParams& params);
 ObjectCullResult cullObjects(std::span<const glm::vec4> spheres, const glm::vec4& eye,
                              const glm::vec4& out);
 

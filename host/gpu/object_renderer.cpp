@@ -98,6 +98,27 @@ ObjectFrameParams makeObjectFrameParams(const Camera& camera, float tolerance) {
   return p;
 }
 
+ObjectFrameParams makeObjectFrustumParams(const Camera& camera, float tolerance, float far,
+                                          double fovY, double aspect) {
+  ObjectFrameParams p = makeObjectFrameParams(camera, tolerance);
+  p.mode = kModeFrustum;
+  p.eye.w = far;
+  const double tanY = std::tan(fovY / 2), tanX = tanY * aspect;
+  const glm::dvec3 o = out(camera.R), r = right(camera.R), u = up(camera.R);
+  const glm::dvec3 n[4] = {tanX * o - r, tanX * o + r, tanY * o - u, tanY * o + u};
+  for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(glm::vec3(glm::normalize(n[k])), 0.0f);
+  return p;
+}
+
+ObjectCullParams objectCullParams(const ObjectFrameParams& params) {
+  ObjectCullParams p{};
+  p.eye = params.eye;
+  p.Out = params.Out;
+  for (int k = 0; k < 4; ++k) p.sides[k] = params.sides[k];
+  p.cullMode = params.mode;
+  return p;
+}
+
 std::vector<MeshRange> meshRanges(const scene::MeshLibrary& meshes) {
   std::vector<MeshRange> ranges;
   for (const scene::Mesh& m : meshes.meshes)
@@ -315,9 +336,7 @@ void ObjectRenderer::recordCull(VkCommandBuffer cmd, const ObjectFrameParams& pa
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
                     VK_ACCESS_2_TRANSFER_WRITE_BIT);
 
-  ObjectCullParams p{};
-  p.eye = params.eye;
-  p.Out = params.Out;
+  ObjectCullParams p = objectCullParams(params);
   p.count = count_;
   p.mode = path == DrawPath::IndirectCount ? kObjectModeCompact : kObjectModePerObject;
   p.drawsPerCall = drawsPerCall_;
