@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -408,6 +409,36 @@ TEST(Cli, ObjectsSceneRendersAlongAPath) {
   EXPECT_TRUE(has(r.out, "objects 200 in")) << r.out;
   for (const char* f : {"w_0001.png", "w_0002.png", "w_0003.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
+
+TEST(Cli, PointFileLandsOnThePixelsTheProjectionFormulaPredicts) {
+  // Camera at the origin looking down +z (Right = +x, Up = +y), 60 degree vertical field of view,
+  // 129x97 pixels, point size 1. DESIGN.md: col = (x / (z tan(fov/2) aspect) + 1) / 2 W,
+  // row = (1 - y / (z tan(fov/2))) / 2 H. Each point is placed at a pixel centre at z = 4.
+  const int W = 129, H = 97;
+  const double t = std::tan(3.14159265358979323846 / 6), aspect = double(W) / H, z = 4.0;
+  const std::vector<std::pair<int, int>> pixels = {{64, 48}, {0, 0}, {128, 96}, {100, 20}, {5, 90}};
+  const fs::path dir = scratchDir("projection");
+  {
+    std::ofstream f(dir / "p.xyz");
+    f.precision(17);
+    for (auto [col, row] : pixels)
+      f << (2.0 * (col + 0.5) / W - 1.0) * z * t * aspect << " "
+        << (1.0 - 2.0 * (row + 0.5) / H) * z * t << " " << z << "\n";
+  }
+  const CommandResult r = runCommand(
+      "render --scene p.xyz --eye 0,0,0 --target 0,0,1 --size 129x97 --point-size 1 --out p.png",
+      dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const io::PngImage png = io::readPng((dir / "p.png").string());
+  std::set<std::pair<int, int>> lit;
+  for (int row = 0; row < H; ++row)
+    for (int col = 0; col < W; ++col) {
+      const uint8_t* px = png.rgba.data() + (size_t(row) * W + col) * 4;
+      if (px[0] > 40 || px[1] > 40 || px[2] > 40) lit.insert({col, row});
+    }
+  const std::set<std::pair<int, int>> expected(pixels.begin(), pixels.end());
+  EXPECT_EQ(lit, expected);
 }
 
 }  // namespace
