@@ -210,8 +210,9 @@ TEST_F(GpuCull, MorePointsThanOneBindingAreChunkedByTheDeviceLimit) {
 TEST_F(GpuCull, MoreThanDeviceMemoryIsAClearErrorBeforeVulkan) {
   // A span that claims more points than the device can hold; setPoints must refuse it before
   // reading any of it (the data pointer is never dereferenced).
+  // On a device with more than 64 GiB the 2^32-point limit is what refuses it, just as early.
   const uint64_t tooMany = ctx().largestDeviceLocalHeap / sizeof(glm::vec4) + 1;
-  if (tooMany >= UINT32_MAX) GTEST_SKIP() << "device memory larger than 2^32 points";
+  const char* expected = tooMany > UINT32_MAX ? "exceed 2^32" : "of device memory";
   glm::vec4 one(0, 0, 1, 1);
   std::span<const glm::vec4> fake(&one, size_t(tooMany));
   gpu::PointRenderer renderer(ctx());
@@ -219,7 +220,7 @@ TEST_F(GpuCull, MoreThanDeviceMemoryIsAClearErrorBeforeVulkan) {
     renderer.setPoints(fake);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("of device memory"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
   }
 }
 

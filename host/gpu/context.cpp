@@ -342,7 +342,8 @@ Context::~Context() {
 
 void Context::release() {
   if (device) {
-    vkDeviceWaitIdle(device);
+    // A destructor cannot report a failure; a lost device is destroyed all the same.
+    (void)vkDeviceWaitIdle(device);
     if (commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
     if (pipelineCache) {
       savePipelineCache(device, pipelineCache, pipelineCacheFile);
