@@ -29,7 +29,7 @@ target_compile_options(lookout_warnings INTERFACE -Wall -Wextra -Wshadow
 # --- shaders: GLSL -> SPIR-V at build time, embedded as uint32 arrays (glslc -mfmt=num) -------
 set(LOOKOUT_SHADERS cull_points.comp cull_points_atomic.comp transform_points.comp points.vert
                     points.frag cull_objects.comp mesh.vert mesh.frag observer_points.vert
-                    observer_lines.vert observer.frag)
+                    observer_lines.vert observer.frag observer_mesh.vert observer_mesh.frag)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})
@@ -43,6 +43,7 @@ foreach(shader ${LOOKOUT_SHADERS})
     # Every shader depends on the shared header, so editing it rebuilds them all.
     DEPENDS ${LOOKOUT_SHADER_DIR}/${shader} ${LOOKOUT_SHADER_DIR}/shared.h
             ${LOOKOUT_SHADER_DIR}/cull_common.glsl ${LOOKOUT_SHADER_DIR}/cull_classify.glsl
+            ${LOOKOUT_SHADER_DIR}/cull_object_classify.glsl
     COMMENT "glslc ${shader}"
     VERBATIM)
   list(APPEND LOOKOUT_SPV_INCS ${inc})

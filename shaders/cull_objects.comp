@@ -35,39 +35,11 @@ layout(std430, binding = kBindingObjectStats) writeonly buffer Stats { ObjectSta
 
 shared uint scratch[kObjectCullWorkgroupSize];
 
-const uint kOutside = 0u;    // past the end of the input
-const uint kCulled = 1u;     // finite, and d <= t - r
-const uint kKept = 2u;       // d > t - r
-const uint kNonFinite = 3u;  // a NaN or Inf in the centre or the radius (culled)
+#include "cull_object_classify.glsl"
 
 uint classify(uint i) {
   if (i >= params.count) return kOutside;
-  const vec4 s = spheres[i];
-  // NaN fails d > t - r by itself, but an infinite centre (d = +Inf) or radius (t - r = -Inf) can
-  // pass it: non-finite objects are culled and counted explicitly.
-  if (any(isnan(s)) || any(isinf(s))) return kNonFinite;
-  const vec3 eye = params.eye.xyz;
-  const vec3 o = params.Out.xyz;
-  // Term by term and `precise` (no FMA contraction, no reordering): the CPU reference
-  // (host/cpu/cull_objects.cpp, -ffp-contract=off) computes the same d and t - r to the bit.
-  precise float d = (s.x - eye.x) * o.x + (s.y - eye.y) * o.y + (s.z - eye.z) * o.z;
-  precise float limit = params.Out.w - s.w;
-  // Exactly `d > t - r` (never `!(d <= t - r)`).
-  if (d > limit) {
-    if (params.cullMode == kModeFrustum) {
-      // The same tolerance for the other planes: culled only when the whole sphere is beyond the
-      // far plane (d >= far + r) or outside a side plane (distance < -r; the normals are unit).
-      precise float farLimit = params.eye.w + s.w;
-      if (d >= farLimit) return kCulled;
-      for (uint k = 0u; k < 4u; ++k) {
-        const vec3 n = params.sides[k].xyz;
-        precise float side = (s.x - eye.x) * n.x + (s.y - eye.y) * n.y + (s.z - eye.z) * n.z;
-        if (side < -s.w) return kCulled;
-      }
-    }
-    return kKept;
-  }
-  return kCulled;
+  return classifySphere(spheres[i]);
 }
 
 // This invocation's run of a tile: kObjectsPerInvocation consecutive objects from `first`.

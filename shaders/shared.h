@@ -21,7 +21,7 @@ using uint = std::uint32_t;
 // and compacts a segment's survivors, in input order, to the start of the same segment of the
 // survivors buffer. It writes the segment's own DrawCmd (firstVertex = segment start,
 // vertexCount = its survivors), so one multi-draw over the segments draws every survivor in
-// input order with no global atomic. Subgroups of up to kPointsPerSegment lanes are supported.
+// input order with no global atomic. Any subgroup size that divides kCullWorkgroupSize works.
 LOOKOUT_CONST uint kCullWorkgroupSize = 64;
 LOOKOUT_CONST uint kPointsPerSegment = 128;
 
@@ -194,6 +194,17 @@ struct MeshDrawParams {
   float depthFar;
   uint objectBase;  // added to gl_InstanceIndex (the per-draw fallback without firstInstance)
   uint fogColor;    // linear RGBA8 (unpackUnorm4x8) the far meshes fade to; 0: the default clear
+};
+
+// ---- Observer view of objects (observer_mesh.vert/.frag, ObjectRenderer::recordObserverDraw) --
+// Every object's mesh as the observer sees it, coloured by the main camera's objects cull
+// (cull_object_classify.glsl on the main camera's ObjectCullParams, a uniform in set 1).
+LOOKOUT_CONST uint kBindingObserverObjectCull = 0;  // set 1: uniform ObjectCullParams
+
+// Push constants of observer_mesh.vert.
+struct ObserverMeshParams {
+  mat4 viewProjection;  // the observer's projection * Tr (world space -> clip space)
+  vec4 observerEye;     // xyz: the observer's position (the shading faces it); w unused
 };
 
 #ifdef __cplusplus

@@ -281,6 +281,39 @@ TEST(Cli, RenderObserverSideBySideIsTwiceAsWide) {
   EXPECT_EQ(png.height, 48u);
 }
 
+TEST(Cli, RenderObserverDrawsObjectScenes) {
+  const fs::path dir = scratchDir("observer_objects");
+  CommandResult r =
+      runCommand("render --scene objects:200 --observer side-by-side --size 64x48 --out sbs.png",
+                 dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("observer  eye"), std::string::npos) << r.out;
+  const io::PngImage sbs = io::readPng((dir / "sbs.png").string());
+  EXPECT_EQ(sbs.width, 128u);
+  EXPECT_EQ(sbs.height, 48u);
+  // The camera's view (the left half) is the same bytes as without --observer.
+  r = runCommand("render --scene objects:200 --size 64x48 --out plain.png", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const io::PngImage plain = io::readPng((dir / "plain.png").string());
+  ASSERT_EQ(plain.width, 64u);
+  ASSERT_EQ(plain.height, 48u);
+  const size_t channels = 4;  // RGBA
+  ASSERT_EQ(sbs.rgba.size(), 2 * plain.rgba.size());
+  const size_t row = size_t(plain.width) * channels;
+  for (size_t y = 0; y < plain.height; ++y)
+    EXPECT_TRUE(std::equal(plain.rgba.begin() + y * row, plain.rgba.begin() + (y + 1) * row,
+                           sbs.rgba.begin() + 2 * y * row))
+        << "row " << y;
+  // mix and FILE.obj too.
+  r = runCommand("render --scene mix --observer --size 64x48 --out mix.png", dir.string());
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  r = runCommand("render --scene " + std::string(LOOKOUT_TEST_DATA) +
+                     "/tetra.obj --observer side-by-side --size 64x48 --out obj.png",
+                 dir.string());
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(io::readPng((dir / "obj.png").string()).width, 128u);
+}
+
 TEST(Cli, RenderObserverUnknownModeNamesTheOption) {
   const CommandResult r =
       runCommand("render --observer sideways --size 64x48", scratchDir("observer_bad").string());
@@ -391,9 +424,6 @@ TEST(Cli, MalformedObjIsOneLineNamingTheFile) {
 
 TEST(Cli, ObjectScenesRefuseWhatTheyCannotDo) {
   const fs::path dir = scratchDir("objrefuse");
-  const CommandResult observer = runCommand("render --scene objects --observer", dir.string());
-  EXPECT_EQ(observer.exitCode, 2);
-  EXPECT_TRUE(has(observer.err, "--observer")) << observer.err;
   const CommandResult mesh = runCommand(
       "render --scene grid --mesh " + std::string(LOOKOUT_TEST_DATA) + "/tetra.obj", dir.string());
   EXPECT_EQ(mesh.exitCode, 2);

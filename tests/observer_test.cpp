@@ -1,9 +1,11 @@
 // The observer view (--observer): every input point coloured by the main camera's cull, and the
 // main camera's Out vector drawn as a line, where the observer's projection puts them.
+#include "gpu/object_renderer.h"
 #include "gpu/observer_view.h"
 #include "gpu/point_renderer.h"
 #include "gpu_fixture.h"
 #include "scene/default_scene.h"
+#include "scene/meshes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -151,6 +153,96 @@ TEST_F(Observer, TheCameraViewIsTheSameWithAnObserver) {
   }
   EXPECT_GT(warm, 20);
   EXPECT_GT(blue, 20);
+}
+
+// Objects: the observer draws every object's mesh, kept ones warm and culled ones dim blue by the
+// main camera's objects cull (cull_object_classify.glsl), where its projection puts them.
+TEST_F(Observer, KeptAndCulledObjectsGetTheirColoursWherePredicted) {
+  const Camera cam = articleCamera();
+  const gpu::ObserverView ov = sideObserver(cam);
+  const Pixel front = {90, 50}, behind = {40, 48};
+  const glm::dvec3 pf = worldAtPixelCentre(ov.camera, ov.view, front, 10.0);
+  const glm::dvec3 pb = worldAtPixelCentre(ov.camera, ov.view, behind, 10.0);
+  const float r = 0.25f;  // about 2 pixels at 10 units in a 97-pixel-high 60-degree view
+  // The article's object test on the CPU: d > t - r keeps, with a margin either way.
+  ASSERT_GT(glm::dot(pf - cam.eye, out(cam.R)), 2.0 * r);
+  ASSERT_LT(glm::dot(pb - cam.eye, out(cam.R)), -2.0 * r);
+  const std::vector<glm::vec4> spheres = {glm::vec4(glm::vec3(pf), r), glm::vec4(glm::vec3(pb), r)};
+  const std::vector<uint32_t> ids = {scene::kMeshCube, scene::kMeshCube};
+  const scene::MeshLibrary meshes = scene::makeMeshLibrary();
+  gpu::ObjectRenderer objects(ctx(), meshes);
+  objects.setObjects(spheres, ids);
+  gpu::PointRenderer renderer(ctx());  // no points: the meshes and (none here) the lines
+  gpu::ObjectFrame of;
+  renderer.render(gpu::makeCullParams(cam, 0.0f), smallView(), ov, objects,
+                  gpu::makeObjectFrameParams(cam, 0.0f), gpu::DrawPath::PerObjectFallback, of);
+  EXPECT_EQ(of.stats.kept, 1u);
+  EXPECT_EQ(of.stats.culled, 1u);
+
+  const auto rgba = renderer.observerPixels();
+  ASSERT_EQ(rgba.size(), size_t(ov.view.width) * ov.view.height * 4);
+  // Within a pixel of each predicted centre: the object's colour; far from both: nothing.
+  int warm = 0, blue = 0, stray = 0;
+  for (int row = 0; row < int(ov.view.height); ++row)
+    for (int col = 0; col < int(ov.view.width); ++col) {
+      const uint8_t* px = at(rgba, ov.view.width, {col, row});
+      const bool nearFront = std::abs(col - front.col) <= 1 && std::abs(row - front.row) <= 1;
+      const bool nearBehind = std::abs(col - behind.col) <= 1 && std::abs(row - behind.row) <= 1;
+      const bool farFromBoth = std::max(std::abs(col - front.col), std::abs(row - front.row)) > 6 &&
+                               std::max(std::abs(col - behind.col), std::abs(row - behind.row)) > 6;
+      if (nearFront) warm += px[0] > 150 && px[2] < 80;
+      if (nearBehind) blue += px[2] > 50 && px[0] < 40 && px[2] > px[1];
+      if (farFromBoth) stray += lit(px);
+    }
+  EXPECT_EQ(warm, 9) << "kept object: warm around pixel (90, 50)";
+  EXPECT_EQ(blue, 9) << "culled object: dim blue around pixel (40, 48)";
+  EXPECT_EQ(stray, 0);
+}
+
+TEST_F(Observer, TheCameraViewOfObjectsIsTheSameWithAnObserver) {
+  const Camera cam = articleCamera();
+  const scene::MeshLibrary meshes = scene::makeMeshLibrary();
+  std::vector<glm::vec4> spheres;
+  std::vector<uint32_t> ids;
+  for (int i = 0; i < 40; ++i) {
+    const float a = 0.157f * float(i);
+    spheres.push_back({6.0f * std::cos(a), 0.3f * float(i % 7) - 1.0f, 6.0f * std::sin(a), 0.6f});
+    ids.push_back(uint32_t(i % 3));
+  }
+  scene::DefaultSceneOptions small;
+  small.latticeHalfCount = 2;
+  small.pointsPerSphere = 64;
+  const scene::PointScene scene = scene::makeDefaultScene(small);
+  gpu::ObjectRenderer objects(ctx(), meshes);
+  objects.setObjects(spheres, ids);
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(scene.points);
+  const gpu::CullParams cull = gpu::makeCullParams(cam, 0.0f);
+  const gpu::ObjectFrameParams op = gpu::makeObjectFrameParams(cam, 0.0f);
+  const gpu::ViewSettings view = smallView();
+  for (const gpu::DrawPath path :
+       {gpu::DrawPath::IndirectCount, gpu::DrawPath::PerObjectFallback}) {
+    if (!objects.supports(path)) continue;
+    gpu::ObjectFrame plainFrame, observerFrame;
+    renderer.render(cull, view, objects, op, path, plainFrame);
+    const std::vector<uint8_t> plain(renderer.pixels().begin(), renderer.pixels().end());
+    renderer.render(cull, view, gpu::makeObserverView(cam, cull, view, glm::vec3(-8), glm::vec3(8)),
+                    objects, op, path, observerFrame);
+    const std::vector<uint8_t> withObserver(renderer.pixels().begin(), renderer.pixels().end());
+    EXPECT_EQ(plain, withObserver) << gpu::drawPathName(path);
+    EXPECT_EQ(plainFrame.stats.kept, observerFrame.stats.kept);
+    EXPECT_GT(observerFrame.stats.kept, 0u);
+    EXPECT_GT(observerFrame.stats.culled, 0u);
+    // The observer saw kept and culled objects (and points) in both colours.
+    int warm = 0, blue = 0;
+    const auto rgba = renderer.observerPixels();
+    for (size_t i = 0; i < rgba.size(); i += 4) {
+      warm += rgba[i] > 150 && rgba[i + 2] < 80;
+      blue += rgba[i + 2] > 50 && rgba[i] < 40;
+    }
+    EXPECT_GT(warm, 20);
+    EXPECT_GT(blue, 20);
+  }
 }
 
 }  // namespace

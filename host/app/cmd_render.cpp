@@ -379,8 +379,10 @@ Frame renderFrame(const RenderArgs& args, Gpu g, const Camera& camera, const gpu
   f.path = g.path;
   if (g.objects) {
     f.objects.emplace();
-    f.points = g.renderer.render(cull, view, *g.objects, objectParams(args, camera, view), g.path,
-                                 *f.objects);
+    const gpu::ObjectFrameParams op = objectParams(args, camera, view);
+    f.points = observer
+                   ? g.renderer.render(cull, view, *observer, *g.objects, op, g.path, *f.objects)
+                   : g.renderer.render(cull, view, *g.objects, op, g.path, *f.objects);
   } else {
     f.points = observer ? g.renderer.render(cull, view, *observer) : g.renderer.render(cull, view);
   }
@@ -654,9 +656,6 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   auto t = Clock::now();
   const SceneSource source = loadScene(args.scene, args.mesh);
   stages.emplace_back("scene", msSince(t));
-  if (source.hasObjects && !args.observer.empty())
-    throw std::invalid_argument("--observer: draws points only; scene '" + args.scene +
-                                "' has objects (use a point scene: " + scene::sceneNames() + ")");
 
   t = Clock::now();
   gpu::Context ctx(contextOptions(args.device));
@@ -751,7 +750,8 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--observer", a.observer,
                   "Write what a second camera, behind, above and beside this one, sees: every "
                   "point coloured by this camera's cull (kept orange, behind blue, other reasons "
-                  "purple) and this camera's Out vector (green), Right/Up axes, cull plane (blue) "
+                  "purple), every object's mesh likewise (kept orange, culled blue), and this "
+                  "camera's Out vector (green), Right/Up axes, cull plane (blue) "
                   "and frustum (white) as lines: the article's Figures 8 and 9. Alone: the "
                   "observer's view only; side-by-side: the camera's view left and the observer's "
                   "right, in one image twice as wide")

@@ -37,6 +37,12 @@ constexpr uint32_t kObserverLinesVert[] = {
 constexpr uint32_t kObserverFrag[] = {
 #include "observer.frag.inc"
 };
+constexpr uint32_t kObserverMeshVert[] = {
+#include "observer_mesh.vert.inc"
+};
+constexpr uint32_t kObserverMeshFrag[] = {
+#include "observer_mesh.frag.inc"
+};
 }  // namespace
 
 std::span<const uint32_t> cullPointsComp() {
@@ -71,6 +77,12 @@ std::span<const uint32_t> observerLinesVert() {
 }
 std::span<const uint32_t> observerFrag() {
   return kObserverFrag;
+}
+std::span<const uint32_t> observerMeshVert() {
+  return kObserverMeshVert;
+}
+std::span<const uint32_t> observerMeshFrag() {
+  return kObserverMeshFrag;
 }
 
 }  // namespace lookout::gpu::spirv

@@ -18,5 +18,7 @@ std::span<const uint32_t> meshFrag();
 std::span<const uint32_t> observerPointsVert();
 std::span<const uint32_t> observerLinesVert();
 std::span<const uint32_t> observerFrag();
+std::span<const uint32_t> observerMeshVert();
+std::span<const uint32_t> observerMeshFrag();
 
 }  // namespace lookout::gpu::spirv

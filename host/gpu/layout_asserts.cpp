@@ -46,6 +46,8 @@ static_assert(offsetof(DrawParams, pointSize) == 80);
 static_assert(sizeof(DrawParams) <= 128);
 static_assert(sizeof(ObserverDrawParams) == 80);
 static_assert(offsetof(ObserverDrawParams, pointSize) == 64);
+static_assert(sizeof(ObserverMeshParams) == 80);
+static_assert(offsetof(ObserverMeshParams, observerEye) == 64);
 
 static_assert(sizeof(vec4) == 16 && sizeof(mat4) == 64, "GLM must not pad or align differently");
 
@@ -59,7 +61,8 @@ static_assert(sizeof(ObjectTile) == 16);
 static_assert(offsetof(ObjectTile, offset) == 8);
 static_assert(sizeof(ObjectStats) == 16);
 static_assert(offsetof(ObjectStats, nonFinite) == 12);
-static_assert(sizeof(ObjectCullParams) == 128, "push constants: 128 bytes is the guaranteed minimum");
+static_assert(sizeof(ObjectCullParams) == 128,
+              "push constants: 128 bytes is the guaranteed minimum");
 static_assert(offsetof(ObjectCullParams, Out) == 16);
 static_assert(offsetof(ObjectCullParams, sides) == 32);
 static_assert(offsetof(ObjectCullParams, count) == 96);

@@ -82,6 +82,22 @@ VkPipeline createDrawPipeline(const Context& ctx, VkPipelineLayout layout, VkFor
   return createGraphicsPipeline(ctx, layout, desc);
 }
 
+// The observer's meshes: the same vertex input, depth and winding as the camera's draw, with
+// the decision colour (observer_mesh.vert/.frag).
+VkPipeline createObserverPipeline(const Context& ctx, VkPipelineLayout layout,
+                                  VkFormat depthFormat) {
+  GraphicsPipelineDesc desc;
+  desc.vert = spirv::observerMeshVert();
+  desc.frag = spirv::observerMeshFrag();
+  desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  desc.colorFormat = kColorFormat;
+  desc.depthFormat = depthFormat;
+  desc.attributeFormat = VK_FORMAT_R32G32B32_SFLOAT;
+  desc.cullMode = VK_CULL_MODE_BACK_BIT;
+  desc.frontFace = VK_FRONT_FACE_CLOCKWISE;
+  return createGraphicsPipeline(ctx, layout, desc);
+}
+
 constexpr uint32_t kBindingCount = 7;
 
 }  // namespace
@@ -150,6 +166,7 @@ ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& mes
       if (uint64_t(m.firstIndex) + m.indexCount > meshes.indices.size() || m.vertexOffset < 0)
         throw std::runtime_error("ObjectRenderer: mesh '" + m.name + "' is outside the buffers");
     const std::vector<MeshRange> ranges = meshRanges(meshes);
+    hostRanges_ = ranges;
     vertices_ = Buffer(ctx, meshes.vertices.size() * sizeof(glm::vec4),
                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                        MemoryUse::DeviceLocal);
@@ -209,6 +226,44 @@ ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& mes
     cullPipeline_ = createComputePipeline(ctx, cullLayout_);
     drawPipeline_ = createDrawPipeline(ctx, drawLayout_, depthFormat_);
 
+    // The observer draw: set 0 as above (it reads the spheres), set 1 the main camera's
+    // ObjectCullParams (a uniform: with the view-projection it would not fit 128 bytes of push
+    // constants).
+    observerCull_ = Buffer(ctx, sizeof(ObjectCullParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                           MemoryUse::Upload);
+    VkDescriptorSetLayoutBinding cullBinding = {};
+    cullBinding.binding = kBindingObserverObjectCull;
+    cullBinding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    cullBinding.descriptorCount = 1;
+    cullBinding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT;
+    VkDescriptorSetLayoutCreateInfo observerSetInfo = {
+        VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    observerSetInfo.bindingCount = 1;
+    observerSetInfo.pBindings = &cullBinding;
+    VK_CHECK(
+        vkCreateDescriptorSetLayout(ctx.device, &observerSetInfo, nullptr, &observerSetLayout_));
+    VkDescriptorPoolSize uniformSize = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
+    poolInfo.pPoolSizes = &uniformSize;
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &observerPool_));
+    allocInfo.descriptorPool = observerPool_;
+    allocInfo.pSetLayouts = &observerSetLayout_;
+    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &allocInfo, &observerSet_));
+    VkDescriptorBufferInfo cullInfo = {observerCull_.handle, 0, sizeof(ObjectCullParams)};
+    VkWriteDescriptorSet cullWrite = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    cullWrite.dstSet = observerSet_;
+    cullWrite.dstBinding = kBindingObserverObjectCull;
+    cullWrite.descriptorCount = 1;
+    cullWrite.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    cullWrite.pBufferInfo = &cullInfo;
+    vkUpdateDescriptorSets(ctx.device, 1, &cullWrite, 0, nullptr);
+    const VkDescriptorSetLayout observerSets[2] = {setLayout_, observerSetLayout_};
+    VkPushConstantRange observerPush = {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(ObserverMeshParams)};
+    layoutInfo.setLayoutCount = 2;
+    layoutInfo.pSetLayouts = observerSets;
+    layoutInfo.pPushConstantRanges = &observerPush;
+    VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &observerLayout_));
+    observerPipeline_ = createObserverPipeline(ctx, observerLayout_, depthFormat_);
+
     if (ctx.timestampValidBits > 0) {
       VkQueryPoolCreateInfo info = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
       info.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -229,6 +284,15 @@ ObjectRenderer::~ObjectRenderer() {
 void ObjectRenderer::release() {
   VkDevice d = ctx_.device;
   if (timestamps_) vkDestroyQueryPool(d, timestamps_, nullptr);
+  if (observerPipeline_) vkDestroyPipeline(d, observerPipeline_, nullptr);
+  if (observerLayout_) vkDestroyPipelineLayout(d, observerLayout_, nullptr);
+  if (observerPool_) vkDestroyDescriptorPool(d, observerPool_, nullptr);  // frees observerSet_
+  if (observerSetLayout_) vkDestroyDescriptorSetLayout(d, observerSetLayout_, nullptr);
+  observerPipeline_ = VK_NULL_HANDLE;
+  observerLayout_ = VK_NULL_HANDLE;
+  observerPool_ = VK_NULL_HANDLE;
+  observerSet_ = VK_NULL_HANDLE;
+  observerSetLayout_ = VK_NULL_HANDLE;
   if (drawPipeline_) vkDestroyPipeline(d, drawPipeline_, nullptr);
   if (cullPipeline_) vkDestroyPipeline(d, cullPipeline_, nullptr);
   if (drawLayout_) vkDestroyPipelineLayout(d, drawLayout_, nullptr);
@@ -280,6 +344,7 @@ void ObjectRenderer::setObjects(std::span<const glm::vec4> spheres,
   const uint32_t count = uint32_t(n);
   const uint64_t tiles = (n + kObjectTileSize - 1) / kObjectTileSize;
   count_ = 0;  // until the new objects are all in place: a throw below leaves an empty renderer
+  runs_.clear();
   // cmds_ is made last, so a throw part-way through leaves it small and the next call remakes all.
   if (cmds_.size < std::max<VkDeviceSize>(n * kCmdSize, kCmdSize)) {
     spheres_ = storage(ctx_, n * sizeof(glm::vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
@@ -300,6 +365,14 @@ void ObjectRenderer::setObjects(std::span<const glm::vec4> spheres,
   upload(ctx_, submitter_, spheres_, std::as_bytes(spheres));
   upload(ctx_, submitter_, meshIds_, std::as_bytes(meshIds));
   bindDescriptors();
+  std::vector<MeshRun> runs;
+  for (uint32_t i = 0; i < count; ++i) {
+    if (runs.empty() || runs.back().mesh != meshIds[i])
+      runs.push_back({i, 1, meshIds[i]});
+    else
+      ++runs.back().count;
+  }
+  runs_ = std::move(runs);
   count_ = count;
 }
 
@@ -439,6 +512,38 @@ uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& tar
     }
   }
   return calls;
+}
+
+uint32_t ObjectRenderer::recordObserverDraw(VkCommandBuffer cmd, const RenderTarget& target,
+                                            const glm::mat4& viewProjection,
+                                            const glm::vec3& observerEye,
+                                            const ObjectFrameParams& mainParams) {
+  if (target.colorFormat() != kColorFormat || target.depthFormat() != depthFormat_)
+    throw std::runtime_error(
+        "ObjectRenderer: the render target's formats differ from the observer mesh pipeline's");
+  // Host write before the submission: vkQueueSubmit makes it visible to the device.
+  ObjectCullParams cull = objectCullParams(mainParams);
+  cull.count = count_;
+  cull.meshCount = meshCount_;
+  std::memcpy(observerCull_.mapped, &cull, sizeof(cull));
+  if (runs_.empty()) return 0;
+
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, observerPipeline_);
+  const VkDescriptorSet sets[2] = {set_, observerSet_};
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, observerLayout_, 0, 2, sets, 0,
+                          nullptr);
+  VkDeviceSize zero = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices_.handle, &zero);
+  vkCmdBindIndexBuffer(cmd, indices_.handle, 0, VK_INDEX_TYPE_UINT32);
+  ObserverMeshParams p{};
+  p.viewProjection = viewProjection;
+  p.observerEye = glm::vec4(observerEye, 1.0f);
+  vkCmdPushConstants(cmd, observerLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(p), &p);
+  for (const MeshRun& run : runs_) {
+    const MeshRange& m = hostRanges_[run.mesh];
+    vkCmdDrawIndexed(cmd, m.indexCount, run.count, m.firstIndex, m.vertexOffset, run.first);
+  }
+  return uint32_t(runs_.size());
 }
 
 void ObjectRenderer::checkPath(DrawPath path) const {

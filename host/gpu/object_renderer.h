@@ -123,6 +123,16 @@ class ObjectRenderer {
   // prepareCommandsReadback() before recording) to host-visible buffers. The caller records the
   // copy -> host barrier after them.
   void prepareCommandsReadback();
+  // The observer's view of EVERY object (observer_mesh.vert/.frag), each coloured by the main
+  // camera's decision on `mainParams` (the same classification as cull_objects.comp: kept warm,
+  // culled dim blue; non-finite ones are not drawn), between target.begin() and target.end().
+  // Needs no cull: direct vkCmdDrawIndexed calls, one per run of consecutive objects with the
+  // same mesh, firstInstance = the run's first object. Writes the main camera's ObjectCullParams
+  // to a host-visible uniform, so the previous submission that read it must have completed.
+  // Returns the draw calls recorded. Throws if the target's formats are not the pipeline's.
+  uint32_t recordObserverDraw(VkCommandBuffer cmd, const RenderTarget& target,
+                              const glm::mat4& viewProjection, const glm::vec3& observerEye,
+                              const ObjectFrameParams& mainParams);
   void recordReadback(VkCommandBuffer cmd, bool commands = false) const;
   // After the submission's fence: the counts (checked against each other), drawCalls and the
   // times left 0.
@@ -146,6 +156,14 @@ class ObjectRenderer {
   Buffer vertices_, indices_, meshRanges_;
   Buffer spheres_, meshIds_, tiles_, cmds_, drawCounts_, stats_;
   Buffer statsReadback_, countsReadback_, cmdsReadback_;
+  // The observer draw: the mesh ranges on the host, the runs of consecutive objects with the same
+  // mesh (first object, count, mesh id), and the main camera's ObjectCullParams (uniform).
+  std::vector<MeshRange> hostRanges_;
+  struct MeshRun {
+    uint32_t first, count, mesh;
+  };
+  std::vector<MeshRun> runs_;
+  Buffer observerCull_;
   std::unique_ptr<RenderTarget> target_;  // render()'s image, made at the first render's size
   VkFormat depthFormat_ = VK_FORMAT_UNDEFINED;
 
@@ -154,6 +172,11 @@ class ObjectRenderer {
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   VkPipelineLayout cullLayout_ = VK_NULL_HANDLE, drawLayout_ = VK_NULL_HANDLE;
   VkPipeline cullPipeline_ = VK_NULL_HANDLE, drawPipeline_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout observerSetLayout_ = VK_NULL_HANDLE;  // set 1: the uniform
+  VkDescriptorPool observerPool_ = VK_NULL_HANDLE;
+  VkDescriptorSet observerSet_ = VK_NULL_HANDLE;
+  VkPipelineLayout observerLayout_ = VK_NULL_HANDLE;
+  VkPipeline observerPipeline_ = VK_NULL_HANDLE;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;
 };
 

@@ -3,6 +3,7 @@
 #include "gpu/check.h"
 #include "gpu/embedded_shaders.h"
 #include "gpu/graphics_pipeline.h"
+#include "gpu/object_renderer.h"
 
 #include <algorithm>
 #include <cstring>
@@ -90,7 +91,8 @@ void ObserverPass::release() {
 }
 
 void ObserverPass::record(VkCommandBuffer cmd, const Buffer& points, uint32_t count,
-                          const CullParams& camera, const ObserverView& observer) {
+                          const CullParams& camera, const ObserverView& observer,
+                          const ObserverObjects* objects) {
   // Host writes before the submission: vkQueueSubmit makes them visible to the device.
   std::memcpy(params_.mapped, &camera, sizeof(camera));
   const uint32_t lineVertices =
@@ -112,7 +114,17 @@ void ObserverPass::record(VkCommandBuffer cmd, const Buffer& points, uint32_t co
     vkCmdBindVertexBuffers(cmd, 0, 1, &points.handle, &offset);
     vkCmdDraw(cmd, count, 1, 0, 0);
   }
+  // The meshes bind their own pipeline, layout and sets; the lines rebind this pass's below.
+  // Same rendering scope: attachment writes are ordered by rasterization order, no barrier.
+  if (objects)
+    objects->renderer.recordObserverDraw(cmd, target_, p.viewProjection,
+                                         glm::vec3(observer.camera.eye), objects->params);
   if (lineVertices > 0) {
+    if (objects) {
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0,
+                              nullptr);
+      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(p), &p);
+    }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, linesPipeline_);
     vkCmdBindVertexBuffers(cmd, 0, 1, &lines_.handle, &offset);
     vkCmdDraw(cmd, lineVertices, kObserverLineInstances, 0, 0);

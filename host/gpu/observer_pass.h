@@ -13,6 +13,16 @@
 
 namespace lookout::gpu {
 
+class ObjectRenderer;
+struct ObjectFrameParams;
+
+// The objects the observer also draws (a scene with objects): every one of them, coloured by the
+// main camera's objects cull on `params`.
+struct ObserverObjects {
+  ObjectRenderer& renderer;
+  const ObjectFrameParams& params;
+};
+
 class ObserverPass {
  public:
   ObserverPass(const Context& ctx, uint32_t width, uint32_t height);
@@ -25,9 +35,11 @@ class ObserverPass {
 
   // Writes `camera` (the main camera's CullParams) and the lines into host-visible buffers, so
   // the previous submission must have completed; records the draws of `count` points of
-  // `points` (a vertex buffer of world-space vec4s) and the lines, then the copy to the host.
+  // `points` (a vertex buffer of world-space vec4s), with `objects` every object's mesh
+  // (ObjectRenderer::recordObserverDraw, depth-tested against the points), and the lines on top,
+  // then the copy to the host.
   void record(VkCommandBuffer cmd, const Buffer& points, uint32_t count, const CullParams& camera,
-              const ObserverView& observer);
+              const ObserverView& observer, const ObserverObjects* objects = nullptr);
 
   std::span<const uint8_t> pixels() const { return target_.pixels(); }  // as RenderTarget's
   uint32_t width() const { return target_.width(); }

@@ -240,7 +240,13 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
     draw_->record(cmd, survivors_, drawCmds_, segments, makeDrawParams(*view), view->background);
   }
   // The observer reads the input points (written before this frame) and its own buffers only.
-  if (observer) observer_->record(cmd, points_, count_, params, *observer);
+  // With objects it also reads their spheres (uploaded before this frame) and its own uniform.
+  if (observer && objects) {
+    const ObserverObjects seen{objects->renderer, objects->params};
+    observer_->record(cmd, points_, count_, params, *observer, &seen);
+  } else if (observer) {
+    observer_->record(cmd, points_, count_, params, *observer);
+  }
   if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
   copyBuffer(cmd, drawCmds_, countsReadback_, 0, cmdBytes);
   copyBuffer(cmd, segmentStats_, countsReadback_, drawCmds_.size,
@@ -337,6 +343,14 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
                                   DrawPath path, ObjectFrame& objectFrame) {
   const ObjectLayer layer{objects, objectParams, path, objectFrame};
   return run(params, &view, nullptr, CullKernel::Stable, nullptr, &layer);
+}
+
+FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& view,
+                                  const ObserverView& observer, ObjectRenderer& objects,
+                                  const ObjectFrameParams& objectParams, DrawPath path,
+                                  ObjectFrame& objectFrame) {
+  const ObjectLayer layer{objects, objectParams, path, objectFrame};
+  return run(params, &view, nullptr, CullKernel::Stable, &observer, &layer);
 }
 
 std::span<const uint8_t> PointRenderer::observerPixels() const {

@@ -96,6 +96,12 @@ class PointRenderer {
   FrameResult render(const CullParams& params, const ViewSettings& view, ObjectRenderer& objects,
                      const ObjectFrameParams& objectParams, DrawPath path,
                      ObjectFrame& objectFrame);
+  // The mixed frame above and, in the same submission, the observer's view: every input point
+  // and every object (kept or culled, coloured by this frame's decisions) and the lines.
+  FrameResult render(const CullParams& params, const ViewSettings& view,
+                     const ObserverView& observer, ObjectRenderer& objects,
+                     const ObjectFrameParams& objectParams, DrawPath path,
+                     ObjectFrame& objectFrame);
   std::span<const uint8_t> pixels() const;          // RGBA8 sRGB, row 0 at the top
   std::span<const uint8_t> observerPixels() const;  // as pixels(); empty before an observer frame
 

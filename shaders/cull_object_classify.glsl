@@ -1,0 +1,42 @@
+// The objects' keep/cull decision on one bounding sphere, on its own: included by
+// cull_objects.comp (the cull) and by observer_mesh.vert (which colours every object by the main
+// camera's decision). The including shader declares `params`, an ObjectCullParams (push constant
+// or uniform). host/cpu/cull_objects.cpp (cpu::keepObject) mirrors it term by term.
+#ifndef LOOKOUT_CULL_OBJECT_CLASSIFY_GLSL
+#define LOOKOUT_CULL_OBJECT_CLASSIFY_GLSL
+
+const uint kOutside = 0u;    // past the end of the input
+const uint kCulled = 1u;     // finite, and d <= t - r (or outside a frustum plane)
+const uint kKept = 2u;       // d > t - r (and, in frustum mode, inside the other planes)
+const uint kNonFinite = 3u;  // a NaN or Inf in the centre or the radius (culled)
+
+// kCulled, kKept or kNonFinite for the sphere s = (c, r).
+uint classifySphere(vec4 s) {
+  // NaN fails d > t - r by itself, but an infinite centre (d = +Inf) or radius (t - r = -Inf) can
+  // pass it: non-finite objects are culled and counted explicitly.
+  if (any(isnan(s)) || any(isinf(s))) return kNonFinite;
+  const vec3 eye = params.eye.xyz;
+  const vec3 o = params.Out.xyz;
+  // Term by term and `precise` (no FMA contraction, no reordering): the CPU reference
+  // (host/cpu/cull_objects.cpp, -ffp-contract=off) computes the same d and t - r to the bit.
+  precise float d = (s.x - eye.x) * o.x + (s.y - eye.y) * o.y + (s.z - eye.z) * o.z;
+  precise float limit = params.Out.w - s.w;
+  // Exactly `d > t - r` (never `!(d <= t - r)`).
+  if (d > limit) {
+    if (params.cullMode == kModeFrustum) {
+      // The same tolerance for the other planes: culled only when the whole sphere is beyond the
+      // far plane (d >= far + r) or outside a side plane (distance < -r; the normals are unit).
+      precise float farLimit = params.eye.w + s.w;
+      if (d >= farLimit) return kCulled;
+      for (uint k = 0u; k < 4u; ++k) {
+        const vec3 n = params.sides[k].xyz;
+        precise float side = (s.x - eye.x) * n.x + (s.y - eye.y) * n.y + (s.z - eye.z) * n.z;
+        if (side < -s.w) return kCulled;
+      }
+    }
+    return kKept;
+  }
+  return kCulled;
+}
+
+#endif  // LOOKOUT_CULL_OBJECT_CLASSIFY_GLSL
