@@ -185,7 +185,12 @@ TEST(ObjectScenes, NamedScenesHaveObjectsAndMixHasPointsToo) {
   EXPECT_GT(mix->points.points.size(), 0u);
   EXPECT_GT(mix->objects.spheres.size(), 0u);
   for (const glm::vec4& s : mix->objects.spheres) EXPECT_GE(s.y - s.w, -2.0f - 1e-4f);
-  EXPECT_FALSE(scene::makeNamedObjectScene("default"));
+  // The default mixes the lattice of point spheres with meshes at its empty corners.
+  const auto def = scene::makeNamedObjectScene("default");
+  ASSERT_TRUE(def);
+  EXPECT_EQ(def->points.points.size(), scene::makeDefaultScene().points.size());
+  EXPECT_GT(def->objects.spheres.size(), 100u);
+  EXPECT_FALSE(scene::makeNamedObjectScene("lattice"));
   EXPECT_THROW(scene::makeNamedObjectScene("objects:0"), std::invalid_argument);
   EXPECT_THROW(scene::makeNamedObjectScene("objects:x"), std::invalid_argument);
 }

@@ -14,7 +14,7 @@ bool inside(const scene::PointScene& s, const glm::vec4& p) {
 }
 
 TEST(Scenes, EveryNamedSceneIsDeterministicAndInsideItsBounds) {
-  for (const char* name : {"default", "grid", "cloud:5000"}) {
+  for (const char* name : {"lattice", "grid", "cloud:5000"}) {
     SCOPED_TRACE(name);
     const auto a = scene::makeNamedScene(name), b = scene::makeNamedScene(name);
     ASSERT_TRUE(a && b);

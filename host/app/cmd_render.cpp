@@ -703,7 +703,8 @@ const char* const kPathFooter =
 void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--scene", a.scene,
                   "Scene to draw: default (a lattice of point spheres around the article's "
-                  "camera), grid (a ground grid; try --pitch -20), cloud or cloud:N (N points in a "
+                  "camera with meshes at its empty corners), lattice (its points alone), grid (a "
+                  "ground grid; try --pitch -20), cloud or cloud:N (N points in a "
                   "ball, 1M by default), objects or objects:N (an object field of instanced "
                   "meshes culled by their bounding spheres, 10000 by default), mix (the grid, a "
                   "point cloud and 1500 objects in one image and one depth buffer; try --pitch "

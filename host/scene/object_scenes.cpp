@@ -25,6 +25,36 @@ ObjectScene objectField(size_t count) {
   return s;
 }
 
+// The default: the lattice of point spheres around the article's camera (default_scene.h) with
+// flat-shaded meshes at the lattice's empty corners, so one image shows points and meshes, near
+// and far, and the half behind the camera culled. Corners near the eye, and near the article's
+// line of sight (pitched up 45 degrees), stay empty, so the marker still sits alone at the image
+// centre.
+ObjectScene defaultMixed() {
+  ObjectScene s;
+  s.name = "default";
+  s.meshes = makeMeshLibrary();
+  s.points = makeDefaultScene();
+  const glm::vec3 eye(-1.0f, 0.0f, 1.0f);
+  const glm::vec3 lineOfSight = glm::normalize(glm::vec3(-0.5f, std::sqrt(0.5f), 0.5f));
+  uint32_t i = 0;
+  for (int x = -5; x <= 5; ++x)
+    for (int y = -5; y <= 5; ++y)
+      for (int z = -5; z <= 5; ++z) {
+        // Every third corner, in a pattern that does not line up with the axes.
+        if ((x * 7 + y * 3 + z * 5 + 50) % 3 != 0) continue;
+        const glm::vec3 c = 4.0f * glm::vec3(x, y, z);
+        const glm::vec3 v = c - eye;
+        const float along = glm::dot(v, lineOfSight);
+        if (glm::length(v) < 3.0f || (along > 0.0f && glm::length(v - along * lineOfSight) < 3.0f))
+          continue;
+        s.objects.spheres.emplace_back(c, 0.45f + 0.1f * float(i % 3));
+        s.objects.meshIds.push_back(i % kMeshCount);
+        ++i;
+      }
+  return s;
+}
+
 ObjectScene mixed() {
   ObjectScene s;
   s.name = "mix";
@@ -64,6 +94,7 @@ ObjectScene mixed() {
 
 std::optional<ObjectScene> makeNamedObjectScene(const std::string& name) {
   std::optional<ObjectScene> s;
+  if (name == "default") s = defaultMixed();
   if (name == "objects") s = objectField(kDefaultObjects);
   if (name == "mix") s = mixed();
   if (name.rfind("objects:", 0) == 0) {
@@ -81,7 +112,7 @@ std::optional<ObjectScene> makeNamedObjectScene(const std::string& name) {
 }
 
 const char* objectSceneNames() {
-  return "objects, objects:N, mix";
+  return "default, objects, objects:N, mix";
 }
 
 ObjectScene makeMeshFileScene(const std::string& path) {

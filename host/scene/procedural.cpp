@@ -55,7 +55,7 @@ PointScene makePointCloud(const PointCloudOptions& o) {
 }
 
 std::optional<PointScene> makeNamedScene(const std::string& name) {
-  if (name == "default") return makeDefaultScene();
+  if (name == "lattice") return makeDefaultScene();
   if (name == "grid") return makeGroundGrid();
   if (name == "cloud") return makePointCloud();
   if (name.rfind("cloud:", 0) == 0) {
@@ -73,7 +73,7 @@ std::optional<PointScene> makeNamedScene(const std::string& name) {
 }
 
 const char* sceneNames() {
-  return "default, grid, cloud, cloud:N";
+  return "lattice, grid, cloud, cloud:N";
 }
 
 }  // namespace lookout::scene
