@@ -3,6 +3,7 @@
 #include "gpu/check.h"
 #include "gpu/embedded_shaders.h"
 #include "gpu/graphics_pipeline.h"
+#include "gpu/render_target.h"
 
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/gtc/packing.hpp>
@@ -20,26 +21,12 @@ namespace lookout::gpu {
 
 namespace {
 
-constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
 constexpr VkDeviceSize kCmdSize = sizeof(DrawIndexedCmd);
 
 void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize size) {
   if (size == 0) return;
   VkBufferCopy region = {0, 0, size};
   vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region);
-}
-
-bool formatSupports(const Context& ctx, VkFormat format, VkFormatFeatureFlags need) {
-  VkFormatProperties p;
-  vkGetPhysicalDeviceFormatProperties(ctx.physical, format, &p);
-  return (p.optimalTilingFeatures & need) == need;
-}
-
-VkFormat pickDepthFormat(const Context& ctx) {
-  // The spec requires one of the first two as a depth attachment; prefer the float one.
-  for (VkFormat f : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D16_UNORM})
-    if (formatSupports(ctx, f, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)) return f;
-  throw std::runtime_error("device has no depth attachment format");
 }
 
 // A zero-size buffer is invalid (VUID-VkBufferCreateInfo-size-00912): at least `minimum` bytes.
@@ -65,34 +52,21 @@ VkPipeline createComputePipeline(const Context& ctx, VkPipelineLayout layout) {
   return pipeline;
 }
 
-VkPipeline createDrawPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat depthFormat) {
+// The meshes' pipeline state; the camera's draw (mesh.vert/.frag) and the observer's
+// (observer_mesh.vert/.frag, the decision colour) differ only in their shaders.
+VkPipeline createMeshPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat depthFormat,
+                              std::span<const uint32_t> vert, std::span<const uint32_t> frag) {
   GraphicsPipelineDesc desc;
-  desc.vert = spirv::meshVert();
-  desc.frag = spirv::meshFrag();
+  desc.vert = vert;
+  desc.frag = frag;
   desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  desc.colorFormat = kColorFormat;
+  desc.colorFormat = kTargetColorFormat;
   desc.depthFormat = depthFormat;
   // Mesh positions are vec4 (w = 1) in the buffer; the shader reads xyz.
   desc.attributeFormat = VK_FORMAT_R32G32B32_SFLOAT;
   // Meshes are wound so cross(b - a, c - a) points outward (scene/meshes.h). Tr is a rotation
   // plus a translation, the scale r > 0, and the projection flips y, so an outward-facing
   // triangle in front of the eye is clockwise in framebuffer coordinates: cull the others.
-  desc.cullMode = VK_CULL_MODE_BACK_BIT;
-  desc.frontFace = VK_FRONT_FACE_CLOCKWISE;
-  return createGraphicsPipeline(ctx, layout, desc);
-}
-
-// The observer's meshes: the same vertex input, depth and winding as the camera's draw, with
-// the decision colour (observer_mesh.vert/.frag).
-VkPipeline createObserverPipeline(const Context& ctx, VkPipelineLayout layout,
-                                  VkFormat depthFormat) {
-  GraphicsPipelineDesc desc;
-  desc.vert = spirv::observerMeshVert();
-  desc.frag = spirv::observerMeshFrag();
-  desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  desc.colorFormat = kColorFormat;
-  desc.depthFormat = depthFormat;
-  desc.attributeFormat = VK_FORMAT_R32G32B32_SFLOAT;
   desc.cullMode = VK_CULL_MODE_BACK_BIT;
   desc.frontFace = VK_FRONT_FACE_CLOCKWISE;
   return createGraphicsPipeline(ctx, layout, desc);
@@ -157,10 +131,7 @@ ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& mes
   maxWorkGroups_ = ctx.properties.limits.maxComputeWorkGroupCount[0];
   if (options.maxWorkGroups > 0) maxWorkGroups_ = std::min(maxWorkGroups_, options.maxWorkGroups);
   meshCount_ = uint32_t(meshes.meshes.size());
-  if (!formatSupports(ctx, kColorFormat,
-                      VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
-    throw std::runtime_error("device cannot render to R8G8B8A8_SRGB");
-  depthFormat_ = pickDepthFormat(ctx);
+  depthFormat_ = targetDepthFormat(ctx);
   try {
     for (const scene::Mesh& m : meshes.meshes)
       if (uint64_t(m.firstIndex) + m.indexCount > meshes.indices.size() || m.vertexOffset < 0)
@@ -224,7 +195,8 @@ ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& mes
     VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &drawLayout_));
 
     cullPipeline_ = createComputePipeline(ctx, cullLayout_);
-    drawPipeline_ = createDrawPipeline(ctx, drawLayout_, depthFormat_);
+    drawPipeline_ =
+        createMeshPipeline(ctx, drawLayout_, depthFormat_, spirv::meshVert(), spirv::meshFrag());
 
     // The observer draw: set 0 as above (it reads the spheres), set 1 the main camera's
     // ObjectCullParams (a uniform: with the view-projection it would not fit 128 bytes of push
@@ -262,7 +234,8 @@ ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& mes
     layoutInfo.pSetLayouts = observerSets;
     layoutInfo.pPushConstantRanges = &observerPush;
     VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &observerLayout_));
-    observerPipeline_ = createObserverPipeline(ctx, observerLayout_, depthFormat_);
+    observerPipeline_ = createMeshPipeline(ctx, observerLayout_, depthFormat_,
+                                           spirv::observerMeshVert(), spirv::observerMeshFrag());
 
     if (ctx.timestampValidBits > 0) {
       VkQueryPoolCreateInfo info = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -455,7 +428,7 @@ uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& tar
   checkPath(path);
   // The pipeline was made for RenderTarget's formats (the same choice: sRGB colour, the first
   // depth format the device has of D32, X8_D24, D16).
-  if (target.colorFormat() != kColorFormat || target.depthFormat() != depthFormat_)
+  if (target.colorFormat() != kTargetColorFormat || target.depthFormat() != depthFormat_)
     throw std::runtime_error(
         "ObjectRenderer: the render target's formats differ from the mesh "
         "pipeline's");
@@ -518,7 +491,7 @@ uint32_t ObjectRenderer::recordObserverDraw(VkCommandBuffer cmd, const RenderTar
                                             const glm::mat4& viewProjection,
                                             const glm::vec3& observerEye,
                                             const ObjectFrameParams& mainParams) {
-  if (target.colorFormat() != kColorFormat || target.depthFormat() != depthFormat_)
+  if (target.colorFormat() != kTargetColorFormat || target.depthFormat() != depthFormat_)
     throw std::runtime_error(
         "ObjectRenderer: the render target's formats differ from the observer mesh pipeline's");
   // Host write before the submission: vkQueueSubmit makes it visible to the device.

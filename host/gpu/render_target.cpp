@@ -9,7 +9,6 @@ namespace lookout::gpu {
 
 namespace {
 
-constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
 const VkImageSubresourceRange kColorRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
 const VkImageSubresourceRange kDepthRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
 
@@ -19,25 +18,25 @@ bool supports(const Context& ctx, VkFormat format, VkFormatFeatureFlags need) {
   return (p.optimalTilingFeatures & need) == need;
 }
 
-VkFormat pickDepthFormat(const Context& ctx) {
+}  // namespace
+
+VkFormat targetDepthFormat(const Context& ctx) {
   // The spec requires one of these two as a depth attachment; prefer the float one.
   for (VkFormat f : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D16_UNORM})
     if (supports(ctx, f, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)) return f;
   throw std::runtime_error("device has no depth attachment format");
 }
 
-}  // namespace
-
 RenderTarget::RenderTarget(const Context& ctx, uint32_t width, uint32_t height) {
   const uint32_t maxDim = ctx.properties.limits.maxImageDimension2D;
   if (width == 0 || height == 0 || width > maxDim || height > maxDim)
     throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
                              " is outside 1.." + std::to_string(maxDim) + " on this device");
-  if (!supports(ctx, kColorFormat,
+  if (!supports(ctx, kTargetColorFormat,
                 VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
     throw std::runtime_error("device cannot render to R8G8B8A8_SRGB");
-  const VkFormat depthFormat = pickDepthFormat(ctx);
-  color_ = Image(ctx, width, height, kColorFormat,
+  const VkFormat depthFormat = targetDepthFormat(ctx);
+  color_ = Image(ctx, width, height, kTargetColorFormat,
                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                  VK_IMAGE_ASPECT_COLOR_BIT);
   depth_ = Image(ctx, width, height, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,

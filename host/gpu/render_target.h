@@ -11,6 +11,10 @@
 
 namespace lookout::gpu {
 
+// The formats of every target, known before one is made: pipelines are built against them.
+inline constexpr VkFormat kTargetColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
+VkFormat targetDepthFormat(const Context& ctx);  // throws if the device has no depth format
+
 class RenderTarget {
  public:
   // Throws if the size is outside the device's image limits or it cannot render to the formats.
