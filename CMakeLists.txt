@@ -27,9 +27,10 @@ target_compile_options(lookout_warnings INTERFACE -Wall -Wextra -Wshadow
                        -Wno-missing-field-initializers $<$<BOOL:${LOOKOUT_WERROR}>:-Werror>)
 
 # --- shaders: GLSL -> SPIR-V at build time, embedded as uint32 arrays (glslc -mfmt=num) -------
-set(LOOKOUT_SHADERS cull_points.comp cull_points_atomic.comp transform_points.comp points.vert
-                    points.frag cull_objects.comp mesh.vert mesh.frag observer_points.vert
-                    observer_lines.vert observer.frag observer_mesh.vert observer_mesh.frag)
+set(LOOKOUT_SHADERS
+    cull_points.comp cull_points_subgroup.comp cull_points_atomic.comp transform_points.comp
+    points.vert points.frag cull_objects.comp mesh.vert mesh.frag observer_points.vert
+    observer_lines.vert observer.frag observer_mesh.vert observer_mesh.frag)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})

@@ -6,12 +6,14 @@
 #ifndef LOOKOUT_CULL_CLASSIFY_GLSL
 #define LOOKOUT_CULL_CLASSIFY_GLSL
 
-// classify() results: kKept, or 1 + the SegmentStats member that counts the removal.
+// classify() results: kKept, or a one in the byte of the SegmentStats member that counts the
+// removal, so the point cull tallies every reason with one add per point (a segment's
+// kPointsPerSegment <= 255 points fit a byte; layout_asserts.cpp).
 const uint kKept = 0u;
 const uint kRemovedNonFinite = 1u;
-const uint kRemovedBehind = 2u;
-const uint kRemovedBeyondFar = 3u;
-const uint kRemovedOutsideSides = 4u;
+const uint kRemovedBehind = 1u << 8;
+const uint kRemovedBeyondFar = 1u << 16;
+const uint kRemovedOutsideSides = 1u << 24;
 
 // The camera's values, read from the uniform once per invocation: read inside the loop, the
 // compiler reloads them after every storage write it cannot prove does not alias them.

@@ -1,15 +1,32 @@
 #version 460
+// Bench ceiling: the stable cull's loads, decision, transform and stores, with no compaction
+// (every point written to its own place, w = 1 if kept). It uses the same work split as the
+// device's stable kernel, chosen by the host: a segment per invocation on a CPU device (as
+// cull_points.comp), else one point per invocation, neighbouring lanes on neighbouring points.
+// Each is the faster of the two on its kind of device.
 #extension GL_EXT_control_flow_attributes : require
 #include "cull_common.glsl"
 
 layout(local_size_x = kCullWorkgroupSize) in;
+layout(constant_id = 0) const bool kSegmentPerInvocation = true;
+
+void transformOne(uint i, View v) {
+  const vec4 p = pointsIn[i];
+  const bool keep = classify(p, v) == kKept;
+  survivors[i] = vec4((v.Tr * vec4(p.xyz, 1.0)).xyz, keep ? 1.0 : 0.0);
+}
 
 void main() {
   const View v = loadView();
+  const uint count = chunk.count;
   const uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
-  for (uint i = gl_GlobalInvocationID.x; i < chunk.count; i += stride) {
-    const vec4 p = pointsIn[i];
-    const bool keep = classify(p, v) == kKept;
-    survivors[i] = vec4((v.Tr * vec4(p.xyz, 1.0)).xyz, keep ? 1.0 : 0.0);
+  if (kSegmentPerInvocation) {
+    const uint segments = (count + kPointsPerSegment - 1u) / kPointsPerSegment;
+    for (uint segment = gl_GlobalInvocationID.x; segment < segments; segment += stride) {
+      const uint end = min((segment + 1u) * kPointsPerSegment, count);
+      [[dont_unroll]] for (uint i = segment * kPointsPerSegment; i < end; ++i) transformOne(i, v);
+    }
+  } else {
+    for (uint i = gl_GlobalInvocationID.x; i < count; i += stride) transformOne(i, v);
   }
 }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
@@ -36,6 +37,9 @@ struct Row {
   double pointsPerSecond() const { return medianMs > 0 ? double(n) / (medianMs * 1e-3) : 0; }
 };
 
+// The points are within 20 of the origin and |Tr| <= 1 per entry: a few ulps of 64.
+constexpr float kBenchTolerance = 1e-5f * 64.0f;
+
 std::vector<glm::vec4> benchPoints(uint64_t n) {
   // Uniform in a cube around the article's camera: the plane through the eye cuts it about in
   // half, the case the targets are stated for (50% culled).
@@ -44,6 +48,22 @@ std::vector<glm::vec4> benchPoints(uint64_t n) {
   std::vector<glm::vec4> points(n);
   for (auto& p : points) p = glm::vec4(u(), u(), u(), 1.0f);
   return points;
+}
+
+// The same kept indices in the same order and the same stats, and every survivor's view-space
+// position within a few ulps of the largest term of Tr*p (the GPU may fuse its multiply-adds).
+void checkAgainstReference(const char* kernel, const CullStats& stats, const gpu::CullOutput& out,
+                           const cpu::CullResult& ref) {
+  if (!(stats == ref.stats) || out.indices != ref.keptIndices)
+    throw std::runtime_error(std::string("the ") + kernel +
+                             " cull keeps other points than the CPU reference; not benchmarking");
+  for (size_t i = 0; i < out.survivors.size(); ++i)
+    for (int c = 0; c < 4; ++c)
+      if (!(std::abs(out.survivors[i][c] - ref.survivors[i][c]) <= kBenchTolerance))
+        throw std::runtime_error(std::string("the ") + kernel + " cull's survivor " +
+                                 std::to_string(i) + " (input point " +
+                                 std::to_string(ref.keptIndices[i]) +
+                                 ") differs from the CPU reference; not benchmarking");
 }
 
 Row measure(gpu::PointRenderer& renderer, const gpu::CullParams& params, gpu::CullKernel kernel,
@@ -107,19 +127,23 @@ int bench(const BenchArgs& args) {
   const gpu::CullParams frustum =
       gpu::makeFrustumParams(camera, 0.05f, 30.0f, 3.14159265358979323846 / 3, 16.0 / 9.0);
 
-  // The stable kernel is checked against the CPU before it is timed: a fast wrong answer is no
-  // result.
+  // Both stable kernels are checked against the CPU before anything is timed: a fast wrong
+  // answer is no result.
+  const gpu::CullKernel chosen = gpu::stableKernelFor(ctx);
+  const gpu::CullKernel other = chosen == gpu::CullKernel::StableLanes
+                                    ? gpu::CullKernel::StableSubgroups
+                                    : gpu::CullKernel::StableLanes;
   {
-    gpu::CullOutput out;
-    const CullStats gpuStats = renderer.cull(behind, &out).stats;
     const cpu::CullResult ref = cpu::cullPoints(points, behind);
-    if (!(gpuStats == ref.stats) || out.indices != ref.keptIndices)
-      throw std::runtime_error(
-          "the stable cull disagrees with the CPU reference; not benchmarking");
-    std::printf("check   stable cull == CPU reference (%" PRIu64 " of %" PRIu64
+    for (const gpu::CullKernel kernel : {chosen, other}) {
+      gpu::CullOutput out;
+      const CullStats gpuStats = renderer.cull(behind, &out, kernel).stats;
+      checkAgainstReference(gpu::kernelName(kernel), gpuStats, out, ref);
+    }
+    std::printf("check   %s and %s == CPU reference (%" PRIu64 " of %" PRIu64
                 " kept, %.1f%% culled)\n",
-                ref.stats.kept, ref.stats.pointsIn,
-                100.0 * double(ref.stats.culled) / double(ref.stats.pointsIn));
+                gpu::kernelName(chosen), gpu::kernelName(other), ref.stats.kept,
+                ref.stats.pointsIn, 100.0 * double(ref.stats.culled) / double(ref.stats.pointsIn));
   }
 
   std::vector<Row> rows;
@@ -129,8 +153,9 @@ int bench(const BenchArgs& args) {
     const char* name;
   } variants[] = {{gpu::CullKernel::TransformOnly, &behind, "nocompact"},
                   {gpu::CullKernel::Atomic, &behind, "atomic"},
-                  {gpu::CullKernel::Stable, &behind, "stable"},
-                  {gpu::CullKernel::Stable, &frustum, "stable_frustum"}};
+                  {chosen, &behind, "stable"},
+                  {chosen, &frustum, "stable_frustum"},
+                  {other, &behind, gpu::kernelName(other)}};
   for (const auto& v : variants) {
     std::fprintf(stderr, "bench: %s x %d...\n", v.name, args.repeat);
     rows.push_back(measure(renderer, *v.params, v.kernel, v.name, args.repeat));
@@ -146,6 +171,10 @@ int bench(const BenchArgs& args) {
   std::printf("\nstable / nocompact = %.3f   (target >= 0.9)\n", overNocompact);
   std::printf("stable / atomic    = %.3f   (target >= 3)\n", overAtomic);
   std::printf("frustum / behind   = %.3f\n", frustumOverBehind);
+  std::printf("stable is %s, the work split for a %s; %s is the other\n",
+              gpu::kernelName(chosen),
+              chosen == gpu::CullKernel::StableLanes ? "CPU device" : "GPU",
+              gpu::kernelName(other));
   std::printf(
       "(GPU timestamps around the dispatches, median of %d after one warm-up run; %u "
       "dispatch%s of %u segments)\n",

@@ -10,9 +10,7 @@ namespace lookout::gpu {
 
 CullLimits cullLimitsOf(const Context& ctx) {
   const VkPhysicalDeviceLimits& l = ctx.properties.limits;
-  const uint32_t subgroup = std::max(ctx.subgroupSize, 1u);
-  return {l.maxStorageBufferRange, l.maxComputeWorkGroupCount[0], l.minStorageBufferOffsetAlignment,
-          std::max(kCullWorkgroupSize / subgroup, 1u)};
+  return {l.maxStorageBufferRange, l.maxComputeWorkGroupCount[0], l.minStorageBufferOffsetAlignment};
 }
 
 uint64_t chunkQuantum(const CullLimits& limits) {
@@ -37,8 +35,6 @@ std::vector<Chunk> planChunks(uint64_t count, const CullLimits& limits) {
     c.count = uint32_t(std::min(perChunk, count - first));
     c.firstSegment = uint32_t(first / kPointsPerSegment);
     c.segments = (c.count + kPointsPerSegment - 1) / kPointsPerSegment;
-    const uint32_t per = std::max(limits.segmentsPerGroup, 1u);
-    c.groups = std::min((c.segments + per - 1) / per, limits.maxGroups);
     chunks.push_back(c);
   }
   return chunks;

@@ -15,7 +15,6 @@ struct CullLimits {
   uint64_t maxBindingBytes = 0;   // maxStorageBufferRange
   uint32_t maxGroups = 0;         // maxComputeWorkGroupCount[0]
   uint64_t offsetAlignment = 0;   // minStorageBufferOffsetAlignment
-  uint32_t segmentsPerGroup = 1;  // subgroups per workgroup: each walks its own segments
 };
 CullLimits cullLimitsOf(const Context& ctx);
 
@@ -24,7 +23,6 @@ struct Chunk {
   uint32_t count = 0;         // points in the chunk
   uint32_t firstSegment = 0;  // firstPoint / kPointsPerSegment
   uint32_t segments = 0;      // segments in the chunk (the last may be partial)
-  uint32_t groups = 0;        // workgroups: min(segments / segmentsPerGroup, maxGroups), rounded up
 };
 
 // Points per chunk are a multiple of this, so every chunk starts on a segment and every

@@ -3,6 +3,7 @@
 #include "gpu/check.h"
 #include "gpu/embedded_shaders.h"
 
+#include <algorithm>
 #include <string>
 
 namespace lookout::gpu {
@@ -21,6 +22,10 @@ const char* kernelName(CullKernel k) {
   switch (k) {
     case CullKernel::Stable:
       return "stable";
+    case CullKernel::StableLanes:
+      return "stable_lanes";
+    case CullKernel::StableSubgroups:
+      return "stable_subgroups";
     case CullKernel::Atomic:
       return "atomic";
     case CullKernel::TransformOnly:
@@ -29,8 +34,21 @@ const char* kernelName(CullKernel k) {
   return "?";
 }
 
-CullPass::CullPass(const Context& ctx) : ctx_(ctx) {
-  // The stable kernel compacts with subgroup ballots and sums its stats with subgroupAdd.
+bool isStable(CullKernel k) {
+  return k == CullKernel::Stable || k == CullKernel::StableLanes ||
+         k == CullKernel::StableSubgroups;
+}
+
+CullKernel stableKernelFor(const Context& ctx) {
+  return ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? CullKernel::StableLanes
+                                                                  : CullKernel::StableSubgroups;
+}
+
+namespace {
+
+// The subgroup kernel compacts with ballots and sums its stats with subgroupAdd, and maps
+// points to (subgroup, lane) with every subgroup full.
+void checkSubgroupKernelSupport(const Context& ctx) {
   VkPhysicalDeviceSubgroupProperties subgroup = {
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
   VkPhysicalDeviceProperties2 props = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
@@ -43,14 +61,21 @@ CullPass::CullPass(const Context& ctx) : ctx_(ctx) {
       (subgroup.supportedOperations & need) != need)
     throw std::runtime_error("device '" + ctx.info().name +
                              "' lacks subgroup arithmetic and ballot in compute shaders (the "
-                             "stable cull compacts with them)");
+                             "subgroup cull compacts with them)");
   // REQUIRE_FULL_SUBGROUPS needs the workgroup to be a multiple of the largest subgroup size
   // (VUID-VkPipelineShaderStageCreateInfo-flags-02759); a segment must hold a whole subgroup step.
   if (ctx.maxSubgroupSize == 0 || kCullWorkgroupSize % ctx.maxSubgroupSize != 0 ||
       ctx.maxSubgroupSize > kPointsPerSegment)
     throw std::runtime_error("device '" + ctx.info().name + "' has subgroups of up to " +
-                             std::to_string(ctx.maxSubgroupSize) + " lanes; the cull needs a " +
-                             "divisor of " + std::to_string(kCullWorkgroupSize));
+                             std::to_string(ctx.maxSubgroupSize) +
+                             " lanes; the subgroup cull needs a divisor of " +
+                             std::to_string(kCullWorkgroupSize));
+}
+
+}  // namespace
+
+CullPass::CullPass(const Context& ctx) : ctx_(ctx), stable_(stableKernelFor(ctx)) {
+  if (stable_ == CullKernel::StableSubgroups) checkSubgroupKernelSupport(ctx);
   try {
     VkDescriptorSetLayoutBinding bindings[kBindingCount] = {};
     for (uint32_t i = 0; i < kBindingCount; ++i) {
@@ -97,21 +122,45 @@ void CullPass::release() {
   sets_.clear();
 }
 
+CullKernel CullPass::resolve(CullKernel kernel) const {
+  return kernel == CullKernel::Stable ? stable_ : kernel;
+}
+
 VkPipeline CullPass::pipeline(CullKernel kernel) const {
   VkPipeline& p = pipelines_[size_t(kernel)];
   if (p) return p;
-  std::span<const uint32_t> code = kernel == CullKernel::Stable   ? spirv::cullPointsComp()
-                                   : kernel == CullKernel::Atomic ? spirv::cullPointsAtomicComp()
-                                                                  : spirv::transformPointsComp();
+  if (kernel == CullKernel::StableSubgroups && stable_ != kernel) checkSubgroupKernelSupport(ctx_);
+  std::span<const uint32_t> code;
+  switch (kernel) {
+    case CullKernel::Stable:
+    case CullKernel::StableLanes:
+      code = spirv::cullPointsComp();
+      break;
+    case CullKernel::StableSubgroups:
+      code = spirv::cullPointsSubgroupComp();
+      break;
+    case CullKernel::Atomic:
+      code = spirv::cullPointsAtomicComp();
+      break;
+    case CullKernel::TransformOnly:
+      code = spirv::transformPointsComp();
+      break;
+  }
   VkShaderModule module = createShaderModule(ctx_.device, code);
   VkComputePipelineCreateInfo info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = module;
   info.stage.pName = "main";
-  // The stable kernel maps points to (subgroup, lane): every subgroup must be full.
-  if (kernel == CullKernel::Stable)
+  // The subgroup kernel maps points to (subgroup, lane): every subgroup must be full.
+  if (kernel == CullKernel::StableSubgroups)
     info.stage.flags = VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT;
+  // The ceiling takes the work split of the device's stable kernel (constant_id 0).
+  const VkBool32 segmentPerInvocation = stable_ == CullKernel::StableLanes;
+  const VkSpecializationMapEntry entry = {0, 0, sizeof(VkBool32)};
+  const VkSpecializationInfo spec = {1, &entry, sizeof(segmentPerInvocation),
+                                     &segmentPerInvocation};
+  if (kernel == CullKernel::TransformOnly) info.stage.pSpecializationInfo = &spec;
   info.layout = layout_;
   VkResult r = vkCreateComputePipelines(ctx_.device, ctx_.pipelineCache, 1, &info, nullptr, &p);
   vkDestroyShaderModule(ctx_.device, module, nullptr);
@@ -119,11 +168,28 @@ VkPipeline CullPass::pipeline(CullKernel kernel) const {
   return p;
 }
 
-void CullPass::bind(const CullBindings& b, const std::vector<Chunk>& chunks) {
+uint64_t CullPass::groupsFor(CullKernel kernel, const Chunk& k) const {
+  // Rounded up: a segment per invocation, a segment per subgroup, or a point per invocation.
+  const auto groups = [](uint64_t items, uint64_t perGroup) {
+    return (items + perGroup - 1) / perGroup;
+  };
+  uint64_t n = 0;
+  if (kernel == CullKernel::StableLanes ||
+      (kernel == CullKernel::TransformOnly && stable_ == CullKernel::StableLanes))
+    n = groups(k.segments, kCullWorkgroupSize);
+  else if (kernel == CullKernel::StableSubgroups)
+    n = groups(k.segments, std::max(kCullWorkgroupSize / std::max(ctx_.subgroupSize, 1u), 1u));
+  else
+    n = groups(k.count, kCullWorkgroupSize);
+  return std::min<uint64_t>(n, maxGroups_);
+}
+
+void CullPass::bind(const CullBindings& b, const std::vector<Chunk>& chunks, uint32_t maxGroups) {
   if (pool_) vkDestroyDescriptorPool(ctx_.device, pool_, nullptr);
   pool_ = VK_NULL_HANDLE;
   sets_.clear();
   chunks_ = chunks;
+  maxGroups_ = maxGroups;
   if (chunks.empty()) return;
 
   const uint32_t n = uint32_t(chunks.size());
@@ -174,6 +240,7 @@ void CullPass::bind(const CullBindings& b, const std::vector<Chunk>& chunks) {
 
 void CullPass::record(VkCommandBuffer cmd, CullKernel kernel, bool writeIndex) const {
   if (chunks_.empty()) return;
+  kernel = resolve(kernel);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kernel));
   for (size_t c = 0; c < chunks_.size(); ++c) {
     const Chunk& k = chunks_[c];
@@ -182,13 +249,7 @@ void CullPass::record(VkCommandBuffer cmd, CullKernel kernel, bool writeIndex) c
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &sets_[c], 0,
                             nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-    // The stable and nocompact kernels take a segment per group; the atomic one a point per
-    // invocation. Rounded up; capped at the device limit (the shaders stride over the rest).
-    uint64_t groups = k.groups;
-    if (kernel == CullKernel::Atomic)
-      groups = std::min<uint64_t>((uint64_t(k.count) + kCullWorkgroupSize - 1) / kCullWorkgroupSize,
-                                  ctx_.properties.limits.maxComputeWorkGroupCount[0]);
-    vkCmdDispatch(cmd, uint32_t(groups), 1, 1);
+    vkCmdDispatch(cmd, uint32_t(groupsFor(kernel, k)), 1, 1);
   }
 }
 

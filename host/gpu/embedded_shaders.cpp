@@ -7,6 +7,9 @@ namespace {
 constexpr uint32_t kCullPointsComp[] = {
 #include "cull_points.comp.inc"
 };
+constexpr uint32_t kCullPointsSubgroupComp[] = {
+#include "cull_points_subgroup.comp.inc"
+};
 constexpr uint32_t kCullPointsAtomicComp[] = {
 #include "cull_points_atomic.comp.inc"
 };
@@ -47,6 +50,9 @@ constexpr uint32_t kObserverMeshFrag[] = {
 
 std::span<const uint32_t> cullPointsComp() {
   return kCullPointsComp;
+}
+std::span<const uint32_t> cullPointsSubgroupComp() {
+  return kCullPointsSubgroupComp;
 }
 std::span<const uint32_t> cullPointsAtomicComp() {
   return kCullPointsAtomicComp;

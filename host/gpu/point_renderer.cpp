@@ -107,7 +107,7 @@ void PointRenderer::setLimits(const CullLimits& limits) {
   limits_ = limits;
   chunks_ = planChunks(count_, limits_);
   cull_.bind({&params_, &points_, &survivors_, &drawCmds_, &segmentStats_, &survivorIndex_},
-             chunks_);
+             chunks_, limits_.maxGroups);
 }
 
 uint32_t PointRenderer::segmentCount() const {
@@ -280,7 +280,7 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
       static_cast<const char*>(countsReadback_.mapped) + drawCmds_.size);
   CullStats& s = result.stats;
   s.pointsIn = count_;
-  if (kernel == CullKernel::Stable) {
+  if (isStable(kernel)) {
     for (uint32_t i = 0; i < segments; ++i) {
       if (cmds[i].vertexCount > kPointsPerSegment || cmds[i].firstVertex != i * kPointsPerSegment)
         throw std::runtime_error("segment " + std::to_string(i) + " has an invalid DrawCmd (" +
@@ -297,7 +297,7 @@ FrameResult PointRenderer::run(const CullParams& params, const ViewSettings* vie
   }
   s.culled = s.pointsIn - std::min(s.kept, s.pointsIn);
 
-  if (output && kernel == CullKernel::Stable) {
+  if (output && isStable(kernel)) {
     const auto* view4 = static_cast<const glm::vec4*>(survivorsReadback_.mapped);
     const auto* index = static_cast<const uint32_t*>(indexReadback_.mapped);
     output->drawCmds.assign(cmds, cmds + segments);
