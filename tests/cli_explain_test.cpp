@@ -123,7 +123,8 @@ TEST(ExplainJson, ReproducesTheArticlesLookAt) {
 TEST(ExplainJson, ReproducesTheArticlesTAndTr) {
   const std::string j = explainJson("");
   expectNumbers(j, "lookat_T", {1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, -1, 0, 0, 0, 1});
-  expectNumbers(j, "lookat_Tr", {kS, 0, kS, 0, 0, 1, 0, 0, -kS, 0, kS, -std::sqrt(2.0), 0, 0, 0, 1});
+  expectNumbers(j, "lookat_Tr",
+                {kS, 0, kS, 0, 0, 1, 0, 0, -kS, 0, kS, -std::sqrt(2.0), 0, 0, 0, 1});
 }
 
 TEST(ExplainJson, ReproducesTheArticlesPitchUp45) {

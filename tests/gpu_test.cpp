@@ -1,5 +1,7 @@
-// The GPU cull (cull_points.comp) against the CPU reference (host/cpu), under validation.
+// The GPU cull, the device's stable kernel, against the CPU reference (host/cpu), under
+// validation. work_split_test.cpp runs both stable kernels through the same cases.
 #include "cpu/cull.h"
+#include "cull_check.h"
 #include "gpu/check.h"
 #include "gpu/pipeline_cache.h"
 #include "gpu/point_renderer.h"
@@ -19,46 +21,6 @@ namespace lookout::test {
 namespace {
 
 using GpuCull = GpuTest;
-
-// Runs the GPU cull and the CPU reference on the same points and parameters and checks that they
-// keep exactly the same points in the same (input) order, count them the same, and transform
-// them alike. Returns the GPU's output for further checks.
-gpu::CullOutput expectGpuMatchesCpu(gpu::PointRenderer& renderer,
-                                    const std::vector<glm::vec4>& points,
-                                    const gpu::CullParams& params) {
-  gpu::CullOutput gpu;
-  const gpu::FrameResult frame = renderer.cull(params, &gpu);
-  const cpu::CullResult ref = cpu::cullPoints(points, params);
-
-  EXPECT_EQ(frame.stats, ref.stats);
-  EXPECT_EQ(gpu.indices, ref.keptIndices) << "the GPU kept other points or another order";
-  // Every segment has its own command: firstVertex at its start, at most a segment's points.
-  EXPECT_EQ(gpu.drawCmds.size(),
-            (points.size() + gpu::kPointsPerSegment - 1) / gpu::kPointsPerSegment);
-  for (size_t i = 0; i < gpu.drawCmds.size(); ++i) {
-    const gpu::DrawCmd& c = gpu.drawCmds[i];
-    EXPECT_EQ(c.firstVertex, i * gpu::kPointsPerSegment);
-    EXPECT_EQ(c.instanceCount, 1u);
-    EXPECT_EQ(c.firstInstance, 0u);
-    EXPECT_LE(c.vertexCount, gpu::kPointsPerSegment);
-  }
-  if (gpu.indices != ref.keptIndices) return gpu;
-  // Values: the same float inputs; the GPU may fuse Tr*p's multiply-adds, so allow a few ulps of
-  // the largest term (|Tr| <= 1 per entry, |p| <= 20 + |eye|).
-  float worst = 0;
-  for (size_t i = 0; i < gpu.survivors.size(); ++i)
-    for (int c = 0; c < 4; ++c)
-      worst = std::max(worst, std::abs(gpu.survivors[i][c] - ref.survivors[i][c]));
-  EXPECT_LE(worst, 1e-5f * 64.0f) << "largest |GPU - CPU| of a survivor coordinate";
-  return gpu;
-}
-
-gpu::CullOutput expectGpuMatchesCpu(gpu::Context& ctx, const std::vector<glm::vec4>& points,
-                                    const gpu::CullParams& params) {
-  gpu::PointRenderer renderer(ctx);
-  renderer.setPoints(points);
-  return expectGpuMatchesCpu(renderer, points, params);
-}
 
 CullStats statsOf(gpu::Context& ctx, const std::vector<glm::vec4>& points,
                   const gpu::CullParams& params) {
@@ -163,31 +125,25 @@ TEST_F(GpuCull, NonFinitePointsAreCulledAndCounted) {
   EXPECT_EQ(s.nonFinite, 6u);
 }
 
-TEST_F(GpuCull, MorePointsThanOneDispatchOfGroups) {
-  // Beyond maxComputeWorkGroupCount[0] * 64 points the shader's grid-stride loop must cover the
-  // rest; the limit is read off the device, so this test sizes itself by it.
-  const uint64_t perDispatch = uint64_t(ctx().properties.limits.maxComputeWorkGroupCount[0]) * 64u;
-  const uint64_t fit = ctx().properties.limits.maxStorageBufferRange / 16;
-  const uint64_t n = perDispatch + 1000;
-  if (n > fit) GTEST_FAIL() << "device binding too small for this test: " << fit;
-  const auto points = randomPoints(n, 99);
-  expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(randomCamera(99), 0.0f));
-}
-
 TEST_F(GpuCull, ChunkSeamsAtLoweredLimitsKeepTheSameOutput) {
   // Bindings of 3 segments and dispatches of 2 groups: a chunk seam every 3 segments and a
   // grid-stride step inside each chunk. The output must not change at all.
   const uint32_t n = 10 * gpu::kPointsPerSegment + 517;
   const auto points = randomPoints(n, 2024);
   const gpu::CullParams params = gpu::makeCullParams(randomCamera(2024), 0.5f);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
   gpu::CullOutput whole;
-  renderer.cull(params, &whole);
+  {
+    gpu::PointRenderer renderer(ctx());
+    renderer.setPoints(points);
+    renderer.cull(params, &whole);
+  }
+  // A renderer of its own, so no segment the chunked run missed can show the whole run's bytes.
   gpu::CullLimits small = gpu::cullLimitsOf(ctx());
   small.maxBindingBytes = 3 * gpu::chunkQuantum(small) * sizeof(glm::vec4);
   small.maxGroups = 2;
+  gpu::PointRenderer renderer(ctx());
   renderer.setLimits(small);
+  renderer.setPoints(points);
   EXPECT_GT(renderer.chunks().size(), 3u);
   const gpu::CullOutput chunked = expectGpuMatchesCpu(renderer, points, params);
   EXPECT_EQ(chunked.indices, whole.indices);

@@ -142,8 +142,8 @@ int bench(const BenchArgs& args) {
     }
     std::printf("check   %s and %s == CPU reference (%" PRIu64 " of %" PRIu64
                 " kept, %.1f%% culled)\n",
-                gpu::kernelName(chosen), gpu::kernelName(other), ref.stats.kept,
-                ref.stats.pointsIn, 100.0 * double(ref.stats.culled) / double(ref.stats.pointsIn));
+                gpu::kernelName(chosen), gpu::kernelName(other), ref.stats.kept, ref.stats.pointsIn,
+                100.0 * double(ref.stats.culled) / double(ref.stats.pointsIn));
   }
 
   std::vector<Row> rows;
@@ -171,8 +171,7 @@ int bench(const BenchArgs& args) {
   std::printf("\nstable / nocompact = %.3f   (target >= 0.9)\n", overNocompact);
   std::printf("stable / atomic    = %.3f   (target >= 3)\n", overAtomic);
   std::printf("frustum / behind   = %.3f\n", frustumOverBehind);
-  std::printf("stable is %s, the work split for a %s; %s is the other\n",
-              gpu::kernelName(chosen),
+  std::printf("stable is %s, the work split for a %s; %s is the other\n", gpu::kernelName(chosen),
               chosen == gpu::CullKernel::StableLanes ? "CPU device" : "GPU",
               gpu::kernelName(other));
   std::printf(

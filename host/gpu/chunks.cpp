@@ -10,7 +10,8 @@ namespace lookout::gpu {
 
 CullLimits cullLimitsOf(const Context& ctx) {
   const VkPhysicalDeviceLimits& l = ctx.properties.limits;
-  return {l.maxStorageBufferRange, l.maxComputeWorkGroupCount[0], l.minStorageBufferOffsetAlignment};
+  return {l.maxStorageBufferRange, l.maxComputeWorkGroupCount[0],
+          l.minStorageBufferOffsetAlignment};
 }
 
 uint64_t chunkQuantum(const CullLimits& limits) {

@@ -12,9 +12,9 @@
 namespace lookout::gpu {
 
 struct CullLimits {
-  uint64_t maxBindingBytes = 0;   // maxStorageBufferRange
-  uint32_t maxGroups = 0;         // maxComputeWorkGroupCount[0]
-  uint64_t offsetAlignment = 0;   // minStorageBufferOffsetAlignment
+  uint64_t maxBindingBytes = 0;  // maxStorageBufferRange
+  uint32_t maxGroups = 0;        // maxComputeWorkGroupCount[0]
+  uint64_t offsetAlignment = 0;  // minStorageBufferOffsetAlignment
 };
 CullLimits cullLimitsOf(const Context& ctx);
 

@@ -48,7 +48,7 @@ class CullPass {
   void record(VkCommandBuffer cmd, CullKernel kernel, bool writeIndex) const;
 
  private:
-  CullKernel resolve(CullKernel kernel) const;  // Stable -> the device's
+  CullKernel resolve(CullKernel kernel) const;   // Stable -> the device's
   VkPipeline pipeline(CullKernel kernel) const;  // made on first use (JIT is not free)
   uint64_t groupsFor(CullKernel kernel, const Chunk& chunk) const;
   void release();

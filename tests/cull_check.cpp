@@ -1,0 +1,50 @@
+#include "cull_check.h"
+
+#include "cpu/cull.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lookout::test {
+
+gpu::CullOutput expectGpuMatchesCpu(gpu::PointRenderer& renderer,
+                                    const std::vector<glm::vec4>& points,
+                                    const gpu::CullParams& params, gpu::CullKernel kernel) {
+  gpu::CullOutput gpu;
+  const gpu::FrameResult frame = renderer.cull(params, &gpu, kernel);
+  const cpu::CullResult ref = cpu::cullPoints(points, params);
+
+  EXPECT_EQ(frame.stats, ref.stats) << gpu::kernelName(kernel);
+  EXPECT_EQ(gpu.indices, ref.keptIndices)
+      << gpu::kernelName(kernel) << ": the GPU kept other points or another order";
+  // Every segment has its own command: firstVertex at its start, at most a segment's points.
+  EXPECT_EQ(gpu.drawCmds.size(),
+            (points.size() + gpu::kPointsPerSegment - 1) / gpu::kPointsPerSegment);
+  for (size_t i = 0; i < gpu.drawCmds.size(); ++i) {
+    const gpu::DrawCmd& c = gpu.drawCmds[i];
+    EXPECT_EQ(c.firstVertex, i * gpu::kPointsPerSegment);
+    EXPECT_EQ(c.instanceCount, 1u);
+    EXPECT_EQ(c.firstInstance, 0u);
+    EXPECT_LE(c.vertexCount, gpu::kPointsPerSegment);
+  }
+  if (gpu.indices != ref.keptIndices) return gpu;
+  // Values: the same float inputs; the GPU may fuse Tr*p's multiply-adds, so allow a few ulps of
+  // the largest term (|Tr| <= 1 per entry, |p| <= 20 + |eye|).
+  float worst = 0;
+  for (size_t i = 0; i < gpu.survivors.size(); ++i)
+    for (int c = 0; c < 4; ++c)
+      worst = std::max(worst, std::abs(gpu.survivors[i][c] - ref.survivors[i][c]));
+  EXPECT_LE(worst, 1e-5f * 64.0f) << "largest |GPU - CPU| of a survivor coordinate";
+  return gpu;
+}
+
+gpu::CullOutput expectGpuMatchesCpu(gpu::Context& ctx, const std::vector<glm::vec4>& points,
+                                    const gpu::CullParams& params, gpu::CullKernel kernel) {
+  gpu::PointRenderer renderer(ctx);
+  renderer.setPoints(points);
+  return expectGpuMatchesCpu(renderer, points, params, kernel);
+}
+
+}  // namespace lookout::test

@@ -1,0 +1,22 @@
+// The GPU point cull against the CPU reference: the check every GPU cull test makes.
+#pragma once
+
+#include "gpu/point_renderer.h"
+
+#include <vector>
+
+namespace lookout::test {
+
+// Runs `kernel` and the CPU reference on the same points and parameters and checks that they
+// keep exactly the same points in the same (input) order, count them the same, write a DrawCmd
+// per segment, and transform the survivors alike. Returns the GPU's output for further checks.
+gpu::CullOutput expectGpuMatchesCpu(gpu::PointRenderer& renderer,
+                                    const std::vector<glm::vec4>& points,
+                                    const gpu::CullParams& params,
+                                    gpu::CullKernel kernel = gpu::CullKernel::Stable);
+// The same on a fresh renderer.
+gpu::CullOutput expectGpuMatchesCpu(gpu::Context& ctx, const std::vector<glm::vec4>& points,
+                                    const gpu::CullParams& params,
+                                    gpu::CullKernel kernel = gpu::CullKernel::Stable);
+
+}  // namespace lookout::test
