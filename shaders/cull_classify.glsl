@@ -22,8 +22,13 @@ struct View {
   vec3 eye;
   vec4 Out;  // w: t
   uint mode;
+  float farPlane;  // frustum mode
+  vec4 sides[4];   // frustum mode: unit normals of the side planes through the eye
 };
-View loadView() { return View(params.Tr, params.eye.xyz, params.Out, params.mode); }
+View loadView() {
+  return View(params.Tr, params.eye.xyz, params.Out, params.mode, params.farPlane.x,
+              params.sides);
+}
 
 // (p - eye).n, term by term, `precise`: no FMA contraction and a fixed order, so the CPU
 // reference (built with -ffp-contract=off) computes the same float.
@@ -32,20 +37,29 @@ float planeDistance(vec4 p, vec3 eye, vec4 n) {
   return d;
 }
 
-uint classify(vec4 p, View v) {
+// The decision in the mode `frustum` says. Called with a constant, the other mode's code is
+// compiled out: a loop over points should call this once per mode (see cull_points.comp), since
+// lavapipe pays for a branch inside the loop even when no lane takes it (1.8x in `lookout bench`).
+uint classifyIn(vec4 p, View v, const bool frustum) {
   // NaN fails d > t by itself, but an Inf can pass it (d = +Inf): reject non-finite first.
-  if (any(isnan(p.xyz)) || any(isinf(p.xyz))) return kRemovedNonFinite;
+  // One test for both: NaN fails every comparison, and Inf is above the largest float.
+  if (!all(lessThanEqual(abs(p.xyz), vec3(3.40282347e38)))) return kRemovedNonFinite;
   const float d = planeDistance(p, v.eye, v.Out);
   // The article's test, exactly `d > t` (never `!(d <= t)`).
   if (d > v.Out.w) {
-    if (v.mode == kModeFrustum) {
-      if (d >= params.farPlane.x) return kRemovedBeyondFar;
+    if (frustum) {
+      if (d >= v.farPlane) return kRemovedBeyondFar;
       for (uint s = 0u; s < 4u; ++s)
-        if (planeDistance(p, v.eye, params.sides[s]) < 0.0) return kRemovedOutsideSides;
+        if (planeDistance(p, v.eye, v.sides[s]) < 0.0) return kRemovedOutsideSides;
     }
     return kKept;
   }
   return kRemovedBehind;
+}
+
+// The decision in the frame's mode: for a shader that classifies one point.
+uint classify(vec4 p, View v) {
+  return v.mode == kModeFrustum ? classifyIn(p, v, true) : classifyIn(p, v, false);
 }
 
 #endif  // LOOKOUT_CULL_CLASSIFY_GLSL

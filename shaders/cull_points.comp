@@ -22,13 +22,13 @@
 
 layout(local_size_x = kCullWorkgroupSize) in;
 
-void main() {
-  // Read once (see loadView); push constants too, else they are reloaded after every store.
-  const View v = loadView();
+// This invocation's segments: each one's survivors to its front, in input order, then its
+// DrawCmd and SegmentStats. Called with constant `writeIndex` and `frustum`, so each call is
+// its own loop with neither test inside, and only the values its mode reads are live in it.
+void cullSegments(View v, const bool writeIndex, const bool frustum) {
   const uint count = chunk.count;
   const uint firstPoint = chunk.firstPoint;
   const uint firstSegment = chunk.firstSegment;
-  const bool writeIndex = (chunk.flags & kChunkWriteIndex) != 0u;
   const uint segments = (count + kPointsPerSegment - 1u) / kPointsPerSegment;
   const uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
   for (uint segment = gl_GlobalInvocationID.x; segment < segments; segment += stride) {
@@ -38,11 +38,11 @@ void main() {
     uint removed = 0u;  // the removals by reason, a byte each (classify()'s codes)
     [[dont_unroll]] for (uint i = start; i < end; ++i) {
       const vec4 p = pointsIn[i];
-      const uint why = classify(p, v);
+      const uint why = classifyIn(p, v, frustum);
       removed += why;
-      // Stored whether kept or not: a culled point's value is overwritten by the next survivor,
-      // or left past the segment's vertexCount, where nothing reads it. A store under divergent
-      // control flow costs lavapipe more than the extra store.
+      // Stored whether kept or not: a culled point's value is overwritten by the next
+      // survivor, or left past the segment's vertexCount, where nothing reads it. A store under
+      // divergent control flow costs lavapipe a mispredicted branch per lane (0.6x).
       survivors[slot] = v.Tr * vec4(p.xyz, 1.0);
       if (writeIndex) survivorIndex[slot] = firstPoint + i;
       slot += why == kKept ? 1u : 0u;
@@ -50,5 +50,22 @@ void main() {
     drawCmds[segment] = DrawCmd(slot - start, 1u, firstSegment * kPointsPerSegment + start, 0u);
     segmentStats[segment] = SegmentStats(removed & 0xffu, (removed >> 8) & 0xffu,
                                          (removed >> 16) & 0xffu, removed >> 24);
+  }
+}
+
+void main() {
+  // Read once (see loadView); push constants too, else they are reloaded after every store.
+  const View v = loadView();
+  const bool writeIndex = (chunk.flags & kChunkWriteIndex) != 0u;
+  if (v.mode == kModeFrustum) {
+    if (writeIndex)
+      cullSegments(v, true, true);
+    else
+      cullSegments(v, false, true);
+  } else {
+    if (writeIndex)
+      cullSegments(v, true, false);
+    else
+      cullSegments(v, false, false);
   }
 }

@@ -6,14 +6,24 @@
 
 layout(local_size_x = kCullWorkgroupSize) in;
 
-void main() {
-  const View v = loadView();
+// In one mode, a constant (see classifyIn), so the loop carries the same decision code as the
+// stable kernel's.
+void cullShare(View v, const bool frustum) {
+  const uint count = chunk.count;
   const uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
-  for (uint i = gl_GlobalInvocationID.x; i < chunk.count; i += stride) {
+  for (uint i = gl_GlobalInvocationID.x; i < count; i += stride) {
     const vec4 p = pointsIn[i];
-    if (classify(p, v) == kKept) {
+    if (classifyIn(p, v, frustum) == kKept) {
       const uint slot = atomicAdd(drawCmds[0].vertexCount, 1u);
       survivors[slot] = v.Tr * vec4(p.xyz, 1.0);
     }
   }
+}
+
+void main() {
+  const View v = loadView();
+  if (v.mode == kModeFrustum)
+    cullShare(v, true);
+  else
+    cullShare(v, false);
 }

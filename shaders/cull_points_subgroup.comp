@@ -15,8 +15,8 @@
 // Full subgroups are required at pipeline creation (REQUIRE_FULL_SUBGROUPS).
 layout(local_size_x = kCullWorkgroupSize) in;
 
-void main() {
-  const View v = loadView();
+// This subgroup's segments in one mode, a constant (see classifyIn).
+void cullSegments(View v, const bool frustum) {
   // Push constants too are read once (see loadView).
   const uint count = chunk.count;
   const uint firstPoint = chunk.firstPoint;
@@ -37,7 +37,7 @@ void main() {
       vec4 view = vec4(0.0);
       if (i < count) {
         const vec4 p = pointsIn[i];
-        const uint r = classify(p, v);
+        const uint r = classifyIn(p, v, frustum);
         kept = r == kKept;
         view = v.Tr * vec4(p.xyz, 1.0);
         removed += r;
@@ -62,4 +62,12 @@ void main() {
       segmentStats[segment] = SegmentStats(why & 0xffu, (why >> 8) & 0xffu, (why >> 16) & 0xffu, why >> 24);
     }
   }
+}
+
+void main() {
+  const View v = loadView();
+  if (v.mode == kModeFrustum)
+    cullSegments(v, true);
+  else
+    cullSegments(v, false);
 }

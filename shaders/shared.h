@@ -17,11 +17,13 @@ using uint = std::uint32_t;
 #define LOOKOUT_CONST const
 #endif
 
-// The point cull. Each subgroup owns whole segments of kPointsPerSegment consecutive input points
-// and compacts a segment's survivors, in input order, to the start of the same segment of the
-// survivors buffer. It writes the segment's own DrawCmd (firstVertex = segment start,
-// vertexCount = its survivors), so one multi-draw over the segments draws every survivor in
-// input order with no global atomic. Any subgroup size that divides kCullWorkgroupSize works.
+// The point cull. An invocation (on a CPU device) or a subgroup (on a GPU) owns whole segments of
+// kPointsPerSegment consecutive input points and compacts a segment's survivors, in input order,
+// to the start of the same segment of the survivors buffer. It writes the segment's own DrawCmd
+// (firstVertex = segment start, vertexCount = its survivors), so one multi-draw over the segments
+// draws every survivor in input order with no global atomic. The subgroup kernel takes any
+// subgroup size that divides kCullWorkgroupSize. A segment's removals of one reason must fit a
+// byte (classify()'s codes), so kPointsPerSegment <= 255.
 LOOKOUT_CONST uint kCullWorkgroupSize = 64;
 LOOKOUT_CONST uint kPointsPerSegment = 128;
 

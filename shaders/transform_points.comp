@@ -10,23 +10,32 @@
 layout(local_size_x = kCullWorkgroupSize) in;
 layout(constant_id = 0) const bool kSegmentPerInvocation = true;
 
-void transformOne(uint i, View v) {
+void transformOne(uint i, View v, const bool frustum) {
   const vec4 p = pointsIn[i];
-  const bool keep = classify(p, v) == kKept;
+  const bool keep = classifyIn(p, v, frustum) == kKept;
   survivors[i] = vec4((v.Tr * vec4(p.xyz, 1.0)).xyz, keep ? 1.0 : 0.0);
 }
 
-void main() {
-  const View v = loadView();
+// Every point of this invocation's share, in one mode (a constant: see classifyIn).
+void transformShare(View v, const bool frustum) {
   const uint count = chunk.count;
   const uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
   if (kSegmentPerInvocation) {
     const uint segments = (count + kPointsPerSegment - 1u) / kPointsPerSegment;
     for (uint segment = gl_GlobalInvocationID.x; segment < segments; segment += stride) {
       const uint end = min((segment + 1u) * kPointsPerSegment, count);
-      [[dont_unroll]] for (uint i = segment * kPointsPerSegment; i < end; ++i) transformOne(i, v);
+      [[dont_unroll]] for (uint i = segment * kPointsPerSegment; i < end; ++i)
+        transformOne(i, v, frustum);
     }
   } else {
-    for (uint i = gl_GlobalInvocationID.x; i < count; i += stride) transformOne(i, v);
+    for (uint i = gl_GlobalInvocationID.x; i < count; i += stride) transformOne(i, v, frustum);
   }
+}
+
+void main() {
+  const View v = loadView();
+  if (v.mode == kModeFrustum)
+    transformShare(v, true);
+  else
+    transformShare(v, false);
 }

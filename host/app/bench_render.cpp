@@ -58,6 +58,9 @@ double startup(const DeviceArgs& device, const std::vector<glm::vec4>& points,
 // Runs this binary with no arguments in `dir` and returns its wall time (ms), or -1.
 double timeDefaultRun(const std::filesystem::path& dir) {
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  // Else the child inherits unwritten output and its freopen writes it a second time.
+  std::fflush(stdout);
+  std::fflush(stderr);
   const auto t = Clock::now();
   const pid_t pid = fork();
   if (pid < 0) return -1;

@@ -66,16 +66,34 @@ void checkAgainstReference(const char* kernel, const CullStats& stats, const gpu
                                  ") differs from the CPU reference; not benchmarking");
 }
 
-Row measure(gpu::PointRenderer& renderer, const gpu::CullParams& params, gpu::CullKernel kernel,
-            const std::string& name, int repeat) {
-  renderer.cull(params, nullptr, kernel);  // warm-up: pipeline JIT, first touch of memory
-  std::vector<double> ms;
-  for (int i = 0; i < repeat; ++i) {
-    const gpu::FrameResult f = renderer.cull(params, nullptr, kernel);
-    ms.push_back(f.gpu.valid ? f.gpu.cullMs : f.submitToFenceMs);
+struct Variant {
+  gpu::CullKernel kernel;
+  const gpu::CullParams* params;
+  std::string name;
+};
+
+// Every variant once to warm up (pipeline JIT, first touch of memory), then `repeat` rounds of
+// every variant in turn: interleaved, a machine that slows down for a while slows all of them
+// alike, and the ratios stay fair.
+std::vector<Row> measure(gpu::PointRenderer& renderer, const std::vector<Variant>& variants,
+                         int repeat) {
+  std::vector<std::vector<double>> ms(variants.size());
+  for (const Variant& v : variants) renderer.cull(*v.params, nullptr, v.kernel);
+  for (int round = 0; round < repeat; ++round) {
+    std::fprintf(stderr, "\rbench: round %d of %d...", round + 1, repeat);
+    for (size_t i = 0; i < variants.size(); ++i) {
+      const gpu::FrameResult f = renderer.cull(*variants[i].params, nullptr, variants[i].kernel);
+      ms[i].push_back(f.gpu.valid ? f.gpu.cullMs : f.submitToFenceMs);
+    }
   }
-  std::sort(ms.begin(), ms.end());
-  return {name, renderer.pointCount(), ms[ms.size() / 2], ms.front(), ms.back()};
+  std::fprintf(stderr, "\n");
+  std::vector<Row> rows;
+  for (size_t i = 0; i < variants.size(); ++i) {
+    std::sort(ms[i].begin(), ms[i].end());
+    rows.push_back({variants[i].name, renderer.pointCount(), ms[i][ms[i].size() / 2], ms[i].front(),
+                    ms[i].back()});
+  }
+  return rows;
 }
 
 void writeJson(const std::string& path, const std::vector<Row>& rows, double overNocompact,
@@ -146,20 +164,12 @@ int bench(const BenchArgs& args) {
                 100.0 * double(ref.stats.culled) / double(ref.stats.pointsIn));
   }
 
-  std::vector<Row> rows;
-  const struct {
-    gpu::CullKernel kernel;
-    const gpu::CullParams* params;
-    const char* name;
-  } variants[] = {{gpu::CullKernel::TransformOnly, &behind, "nocompact"},
-                  {gpu::CullKernel::Atomic, &behind, "atomic"},
-                  {chosen, &behind, "stable"},
-                  {chosen, &frustum, "stable_frustum"},
-                  {other, &behind, gpu::kernelName(other)}};
-  for (const auto& v : variants) {
-    std::fprintf(stderr, "bench: %s x %d...\n", v.name, args.repeat);
-    rows.push_back(measure(renderer, *v.params, v.kernel, v.name, args.repeat));
-  }
+  const std::vector<Variant> variants = {{gpu::CullKernel::TransformOnly, &behind, "nocompact"},
+                                         {gpu::CullKernel::Atomic, &behind, "atomic"},
+                                         {chosen, &behind, "stable"},
+                                         {chosen, &frustum, "stable_frustum"},
+                                         {other, &behind, gpu::kernelName(other)}};
+  const std::vector<Row> rows = measure(renderer, variants, args.repeat);
   std::printf("\n%-16s %12s %14s %10s %10s %10s\n", "kernel", "points", "points/s", "median ms",
               "min ms", "max ms");
   for (const Row& r : rows)
@@ -175,7 +185,7 @@ int bench(const BenchArgs& args) {
               chosen == gpu::CullKernel::StableLanes ? "CPU device" : "GPU",
               gpu::kernelName(other));
   std::printf(
-      "(GPU timestamps around the dispatches, median of %d after one warm-up run; %u "
+      "(GPU timestamps around the dispatches, median of %d interleaved rounds after a warm-up; %u "
       "dispatch%s of %u segments)\n",
       args.repeat, uint32_t(renderer.chunks().size()), renderer.chunks().size() == 1 ? "" : "es",
       uint32_t((args.count + gpu::kPointsPerSegment - 1) / gpu::kPointsPerSegment));

@@ -25,6 +25,8 @@ static_assert(sizeof(SegmentStats) == 16);
 static_assert(offsetof(SegmentStats, outsideSides) == 12);
 static_assert((kPointsPerSegment & (kPointsPerSegment - 1)) == 0,
               "a power of two, so every subgroup size up to it divides it");
+static_assert(kPointsPerSegment <= 255,
+              "a segment's count of each removal reason is tallied in a byte (cull_classify.glsl)");
 
 static_assert(sizeof(DrawCmd) == sizeof(VkDrawIndirectCommand));
 static_assert(offsetof(DrawCmd, vertexCount) == offsetof(VkDrawIndirectCommand, vertexCount));
