@@ -43,7 +43,7 @@ void cullSegments(View v, const bool writeIndex, const bool frustum) {
       // Stored whether kept or not: a culled point's value is overwritten by the next
       // survivor, or left past the segment's vertexCount, where nothing reads it. A store under
       // divergent control flow costs lavapipe a mispredicted branch per lane (0.6x).
-      survivors[slot] = v.Tr * vec4(p.xyz, 1.0);
+      survivors[slot] = vec4((v.Tr * vec4(p.xyz, 1.0)).xyz, 1.0);
       if (writeIndex) survivorIndex[slot] = firstPoint + i;
       slot += why == kKept ? 1u : 0u;
     }
