@@ -23,7 +23,7 @@ namespace {
 
 struct BenchArgs {
   uint64_t count = uint64_t(1) << 24;  // 16M points
-  int repeat = 7;
+  int repeat = 15;
   std::string json;
   DeviceArgs device;
   RenderBenchArgs render;
@@ -35,6 +35,7 @@ struct Row {
   uint64_t n = 0;
   double medianMs = 0, minMs = 0, maxMs = 0;
   double pointsPerSecond() const { return medianMs > 0 ? double(n) / (medianMs * 1e-3) : 0; }
+  double bestPointsPerSecond() const { return minMs > 0 ? double(n) / (minMs * 1e-3) : 0; }
 };
 
 // The points are within 20 of the origin and |Tr| <= 1 per entry: a few ulps of 64.
@@ -96,9 +97,24 @@ std::vector<Row> measure(gpu::PointRenderer& renderer, const std::vector<Variant
   return rows;
 }
 
-void writeJson(const std::string& path, const std::vector<Row>& rows, double overNocompact,
-               double overAtomic, double frustumOverBehind, const std::string& device,
-               const std::string& render) {
+// Of the medians, as the targets are stated; and of the fastest rounds, which a machine that
+// slows down now and then disturbs least.
+struct Ratios {
+  double overNocompact, overAtomic, frustumOverBehind;
+  double bestOverNocompact, bestOverAtomic;
+};
+
+Ratios ratiosOf(const std::vector<Row>& rows) {
+  const Row &nocompact = rows[0], &atomic = rows[1], &stable = rows[2], &frustum = rows[3];
+  return {stable.pointsPerSecond() / nocompact.pointsPerSecond(),
+          stable.pointsPerSecond() / atomic.pointsPerSecond(),
+          frustum.pointsPerSecond() / stable.pointsPerSecond(),
+          stable.bestPointsPerSecond() / nocompact.bestPointsPerSecond(),
+          stable.bestPointsPerSecond() / atomic.bestPointsPerSecond()};
+}
+
+void writeJson(const std::string& path, const std::vector<Row>& rows, const Ratios& q,
+               const std::string& device, const std::string& render) {
   io::writeAtomically(path, [&](std::FILE* f) {
     std::fprintf(f, "{\n  \"device\": \"%s\",\n  \"results\": [\n", device.c_str());
     for (size_t i = 0; i < rows.size(); ++i) {
@@ -112,9 +128,10 @@ void writeJson(const std::string& path, const std::vector<Row>& rows, double ove
     }
     std::fprintf(f,
                  "  ],\n  \"ratios\": {\"stable_over_nocompact\": %.4f, \"stable_over_atomic\": "
-                 "%.4f, \"frustum_over_behind\": %.4f},\n  \"render\": %s\n}\n",
-                 overNocompact, overAtomic, frustumOverBehind,
-                 render.empty() ? "null" : render.c_str());
+                 "%.4f, \"frustum_over_behind\": %.4f, \"stable_over_nocompact_best\": %.4f, "
+                 "\"stable_over_atomic_best\": %.4f},\n  \"render\": %s\n}\n",
+                 q.overNocompact, q.overAtomic, q.frustumOverBehind, q.bestOverNocompact,
+                 q.bestOverAtomic, render.empty() ? "null" : render.c_str());
   });
 }
 
@@ -175,12 +192,12 @@ int bench(const BenchArgs& args) {
   for (const Row& r : rows)
     std::printf("%-16s %12" PRIu64 " %14.4g %10.2f %10.2f %10.2f\n", r.name.c_str(), r.n,
                 r.pointsPerSecond(), r.medianMs, r.minMs, r.maxMs);
-  const double overNocompact = rows[2].pointsPerSecond() / rows[0].pointsPerSecond();
-  const double overAtomic = rows[2].pointsPerSecond() / rows[1].pointsPerSecond();
-  const double frustumOverBehind = rows[3].pointsPerSecond() / rows[2].pointsPerSecond();
-  std::printf("\nstable / nocompact = %.3f   (target >= 0.9)\n", overNocompact);
-  std::printf("stable / atomic    = %.3f   (target >= 3)\n", overAtomic);
-  std::printf("frustum / behind   = %.3f\n", frustumOverBehind);
+  const Ratios q = ratiosOf(rows);
+  std::printf("\n                   medians  fastest rounds\n");
+  std::printf("stable / nocompact  %7.3f  %7.3f   (target >= 0.9)\n", q.overNocompact,
+              q.bestOverNocompact);
+  std::printf("stable / atomic     %7.3f  %7.3f   (target >= 3)\n", q.overAtomic, q.bestOverAtomic);
+  std::printf("frustum / behind    %7.3f\n", q.frustumOverBehind);
   std::printf("stable is %s, the work split for a %s; %s is the other\n", gpu::kernelName(chosen),
               chosen == gpu::CullKernel::StableLanes ? "CPU device" : "GPU",
               gpu::kernelName(other));
@@ -197,8 +214,7 @@ int bench(const BenchArgs& args) {
     renderJson = renderBenchJson(r);
   }
   if (!args.json.empty()) {
-    writeJson(args.json, rows, overNocompact, overAtomic, frustumOverBehind, ctx.info().name,
-              renderJson);
+    writeJson(args.json, rows, q, ctx.info().name, renderJson);
     std::printf("wrote   %s\n", args.json.c_str());
   }
   return validationExitCode(ctx, 0);
