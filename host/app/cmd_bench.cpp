@@ -82,7 +82,9 @@ std::vector<Row> measure(gpu::PointRenderer& renderer, const std::vector<Variant
   for (const Variant& v : variants) renderer.cull(*v.params, nullptr, v.kernel);
   for (int round = 0; round < repeat; ++round) {
     std::fprintf(stderr, "\rbench: round %d of %d...", round + 1, repeat);
-    for (size_t i = 0; i < variants.size(); ++i) {
+    // Each round starts one variant later, so no variant always runs right after the same one.
+    for (size_t k = 0; k < variants.size(); ++k) {
+      const size_t i = (size_t(round) + k) % variants.size();
       const gpu::FrameResult f = renderer.cull(*variants[i].params, nullptr, variants[i].kernel);
       ms[i].push_back(f.gpu.valid ? f.gpu.cullMs : f.submitToFenceMs);
     }
