@@ -42,7 +42,7 @@ float planeDistance(vec4 p, vec3 eye, vec4 n) {
 // lavapipe pays for a branch inside the loop even when no lane takes it (1.8x in `lookout bench`).
 uint classifyIn(vec4 p, View v, const bool frustum) {
   // NaN fails d > t by itself, but an Inf can pass it (d = +Inf): reject non-finite first.
-  // One test for both: NaN fails every comparison, and Inf is above the largest float.
+  // One test for both: NaN fails every comparison, and an Inf is above the largest float.
   if (!all(lessThanEqual(abs(p.xyz), vec3(3.40282347e38)))) return kRemovedNonFinite;
   const float d = planeDistance(p, v.eye, v.Out);
   // The article's test, exactly `d > t` (never `!(d <= t)`).

@@ -18,8 +18,8 @@
 // survivor, rather than culled points at the back of the segment (one output stream per lane,
 // not two), 1.2x; the reasons counted a byte each in one word, 1.08x; a loop of its own for
 // each mode and writeIndex, so no branch on them runs per point, about 1.6x (lavapipe pays for
-// a branch in the loop even when no lane takes it); behind mode counting only the non-finite
-// points, about 1.1x (the tally was a tenth of the kernel's time).
+// a branch in the loop even when no lane takes it). Tried and dropped: two points per loop
+// step, 0.95x; behind mode tallying only the non-finite points, no change.
 #extension GL_EXT_control_flow_attributes : require
 #include "cull_common.glsl"
 
@@ -42,11 +42,7 @@ void cullSegments(View v, const bool writeIndex, const bool frustum) {
     [[dont_unroll]] for (uint i = start; i < end; ++i) {
       const vec4 p = pointsIn[i];
       const uint why = classifyIn(p, v, frustum);
-      // Behind mode has two reasons: count the non-finite, and the rest were behind.
-      if (frustum)
-        removed += why;
-      else
-        removed += why == kRemovedNonFinite ? 1u : 0u;
+      removed += why;
       // Stored whether kept or not: a culled point's value is overwritten by the next
       // survivor, or left past the segment's vertexCount, where nothing reads it. A store under
       // divergent control flow costs lavapipe a mispredicted branch per lane (0.6x).
@@ -55,7 +51,6 @@ void cullSegments(View v, const bool writeIndex, const bool frustum) {
       slot += why == kKept ? 1u : 0u;
     }
     drawCmds[segment] = DrawCmd(slot - start, 1u, firstSegment * kPointsPerSegment + start, 0u);
-    if (!frustum) removed |= (end - slot - removed) << 8;  // culled, less the non-finite
     segmentStats[segment] = SegmentStats(removed & 0xffu, (removed >> 8) & 0xffu,
                                          (removed >> 16) & 0xffu, removed >> 24);
   }
