@@ -280,6 +280,13 @@ std::string jsonString(const std::string& s) {
   return q + "\"";
 }
 
+// "time    scene 52.1 ms  vulkan_init 94.0 ms  ...", two spaces between stages.
+void printStages(const Stages& stages) {
+  std::printf("time  ");
+  for (const auto& [name, ms] : stages) std::printf("  %s %.1f ms", name, ms);
+  std::printf("\n");
+}
+
 void printStagesJson(std::FILE* out, const Stages& stages) {
   std::fprintf(out, "{");
   for (size_t i = 0; i < stages.size(); ++i)
@@ -436,9 +443,7 @@ int renderOne(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSettings 
               g.ctx.validationEnabled() ? " (validation: core + synchronization)" : "");
   printSceneNote(source);
   printFrameStats(source, frame);
-  std::printf("time    ");
-  for (const auto& [name, ms] : stages) std::printf("%s %.1f ms  ", name, ms);
-  std::printf("\n");
+  printStages(stages);
   printGpuTimes(stdout, frame.points, true);
   stages.emplace_back("total", msSince(start));
   if (!args.stats.empty()) writeStatsJson(args.stats, cam.final, frame, stages);
@@ -619,9 +624,7 @@ int renderPath(const RenderArgs& args, const CameraSetup& cam,
   printCamera("end   ", camera);
   printSceneNote(source);
   printFrameStats(source, last.result);  // the last frame
-  std::printf("time    ");
-  for (const auto& [name, ms] : stages) std::printf("%s %.1f ms  ", name, ms);
-  std::printf("\n");
+  printStages(stages);
   std::printf(
       "frame   %.1f ms each: gpu frame %.1f ms + waiting for the PNG writer %.1f ms; PNG encode "
       "%.1f ms on the writer thread, overlapped\n",
