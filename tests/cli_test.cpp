@@ -140,7 +140,22 @@ TEST(Cli, VerifyMatchesOnBoundaryDataInBothModes) {
     EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("MATCH: 0 kept-list mismatches"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("in 5 chunks"), std::string::npos) << r.out;
+    // Both work splits by default, each with its own result line.
+    EXPECT_NE(r.out.find("gpu     stable_lanes"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("gpu     stable_subgroups"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("MISMATCH"), std::string::npos) << r.out;
   }
+}
+
+TEST(Cli, VerifyKernelPicksOneWorkSplitAndRejectsOthers) {
+  const fs::path dir = scratchDir("verifykernel");
+  const CommandResult one = runCommand("verify --kernel subgroups --count 20000", dir.string());
+  EXPECT_EQ(one.exitCode, 0) << one.out << one.err;
+  EXPECT_NE(one.out.find("gpu     stable_subgroups"), std::string::npos) << one.out;
+  EXPECT_EQ(one.out.find("stable_lanes"), std::string::npos) << one.out;
+  const CommandResult bad = runCommand("verify --kernel warp", dir.string());
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("'warp'"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, VerifyObjectsMatchesOnEveryDrawPath) {

@@ -36,6 +36,7 @@ struct VerifyArgs {
   uint32_t seed = 1;
   uint64_t chunk = uint64_t(1) << 22;
   bool objects = false;
+  std::string kernel = "both";
   CameraArgs camera;
   CullArgs cull;
   DeviceArgs device;
@@ -154,70 +155,102 @@ int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
   return validationExitCode(ctx, mismatches ? 1 : 0);
 }
 
+// The stable point kernels --kernel asks for: both work splits, or one.
+std::vector<gpu::CullKernel> kernelsToVerify(const std::string& name) {
+  if (name == "both") return {gpu::CullKernel::StableLanes, gpu::CullKernel::StableSubgroups};
+  if (name == "lanes") return {gpu::CullKernel::StableLanes};
+  if (name == "subgroups") return {gpu::CullKernel::StableSubgroups};
+  throw std::invalid_argument("--kernel: expected both, lanes or subgroups, got '" + name + "'");
+}
+
+void addStats(CullStats& total, const CullStats& s) {
+  total.pointsIn += s.pointsIn;
+  total.kept += s.kept;
+  total.culled += s.culled;
+  total.nonFinite += s.nonFinite;
+  total.behind += s.behind;
+  total.beyondFar += s.beyondFar;
+  total.outsideSides += s.outsideSides;
+}
+
+// One stable kernel's comparison with the CPU, over all chunks.
+struct KernelTally {
+  gpu::CullKernel kernel;
+  CullStats gpu;
+  uint64_t indexMismatches = 0, valueMismatches = 0;
+  double worst = 0;
+  bool matches(const CullStats& cpu) const {
+    return gpu == cpu && indexMismatches == 0 && valueMismatches == 0;
+  }
+};
+
+void compare(KernelTally& t, const gpu::CullOutput& gpu, const cpu::CullResult& ref) {
+  // Indices: position by position (order matters), plus any length difference.
+  const size_t common = std::min(gpu.indices.size(), ref.keptIndices.size());
+  uint64_t bad = std::max(gpu.indices.size(), ref.keptIndices.size()) - common;
+  for (size_t i = 0; i < common; ++i) bad += gpu.indices[i] != ref.keptIndices[i];
+  t.indexMismatches += bad;
+  if (bad == 0)
+    for (size_t i = 0; i < common; ++i)
+      for (int k = 0; k < 4; ++k) {
+        const double e = std::abs(double(gpu.survivors[i][k]) - double(ref.survivors[i][k]));
+        t.worst = std::max(t.worst, e);
+        t.valueMismatches += e > kValueTolerance * (1.0 + std::abs(double(ref.survivors[i][k])));
+      }
+}
+
 int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
   if (args.count > uint64_t(1) << 32)
     throw std::invalid_argument("--count: at most 2^32, got " + std::to_string(args.count));
   if (args.chunk < 1024 || args.chunk > (uint64_t(1) << 26))
     throw std::invalid_argument("--chunk: expected 1024..67108864 points, got " +
                                 std::to_string(args.chunk));
+  std::vector<KernelTally> tallies;
+  for (gpu::CullKernel k : kernelsToVerify(args.kernel)) tallies.push_back({k});
   const gpu::CullParams params = makeParams(cam.final, args.cull);
   gpu::Context ctx(contextOptions(args.device));
   gpu::PointRenderer renderer(ctx);
   const bool tty = isatty(STDERR_FILENO);
 
-  CullStats gpuTotal, cpuTotal;
-  uint64_t indexMismatches = 0, valueMismatches = 0;
-  double worst = 0;
+  CullStats cpuTotal;
   const uint64_t chunks = (args.count + args.chunk - 1) / args.chunk;
   for (uint64_t c = 0; c < chunks; ++c) {
     const uint64_t n = std::min(args.chunk, args.count - c * args.chunk);
     const std::vector<glm::vec4> points =
         makeChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params);
     renderer.setPoints(points);
-    gpu::CullOutput gpu;
-    const CullStats g = renderer.cull(params, &gpu).stats;
     const cpu::CullResult ref = cpu::cullPoints(points, params);
-    for (auto [total, s] : {std::pair{&gpuTotal, &g}, std::pair{&cpuTotal, &ref.stats}}) {
-      total->pointsIn += s->pointsIn;
-      total->kept += s->kept;
-      total->culled += s->culled;
-      total->nonFinite += s->nonFinite;
-      total->behind += s->behind;
-      total->beyondFar += s->beyondFar;
-      total->outsideSides += s->outsideSides;
+    addStats(cpuTotal, ref.stats);
+    for (KernelTally& t : tallies) {
+      gpu::CullOutput gpu;
+      addStats(t.gpu, renderer.cull(params, &gpu, t.kernel).stats);
+      compare(t, gpu, ref);
     }
-    // Indices: position by position (order matters), plus any length difference.
-    const size_t common = std::min(gpu.indices.size(), ref.keptIndices.size());
-    uint64_t bad = std::max(gpu.indices.size(), ref.keptIndices.size()) - common;
-    for (size_t i = 0; i < common; ++i) bad += gpu.indices[i] != ref.keptIndices[i];
-    indexMismatches += bad;
-    if (bad == 0)
-      for (size_t i = 0; i < common; ++i)
-        for (int k = 0; k < 4; ++k) {
-          const double e = std::abs(double(gpu.survivors[i][k]) - double(ref.survivors[i][k]));
-          worst = std::max(worst, e);
-          valueMismatches += e > kValueTolerance * (1.0 + std::abs(double(ref.survivors[i][k])));
-        }
     if (tty)
       std::fprintf(stderr, "\rverify: chunk %" PRIu64 "/%" PRIu64 " (%" PRIu64 " points)%s", c + 1,
                    chunks, (c + 1) * args.chunk > args.count ? args.count : (c + 1) * args.chunk,
                    c + 1 == chunks ? "\n" : "");
   }
 
+  const gpu::CullKernel chosen = gpu::stableKernelFor(ctx);
   std::printf("verify  %" PRIu64 " points in %" PRIu64 " chunk%s, seed %u, mode %s, device %s\n",
               args.count, chunks, chunks == 1 ? "" : "s", args.seed, args.cull.mode.c_str(),
               ctx.info().name.c_str());
-  std::printf("gpu     ");
-  printCullStats(stdout, gpuTotal);
   std::printf("cpu     ");
   printCullStats(stdout, cpuTotal);
-  const bool statsMatch = gpuTotal == cpuTotal;
-  std::printf("result  %s: %" PRIu64 " kept-list mismatches, %" PRIu64
-              " values beyond tolerance, max |GPU - CPU| %.3g (tolerance %.0e x (1 + |v|))\n",
-              statsMatch && indexMismatches == 0 && valueMismatches == 0 ? "MATCH" : "MISMATCH",
-              indexMismatches, valueMismatches, worst, kValueTolerance);
-  const int code = statsMatch && indexMismatches == 0 && valueMismatches == 0 ? 0 : 1;
-  return validationExitCode(ctx, code);
+  bool all = true;
+  for (const KernelTally& t : tallies) {
+    const bool ok = t.matches(cpuTotal);
+    all = all && ok;
+    std::printf("gpu     %s%s: ", gpu::kernelName(t.kernel),
+                t.kernel == chosen ? " (the one this device uses)" : "");
+    printCullStats(stdout, t.gpu);
+    std::printf("result  %s: %" PRIu64 " kept-list mismatches, %" PRIu64
+                " values beyond tolerance, max |GPU - CPU| %.3g (tolerance %.0e x (1 + |v|))\n",
+                ok ? "MATCH" : "MISMATCH", t.indexMismatches, t.valueMismatches, t.worst,
+                kValueTolerance);
+  }
+  return validationExitCode(ctx, all ? 0 : 1);
 }
 
 // Points, then spheres: one run covers both culls, in the same mode.
@@ -250,6 +283,10 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
       "Verify only the objects cull: spheres (uniform, straddling the plane, on the limit "
       "d == t - r, NaN/Inf), every draw path, commands compared byte for byte. Without "
       "it, verify runs the points and then up to 1M spheres");
+  cmd->add_option("--kernel", args.kernel,
+                  "Which stable point kernels to compare: both, lanes (a segment per invocation, "
+                  "what CPU devices use) or subgroups (a segment per subgroup, what GPUs use)")
+      ->capture_default_str();
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);
