@@ -5,12 +5,14 @@
 #ifndef LOOKOUT_CULL_OBJECT_CLASSIFY_GLSL
 #define LOOKOUT_CULL_OBJECT_CLASSIFY_GLSL
 
-const uint kOutside = 0u;    // past the end of the input
-const uint kCulled = 1u;     // finite, and d <= t - r (or outside a frustum plane)
-const uint kKept = 2u;       // d > t - r (and, in frustum mode, inside the other planes)
-const uint kNonFinite = 3u;  // a NaN or Inf in the centre or the radius (culled)
+const uint kOutside = 0u;       // past the end of the input
+const uint kCulled = 1u;        // finite, and d <= t - r: the whole sphere behind the plane
+const uint kKept = 2u;          // d > t - r (and, in frustum mode, inside the other planes)
+const uint kNonFinite = 3u;     // a NaN or Inf in the centre or the radius (culled)
+const uint kBeyondFar = 4u;     // frustum mode: the whole sphere beyond the far plane
+const uint kOutsideSides = 5u;  // frustum mode: the whole sphere outside a side plane
 
-// kCulled, kKept or kNonFinite for the sphere s = (c, r).
+// kCulled, kKept, kNonFinite, kBeyondFar or kOutsideSides for the sphere s = (c, r).
 uint classifySphere(vec4 s) {
   // NaN fails d > t - r by itself, but an infinite centre (d = +Inf) or radius (t - r = -Inf) can
   // pass it: non-finite objects are culled and counted explicitly.
@@ -27,11 +29,11 @@ uint classifySphere(vec4 s) {
       // The same tolerance for the other planes: culled only when the whole sphere is beyond the
       // far plane (d >= far + r) or outside a side plane (distance < -r; the normals are unit).
       precise float farLimit = params.eye.w + s.w;
-      if (d >= farLimit) return kCulled;
+      if (d >= farLimit) return kBeyondFar;
       for (uint k = 0u; k < 4u; ++k) {
         const vec3 n = params.sides[k].xyz;
         precise float side = (s.x - eye.x) * n.x + (s.y - eye.y) * n.y + (s.z - eye.z) * n.z;
-        if (side < -s.w) return kCulled;
+        if (side < -s.w) return kOutsideSides;
       }
     }
     return kKept;

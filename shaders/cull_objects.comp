@@ -47,14 +47,19 @@ uint runStart(uint tile) {
   return tile * kObjectTileSize + gl_LocalInvocationIndex * kObjectsPerInvocation;
 }
 
-// The run's decisions: bit j set when object first + j is kept; nonFinite: how many are.
-uint classifyRun(uint first, out uint nonFinite) {
+// The run's decisions: bit j set when object first + j is kept; nonFinite: how many are;
+// frustumRemoved: how many are beyond the far plane (low 16 bits) and outside a side plane (high
+// 16 bits). The culled rest were behind.
+uint classifyRun(uint first, out uint nonFinite, out uint frustumRemoved) {
   uint mask = 0u;
   nonFinite = 0u;
+  frustumRemoved = 0u;
   for (uint j = 0u; j < kObjectsPerInvocation; ++j) {
     const uint c = classify(first + j);
     if (c == kKept) mask |= 1u << j;
     if (c == kNonFinite) ++nonFinite;
+    if (c == kBeyondFar) frustumRemoved += 1u;
+    if (c == kOutsideSides) frustumRemoved += 1u << 16u;
   }
   return mask;
 }
@@ -100,15 +105,17 @@ void passCount() {
   // bound depends only on the workgroup id, so the barriers inside stay in uniform control flow.
   const uint n = tileCount();
   for (uint tile = gl_WorkGroupID.x; tile < n; tile += gl_NumWorkGroups.x) {
-    uint nonFinite;
-    const uint kept = uint(bitCount(classifyRun(runStart(tile), nonFinite)));
+    uint nonFinite, frustumRemoved;
+    const uint kept = uint(bitCount(classifyRun(runStart(tile), nonFinite, frustumRemoved)));
     // Kept in the low 16 bits, non-finite in the high 16 (at most kObjectTileSize each): one
-    // scan adds up both.
-    uint total;
+    // scan adds up both. Frustum mode's two reasons are packed the same way.
+    uint total, frustumTotal = 0u;
     inclusiveScan(kept | (nonFinite << 16u), total);
+    if (params.cullMode == kModeFrustum) inclusiveScan(frustumRemoved, frustumTotal);
     if (gl_LocalInvocationIndex == 0u) {
       tiles[tile].kept = total & 0xFFFFu;
       tiles[tile].nonFinite = total >> 16u;
+      tiles[tile].frustumRemoved = frustumTotal;
     }
   }
 }
@@ -118,24 +125,37 @@ void passScan() {
   // total.
   const uint lid = gl_LocalInvocationIndex;
   const uint n = tileCount();
-  uint carry = 0u;      // the same in every invocation (a sum of workgroup totals)
-  uint nonFinite = 0u;  // this invocation's share
+  uint carry = 0u;  // the same in every invocation (a sum of workgroup totals)
+  // This invocation's share of the reasons; unpacked, since a sum over many tiles can pass 16
+  // bits.
+  uint nonFinite = 0u, beyondFar = 0u, outsideSides = 0u;
   for (uint base = 0u; base < n; base += kObjectCullWorkgroupSize) {
     const uint tile = base + lid;
     const uint kept = tile < n ? tiles[tile].kept : 0u;
-    if (tile < n) nonFinite += tiles[tile].nonFinite;
+    if (tile < n) {
+      nonFinite += tiles[tile].nonFinite;
+      beyondFar += tiles[tile].frustumRemoved & 0xFFFFu;
+      outsideSides += tiles[tile].frustumRemoved >> 16u;
+    }
     uint total;
     const uint inclusive = inclusiveScan(kept, total);
     if (tile < n) tiles[tile].offset = carry + inclusive - kept;
     carry += total;
   }
-  uint nonFiniteTotal;
+  uint nonFiniteTotal, beyondFarTotal, outsideSidesTotal;
   inclusiveScan(nonFinite, nonFiniteTotal);
+  inclusiveScan(beyondFar, beyondFarTotal);
+  inclusiveScan(outsideSides, outsideSidesTotal);
   if (lid == 0u) {
+    const uint culled = params.count - carry;
     stats.objectsIn = params.count;
     stats.kept = carry;
-    stats.culled = params.count - carry;
+    stats.culled = culled;
     stats.nonFinite = nonFiniteTotal;
+    stats.behind = culled - nonFiniteTotal - beyondFarTotal - outsideSidesTotal;
+    stats.beyondFar = beyondFarTotal;
+    stats.outsideSides = outsideSidesTotal;
+    stats.pad0 = 0u;
   }
   // Indirect-count call k draws commands [k L, k L + L): its count is what of the total falls
   // there, never above L (VUID-vkCmdDrawIndexedIndirectCount-countBuffer-02717: at most
@@ -152,8 +172,8 @@ void passWrite() {
   const uint n = tileCount();
   for (uint tile = gl_WorkGroupID.x; tile < n; tile += gl_NumWorkGroups.x) {
     const uint first = runStart(tile);
-    uint nonFinite;
-    const uint mask = classifyRun(first, nonFinite);
+    uint nonFinite, frustumRemoved;
+    const uint mask = classifyRun(first, nonFinite, frustumRemoved);
     if (params.mode == kObjectModePerObject) {
       // Input order by construction: command i draws object i, zero or one instance.
       for (uint j = 0u; j < kObjectsPerInvocation && first + j < params.count; ++j)

@@ -161,14 +161,18 @@ struct ObjectTile {
   uint kept;
   uint nonFinite;
   uint offset;
-  uint pad0;
+  uint frustumRemoved;  // frustum mode: beyond far in the low 16 bits, outside the sides above
 };
 
 struct ObjectStats {
   uint objectsIn;
-  uint kept;       // == the total of the draw counts in compact mode
-  uint culled;     // objectsIn - kept
-  uint nonFinite;  // culled with a NaN or Inf in the centre or the radius
+  uint kept;          // == the total of the draw counts in compact mode
+  uint culled;        // objectsIn - kept: the sum of the four reasons below
+  uint nonFinite;     // a NaN or Inf in the centre or the radius
+  uint behind;        // d <= t - r: the whole sphere behind the plane
+  uint beyondFar;     // frustum mode: d >= far + r
+  uint outsideSides;  // frustum mode: a side distance < -r
+  uint pad0;
 };
 
 // Push constants of cull_objects.comp.

@@ -64,6 +64,13 @@ gpu::ObjectFrame expectGpuMatchesCpu(gpu::ObjectRenderer& renderer, const Fixtur
   EXPECT_EQ(frame.stats.kept, ref.stats.kept);
   EXPECT_EQ(frame.stats.culled, ref.stats.culled);
   EXPECT_EQ(frame.stats.nonFinite, ref.stats.nonFinite);
+  EXPECT_EQ(frame.stats.behind, ref.stats.behind);
+  EXPECT_EQ(frame.stats.beyondFar, ref.stats.beyondFar);
+  EXPECT_EQ(frame.stats.outsideSides, ref.stats.outsideSides);
+  EXPECT_EQ(frame.stats.nonFinite + frame.stats.behind + frame.stats.beyondFar +
+                frame.stats.outsideSides,
+            frame.stats.culled)
+      << "every culled object has one reason";
   EXPECT_EQ(frame.drawCount, ref.stats.kept);
   const bool compact = path == DrawPath::IndirectCount;
   if (compact) {
@@ -534,6 +541,11 @@ TEST_F(Objects, FrustumModeMatchesCpuOnEveryPath) {
     const auto behind = cpu::cullObjects(field.spheres, params.eye, params.Out);
     EXPECT_LT(frustum.stats.kept, behind.stats.kept);
     EXPECT_GT(frustum.stats.kept, 0u);
+    // Each reason occurs here, and behind mode has only its own.
+    EXPECT_GT(frustum.stats.behind, 0u);
+    EXPECT_GT(frustum.stats.beyondFar, 0u);
+    EXPECT_GT(frustum.stats.outsideSides, 0u);
+    EXPECT_EQ(behind.stats.beyondFar + behind.stats.outsideSides, 0u);
   }
 }
 
@@ -557,8 +569,11 @@ TEST_F(Objects, FrustumKeepsASphereUntilItIsWhollyOutside) {
   field.meshIds = {0, 0, 0, 0, 0};
   renderer.setObjects(field.spheres, field.meshIds);
   expectGpuMatchesCpu(renderer, f, field, params, DrawPath::IndirectCount);
-  const auto kept = cpu::cullObjects(field.spheres, gpu::objectCullParams(params)).keptIndices;
-  EXPECT_EQ(kept, std::vector<uint32_t>({0, 2, 4}));
+  const auto ref = cpu::cullObjects(field.spheres, gpu::objectCullParams(params));
+  EXPECT_EQ(ref.keptIndices, std::vector<uint32_t>({0, 2, 4}));
+  EXPECT_EQ(ref.stats.outsideSides, 1u);  // sphere 1
+  EXPECT_EQ(ref.stats.beyondFar, 1u);     // sphere 3
+  EXPECT_EQ(ref.stats.behind, 0u);
 }
 
 }  // namespace

@@ -135,8 +135,9 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend == "cpu") {
     const cpu::ObjectCullResult r = cpu::cullObjects(spheres, gpu::objectCullParams(params));
     kept = r.keptIndices;
-    std::printf("backend cpu (the reference)\nobjects %u in, %u kept, %u culled, %u non-finite\n",
-                r.stats.objectsIn, r.stats.kept, r.stats.culled, r.stats.nonFinite);
+    std::printf("backend cpu (the reference)\n");
+    printObjectCounts(stdout, r.stats);
+    std::printf("\n");
   } else {
     gpu::Context ctx(contextOptions(args.device));
     gpu::ObjectRenderer renderer(ctx, scene::makeMeshLibrary());
@@ -152,8 +153,8 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
         kept.push_back(path == gpu::DrawPath::IndirectCount ? commands[i].firstInstance : i);
     std::printf("backend gpu, device %s, draw path %s\n", ctx.info().name.c_str(),
                 gpu::drawPathName(path));
-    std::printf("objects %u in, %u kept, %u culled, %u non-finite\n", f.stats.objectsIn,
-                f.stats.kept, f.stats.culled, f.stats.nonFinite);
+    printObjectCounts(stdout, f.stats);
+    std::printf("\n");
     std::printf("draw    %s: %u VkDrawIndexedIndirectCommands, draw count %u\n",
                 path == gpu::DrawPath::IndirectCount ? "vkCmdDrawIndexedIndirectCount"
                                                      : "vkCmdDrawIndexedIndirect",

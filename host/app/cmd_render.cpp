@@ -297,13 +297,10 @@ void printStagesJson(std::FILE* out, const Stages& stages) {
 // The keys one frame shares between the single-frame file and each entry of a sequence's
 // "frames" array: eye, out, stats, gpu_ms, compute_invocations.
 std::string objectStatsJson(const gpu::ObjectFrame& o, gpu::DrawPath path) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "{\"objects_in\": %u, \"kept\": %u, \"culled\": %u, \"non_finite\": %u, "
-                "\"draw_path\": \"%s\", \"draw_calls\": %u}",
-                o.stats.objectsIn, o.stats.kept, o.stats.culled, o.stats.nonFinite,
+  char buf[128];
+  std::snprintf(buf, sizeof buf, ", \"draw_path\": \"%s\", \"draw_calls\": %u}",
                 gpu::drawPathName(path), o.drawCalls);
-  return buf;
+  return "{" + objectCountsJson(o.stats) + buf;
 }
 
 // A frame of any scene: the points' counts and times, and the objects' counts when it has some.
@@ -396,15 +393,12 @@ Frame renderFrame(const RenderArgs& args, Gpu g, const Camera& camera, const gpu
   return f;
 }
 
-// "objects 10000 in, 5120 kept, 4880 culled (48.8%, ...), 0 non-finite; draw path
+// "objects 10000 in, 5120 kept, 4880 culled (48.8%, ...): ..., 0 non-finite; draw path
 // IndirectCount, 1 indirect call"
 void printObjectStats(const gpu::ObjectFrame& o, gpu::DrawPath path) {
-  const double pct = o.stats.objectsIn ? 100.0 * o.stats.culled / o.stats.objectsIn : 0.0;
-  std::printf(
-      "objects %u in, %u kept, %u culled (%.1f%%, the whole sphere outside), %u non-finite; "
-      "draw path %s, %u indirect call%s\n",
-      o.stats.objectsIn, o.stats.kept, o.stats.culled, pct, o.stats.nonFinite,
-      gpu::drawPathName(path), o.drawCalls, o.drawCalls == 1 ? "" : "s");
+  printObjectCounts(stdout, o.stats);
+  std::printf("; draw path %s, %u indirect call%s\n", gpu::drawPathName(path), o.drawCalls,
+              o.drawCalls == 1 ? "" : "s");
 }
 
 void printFrameStats(const SceneSource& source, const Frame& f) {

@@ -118,7 +118,8 @@ int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
   gpu::ObjectRenderer renderer(ctx, meshes);
   const uint64_t chunk = std::min<uint64_t>(args.chunk, uint64_t(1) << 20);
   const uint64_t chunks = (args.count + chunk - 1) / chunk;
-  uint64_t mismatches = 0, kept = 0, nonFinite = 0;
+  uint64_t mismatches = 0;
+  gpu::ObjectStats cpuTotal{};  // 2^32 objects at most, as for points
   std::vector<gpu::DrawPath> paths = {gpu::DrawPath::PerObjectFallback};
   if (renderer.supports(gpu::DrawPath::IndirectCount))
     paths.push_back(gpu::DrawPath::IndirectCount);
@@ -129,8 +130,13 @@ int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
     for (uint64_t i = 0; i < n; ++i) meshIds[i] = uint32_t(i % ranges.size());
     renderer.setObjects(spheres, meshIds);
     const cpu::ObjectCullResult ref = cpu::cullObjects(spheres, gpu::objectCullParams(params));
-    kept += ref.stats.kept;
-    nonFinite += ref.stats.nonFinite;
+    cpuTotal.objectsIn += ref.stats.objectsIn;
+    cpuTotal.kept += ref.stats.kept;
+    cpuTotal.culled += ref.stats.culled;
+    cpuTotal.nonFinite += ref.stats.nonFinite;
+    cpuTotal.behind += ref.stats.behind;
+    cpuTotal.beyondFar += ref.stats.beyondFar;
+    cpuTotal.outsideSides += ref.stats.outsideSides;
     for (gpu::DrawPath path : paths) {
       std::vector<gpu::DrawIndexedCmd> gpuCmds;
       const gpu::ObjectFrame f = renderer.cull(params, path, &gpuCmds);
@@ -139,15 +145,16 @@ int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
       const bool same = gpuCmds.size() == cpuCmds.size() &&
                         std::memcmp(gpuCmds.data(), cpuCmds.data(),
                                     cpuCmds.size() * sizeof(gpu::DrawIndexedCmd)) == 0 &&
-                        f.stats.kept == ref.stats.kept && f.stats.nonFinite == ref.stats.nonFinite;
+                        sameObjectCounts(f.stats, ref.stats);
       mismatches += !same;
     }
   }
   std::printf("verify  %" PRIu64 " objects in %" PRIu64 " chunk%s, seed %u, draw paths:",
               args.count, chunks, chunks == 1 ? "" : "s", args.seed);
   for (gpu::DrawPath p : paths) std::printf(" %s", gpu::drawPathName(p));
-  std::printf("\ncpu     %" PRIu64 " kept, %" PRIu64 " culled, %" PRIu64 " non-finite\n", kept,
-              args.count - kept, nonFinite);
+  std::printf("\ncpu     ");
+  printObjectCounts(stdout, cpuTotal);
+  std::printf("\n");
   std::printf("result  %s: %" PRIu64
               " chunk/path comparisons differ from the CPU's commands "
               "(byte for byte)\n",

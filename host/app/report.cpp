@@ -29,6 +29,32 @@ std::string cullStatsJson(const CullStats& s) {
   return buf;
 }
 
+void printObjectCounts(std::FILE* out, const gpu::ObjectStats& s) {
+  const double pct = s.objectsIn ? 100.0 * double(s.culled) / double(s.objectsIn) : 0.0;
+  std::fprintf(out,
+               "objects %u in, %u kept, %u culled (%.1f%%, the whole sphere outside): %u behind "
+               "the camera",
+               s.objectsIn, s.kept, s.culled, pct, s.behind);
+  if (s.beyondFar || s.outsideSides)
+    std::fprintf(out, ", %u beyond far, %u outside the sides", s.beyondFar, s.outsideSides);
+  std::fprintf(out, ", %u non-finite", s.nonFinite);
+}
+
+std::string objectCountsJson(const gpu::ObjectStats& s) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "\"objects_in\": %u, \"kept\": %u, \"culled\": %u, \"behind\": %u, "
+                "\"beyond_far\": %u, \"outside_sides\": %u, \"non_finite\": %u",
+                s.objectsIn, s.kept, s.culled, s.behind, s.beyondFar, s.outsideSides, s.nonFinite);
+  return buf;
+}
+
+bool sameObjectCounts(const gpu::ObjectStats& a, const gpu::ObjectStats& b) {
+  return a.objectsIn == b.objectsIn && a.kept == b.kept && a.culled == b.culled &&
+         a.nonFinite == b.nonFinite && a.behind == b.behind && a.beyondFar == b.beyondFar &&
+         a.outsideSides == b.outsideSides;
+}
+
 void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew) {
   if (!f.gpu.valid) return;
   std::fprintf(out, "gpu     cull %.2f ms", f.gpu.cullMs);

@@ -13,6 +13,12 @@ namespace lookout::app {
 void printCullStats(std::FILE* out, const CullStats& s);
 // {"points_in": N, "kept": K, ...} (one line, no trailing newline)
 std::string cullStatsJson(const CullStats& s);
+// "objects N in, K kept, C culled (P%, the whole sphere outside): B behind the camera, ..."
+// (no newline: the callers go on with the draw path)
+void printObjectCounts(std::FILE* out, const gpu::ObjectStats& s);
+// "\"objects_in\": N, \"kept\": K, ..." (the members only, for the callers' objects)
+std::string objectCountsJson(const gpu::ObjectStats& s);
+bool sameObjectCounts(const gpu::ObjectStats& a, const gpu::ObjectStats& b);
 // "gpu     cull 1.23 ms  draw ...  (timestamps), N compute invocations"
 void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew);
 

@@ -14,20 +14,24 @@ bool finiteSphere(const glm::vec4& s) {
   return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) && std::isfinite(s.w);
 }
 
-bool keepObject(const glm::vec4& s, const gpu::ObjectCullParams& p) {
-  if (!finiteSphere(s)) return false;
+ObjectVerdict classifyObject(const glm::vec4& s, const gpu::ObjectCullParams& p) {
+  if (!finiteSphere(s)) return ObjectVerdict::NonFinite;
   const float d = objectDistance(s, p.eye, p.Out);
   const float limit = p.Out.w - s.w;  // t - r, rounded to float as the shader does
   if (d > limit) {
     if (p.cullMode == gpu::kModeFrustum) {
       const float farLimit = p.eye.w + s.w;
-      if (d >= farLimit) return false;
+      if (d >= farLimit) return ObjectVerdict::BeyondFar;
       for (const glm::vec4& n : p.sides)
-        if (objectDistance(s, p.eye, n) < -s.w) return false;
+        if (objectDistance(s, p.eye, n) < -s.w) return ObjectVerdict::OutsideSides;
     }
-    return true;
+    return ObjectVerdict::Kept;
   }
-  return false;
+  return ObjectVerdict::Behind;
+}
+
+bool keepObject(const glm::vec4& s, const gpu::ObjectCullParams& p) {
+  return classifyObject(s, p) == ObjectVerdict::Kept;
 }
 
 bool keepObject(const glm::vec4& s, const glm::vec4& eye, const glm::vec4& out) {
@@ -42,10 +46,23 @@ ObjectCullResult cullObjects(std::span<const glm::vec4> spheres, const gpu::Obje
   ObjectCullResult r;
   r.stats.objectsIn = uint32_t(spheres.size());
   for (uint32_t i = 0; i < spheres.size(); ++i) {
-    if (keepObject(spheres[i], p))
-      r.keptIndices.push_back(i);
-    else if (!finiteSphere(spheres[i]))
-      ++r.stats.nonFinite;
+    switch (classifyObject(spheres[i], p)) {
+      case ObjectVerdict::Kept:
+        r.keptIndices.push_back(i);
+        break;
+      case ObjectVerdict::NonFinite:
+        ++r.stats.nonFinite;
+        break;
+      case ObjectVerdict::Behind:
+        ++r.stats.behind;
+        break;
+      case ObjectVerdict::BeyondFar:
+        ++r.stats.beyondFar;
+        break;
+      case ObjectVerdict::OutsideSides:
+        ++r.stats.outsideSides;
+        break;
+    }
   }
   r.stats.kept = uint32_t(r.keptIndices.size());
   r.stats.culled = r.stats.objectsIn - r.stats.kept;

@@ -20,13 +20,17 @@ bool finiteSphere(const glm::vec4& sphere);
 // exactly so (never !(d <= t - r)). A non-finite centre or radius is culled: NaN fails d > t - r
 // by itself, but an infinite centre or radius can pass it.
 bool keepObject(const glm::vec4& sphere, const glm::vec4& eye, const glm::vec4& out);
-// The same with the shader's whole parameter block: in frustum mode (cullMode == kModeFrustum)
-// also culled when d >= far + r (far = eye.w) or a side distance < -r (unit normals in sides).
+// The shader's classifySphere(): why an object is culled, or that it is kept. In frustum mode
+// (cullMode == kModeFrustum) it is also culled when d >= far + r (far = eye.w) or a side
+// distance < -r (unit normals in sides).
+enum class ObjectVerdict { Kept, NonFinite, Behind, BeyondFar, OutsideSides };
+ObjectVerdict classifyObject(const glm::vec4& sphere, const gpu::ObjectCullParams& params);
+// classifyObject(...) == Kept.
 bool keepObject(const glm::vec4& sphere, const gpu::ObjectCullParams& params);
 
 struct ObjectCullResult {
   std::vector<uint32_t> keptIndices;  // input indices of the kept objects, in input order
-  gpu::ObjectStats stats{};           // objectsIn, kept, culled, nonFinite
+  gpu::ObjectStats stats{};           // objectsIn, kept, culled and each reason
 };
 ObjectCullResult cullObjects(std::span<const glm::vec4> spheres,
                              const gpu::ObjectCullParams& params);

@@ -66,7 +66,7 @@ struct ObjectRendererOptions {
 using ObjectTimes = GpuTimes;  // gpu/frame_timer.h
 
 struct ObjectFrame {
-  ObjectStats stats{};     // objectsIn, kept, culled, nonFinite, as the GPU counted them
+  ObjectStats stats{};     // objectsIn, kept, culled and each reason, as the GPU counted them
   uint32_t drawCount = 0;  // the sum of the GPU-written draw counts (== stats.kept)
   uint32_t drawCalls = 0;  // vkCmdDrawIndexedIndirect* calls recorded (0 for cull())
   ObjectTimes gpu;
