@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace lookout::test {
 
@@ -45,6 +46,30 @@ gpu::CullOutput expectGpuMatchesCpu(gpu::Context& ctx, const std::vector<glm::ve
   gpu::PointRenderer renderer(ctx);
   renderer.setPoints(points);
   return expectGpuMatchesCpu(renderer, points, params, kernel);
+}
+
+std::vector<gpu::Chunk> expectChunkedMatchesWhole(gpu::Context& ctx,
+                                                  const std::vector<glm::vec4>& points,
+                                                  const gpu::CullParams& params,
+                                                  const gpu::CullLimits& limits,
+                                                  gpu::CullKernel kernel) {
+  gpu::CullOutput whole;
+  {
+    gpu::PointRenderer renderer(ctx);
+    renderer.setPoints(points);
+    renderer.cull(params, &whole, kernel);
+  }
+  gpu::PointRenderer renderer(ctx);
+  renderer.setLimits(limits);
+  renderer.setPoints(points);
+  const gpu::CullOutput chunked = expectGpuMatchesCpu(renderer, points, params, kernel);
+  EXPECT_EQ(chunked.indices, whole.indices);
+  EXPECT_EQ(chunked.survivors.size(), whole.survivors.size());
+  if (chunked.survivors.size() == whole.survivors.size()) {
+    EXPECT_EQ(0, std::memcmp(chunked.survivors.data(), whole.survivors.data(),
+                             whole.survivors.size() * sizeof(glm::vec4)));
+  }
+  return renderer.chunks();
 }
 
 }  // namespace lookout::test

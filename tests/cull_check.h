@@ -19,4 +19,13 @@ gpu::CullOutput expectGpuMatchesCpu(gpu::Context& ctx, const std::vector<glm::ve
                                     const gpu::CullParams& params,
                                     gpu::CullKernel kernel = gpu::CullKernel::Stable);
 
+// Culls `points` on a renderer with the device's limits, then on a fresh one with `limits` (so
+// no segment the chunked run missed can show the whole run's bytes): the chunked output must
+// match the CPU and be byte-identical to the whole one. Returns the chunked run's chunks.
+std::vector<gpu::Chunk> expectChunkedMatchesWhole(gpu::Context& ctx,
+                                                  const std::vector<glm::vec4>& points,
+                                                  const gpu::CullParams& params,
+                                                  const gpu::CullLimits& limits,
+                                                  gpu::CullKernel kernel = gpu::CullKernel::Stable);
+
 }  // namespace lookout::test

@@ -126,29 +126,15 @@ TEST_F(GpuCull, NonFinitePointsAreCulledAndCounted) {
 }
 
 TEST_F(GpuCull, ChunkSeamsAtLoweredLimitsKeepTheSameOutput) {
-  // Bindings of 3 segments and dispatches of 2 groups: a chunk seam every 3 segments and a
-  // grid-stride step inside each chunk. The output must not change at all.
-  const uint32_t n = 10 * gpu::kPointsPerSegment + 517;
-  const auto points = randomPoints(n, 2024);
-  const gpu::CullParams params = gpu::makeCullParams(randomCamera(2024), 0.5f);
-  gpu::CullOutput whole;
-  {
-    gpu::PointRenderer renderer(ctx());
-    renderer.setPoints(points);
-    renderer.cull(params, &whole);
-  }
-  // A renderer of its own, so no segment the chunked run missed can show the whole run's bytes.
+  // Bindings of 3 segments and dispatches of 2 groups: a chunk seam every 3 segments. The output
+  // must not change at all.
+  const auto points = randomPoints(10 * gpu::kPointsPerSegment + 517, 2024);
   gpu::CullLimits small = gpu::cullLimitsOf(ctx());
   small.maxBindingBytes = 3 * gpu::chunkQuantum(small) * sizeof(glm::vec4);
   small.maxGroups = 2;
-  gpu::PointRenderer renderer(ctx());
-  renderer.setLimits(small);
-  renderer.setPoints(points);
-  EXPECT_GT(renderer.chunks().size(), 3u);
-  const gpu::CullOutput chunked = expectGpuMatchesCpu(renderer, points, params);
-  EXPECT_EQ(chunked.indices, whole.indices);
-  EXPECT_EQ(0, std::memcmp(chunked.survivors.data(), whole.survivors.data(),
-                           whole.survivors.size() * sizeof(glm::vec4)));
+  const std::vector<gpu::Chunk> chunks = expectChunkedMatchesWhole(
+      ctx(), points, gpu::makeCullParams(randomCamera(2024), 0.5f), small);
+  EXPECT_GT(chunks.size(), 3u);
 }
 
 TEST_F(GpuCull, MorePointsThanOneBindingAreChunkedByTheDeviceLimit) {

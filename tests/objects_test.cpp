@@ -67,9 +67,9 @@ gpu::ObjectFrame expectGpuMatchesCpu(gpu::ObjectRenderer& renderer, const Fixtur
   EXPECT_EQ(frame.stats.behind, ref.stats.behind);
   EXPECT_EQ(frame.stats.beyondFar, ref.stats.beyondFar);
   EXPECT_EQ(frame.stats.outsideSides, ref.stats.outsideSides);
-  EXPECT_EQ(frame.stats.nonFinite + frame.stats.behind + frame.stats.beyondFar +
-                frame.stats.outsideSides,
-            frame.stats.culled)
+  EXPECT_EQ(
+      frame.stats.nonFinite + frame.stats.behind + frame.stats.beyondFar + frame.stats.outsideSides,
+      frame.stats.culled)
       << "every culled object has one reason";
   EXPECT_EQ(frame.drawCount, ref.stats.kept);
   const bool compact = path == DrawPath::IndirectCount;

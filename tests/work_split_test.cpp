@@ -90,32 +90,17 @@ TEST_P(WorkSplit, PointsOnThePlaneAndNonFinitePoints) {
 }
 
 TEST_P(WorkSplit, ChunkSeamsAndGridStridesAtLoweredLimits) {
-  // A binding of 3 segments' quantum and one workgroup per dispatch: seams every few segments,
-  // and the shader's stride loop taken in every chunk (a workgroup covers 64 segments in one
-  // split and 64 / subgroupSize in the other, so each chunk here needs several passes).
-  const uint32_t n = 1000 * gpu::kPointsPerSegment + 517;
-  const auto points = randomPoints(n, 77);
-  const gpu::CullParams params = gpu::makeCullParams(randomCamera(77), 0.25f);
-  gpu::CullOutput whole;
-  {
-    gpu::PointRenderer renderer(ctx());
-    renderer.setPoints(points);
-    renderer.cull(params, &whole, kernel());
-  }
-  // A renderer of its own, so no segment the chunked run missed can show the whole run's bytes.
+  // Bindings of 300 quanta and one workgroup per dispatch: a seam every 300 segments, and the
+  // shader's stride loop taken in every chunk (a workgroup covers 64 segments in one split and
+  // 64 / subgroupSize in the other, so each chunk here needs several passes).
+  const auto points = randomPoints(1000 * gpu::kPointsPerSegment + 517, 77);
   gpu::CullLimits small = gpu::cullLimitsOf(ctx());
   small.maxBindingBytes = 300 * gpu::chunkQuantum(small) * sizeof(glm::vec4);
   small.maxGroups = 1;
-  gpu::PointRenderer renderer(ctx());
-  renderer.setLimits(small);
-  renderer.setPoints(points);
-  ASSERT_GE(renderer.chunks().size(), 2u);
-  ASSERT_GT(renderer.chunks().front().segments, 2 * gpu::kCullWorkgroupSize);
-  const gpu::CullOutput chunked = expectGpuMatchesCpu(renderer, points, params, kernel());
-  EXPECT_EQ(chunked.indices, whole.indices);
-  ASSERT_EQ(chunked.survivors.size(), whole.survivors.size());
-  EXPECT_EQ(0, std::memcmp(chunked.survivors.data(), whole.survivors.data(),
-                           whole.survivors.size() * sizeof(glm::vec4)));
+  const std::vector<gpu::Chunk> chunks = expectChunkedMatchesWhole(
+      ctx(), points, gpu::makeCullParams(randomCamera(77), 0.25f), small, kernel());
+  ASSERT_GE(chunks.size(), 2u);
+  EXPECT_GT(chunks.front().segments, 2 * gpu::kCullWorkgroupSize);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, WorkSplit,

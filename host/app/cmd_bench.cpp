@@ -228,12 +228,15 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   static BenchArgs args;
   auto* cmd = app.add_subcommand(
       "bench",
-      "Measure the point cull's throughput: the stable kernel lookout uses against a\n"
-      "transform-only kernel with no compaction (the device's ceiling) and the peers'\n"
-      "atomicAdd-per-point cull, on the same points in the same run. Times are GPU\n"
-      "timestamps around the dispatches; ratios are printed against the baselines.");
+      "Measure the point cull's throughput: the stable kernel lookout uses (in both modes)\n"
+      "against a transform-only kernel with no compaction (the device's ceiling) and the\n"
+      "peers' atomicAdd-per-point cull, plus the other work split of the stable cull, on the\n"
+      "same points in the same run. Both stable kernels are checked against the CPU first.\n"
+      "The kernels run in interleaved rounds, so a machine that slows down slows them alike;\n"
+      "times are GPU timestamps around the dispatches. Ratios are printed of the medians and\n"
+      "of the fastest rounds. Then the render rows: frames/s, start-up, the default run.");
   cmd->add_option("--count", args.count, "Points to cull (default 16M)")->capture_default_str();
-  cmd->add_option("--repeat", args.repeat, "Timed runs per kernel (the median is reported)")
+  cmd->add_option("--repeat", args.repeat, "Timed rounds (the median is reported)")
       ->capture_default_str();
   cmd->add_option("--json", args.json, "Also write the results and ratios as JSON");
   cmd->add_option("--render-points", args.render.points, "Points in the render rows")
