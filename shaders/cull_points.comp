@@ -17,17 +17,18 @@
 // 1.3x; every point stored at the survivor cursor, a culled one overwritten by the next
 // survivor, rather than culled points at the back of the segment (one output stream per lane,
 // not two), 1.2x; the reasons counted a byte each in one word, 1.08x; a loop of its own for
-// each mode and writeIndex, so no branch on them runs per point, about 1.6x (lavapipe pays for
-// a branch in the loop even when no lane takes it). Tried and dropped: two points per loop
-// step, 0.95x; behind mode tallying only the non-finite points, no change.
+// each mode, so no branch on it runs per point, about 1.6x (lavapipe pays for a branch in the
+// loop even when no lane takes it). Tried and dropped: two points per loop step, 0.95x; behind
+// mode tallying only the non-finite points, no change; a loop of its own for writeIndex too, no
+// faster and 1.35x the cold start-up (more code for llvmpipe to compile).
 #extension GL_EXT_control_flow_attributes : require
 #include "cull_common.glsl"
 
 layout(local_size_x = kCullWorkgroupSize) in;
 
 // This invocation's segments: each one's survivors to its front, in input order, then its
-// DrawCmd and SegmentStats. Called with constant `writeIndex` and `frustum`, so each call is
-// its own loop with neither test inside, and only the values its mode reads are live in it.
+// DrawCmd and SegmentStats. Called with a constant `frustum`, so each call is its own loop with
+// no test of the mode inside, and only the values its mode reads are live in it.
 void cullSegments(View v, const bool writeIndex, const bool frustum) {
   const uint count = chunk.count;
   const uint firstPoint = chunk.firstPoint;
@@ -60,15 +61,8 @@ void main() {
   // Read once (see loadView); push constants too, else they are reloaded after every store.
   const View v = loadView();
   const bool writeIndex = (chunk.flags & kChunkWriteIndex) != 0u;
-  if (v.mode == kModeFrustum) {
-    if (writeIndex)
-      cullSegments(v, true, true);
-    else
-      cullSegments(v, false, true);
-  } else {
-    if (writeIndex)
-      cullSegments(v, true, false);
-    else
-      cullSegments(v, false, false);
-  }
+  if (v.mode == kModeFrustum)
+    cullSegments(v, writeIndex, true);
+  else
+    cullSegments(v, writeIndex, false);
 }
