@@ -39,7 +39,8 @@ float planeDistance(vec4 p, vec3 eye, vec4 n) {
 
 // The decision in the mode `frustum` says. Called with a constant, the other mode's code is
 // compiled out: a loop over points should call this once per mode (see cull_points.comp), since
-// lavapipe pays for a branch inside the loop even when no lane takes it (1.8x in `lookout bench`).
+// lavapipe pays for a branch inside the loop even when no lane takes it (about 1.6x in
+// `lookout bench`).
 uint classifyIn(vec4 p, View v, const bool frustum) {
   // NaN fails d > t by itself, but an Inf can pass it (d = +Inf): reject non-finite first.
   // One test for both: NaN fails every comparison, and an Inf is above the largest float.

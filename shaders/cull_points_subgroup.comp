@@ -5,7 +5,7 @@
 // neighbouring addresses; a ballot gives each kept point its slot, in input order, from the
 // segment's start, and one lane writes the segment's DrawCmd and SegmentStats. The host picks
 // this kernel for any device that is not a CPU (gpu/cull_pass.cpp); on lavapipe it runs at about
-// 0.8x of cull_points.comp (`lookout bench`, row stable_subgroups), and the tests run both.
+// 0.5x of cull_points.comp (`lookout bench`, row stable_subgroups), and the tests run both.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -59,7 +59,8 @@ void cullSegments(View v, const bool frustum) {
     const uint why = subgroupAdd(removed);
     if (subgroupElect()) {
       drawCmds[segment] = DrawCmd(slot - start, 1u, firstSegment * kPointsPerSegment + start, 0u);
-      segmentStats[segment] = SegmentStats(why & 0xffu, (why >> 8) & 0xffu, (why >> 16) & 0xffu, why >> 24);
+      segmentStats[segment] =
+          SegmentStats(why & 0xffu, (why >> 8) & 0xffu, (why >> 16) & 0xffu, why >> 24);
     }
   }
 }

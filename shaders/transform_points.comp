@@ -3,7 +3,9 @@
 // (every point written to its own place, w = 1 if kept). It uses the same work split as the
 // device's stable kernel, chosen by the host: a segment per invocation on a CPU device (as
 // cull_points.comp), else one point per invocation, neighbouring lanes on neighbouring points.
-// Each is the faster of the two on its kind of device.
+// On lavapipe the first is the faster (1.96e8 against about 1.45e8 points/s in `lookout bench`,
+// measured before the loops were split by mode); the second is what a GPU's memory wants,
+// unmeasured here (no GPU).
 #extension GL_EXT_control_flow_attributes : require
 #include "cull_common.glsl"
 

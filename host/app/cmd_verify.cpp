@@ -110,6 +110,26 @@ std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& 
   return spheres;
 }
 
+// Totals over the chunks, reason by reason.
+void addStats(CullStats& total, const CullStats& s) {
+  total.pointsIn += s.pointsIn;
+  total.kept += s.kept;
+  total.culled += s.culled;
+  total.nonFinite += s.nonFinite;
+  total.behind += s.behind;
+  total.beyondFar += s.beyondFar;
+  total.outsideSides += s.outsideSides;
+}
+void addStats(gpu::ObjectStats& total, const gpu::ObjectStats& s) {
+  total.objectsIn += s.objectsIn;
+  total.kept += s.kept;
+  total.culled += s.culled;
+  total.nonFinite += s.nonFinite;
+  total.behind += s.behind;
+  total.beyondFar += s.beyondFar;
+  total.outsideSides += s.outsideSides;
+}
+
 int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
   const gpu::ObjectFrameParams params = makeObjectParams(cam.final, args.cull);
   gpu::Context ctx(contextOptions(args.device));
@@ -130,13 +150,7 @@ int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
     for (uint64_t i = 0; i < n; ++i) meshIds[i] = uint32_t(i % ranges.size());
     renderer.setObjects(spheres, meshIds);
     const cpu::ObjectCullResult ref = cpu::cullObjects(spheres, gpu::objectCullParams(params));
-    cpuTotal.objectsIn += ref.stats.objectsIn;
-    cpuTotal.kept += ref.stats.kept;
-    cpuTotal.culled += ref.stats.culled;
-    cpuTotal.nonFinite += ref.stats.nonFinite;
-    cpuTotal.behind += ref.stats.behind;
-    cpuTotal.beyondFar += ref.stats.beyondFar;
-    cpuTotal.outsideSides += ref.stats.outsideSides;
+    addStats(cpuTotal, ref.stats);
     for (gpu::DrawPath path : paths) {
       std::vector<gpu::DrawIndexedCmd> gpuCmds;
       const gpu::ObjectFrame f = renderer.cull(params, path, &gpuCmds);
@@ -168,16 +182,6 @@ std::vector<gpu::CullKernel> kernelsToVerify(const std::string& name) {
   if (name == "lanes") return {gpu::CullKernel::StableLanes};
   if (name == "subgroups") return {gpu::CullKernel::StableSubgroups};
   throw std::invalid_argument("--kernel: expected both, lanes or subgroups, got '" + name + "'");
-}
-
-void addStats(CullStats& total, const CullStats& s) {
-  total.pointsIn += s.pointsIn;
-  total.kept += s.kept;
-  total.culled += s.culled;
-  total.nonFinite += s.nonFinite;
-  total.behind += s.behind;
-  total.beyondFar += s.beyondFar;
-  total.outsideSides += s.outsideSides;
 }
 
 // One stable kernel's comparison with the CPU, over all chunks.

@@ -64,7 +64,6 @@ static_assert(offsetof(ObjectTile, offset) == 8);
 static_assert(sizeof(ObjectStats) == 32);
 static_assert(offsetof(ObjectStats, nonFinite) == 12);
 static_assert(offsetof(ObjectStats, outsideSides) == 24);
-static_assert(sizeof(ObjectTile) == 16);
 static_assert(offsetof(ObjectTile, frustumRemoved) == 12);
 static_assert(sizeof(ObjectCullParams) == 128,
               "push constants: 128 bytes is the guaranteed minimum");
