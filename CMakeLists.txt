@@ -56,7 +56,9 @@ set_source_files_properties(host/gpu/embedded_shaders.cpp PROPERTIES OBJECT_DEPE
 add_library(lookout_core STATIC
   host/math/rotation.cpp
   host/math/camera.cpp
+  host/cull/cull_settings.cpp
   host/cpu/cull.cpp
+  host/gpu/cull_params.cpp
   host/gpu/check.cpp
   host/gpu/context.cpp
   host/gpu/resources.cpp

@@ -174,12 +174,12 @@ void passWrite() {
     const uint first = runStart(tile);
     uint nonFinite, frustumRemoved;
     const uint mask = classifyRun(first, nonFinite, frustumRemoved);
-    if (params.mode == kObjectModePerObject) {
+    if (params.drawPath == kObjectModePerObject) {
       // Input order by construction: command i draws object i, zero or one instance.
       for (uint j = 0u; j < kObjectsPerInvocation && first + j < params.count; ++j)
         cmds[first + j] = command(first + j, (mask >> j) & 1u);
     } else {
-      // params.mode is uniform, so this branch (and the scan's barriers) is too.
+      // params.drawPath is uniform, so this branch (and the scan's barriers) is too.
       const uint kept = uint(bitCount(mask));
       uint total;
       uint slot = tiles[tile].offset + inclusiveScan(kept, total) - kept;

@@ -135,7 +135,7 @@ LOOKOUT_CONST uint kObjectTileSize = 1024;  // kObjectCullWorkgroupSize * kObjec
 LOOKOUT_CONST uint kObjectPassCount = 0;  // per tile: how many kept, how many non-finite
 LOOKOUT_CONST uint kObjectPassScan = 1;   // one workgroup: exclusive scan of the tiles' counts
 LOOKOUT_CONST uint kObjectPassWrite = 2;  // per tile: write the DrawIndexedCmds
-// ObjectCullParams.mode.
+// ObjectCullParams.drawPath.
 LOOKOUT_CONST uint kObjectModeCompact = 0;    // kept objects' commands packed in input order
 LOOKOUT_CONST uint kObjectModePerObject = 1;  // one command per object, instanceCount 0 or 1
 
@@ -182,7 +182,7 @@ struct ObjectCullParams {
   vec4 sides[4];              // frustum mode: unit inward side-plane normals
   uint count;                 // objects
   uint pass;                  // kObjectPass*
-  uint mode;                  // kObjectMode*
+  uint drawPath;              // kObjectModeCompact or kObjectModePerObject
   uint drawsPerCall;          // compact mode: draw counts are split into calls of at most this
   uint firstInstanceIsIndex;  // 1: firstInstance = object index; 0: firstInstance = 0
   uint meshCount;             // entries of MeshRange[]

@@ -1,5 +1,6 @@
 // The CLI as a user meets it: the binary run in a scratch directory.
 #include "io/png_write.h"
+#include "math/angles.h"
 #include "run_command.h"
 
 #include <gtest/gtest.h>
@@ -461,7 +462,7 @@ TEST(Cli, PointFileLandsOnThePixelsTheProjectionFormulaPredicts) {
   // 129x97 pixels, point size 1. DESIGN.md: col = (x / (z tan(fov/2) aspect) + 1) / 2 W,
   // row = (1 - y / (z tan(fov/2))) / 2 H. Each point is placed at a pixel centre at z = 4.
   const int W = 129, H = 97;
-  const double t = std::tan(3.14159265358979323846 / 6), aspect = double(W) / H, z = 4.0;
+  const double t = std::tan(lookout::kPi / 6), aspect = double(W) / H, z = 4.0;
   const std::vector<std::pair<int, int>> pixels = {{64, 48}, {0, 0}, {128, 96}, {100, 20}, {5, 90}};
   const fs::path dir = scratchDir("projection");
   {

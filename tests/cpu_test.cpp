@@ -44,7 +44,7 @@ TEST(CpuCull, NonFiniteIsCulledAndCounted) {
 
 TEST(CpuCull, SurvivorsAreTrTimesPointInInputOrder) {
   Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, 3.14159265358979323846 / 4);
+  pitch(cam, kPi / 4);
   const gpu::CullParams p = gpu::makeCullParams(cam, 0.0f);
   std::vector<glm::vec4> points = {{-2.0f, std::sqrt(2.0f), 2.0f, 1.0f}};
   const cpu::CullResult r = cpu::cullPoints(points, p);

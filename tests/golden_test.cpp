@@ -27,7 +27,6 @@
 namespace lookout::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180;
 
 Camera articleCamera() {
@@ -212,7 +211,9 @@ TEST_F(Golden, DefaultSceneInFrustumModeWithALowFarPlane) {
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(scene.points);
   const auto frame = renderer.render(
-      gpu::makeFrustumParams(articleCamera(), 0.0f, 12.0f, view.fovYRadians, 1.0), view);
+      gpu::makeCullParams(articleCamera(),
+                          CullSettings{CullMode::Frustum, 0.0f, 12.0f, view.fovYRadians, 1.0}),
+      view);
   EXPECT_GT(frame.stats.beyondFar, 0u);  // the far plane removes part of the scene
   expectMatchesGolden("default_scene_frustum_far12", renderer.pixels(), view.width, view.height);
 }
@@ -364,7 +365,8 @@ TEST_F(Projection, JustBeyondTheFieldOfViewNothingIsDrawn) {
 }
 
 gpu::CullParams frustumFor(const Camera& cam, const gpu::ViewSettings& v, float far) {
-  return gpu::makeFrustumParams(cam, 0.0f, far, v.fovYRadians, double(v.width) / v.height);
+  return gpu::makeCullParams(
+      cam, CullSettings{CullMode::Frustum, 0.0f, far, v.fovYRadians, double(v.width) / v.height});
 }
 
 TEST_F(Projection, FrustumSidesAreTheImageEdges) {

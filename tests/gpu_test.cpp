@@ -195,7 +195,8 @@ TEST_F(GpuCull, RepeatedFramesGiveTheSameCount) {
 TEST_F(GpuCull, FrustumModeMatchesCpuAndSaysWhy) {
   const auto points = randomPoints(40000, 31);
   const Camera cam = randomCamera(31);
-  const gpu::CullParams params = gpu::makeFrustumParams(cam, 0.1f, 12.0f, 1.0, 16.0 / 9.0);
+  const gpu::CullParams params =
+      gpu::makeCullParams(cam, CullSettings{CullMode::Frustum, 0.1f, 12.0f, 1.0, 16.0 / 9.0});
   expectGpuMatchesCpu(ctx(), points, params);
   const CullStats s = statsOf(ctx(), points, params);
   EXPECT_GT(s.behind, 0u);
@@ -210,8 +211,9 @@ TEST_F(GpuCull, FrustumPlanesPassThroughTheImageEdges) {
   // Camera at the origin looking down +z with a 90 degree vertical field of view, aspect 1: the
   // side planes are x = +-z and y = +-z. A point on a plane is inside (>= 0), just outside is not.
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
-  const double fov = 3.14159265358979323846 / 2;
-  const gpu::CullParams params = gpu::makeFrustumParams(cam, 0.0f, 100.0f, fov, 1.0);
+  const double fov = kPi / 2;
+  const gpu::CullParams params =
+      gpu::makeCullParams(cam, CullSettings{CullMode::Frustum, 0.0f, 100.0f, fov, 1.0});
   const float z = 4.0f, out = std::nextafter(4.0f, 5.0f);
   std::vector<glm::vec4> points = {{0, 0, z, 1},    {z, 0, z, 1},   {out, 0, z, 1}, {0, -z, z, 1},
                                    {0, -out, z, 1}, {0, 0, 100, 1}, {0, 0, 99, 1}};

@@ -419,7 +419,7 @@ TEST_F(Objects, ObjectStraightAheadLandsOnTheImageCentre) {
   // verified point (-2, sqrt 2, 2) straight ahead: a small icosahedron there covers the centre
   // pixel, and the lit pixels are centred on it.
   Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, 3.14159265358979323846 / 4);
+  pitch(cam, kPi / 4);
   scene::ObjectField field;
   field.spheres = {glm::vec4(-2.0f, std::sqrt(2.0f), 2.0f, 0.1f)};
   field.meshIds = {scene::kMeshIcosahedron};
@@ -533,7 +533,8 @@ TEST_F(Objects, FrustumModeMatchesCpuOnEveryPath) {
     o.extent = 15;
     const scene::ObjectField field = scene::makeObjectField(o);
     renderer.setObjects(field.spheres, field.meshIds);
-    const auto params = gpu::makeObjectFrustumParams(fieldCamera(seed), 0.1f, 9.0f, 1.0, 1.5);
+    const auto params = gpu::makeObjectFrameParams(
+        fieldCamera(seed), CullSettings{CullMode::Frustum, 0.1f, 9.0f, 1.0, 1.5});
     for (DrawPath path : {DrawPath::IndirectCount, DrawPath::PerObjectFallback})
       expectGpuMatchesCpu(renderer, f, field, params, path);
     // Frustum mode keeps a strict subset of what behind mode keeps, here.
@@ -558,7 +559,7 @@ TEST_F(Objects, FrustumKeepsASphereUntilItIsWhollyOutside) {
   gpu::ObjectRenderer renderer(ctx(), f.meshes);
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
   const auto params =
-      gpu::makeObjectFrustumParams(cam, 0.0f, 10.0f, 3.14159265358979323846 / 2, 1.0);
+      gpu::makeObjectFrameParams(cam, CullSettings{CullMode::Frustum, 0.0f, 10.0f, kPi / 2, 1.0});
   const float s2 = std::sqrt(2.0f);
   scene::ObjectField field;
   field.spheres = {{5.0f + s2 * 0.99f, 0, 5, 1},

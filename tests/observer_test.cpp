@@ -29,7 +29,7 @@ bool lit(const uint8_t* px) {
 
 Camera articleCamera() {
   Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, 3.14159265358979323846 / 4);
+  pitch(cam, kPi / 4);
   return cam;
 }
 

@@ -45,7 +45,7 @@ std::vector<Pixel> litPixels(std::span<const uint8_t> rgba, uint32_t w, uint32_t
 
 Camera articleCamera() {
   Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, 3.14159265358979323846 / 4);
+  pitch(cam, kPi / 4);
   return cam;
 }
 

@@ -43,7 +43,8 @@ TEST_P(WorkSplit, SurvivorsMatchCpuForSeedsTolerancesAndFrustumMode) {
     const auto points = randomPoints(20000 + seed * 53, seed * 31);
     const Camera cam = randomCamera(seed + 40);
     expectGpuMatchesCpu(ctx(), points, gpu::makeCullParams(cam, float(seed % 3)), kernel());
-    const gpu::CullParams frustum = gpu::makeFrustumParams(cam, 0.1f, 12.0f, 1.0, 16.0 / 9.0);
+    const gpu::CullParams frustum =
+        gpu::makeCullParams(cam, CullSettings{CullMode::Frustum, 0.1f, 12.0f, 1.0, 16.0 / 9.0});
     expectGpuMatchesCpu(ctx(), points, frustum, kernel());
   }
 }
@@ -52,8 +53,9 @@ TEST_P(WorkSplit, EveryReasonIsCountedInItsOwnByte) {
   // A segment where every point is removed for one reason, for each reason in turn (128 of one
   // reason is the most a byte of the packed tally holds), then all kept and all four mixed.
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
-  const double fov = 3.14159265358979323846 / 2;
-  const gpu::CullParams params = gpu::makeFrustumParams(cam, 0.0f, 100.0f, fov, 1.0);
+  const double fov = kPi / 2;
+  const gpu::CullParams params =
+      gpu::makeCullParams(cam, CullSettings{CullMode::Frustum, 0.0f, 100.0f, fov, 1.0});
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const glm::vec4 kinds[] = {
       {0, 0, 5, 1}, {nan, 0, 5, 1}, {0, 0, -5, 1}, {0, 0, 200, 1}, {9, 0, 5, 1}};
@@ -112,8 +114,8 @@ using WorkSplits = GpuTest;
 
 TEST_F(WorkSplits, BothWriteTheSameSurvivorsCommandsAndStats) {
   const auto points = randomPoints(300000 + 77, 2026);
-  const gpu::CullParams params =
-      gpu::makeFrustumParams(randomCamera(2026), 0.1f, 15.0f, 1.2, 4.0 / 3.0);
+  const gpu::CullParams params = gpu::makeCullParams(
+      randomCamera(2026), CullSettings{CullMode::Frustum, 0.1f, 15.0f, 1.2, 4.0 / 3.0});
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(points);
   gpu::CullOutput lanes, subgroups;

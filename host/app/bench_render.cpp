@@ -32,7 +32,7 @@ double median(std::vector<double> v) {
 
 Camera articleCamera() {
   Camera c = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(c, 3.14159265358979323846 / 4);
+  pitch(c, kPi / 4);
   return c;
 }
 

@@ -159,10 +159,10 @@ int bench(const BenchArgs& args) {
   renderer.setPoints(points);
 
   Camera camera = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(camera, 3.14159265358979323846 / 4);
+  pitch(camera, kPi / 4);
   const gpu::CullParams behind = gpu::makeCullParams(camera, 0.0f);
-  const gpu::CullParams frustum =
-      gpu::makeFrustumParams(camera, 0.05f, 30.0f, 3.14159265358979323846 / 3, 16.0 / 9.0);
+  const gpu::CullParams frustum = gpu::makeCullParams(
+      camera, CullSettings{CullMode::Frustum, 0.05f, 30.0f, kPi / 3, 16.0 / 9.0});
 
   // Both stable kernels are checked against the CPU before anything is timed: a fast wrong
   // answer is no result.

@@ -10,6 +10,7 @@
 // (io/png_queue.h), so encoding frame k overlaps culling and drawing frame k+1.
 #include "app/camera_options.h"
 #include "app/commands.h"
+#include "app/cull_options.h"
 #include "app/gpu_session.h"
 #include "app/report.h"
 #include "gpu/context.h"
@@ -47,7 +48,7 @@ struct RenderArgs {
   double fovDegrees = 60.0;
   double nearPlane = 0.05, farPlane = 500.0;
   double tolerance = 0.0;
-  std::string mode = "behind";
+  CullMode mode = CullMode::Behind;
   float pointSize = 2.0f;
   std::string background;  // "" = ViewSettings' default
   std::string out = "lookout.png";
@@ -113,8 +114,7 @@ gpu::ViewSettings viewSettings(const RenderArgs& args) {
   if (!(args.pointSize >= 1.0f && args.pointSize <= 64.0f))
     throw std::invalid_argument("--point-size: expected 1..64 pixels, got " +
                                 std::to_string(args.pointSize));
-  parseCullMode(args.mode);  // a bad --mode fails before any work
-  view.fovYRadians = args.fovDegrees * 3.14159265358979323846 / 180.0;
+  view.fovYRadians = radians(args.fovDegrees);
   view.nearPlane = float(args.nearPlane);
   view.farPlane = float(args.farPlane);
   view.pointSize = args.pointSize;
@@ -125,23 +125,29 @@ gpu::ViewSettings viewSettings(const RenderArgs& args) {
   return view;
 }
 
-gpu::CullParams cullParams(const RenderArgs& args, const Camera& camera,
-                           const gpu::ViewSettings& view) {
-  return parseCullMode(args.mode) == gpu::kModeFrustum
-             ? gpu::makeFrustumParams(camera, float(std::max(args.tolerance, args.nearPlane)),
-                                      float(args.farPlane), view.fovYRadians,
-                                      double(view.width) / view.height)
-             : gpu::makeCullParams(camera, float(args.tolerance));
+// The points' and the objects' cull of a frame share mode, planes and tolerance; frustum mode's
+// tolerance is at least --near.
+CullSettings cullSettings(const RenderArgs& args, const gpu::ViewSettings& view) {
+  CullSettings s;
+  s.mode = args.mode;
+  s.tolerance = float(args.tolerance);
+  if (s.mode == CullMode::Frustum) {
+    s.tolerance = float(std::max(args.tolerance, args.nearPlane));
+    s.far = float(args.farPlane);
+    s.fovY = view.fovYRadians;
+    s.aspect = double(view.width) / view.height;
+  }
+  return s;
 }
 
-// The objects' cull for the same frame: the same mode, planes and tolerance as the points'.
+gpu::CullParams cullParams(const RenderArgs& args, const Camera& camera,
+                           const gpu::ViewSettings& view) {
+  return gpu::makeCullParams(camera, cullSettings(args, view));
+}
+
 gpu::ObjectFrameParams objectParams(const RenderArgs& args, const Camera& camera,
                                     const gpu::ViewSettings& view) {
-  return parseCullMode(args.mode) == gpu::kModeFrustum
-             ? gpu::makeObjectFrustumParams(camera, float(std::max(args.tolerance, args.nearPlane)),
-                                            float(args.farPlane), view.fovYRadians,
-                                            double(view.width) / view.height)
-             : gpu::makeObjectFrameParams(camera, float(args.tolerance));
+  return gpu::makeObjectFrameParams(camera, cullSettings(args, view));
 }
 
 // --- the scene -------------------------------------------------------------------------------
@@ -728,10 +734,9 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
                   "Cull tolerance t: keep a point iff (p - eye).Out > t (the article's 0 = behind "
                   "the camera)")
       ->capture_default_str();
-  cmd->add_option("--mode", a.mode,
-                  "Cull mode: behind (the article's test) or frustum (also the far plane and the "
-                  "four sides of the view; t is at least --near)")
-      ->capture_default_str();
+  addCullModeOption(*cmd, a.mode,
+                    "Cull mode: behind (the article's test) or frustum (also the far plane and "
+                    "the four sides of the view; t is at least --near)");
   cmd->add_option("--point-size", a.pointSize,
                   "Point size in pixels (clamped to the device's range)")
       ->capture_default_str();

@@ -80,7 +80,7 @@ std::vector<glm::vec4> makeChunk(uint64_t n, uint32_t seed, const Camera& cam,
 std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& cam,
                                        const gpu::ObjectFrameParams& params) {
   const double t = params.Out.w;
-  const bool frustum = params.mode == gpu::kModeFrustum;
+  const bool frustum = params.cullMode == gpu::kModeFrustum;
   std::mt19937 rng(seed);
   auto unit = [&] { return double(rng() >> 5) * (1.0 / 134217728.0); };
   const glm::dvec3 eye = cam.eye, o = out(cam.R), r = right(cam.R), u = up(cam.R);
@@ -245,7 +245,7 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
 
   const gpu::CullKernel chosen = gpu::stableKernelFor(ctx);
   std::printf("verify  %" PRIu64 " points in %" PRIu64 " chunk%s, seed %u, mode %s, device %s\n",
-              args.count, chunks, chunks == 1 ? "" : "s", args.seed, args.cull.mode.c_str(),
+              args.count, chunks, chunks == 1 ? "" : "s", args.seed, cullModeName(args.cull.mode),
               ctx.info().name.c_str());
   std::printf("cpu     ");
   printCullStats(stdout, cpuTotal);

@@ -8,27 +8,46 @@
 
 namespace lookout::app {
 
+CLI::Option* addCullModeOption(CLI::App& cmd, CullMode& mode, const std::string& help) {
+  // The transform turns the word into the enum's number, which CLI11 then assigns.
+  const CLI::Validator word(
+      [](std::string& text) -> std::string {
+        try {
+          text = std::to_string(int(parseCullMode(text)));
+        } catch (const std::invalid_argument&) {
+          return "expected behind or frustum, got '" + text + "'";
+        }
+        return "";
+      },
+      "", "");
+  return cmd.add_option("--mode", mode, help)
+      ->transform(word)
+      ->type_name("behind|frustum")
+      ->default_str(cullModeName(mode));
+}
+
 void addCullOptions(CLI::App& cmd, CullArgs& a) {
   cmd.add_option("--tolerance", a.tolerance,
                  "t: keep a point iff (p - eye).Out > t (the article's tolerance; 0 = behind the "
                  "camera, a near distance otherwise)")
       ->capture_default_str();
-  cmd.add_option("--mode", a.mode,
-                 "behind: the article's test only; frustum: also nearer than --far and inside the "
-                 "four side planes of a --fov x --aspect view")
-      ->capture_default_str();
+  addCullModeOption(cmd, a.mode,
+                    "behind: the article's test only; frustum: also nearer than --far and inside "
+                    "the four side planes of a --fov x --aspect view");
   cmd.add_option("--fov", a.fovDegrees, "Frustum mode: vertical field of view, degrees")
       ->capture_default_str();
   cmd.add_option("--aspect", a.aspect, "Frustum mode: width / height")->capture_default_str();
   cmd.add_option("--far", a.far, "Frustum mode: far distance along Out")->capture_default_str();
 }
 
-gpu::CullParams makeParams(const Camera& camera, const CullArgs& a) {
+CullSettings cullSettings(const CullArgs& a) {
   if (!std::isfinite(a.tolerance))
     throw std::invalid_argument("--tolerance: expected a finite number, got " +
                                 std::to_string(a.tolerance));
-  if (parseCullMode(a.mode) == gpu::kModeBehind)
-    return gpu::makeCullParams(camera, float(a.tolerance));
+  CullSettings s;
+  s.mode = a.mode;
+  s.tolerance = float(a.tolerance);
+  if (s.mode == CullMode::Behind) return s;
   if (!(a.fovDegrees > 0 && a.fovDegrees < 180))
     throw std::invalid_argument("--fov: expected degrees in (0, 180), got " +
                                 std::to_string(a.fovDegrees));
@@ -38,15 +57,18 @@ gpu::CullParams makeParams(const Camera& camera, const CullArgs& a) {
   if (!(a.far > a.tolerance && std::isfinite(a.far)))
     throw std::invalid_argument("--far: expected a finite distance beyond --tolerance, got " +
                                 std::to_string(a.far));
-  return gpu::makeFrustumParams(camera, float(a.tolerance), float(a.far),
-                                a.fovDegrees * 3.14159265358979323846 / 180.0, a.aspect);
+  s.far = float(a.far);
+  s.fovY = radians(a.fovDegrees);
+  s.aspect = a.aspect;
+  return s;
+}
+
+gpu::CullParams makeParams(const Camera& camera, const CullArgs& a) {
+  return gpu::makeCullParams(camera, cullSettings(a));
 }
 
 gpu::ObjectFrameParams makeObjectParams(const Camera& camera, const CullArgs& a) {
-  const gpu::CullParams p = makeParams(camera, a);  // validates the options
-  if (p.mode == gpu::kModeBehind) return gpu::makeObjectFrameParams(camera, float(a.tolerance));
-  return gpu::makeObjectFrustumParams(camera, float(a.tolerance), float(a.far),
-                                      a.fovDegrees * 3.14159265358979323846 / 180.0, a.aspect);
+  return gpu::makeObjectFrameParams(camera, cullSettings(a));
 }
 
 }  // namespace lookout::app

@@ -69,9 +69,9 @@ void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew) {
   std::fprintf(out, "\n");
 }
 
-uint32_t parseCullMode(const std::string& text) {
-  if (text == "behind") return gpu::kModeBehind;
-  if (text == "frustum") return gpu::kModeFrustum;
+CullMode parseCullMode(const std::string& text) {
+  if (text == "behind") return CullMode::Behind;
+  if (text == "frustum") return CullMode::Frustum;
   throw std::invalid_argument("--mode: expected behind or frustum, got '" + text + "'");
 }
 

@@ -1,7 +1,8 @@
 // What the commands print about a cull: one format for render, cull, verify and bench.
 #pragma once
 
-#include "gpu/cull_stats.h"
+#include "cull/cull_settings.h"
+#include "cull/cull_stats.h"
 #include "gpu/point_renderer.h"
 
 #include <cstdio>
@@ -23,6 +24,6 @@ bool sameObjectCounts(const gpu::ObjectStats& a, const gpu::ObjectStats& b);
 void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew);
 
 // Parses "behind" or "frustum"; throws std::invalid_argument naming --mode and the value.
-uint32_t parseCullMode(const std::string& text);
+CullMode parseCullMode(const std::string& text);
 
 }  // namespace lookout::app

@@ -4,7 +4,7 @@
 // same output order (input order).
 #pragma once
 
-#include "gpu/cull_stats.h"
+#include "cull/cull_stats.h"
 #include "shared.h"
 
 #include <cstdint>

@@ -80,35 +80,6 @@ const char* drawPathName(DrawPath path) {
   return path == DrawPath::IndirectCount ? "IndirectCount" : "PerObjectFallback";
 }
 
-ObjectFrameParams makeObjectFrameParams(const Camera& camera, float tolerance) {
-  ObjectFrameParams p;
-  p.Tr = glm::mat4(transformOf(camera));
-  p.eye = glm::vec4(glm::vec3(camera.eye), 1.0f);
-  p.Out = glm::vec4(glm::vec3(out(camera.R)), tolerance);
-  return p;
-}
-
-ObjectFrameParams makeObjectFrustumParams(const Camera& camera, float tolerance, float far,
-                                          double fovY, double aspect) {
-  ObjectFrameParams p = makeObjectFrameParams(camera, tolerance);
-  p.mode = kModeFrustum;
-  p.eye.w = far;
-  const double tanY = std::tan(fovY / 2), tanX = tanY * aspect;
-  const glm::dvec3 o = out(camera.R), r = right(camera.R), u = up(camera.R);
-  const glm::dvec3 n[4] = {tanX * o - r, tanX * o + r, tanY * o - u, tanY * o + u};
-  for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(glm::vec3(glm::normalize(n[k])), 0.0f);
-  return p;
-}
-
-ObjectCullParams objectCullParams(const ObjectFrameParams& params) {
-  ObjectCullParams p{};
-  p.eye = params.eye;
-  p.Out = params.Out;
-  for (int k = 0; k < 4; ++k) p.sides[k] = params.sides[k];
-  p.cullMode = params.mode;
-  return p;
-}
-
 std::vector<MeshRange> meshRanges(const scene::MeshLibrary& meshes) {
   std::vector<MeshRange> ranges;
   for (const scene::Mesh& m : meshes.meshes)
@@ -384,7 +355,7 @@ void ObjectRenderer::recordCull(VkCommandBuffer cmd, const ObjectFrameParams& pa
 
   ObjectCullParams p = objectCullParams(params);
   p.count = count_;
-  p.mode = path == DrawPath::IndirectCount ? kObjectModeCompact : kObjectModePerObject;
+  p.drawPath = path == DrawPath::IndirectCount ? kObjectModeCompact : kObjectModePerObject;
   p.drawsPerCall = drawsPerCall_;
   p.firstInstanceIsIndex = firstInstance_ ? 1u : 0u;
   p.meshCount = meshCount_;

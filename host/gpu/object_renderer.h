@@ -34,23 +34,6 @@ namespace lookout::gpu {
 enum class DrawPath { IndirectCount, PerObjectFallback };
 const char* drawPathName(DrawPath path);
 
-// What the camera decides for a frame, in the float the GPU reads.
-struct ObjectFrameParams {
-  glm::mat4 Tr{1.0f};    // world -> view (the article's transform matrix, R * T)
-  glm::vec4 eye{0.0f};   // xyz: the camera position; w: frustum mode's far distance
-  glm::vec4 Out{0.0f};   // xyz: Out (row 3 of R); w: the tolerance t
-  glm::vec4 sides[4]{};  // frustum mode: unit inward side-plane normals
-  uint32_t mode = kModeBehind;
-};
-ObjectFrameParams makeObjectFrameParams(const Camera& camera, float tolerance = 0.0f);
-// Frustum mode: an object is also culled when its whole sphere is beyond `far` or outside one of
-// the four side planes of a vertical field of view fovY at this aspect ratio (planes from R's
-// rows, as for points, but with unit normals so the radius compares with a distance).
-ObjectFrameParams makeObjectFrustumParams(const Camera& camera, float tolerance, float far,
-                                          double fovY, double aspect);
-// The block cull_objects.comp reads, for the CPU reference (cpu::cullObjects) to read the same.
-ObjectCullParams objectCullParams(const ObjectFrameParams& params);
-
 // The features the renderer may use, each ANDed with what the device has: a test turns one off
 // to run the path a device without it would take.
 struct ObjectRendererOptions {

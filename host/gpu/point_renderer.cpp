@@ -36,31 +36,6 @@ struct ObjectLayer {
   ObjectFrame& result;  // written after the fence
 };
 
-CullParams makeCullParams(const Camera& camera, float tolerance) {
-  CullParams p{};
-  p.Tr = glm::mat4(transformOf(camera));
-  p.eye = glm::vec4(glm::vec3(camera.eye), 1.0f);
-  p.Out = glm::vec4(glm::vec3(out(camera.R)), tolerance);
-  p.mode = kModeBehind;
-  return p;
-}
-
-CullParams makeFrustumParams(const Camera& camera, float tolerance, float far, double fovY,
-                             double aspect) {
-  CullParams p = makeCullParams(camera, tolerance);
-  p.mode = kModeFrustum;
-  p.farPlane = glm::vec4(far, 0, 0, 0);
-  // A view-space point (x, y, z) is inside when |x| <= z tanX and |y| <= z tanY; with
-  // x = (p - eye).Right etc. each side is (p - eye).n >= 0 for n = tan Out -+ Right/Up.
-  const double tanY = std::tan(fovY / 2), tanX = tanY * aspect;
-  const glm::dvec3 o = out(camera.R), r = right(camera.R), u = up(camera.R);
-  p.sides[0] = glm::vec4(glm::vec3(tanX * o - r), 0);  // right edge
-  p.sides[1] = glm::vec4(glm::vec3(tanX * o + r), 0);  // left edge
-  p.sides[2] = glm::vec4(glm::vec3(tanY * o - u), 0);  // top edge
-  p.sides[3] = glm::vec4(glm::vec3(tanY * o + u), 0);  // bottom edge
-  return p;
-}
-
 glm::mat4 projection(const ViewSettings& view) {
   const float aspect = float(view.width) / float(view.height);
   glm::mat4 P =

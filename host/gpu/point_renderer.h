@@ -4,9 +4,10 @@
 // uploaded once per setPoints.
 #pragma once
 
+#include "cull/cull_stats.h"
 #include "gpu/chunks.h"
+#include "gpu/cull_params.h"
 #include "gpu/cull_pass.h"
-#include "gpu/cull_stats.h"
 #include "gpu/draw_pass.h"
 #include "gpu/frame_timer.h"
 #include "math/camera.h"
@@ -26,17 +27,9 @@ struct ObjectFrame;
 enum class DrawPath;
 struct ObjectLayer;  // point_renderer.cpp: the objects of a mixed frame
 
-// What the camera decides for a frame, as the GPU reads it (float). Behind mode: the article's
-// test with tolerance t.
-CullParams makeCullParams(const Camera& camera, float tolerance);
-// Frustum mode: also nearer than `far` and inside the four side planes of a vertical field of
-// view fovY at this aspect ratio (planes from R's rows: n = tan * Out -+ Right, tan * Out -+ Up).
-CullParams makeFrustumParams(const Camera& camera, float tolerance, float far, double fovY,
-                             double aspect);
-
 struct ViewSettings {
   uint32_t width = 1280, height = 720;
-  double fovYRadians = 1.0471975511965976;  // 60 degrees
+  double fovYRadians = kPi / 3;  // 60 degrees
   float nearPlane = 0.05f, farPlane = 500.0f;
   float pointSize = 2.0f;
   float depthNear = 0.0f, depthFar = 50.0f;  // view z mapped to the colour ramp's ends

@@ -1,0 +1,43 @@
+#include "gpu/cull_params.h"
+
+namespace lookout::gpu {
+
+CullParams makeCullParams(const Camera& camera, const CullSettings& settings) {
+  CullParams p{};
+  p.Tr = glm::mat4(transformOf(camera));
+  p.eye = glm::vec4(glm::vec3(camera.eye), 1.0f);
+  p.Out = glm::vec4(glm::vec3(out(camera.R)), settings.tolerance);
+  p.mode = kModeBehind;
+  if (settings.mode == CullMode::Frustum) {
+    p.mode = kModeFrustum;
+    p.farPlane = glm::vec4(settings.far, 0, 0, 0);
+    const auto n = frustumSidePlanes(camera, settings.fovY, settings.aspect);
+    for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(glm::vec3(n[k]), 0);
+  }
+  return p;
+}
+
+ObjectFrameParams makeObjectFrameParams(const Camera& camera, const CullSettings& settings) {
+  ObjectFrameParams p;
+  p.Tr = glm::mat4(transformOf(camera));
+  p.eye = glm::vec4(glm::vec3(camera.eye), 1.0f);
+  p.Out = glm::vec4(glm::vec3(out(camera.R)), settings.tolerance);
+  if (settings.mode == CullMode::Frustum) {
+    p.cullMode = kModeFrustum;
+    p.eye.w = settings.far;
+    const auto n = frustumSidePlanes(camera, settings.fovY, settings.aspect);
+    for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(glm::vec3(glm::normalize(n[k])), 0.0f);
+  }
+  return p;
+}
+
+ObjectCullParams objectCullParams(const ObjectFrameParams& params) {
+  ObjectCullParams p{};
+  p.eye = params.eye;
+  p.Out = params.Out;
+  for (int k = 0; k < 4; ++k) p.sides[k] = params.sides[k];
+  p.cullMode = params.cullMode;
+  return p;
+}
+
+}  // namespace lookout::gpu
