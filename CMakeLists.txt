@@ -28,7 +28,7 @@ target_compile_options(lookout_warnings INTERFACE -Wall -Wextra -Wshadow
 
 # --- shaders: GLSL -> SPIR-V at build time, embedded as uint32 arrays (glslc -mfmt=num) -------
 set(LOOKOUT_SHADERS
-    cull_points.comp cull_points_subgroup.comp cull_points_atomic.comp transform_points.comp
+    cull_points.comp cull_points_subgroup.comp cull_points_atomic.comp cull_points_nocompact.comp
     points.vert points.frag cull_objects.comp mesh.vert mesh.frag observer_points.vert
     observer_lines.vert observer.frag observer_mesh.vert observer_mesh.frag)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
@@ -65,12 +65,15 @@ add_library(lookout_core STATIC
   host/gpu/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp
   host/gpu/chunks.cpp
-  host/gpu/frame_timer.cpp
+  host/gpu/vk_objects.cpp
+  host/gpu/frame.cpp
   host/gpu/pipeline_cache.cpp
   host/gpu/cull_pass.cpp
   host/gpu/render_target.cpp
   host/gpu/graphics_pipeline.cpp
-  host/gpu/draw_pass.cpp
+  host/gpu/view_settings.cpp
+  host/gpu/camera_view.cpp
+  host/gpu/pipeline_raster.cpp
   host/gpu/observer_view.cpp
   host/gpu/observer_pass.cpp
   host/gpu/point_renderer.cpp
@@ -82,6 +85,7 @@ add_library(lookout_core STATIC
   host/scene/object_scenes.cpp
   host/cpu/cull_objects.cpp
   host/gpu/object_renderer.cpp
+  host/gpu/object_observer_draw.cpp
   host/io/png_write.cpp
   host/io/atomic_file.cpp
   host/io/png_queue.cpp
@@ -110,6 +114,7 @@ add_executable(lookout
   host/app/gpu_session.cpp
   host/app/cmd_bench.cpp
   host/app/bench_render.cpp
+  host/app/bench_kernels.cpp
   host/app/cmd_cull.cpp
   host/app/cmd_verify.cpp
 )

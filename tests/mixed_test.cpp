@@ -58,8 +58,9 @@ MixedImage renderMixed(gpu::Context& ctx, const Stage& s, std::vector<glm::vec4>
   renderer.setPoints(points);
   objects.setObjects(s.spheres, s.ids);
   MixedImage m;
-  m.points = renderer.render(gpu::makeCullParams(s.camera, 0.0f), view64(), objects,
-                             gpu::makeObjectFrameParams(s.camera, 0.0f), path, m.objects);
+  const gpu::ObjectLayer layer{objects, gpu::makeObjectFrameParams(s.camera, 0.0f), path,
+                               m.objects};
+  m.points = renderer.render(gpu::makeCullParams(s.camera, 0.0f), view64(), {nullptr, &layer});
   m.pixels.assign(renderer.pixels().begin(), renderer.pixels().end());
   return m;
 }

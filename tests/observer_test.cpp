@@ -71,7 +71,7 @@ TEST_F(Observer, KeptAndCulledPointsGetTheirColoursWherePredicted) {
                                          glm::vec4(glm::vec3(pb), 1.0f)};
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(points);
-  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), smallView(), ov);
+  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), smallView(), {&ov});
   EXPECT_EQ(f.stats.kept, 1u);
   EXPECT_EQ(f.stats.behind, 1u);
 
@@ -98,7 +98,7 @@ TEST_F(Observer, OutVectorIsDrawnAlongItsProjection) {
   const gpu::ObserverView ov =
       gpu::makeObserverView(cam, cull, view, glm::vec3(-10), glm::vec3(10));
   gpu::PointRenderer renderer(ctx());  // no points: only the lines
-  renderer.render(cull, view, ov);
+  renderer.render(cull, view, {&ov});
   const auto rgba = renderer.observerPixels();
   // The Out segment is the first line whose colour is kObserverLineOut: eye .. tip.
   glm::vec3 tip{0};
@@ -139,8 +139,9 @@ TEST_F(Observer, TheCameraViewIsTheSameWithAnObserver) {
   renderer.setPoints(scene.points);
   renderer.render(cull, view);
   const std::vector<uint8_t> plain(renderer.pixels().begin(), renderer.pixels().end());
-  const auto f = renderer.render(
-      cull, view, gpu::makeObserverView(cam, cull, view, scene.boundsMin, scene.boundsMax));
+  const gpu::ObserverView ov =
+      gpu::makeObserverView(cam, cull, view, scene.boundsMin, scene.boundsMax);
+  const auto f = renderer.render(cull, view, {&ov});
   EXPECT_EQ(f.stats.pointsIn, scene.points.size());
   const std::vector<uint8_t> withObserver(renderer.pixels().begin(), renderer.pixels().end());
   EXPECT_EQ(plain, withObserver);
@@ -174,8 +175,9 @@ TEST_F(Observer, KeptAndCulledObjectsGetTheirColoursWherePredicted) {
   objects.setObjects(spheres, ids);
   gpu::PointRenderer renderer(ctx());  // no points: the meshes and (none here) the lines
   gpu::ObjectFrame of;
-  renderer.render(gpu::makeCullParams(cam, 0.0f), smallView(), ov, objects,
-                  gpu::makeObjectFrameParams(cam, 0.0f), gpu::DrawPath::PerObjectFallback, of);
+  const gpu::ObjectLayer layer{objects, gpu::makeObjectFrameParams(cam, 0.0f),
+                               gpu::DrawPath::PerObjectFallback, of};
+  renderer.render(gpu::makeCullParams(cam, 0.0f), smallView(), {&ov, &layer});
   EXPECT_EQ(of.stats.kept, 1u);
   EXPECT_EQ(of.stats.culled, 1u);
 
@@ -224,10 +226,13 @@ TEST_F(Observer, TheCameraViewOfObjectsIsTheSameWithAnObserver) {
        {gpu::DrawPath::IndirectCount, gpu::DrawPath::PerObjectFallback}) {
     if (!objects.supports(path)) continue;
     gpu::ObjectFrame plainFrame, observerFrame;
-    renderer.render(cull, view, objects, op, path, plainFrame);
+    const gpu::ObjectLayer plainLayer{objects, op, path, plainFrame};
+    renderer.render(cull, view, {nullptr, &plainLayer});
     const std::vector<uint8_t> plain(renderer.pixels().begin(), renderer.pixels().end());
-    renderer.render(cull, view, gpu::makeObserverView(cam, cull, view, glm::vec3(-8), glm::vec3(8)),
-                    objects, op, path, observerFrame);
+    const gpu::ObserverView ov =
+        gpu::makeObserverView(cam, cull, view, glm::vec3(-8), glm::vec3(8));
+    const gpu::ObjectLayer observerLayer{objects, op, path, observerFrame};
+    renderer.render(cull, view, {&ov, &observerLayer});
     const std::vector<uint8_t> withObserver(renderer.pixels().begin(), renderer.pixels().end());
     EXPECT_EQ(plain, withObserver) << gpu::drawPathName(path);
     EXPECT_EQ(plainFrame.stats.kept, observerFrame.stats.kept);

@@ -1,6 +1,7 @@
 // `lookout bench`: throughput of the point cull, the stable kernel against its two baselines
 // measured in the same run on the same data (the transform-only ceiling and the peers'
 // atomic-append cull), printed as a table and ratios, optionally as JSON.
+#include "app/bench_kernels.h"
 #include "app/bench_render.h"
 #include "app/commands.h"
 #include "app/gpu_session.h"
@@ -13,6 +14,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -67,25 +69,24 @@ void checkAgainstReference(const char* kernel, const CullStats& stats, const gpu
                                  ") differs from the CPU reference; not benchmarking");
 }
 
+// A row of the table: one frame of a kernel, timed.
 struct Variant {
-  gpu::CullKernel kernel;
-  const gpu::CullParams* params;
   std::string name;
+  std::function<gpu::FrameResult()> frame;
 };
 
 // Every variant once to warm up (pipeline JIT, first touch of memory), then `repeat` rounds of
 // every variant in turn: interleaved, a machine that slows down for a while slows all of them
 // alike, and the ratios stay fair.
-std::vector<Row> measure(gpu::PointRenderer& renderer, const std::vector<Variant>& variants,
-                         int repeat) {
+std::vector<Row> measure(const std::vector<Variant>& variants, uint64_t points, int repeat) {
   std::vector<std::vector<double>> ms(variants.size());
-  for (const Variant& v : variants) renderer.cull(*v.params, nullptr, v.kernel);
+  for (const Variant& v : variants) v.frame();
   for (int round = 0; round < repeat; ++round) {
     std::fprintf(stderr, "\rbench: round %d of %d...", round + 1, repeat);
     // Each round starts one variant later, so no variant always runs right after the same one.
     for (size_t k = 0; k < variants.size(); ++k) {
       const size_t i = (size_t(round) + k) % variants.size();
-      const gpu::FrameResult f = renderer.cull(*variants[i].params, nullptr, variants[i].kernel);
+      const gpu::FrameResult f = variants[i].frame();
       ms[i].push_back(f.gpu.valid ? f.gpu.cullMs : f.submitToFenceMs);
     }
   }
@@ -93,8 +94,8 @@ std::vector<Row> measure(gpu::PointRenderer& renderer, const std::vector<Variant
   std::vector<Row> rows;
   for (size_t i = 0; i < variants.size(); ++i) {
     std::sort(ms[i].begin(), ms[i].end());
-    rows.push_back({variants[i].name, renderer.pointCount(), ms[i][ms[i].size() / 2], ms[i].front(),
-                    ms[i].back()});
+    rows.push_back(
+        {variants[i].name, points, ms[i][ms[i].size() / 2], ms[i].front(), ms[i].back()});
   }
   return rows;
 }
@@ -183,12 +184,17 @@ int bench(const BenchArgs& args) {
                 100.0 * double(ref.stats.culled) / double(ref.stats.pointsIn));
   }
 
-  const std::vector<Variant> variants = {{gpu::CullKernel::TransformOnly, &behind, "nocompact"},
-                                         {gpu::CullKernel::Atomic, &behind, "atomic"},
-                                         {chosen, &behind, "stable"},
-                                         {chosen, &frustum, "stable_frustum"},
-                                         {other, &behind, gpu::kernelName(other)}};
-  const std::vector<Row> rows = measure(renderer, variants, args.repeat);
+  BaselineCull baselines(ctx, renderer);
+  const auto baseline = [&](Baseline b) { return [&, b] { return baselines.run(b, behind); }; };
+  const auto stable = [&](gpu::CullKernel k, const gpu::CullParams& p) {
+    return [&, k] { return renderer.cull(p, nullptr, k); };
+  };
+  const std::vector<Variant> variants = {{"nocompact", baseline(Baseline::NoCompact)},
+                                         {"atomic", baseline(Baseline::Atomic)},
+                                         {"stable", stable(chosen, behind)},
+                                         {"stable_frustum", stable(chosen, frustum)},
+                                         {gpu::kernelName(other), stable(other, behind)}};
+  const std::vector<Row> rows = measure(variants, renderer.pointCount(), args.repeat);
   std::printf("\n%-16s %12s %14s %10s %10s %10s\n", "kernel", "points", "points/s", "median ms",
               "min ms", "max ms");
   for (const Row& r : rows)

@@ -387,15 +387,16 @@ Frame renderFrame(const RenderArgs& args, Gpu g, const Camera& camera, const gpu
                   const gpu::ViewSettings& view, const std::optional<gpu::ObserverView>& observer) {
   Frame f;
   f.path = g.path;
+  gpu::FrameLayers layers;
+  if (observer) layers.observer = &*observer;
+  std::optional<gpu::ObjectLayer> objects;
   if (g.objects) {
     f.objects.emplace();
-    const gpu::ObjectFrameParams op = objectParams(args, camera, view);
-    f.points = observer
-                   ? g.renderer.render(cull, view, *observer, *g.objects, op, g.path, *f.objects)
-                   : g.renderer.render(cull, view, *g.objects, op, g.path, *f.objects);
-  } else {
-    f.points = observer ? g.renderer.render(cull, view, *observer) : g.renderer.render(cull, view);
+    objects.emplace(
+        gpu::ObjectLayer{*g.objects, objectParams(args, camera, view), g.path, *f.objects});
+    layers.objects = &*objects;
   }
+  f.points = g.renderer.render(cull, view, layers);
   return f;
 }
 

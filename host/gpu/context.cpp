@@ -228,28 +228,24 @@ ContextOptions contextOptionsFromEnvironment() {
 }
 
 std::vector<DeviceInfo> listDevices() {
-  VkInstance instance = createInstance(false, nullptr);
+  const vk::Instance instance(nullptr, createInstance(false, nullptr));
   std::vector<DeviceInfo> out;
-  try {
-    for (VkPhysicalDevice pd : physicalDevices(instance)) out.push_back(describe(pd));
-  } catch (...) {
-    vkDestroyInstance(instance, nullptr);
-    throw;
-  }
-  vkDestroyInstance(instance, nullptr);
+  for (VkPhysicalDevice pd : physicalDevices(instance)) out.push_back(describe(pd));
   return out;
 }
 
 Context::Context(const ContextOptions& options) : log_(std::make_shared<ValidationLog>()) {
-  instance = createInstance(options.validation, log_.get());
-  // From here on the destructor must run on failure: a constructor that throws does not call it.
-  try {
+  // A throw below destroys, through the members' owners, what was made before it.
+  instance = vk::Instance(nullptr, createInstance(options.validation, log_.get()));
+  {
     if (options.validation) {
       auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
           vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
       if (!create) throw std::runtime_error("vkCreateDebugUtilsMessengerEXT is not available");
       VkDebugUtilsMessengerCreateInfoEXT info = messengerInfo(log_.get());
-      VK_CHECK(create(instance, &info, nullptr, &messenger_));
+      VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+      VK_CHECK(create(instance, &info, nullptr, &messenger));
+      messenger_ = vk::DebugMessenger(instance, messenger);
     }
     std::vector<VkPhysicalDevice> pds = physicalDevices(instance);
     for (VkPhysicalDevice pd : pds) devices.push_back(describe(pd));
@@ -315,7 +311,9 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     info.pNext = &enable.core;
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
-    VK_CHECK(vkCreateDevice(physical, &info, nullptr, &device));
+    VkDevice created = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDevice(physical, &info, nullptr, &created));
+    device = vk::Device(nullptr, created);
     vkGetDeviceQueue(device, queueFamily, 0, &queue);
 
     pipelineCacheFile = pipelineCachePath(properties);
@@ -323,49 +321,22 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     VkPipelineCacheCreateInfo cacheInfo = {VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
     cacheInfo.initialDataSize = cached.size();
     cacheInfo.pInitialData = cached.empty() ? nullptr : cached.data();
-    VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &pipelineCache));
+    VkPipelineCache cache = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
+    pipelineCache = vk::PipelineCache(device, cache);
     pipelineCacheBytesLoaded = cached.size();
-
-    VkCommandPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    poolInfo.queueFamilyIndex = queueFamily;
-    VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &commandPool));
-  } catch (...) {
-    release();
-    throw;
   }
 }
 
 Context::~Context() {
-  release();
-}
-
-void Context::release() {
-  if (device) {
-    // A destructor cannot report a failure; a lost device is destroyed all the same.
-    (void)vkDeviceWaitIdle(device);
-    if (commandPool) vkDestroyCommandPool(device, commandPool, nullptr);
-    if (pipelineCache) {
-      savePipelineCache(device, pipelineCache, pipelineCacheFile);
-      vkDestroyPipelineCache(device, pipelineCache, nullptr);
-    }
-    vkDestroyDevice(device, nullptr);
-  }
-  if (messenger_) {
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroy) destroy(instance, messenger_, nullptr);
-  }
-  if (instance) vkDestroyInstance(instance, nullptr);
-  device = VK_NULL_HANDLE;
-  commandPool = VK_NULL_HANDLE;
-  pipelineCache = VK_NULL_HANDLE;
-  messenger_ = VK_NULL_HANDLE;
-  instance = VK_NULL_HANDLE;
+  if (!device) return;
+  // A destructor cannot report a failure; a lost device is destroyed all the same.
+  (void)vkDeviceWaitIdle(device);
+  if (pipelineCache) savePipelineCache(device, pipelineCache, pipelineCacheFile);
 }
 
 bool Context::validationEnabled() const {
-  return messenger_ != VK_NULL_HANDLE;
+  return bool(messenger_);
 }
 
 uint32_t Context::validationMessages() const {

@@ -1,7 +1,9 @@
 // A headless Vulkan context: instance (optionally with the Khronos validation layer, core and
 // synchronization validation), one physical device, one queue that does graphics and compute,
-// one command pool. No surface, no window.
+// the pipeline cache. No surface, no window.
 #pragma once
+
+#include "gpu/owned.h"
 
 #include <vulkan/vulkan.h>
 
@@ -66,12 +68,21 @@ class Context {
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
-  VkInstance instance = VK_NULL_HANDLE;
+  // Made in this order, destroyed in the reverse (gpu/owned.h); the log outlives the messenger.
+ private:
+  std::shared_ptr<ValidationLog> log_;
+
+ public:
+  vk::Instance instance;
+
+ private:
+  vk::DebugMessenger messenger_;
+
+ public:
   VkPhysicalDevice physical = VK_NULL_HANDLE;
-  VkDevice device = VK_NULL_HANDLE;
+  vk::Device device;
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queueFamily = 0;
-  VkCommandPool commandPool = VK_NULL_HANDLE;
 
   std::vector<DeviceInfo> devices;  // every device the instance sees
   size_t chosen = 0;                // index into devices
@@ -86,7 +97,7 @@ class Context {
   uint32_t subgroupSize = 0;                 // the default subgroup size
   // Every pipeline is created through this cache, loaded from and saved to the user's cache
   // directory (gpu/pipeline_cache.h).
-  VkPipelineCache pipelineCache = VK_NULL_HANDLE;
+  vk::PipelineCache pipelineCache;
   std::string pipelineCacheFile;        // "" when not persisted
   size_t pipelineCacheBytesLoaded = 0;  // 0: started cold
 
@@ -98,9 +109,6 @@ class Context {
   std::shared_ptr<const ValidationLog> sharedLog() const { return log_; }
 
  private:
-  void release();  // destroys what the constructor made, in reverse order
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-  std::shared_ptr<ValidationLog> log_;
 };
 
 // The devices an instance sees, without creating a device (for `lookout devices`).

@@ -2,6 +2,7 @@
 
 #include "gpu/check.h"
 #include "gpu/embedded_shaders.h"
+#include "gpu/vk_objects.h"
 
 #include <algorithm>
 #include <string>
@@ -26,17 +27,8 @@ const char* kernelName(CullKernel k) {
       return "stable_lanes";
     case CullKernel::StableSubgroups:
       return "stable_subgroups";
-    case CullKernel::Atomic:
-      return "atomic";
-    case CullKernel::TransformOnly:
-      return "nocompact";
   }
   return "?";
-}
-
-bool isStable(CullKernel k) {
-  return k == CullKernel::Stable || k == CullKernel::StableLanes ||
-         k == CullKernel::StableSubgroups;
 }
 
 CullKernel stableKernelFor(const Context& ctx) {
@@ -74,142 +66,81 @@ void checkSubgroupKernelSupport(const Context& ctx) {
 
 }  // namespace
 
-CullPass::CullPass(const Context& ctx) : ctx_(ctx), stable_(stableKernelFor(ctx)) {
-  if (stable_ == CullKernel::StableSubgroups) checkSubgroupKernelSupport(ctx);
-  try {
-    VkDescriptorSetLayoutBinding bindings[kBindingCount] = {};
-    for (uint32_t i = 0; i < kBindingCount; ++i) {
-      bindings[i].binding = i;
-      bindings[i].descriptorType = i == kBindingCullParams ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                           : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      bindings[i].descriptorCount = 1;
-      bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
-    }
-    VkDescriptorSetLayoutCreateInfo setInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = kBindingCount;
-    setInfo.pBindings = bindings;
-    VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &setLayout_));
-
-    VkPushConstantRange push = {VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(CullChunk)};
-    VkPipelineLayoutCreateInfo layoutInfo = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout_;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &push;
-    VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &layout_));
-  } catch (...) {
-    release();
-    throw;
-  }
+CullKernelCode kernelCode(const Context& ctx, CullKernel kernel) {
+  if (kernel == CullKernel::Stable) kernel = stableKernelFor(ctx);
+  if (kernel == CullKernel::StableLanes)
+    return {kernelName(kernel), spirv::cullPointsComp(), WorkSplit::SegmentPerInvocation, {}};
+  checkSubgroupKernelSupport(ctx);
+  return {kernelName(kernel), spirv::cullPointsSubgroupComp(), WorkSplit::SegmentPerSubgroup, {}};
 }
 
-CullPass::~CullPass() {
-  release();
+CullPass::CullPass(const Context& ctx)
+    : ctx_(ctx), kernel_(kernelCode(ctx, CullKernel::Stable)), invocations_(ctx) {
+  VkDescriptorSetLayoutBinding bindings[kBindingCount];
+  for (uint32_t i = 0; i < kBindingCount; ++i)
+    bindings[i] = layoutBinding(i,
+                                i == kBindingCullParams ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                        : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                VK_SHADER_STAGE_COMPUTE_BIT);
+  setLayout_ = makeSetLayout(ctx.device, bindings);
+  layout_ = makePipelineLayout(ctx.device, {setLayout_},
+                               {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(CullChunk)}});
 }
 
-void CullPass::release() {
-  VkDevice d = ctx_.device;
-  if (pool_) vkDestroyDescriptorPool(d, pool_, nullptr);  // frees the sets
-  for (VkPipeline& p : pipelines_) {
-    if (p) vkDestroyPipeline(d, p, nullptr);
-    p = VK_NULL_HANDLE;
-  }
-  if (layout_) vkDestroyPipelineLayout(d, layout_, nullptr);
-  if (setLayout_) vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
-  pool_ = VK_NULL_HANDLE;
-  layout_ = VK_NULL_HANDLE;
-  setLayout_ = VK_NULL_HANDLE;
-  sets_.clear();
+void CullPass::setKernel(const CullKernelCode& kernel, bool writeIndex) {
+  kernel_ = kernel;
+  writeIndex_ = writeIndex;
 }
 
-CullKernel CullPass::resolve(CullKernel kernel) const {
-  return kernel == CullKernel::Stable ? stable_ : kernel;
-}
-
-VkPipeline CullPass::pipeline(CullKernel kernel) const {
-  VkPipeline& p = pipelines_[size_t(kernel)];
+VkPipeline CullPass::pipeline(const CullKernelCode& kernel) {
+  const std::string key = kernel.name + (kernel.constant0 ? (*kernel.constant0 ? "+1" : "+0") : "");
+  vk::Pipeline& p = pipelines_[key];
   if (p) return p;
-  if (kernel == CullKernel::StableSubgroups && stable_ != kernel) checkSubgroupKernelSupport(ctx_);
-  std::span<const uint32_t> code;
-  switch (kernel) {
-    case CullKernel::Stable:
-    case CullKernel::StableLanes:
-      code = spirv::cullPointsComp();
-      break;
-    case CullKernel::StableSubgroups:
-      code = spirv::cullPointsSubgroupComp();
-      break;
-    case CullKernel::Atomic:
-      code = spirv::cullPointsAtomicComp();
-      break;
-    case CullKernel::TransformOnly:
-      code = spirv::transformPointsComp();
-      break;
-  }
-  VkShaderModule module = createShaderModule(ctx_.device, code);
-  VkComputePipelineCreateInfo info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  info.stage.module = module;
-  info.stage.pName = "main";
-  // The subgroup kernel maps points to (subgroup, lane): every subgroup must be full.
-  if (kernel == CullKernel::StableSubgroups)
-    info.stage.flags = VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT;
-  // The ceiling takes the work split of the device's stable kernel (constant_id 0).
-  const VkBool32 segmentPerInvocation = stable_ == CullKernel::StableLanes;
+  const VkBool32 value = kernel.constant0.value_or(false);
   const VkSpecializationMapEntry entry = {0, 0, sizeof(VkBool32)};
-  const VkSpecializationInfo spec = {1, &entry, sizeof(segmentPerInvocation),
-                                     &segmentPerInvocation};
-  if (kernel == CullKernel::TransformOnly) info.stage.pSpecializationInfo = &spec;
-  info.layout = layout_;
-  VkResult r = vkCreateComputePipelines(ctx_.device, ctx_.pipelineCache, 1, &info, nullptr, &p);
-  vkDestroyShaderModule(ctx_.device, module, nullptr);
-  VK_CHECK(r);
+  const VkSpecializationInfo spec = {1, &entry, sizeof(value), &value};
+  // The subgroup kernel maps points to (subgroup, lane): every subgroup must be full.
+  p = makeComputePipeline(ctx_, layout_, kernel.spirv, kernel.constant0 ? &spec : nullptr,
+                          kernel.split == WorkSplit::SegmentPerSubgroup
+                              ? VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT
+                              : 0);
   return p;
 }
 
-uint64_t CullPass::groupsFor(CullKernel kernel, const Chunk& k) const {
+uint64_t CullPass::groupsFor(const CullKernelCode& kernel, const Chunk& k) const {
   // Rounded up: a segment per invocation, a segment per subgroup, or a point per invocation.
   const auto groups = [](uint64_t items, uint64_t perGroup) {
     return (items + perGroup - 1) / perGroup;
   };
   uint64_t n = 0;
-  if (kernel == CullKernel::StableLanes ||
-      (kernel == CullKernel::TransformOnly && stable_ == CullKernel::StableLanes))
-    n = groups(k.segments, kCullWorkgroupSize);
-  else if (kernel == CullKernel::StableSubgroups)
-    n = groups(k.segments, std::max(kCullWorkgroupSize / std::max(ctx_.subgroupSize, 1u), 1u));
-  else
-    n = groups(k.count, kCullWorkgroupSize);
+  switch (kernel.split) {
+    case WorkSplit::SegmentPerInvocation:
+      n = groups(k.segments, kCullWorkgroupSize);
+      break;
+    case WorkSplit::SegmentPerSubgroup:
+      n = groups(k.segments, std::max(kCullWorkgroupSize / std::max(ctx_.subgroupSize, 1u), 1u));
+      break;
+    case WorkSplit::PointPerInvocation:
+      n = groups(k.count, kCullWorkgroupSize);
+      break;
+  }
   return std::min<uint64_t>(n, maxGroups_);
 }
 
 void CullPass::bind(const CullBindings& b, const std::vector<Chunk>& chunks, uint32_t maxGroups) {
-  if (pool_) vkDestroyDescriptorPool(ctx_.device, pool_, nullptr);
-  pool_ = VK_NULL_HANDLE;
   sets_.clear();
+  pool_.reset();  // frees the old sets
   chunks_ = chunks;
   maxGroups_ = maxGroups;
   if (chunks.empty()) return;
 
   const uint32_t n = uint32_t(chunks.size());
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, n},
-                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, n * (kBindingCount - 1)}};
-  VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  poolInfo.maxSets = n;
-  poolInfo.poolSizeCount = 2;
-  poolInfo.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(ctx_.device, &poolInfo, nullptr, &pool_));
-  std::vector<VkDescriptorSetLayout> layouts(n, setLayout_);
-  VkDescriptorSetAllocateInfo allocInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  allocInfo.descriptorPool = pool_;
-  allocInfo.descriptorSetCount = n;
-  allocInfo.pSetLayouts = layouts.data();
-  sets_.resize(n);
-  VK_CHECK(vkAllocateDescriptorSets(ctx_.device, &allocInfo, sets_.data()));
-
+  pool_ = makeDescriptorPool(ctx_.device, n,
+                             {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, n},
+                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, n * (kBindingCount - 1)}});
   for (uint32_t c = 0; c < n; ++c) {
     const Chunk& k = chunks[c];
+    sets_.push_back(allocateSet(ctx_.device, pool_, setLayout_));
     const Range ranges[kBindingCount] = {
         {0, sizeof(CullParams)},
         {VkDeviceSize(k.firstPoint) * sizeof(vec4), VkDeviceSize(k.count) * sizeof(vec4)},
@@ -222,35 +153,43 @@ void CullPass::bind(const CullBindings& b, const std::vector<Chunk>& chunks, uin
     };
     const Buffer* buffers[kBindingCount] = {b.params,   b.points,       b.survivors,
                                             b.drawCmds, b.segmentStats, b.survivorIndex};
-    VkDescriptorBufferInfo infos[kBindingCount];
-    VkWriteDescriptorSet writes[kBindingCount];
-    for (uint32_t i = 0; i < kBindingCount; ++i) {
-      infos[i] = {buffers[i]->handle, ranges[i].offset, ranges[i].size};
-      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      writes[i].dstSet = sets_[c];
-      writes[i].dstBinding = i;
-      writes[i].descriptorCount = 1;
-      writes[i].descriptorType = i == kBindingCullParams ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                         : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      writes[i].pBufferInfo = &infos[i];
-    }
-    vkUpdateDescriptorSets(ctx_.device, kBindingCount, writes, 0, nullptr);
+    for (uint32_t i = 0; i < kBindingCount; ++i)
+      writeBufferDescriptor(ctx_.device, sets_[c], i,
+                            i == kBindingCullParams ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                    : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                            buffers[i]->handle, ranges[i].offset, ranges[i].size);
   }
 }
 
-void CullPass::record(VkCommandBuffer cmd, CullKernel kernel, bool writeIndex) const {
-  if (chunks_.empty()) return;
-  kernel = resolve(kernel);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kernel));
-  for (size_t c = 0; c < chunks_.size(); ++c) {
-    const Chunk& k = chunks_[c];
-    const CullChunk push = {k.count, k.firstPoint, k.firstSegment,
-                            writeIndex ? kChunkWriteIndex : 0u};
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &sets_[c], 0,
-                            nullptr);
-    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-    vkCmdDispatch(cmd, uint32_t(groupsFor(kernel, k)), 1, 1);
+void CullPass::record(VkCommandBuffer cmd) {
+  // The previous frame's reads of the cull's outputs (indirect, vertex, copies) -> this frame's
+  // writes of them (write-after-read: an execution dependency is enough).
+  memoryBarrier(cmd,
+                VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+                    VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                0);
+  invocations_.begin(cmd);
+  if (!chunks_.empty()) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kernel_));
+    for (size_t c = 0; c < chunks_.size(); ++c) {
+      const Chunk& k = chunks_[c];
+      const CullChunk push = {k.count, k.firstPoint, k.firstSegment,
+                              writeIndex_ ? kChunkWriteIndex : 0u};
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &sets_[c], 0,
+                              nullptr);
+      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+      vkCmdDispatch(cmd, uint32_t(groupsFor(kernel_, k)), 1, 1);
+    }
   }
+  invocations_.end(cmd);
+  // The cull's writes of survivors, DrawCmds and stats -> the indirect draw's command read, the
+  // vertex fetch of the survivors, and the copies back to the host.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+                    VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
+                    VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
 }  // namespace lookout::gpu

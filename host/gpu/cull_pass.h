@@ -1,29 +1,46 @@
-// The compute pass of the point cull: one descriptor set per chunk (gpu/chunks.h), one dispatch
-// per chunk. Four kernels share the interface (shaders/cull_common.glsl): the stable cull in two
-// work splits (the device picks one), and two bench baselines.
+// The point cull as a pass of the frame: one descriptor set per chunk (gpu/chunks.h), one
+// dispatch per chunk, of a kernel of the cull interface (shaders/cull_common.glsl). lookout's
+// kernel is the stable cull, in the work split the device suits (stableKernelFor); the bench
+// builds its baselines on the same interface (host/app/bench_kernels.h).
 #pragma once
 
 #include "gpu/chunks.h"
+#include "gpu/frame.h"
+#include "gpu/owned.h"
+#include "gpu/pass.h"
 #include "gpu/resources.h"
 #include "shared.h"
 
-#include <array>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
 #include <vector>
 
 namespace lookout::gpu {
 
+// How a kernel maps its invocations onto the points: it decides the dispatch's size.
+enum class WorkSplit { SegmentPerInvocation, SegmentPerSubgroup, PointPerInvocation };
+
+// A kernel of the cull interface: its SPIR-V, its split, and the value of its specialization
+// constant 0 (a bool) when it takes one.
+struct CullKernelCode {
+  std::string name;
+  std::span<const uint32_t> spirv;
+  WorkSplit split = WorkSplit::PointPerInvocation;
+  std::optional<bool> constant0;
+};
+
+// The stable cull's two work splits: the same survivors, DrawCmds and stats, byte for byte.
 enum class CullKernel {
-  Stable,           // the device's stable kernel: stableKernelFor(ctx); the one lookout uses
+  Stable,           // the device's: stableKernelFor(ctx)
   StableLanes,      // cull_points.comp: a segment per invocation (CPU devices)
   StableSubgroups,  // cull_points_subgroup.comp: a segment per subgroup, ballots (GPUs)
-  Atomic,           // cull_points_atomic.comp: one atomicAdd per survivor (bench baseline)
-  TransformOnly,    // transform_points.comp: no compaction, the device's split (bench ceiling)
 };
 const char* kernelName(CullKernel k);
-// Stable, StableLanes and StableSubgroups: same survivors, DrawCmds and stats, byte for byte.
-bool isStable(CullKernel k);
 // StableLanes on a CPU device, StableSubgroups on any other (see shaders/cull_points.comp).
 CullKernel stableKernelFor(const Context& ctx);
+CullKernelCode kernelCode(const Context& ctx, CullKernel kernel);
 
 struct CullBindings {
   const Buffer* params = nullptr;         // CullParams (uniform)
@@ -34,34 +51,38 @@ struct CullBindings {
   const Buffer* survivorIndex = nullptr;  // uint per point
 };
 
-class CullPass {
+class CullPass : public Pass {
  public:
   explicit CullPass(const Context& ctx);
-  ~CullPass();
-  CullPass(const CullPass&) = delete;
-  CullPass& operator=(const CullPass&) = delete;
 
   // Makes one descriptor set per chunk, each buffer bound at the chunk's range. No dispatch has
   // more than maxGroups workgroups (the shaders stride over the rest).
   void bind(const CullBindings& buffers, const std::vector<Chunk>& chunks, uint32_t maxGroups);
-  // Records one dispatch per chunk. Chunks write disjoint ranges, so no barrier between them.
-  void record(VkCommandBuffer cmd, CullKernel kernel, bool writeIndex) const;
+  // The kernel the next frames run (its pipeline is made on first use: JIT is not free), and
+  // whether they write each survivor's input index.
+  void setKernel(const CullKernelCode& kernel, bool writeIndex);
+
+  // The previous frame's reads of the outputs -> these writes; one dispatch per chunk (chunks
+  // write disjoint ranges, so no barrier between them); the writes -> the indirect draw's, the
+  // vertex fetch's and the copies' reads.
+  void record(VkCommandBuffer cmd) override;
+  uint64_t invocations() const { return invocations_.count(); }  // after the fence
 
  private:
-  CullKernel resolve(CullKernel kernel) const;   // Stable -> the device's
-  VkPipeline pipeline(CullKernel kernel) const;  // made on first use (JIT is not free)
-  uint64_t groupsFor(CullKernel kernel, const Chunk& chunk) const;
-  void release();
+  VkPipeline pipeline(const CullKernelCode& kernel);
+  uint64_t groupsFor(const CullKernelCode& kernel, const Chunk& chunk) const;
 
   const Context& ctx_;
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  mutable std::array<VkPipeline, 5> pipelines_{};
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  vk::DescriptorSetLayout setLayout_;
+  vk::PipelineLayout layout_;
+  std::map<std::string, vk::Pipeline> pipelines_;
+  vk::DescriptorPool pool_;  // frees the sets
   std::vector<VkDescriptorSet> sets_;
   std::vector<Chunk> chunks_;
   uint32_t maxGroups_ = 0;
-  CullKernel stable_;
+  CullKernelCode kernel_;
+  bool writeIndex_ = false;
+  InvocationCounter invocations_;
 };
 
 }  // namespace lookout::gpu

@@ -13,8 +13,8 @@ constexpr uint32_t kCullPointsSubgroupComp[] = {
 constexpr uint32_t kCullPointsAtomicComp[] = {
 #include "cull_points_atomic.comp.inc"
 };
-constexpr uint32_t kTransformPointsComp[] = {
-#include "transform_points.comp.inc"
+constexpr uint32_t kCullPointsNocompactComp[] = {
+#include "cull_points_nocompact.comp.inc"
 };
 constexpr uint32_t kPointsVert[] = {
 #include "points.vert.inc"
@@ -57,8 +57,8 @@ std::span<const uint32_t> cullPointsSubgroupComp() {
 std::span<const uint32_t> cullPointsAtomicComp() {
   return kCullPointsAtomicComp;
 }
-std::span<const uint32_t> transformPointsComp() {
-  return kTransformPointsComp;
+std::span<const uint32_t> cullPointsNocompactComp() {
+  return kCullPointsNocompactComp;
 }
 std::span<const uint32_t> pointsVert() {
   return kPointsVert;

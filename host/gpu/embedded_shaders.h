@@ -10,7 +10,7 @@ namespace lookout::gpu::spirv {
 std::span<const uint32_t> cullPointsComp();
 std::span<const uint32_t> cullPointsSubgroupComp();
 std::span<const uint32_t> cullPointsAtomicComp();
-std::span<const uint32_t> transformPointsComp();
+std::span<const uint32_t> cullPointsNocompactComp();
 std::span<const uint32_t> pointsVert();
 std::span<const uint32_t> pointsFrag();
 std::span<const uint32_t> cullObjectsComp();

@@ -1,23 +1,16 @@
 #include "gpu/graphics_pipeline.h"
 
 #include "gpu/check.h"
-#include "gpu/resources.h"
+#include "gpu/render_target.h"
+#include "gpu/vk_objects.h"
 #include "shared.h"
 
 namespace lookout::gpu {
 
-VkPipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
-                                  const GraphicsPipelineDesc& desc) {
-  VkShaderModule vert = createShaderModule(ctx.device, desc.vert);
-  VkShaderModule frag = VK_NULL_HANDLE;
-  VkResult r = VK_SUCCESS;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  try {
-    frag = createShaderModule(ctx.device, desc.frag);
-  } catch (...) {
-    vkDestroyShaderModule(ctx.device, vert, nullptr);
-    throw;
-  }
+vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
+                                    const GraphicsPipelineDesc& desc) {
+  const vk::ShaderModule vert = makeShaderModule(ctx.device, desc.vert);
+  const vk::ShaderModule frag = makeShaderModule(ctx.device, desc.frag);
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
@@ -94,11 +87,29 @@ VkPipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
   info.pColorBlendState = &blend;
   info.pDynamicState = &dynamic;
   info.layout = layout;
-  r = vkCreateGraphicsPipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline);
-  vkDestroyShaderModule(ctx.device, vert, nullptr);
-  vkDestroyShaderModule(ctx.device, frag, nullptr);
-  VK_CHECK(r);
-  return pipeline;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateGraphicsPipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline));
+  return vk::Pipeline(ctx.device, pipeline);
+}
+
+// The meshes' pipeline state; the camera's draw (mesh.vert/.frag) and the observer's
+// (observer_mesh.vert/.frag, the decision colour) differ only in their shaders.
+vk::Pipeline createMeshPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat depthFormat,
+                                std::span<const uint32_t> vert, std::span<const uint32_t> frag) {
+  GraphicsPipelineDesc desc;
+  desc.vert = vert;
+  desc.frag = frag;
+  desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  desc.colorFormat = kTargetColorFormat;
+  desc.depthFormat = depthFormat;
+  // Mesh positions are vec4 (w = 1) in the buffer; the shader reads xyz.
+  desc.attributeFormat = VK_FORMAT_R32G32B32_SFLOAT;
+  // Meshes are wound so cross(b - a, c - a) points outward (scene/meshes.h). Tr is a rotation
+  // plus a translation, the scale r > 0, and the projection flips y, so an outward-facing
+  // triangle in front of the eye is clockwise in framebuffer coordinates: cull the others.
+  desc.cullMode = VK_CULL_MODE_BACK_BIT;
+  desc.frontFace = VK_FRONT_FACE_CLOCKWISE;
+  return createGraphicsPipeline(ctx, layout, desc);
 }
 
 }  // namespace lookout::gpu

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gpu/context.h"
+#include "gpu/owned.h"
 
 #include <cstdint>
 #include <span>
@@ -21,7 +22,13 @@ struct GraphicsPipelineDesc {
   VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
 };
 
-VkPipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
-                                  const GraphicsPipelineDesc& desc);
+vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
+                                    const GraphicsPipelineDesc& desc);
+
+// The meshes' pipeline (triangles, back faces culled, xyz of each vec4) for the render targets'
+// formats; the camera's draw (mesh.vert/.frag) and the observer's (observer_mesh.vert/.frag)
+// differ only in their shaders.
+vk::Pipeline createMeshPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat depthFormat,
+                                std::span<const uint32_t> vert, std::span<const uint32_t> frag);
 
 }  // namespace lookout::gpu

@@ -3,14 +3,13 @@
 #include "gpu/check.h"
 #include "gpu/embedded_shaders.h"
 #include "gpu/graphics_pipeline.h"
-#include "gpu/render_target.h"
+#include "gpu/vk_objects.h"
 
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/gtc/packing.hpp>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -36,45 +35,9 @@ Buffer storage(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags extra,
                 MemoryUse::DeviceLocal);
 }
 
-VkPipeline createComputePipeline(const Context& ctx, VkPipelineLayout layout) {
-  VkShaderModule module = createShaderModule(ctx.device, spirv::cullObjectsComp());
-  VkComputePipelineCreateInfo info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  info.stage.module = module;
-  info.stage.pName = "main";
-  info.layout = layout;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  VkResult r =
-      vkCreateComputePipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline);
-  vkDestroyShaderModule(ctx.device, module, nullptr);
-  VK_CHECK(r);
-  return pipeline;
-}
-
-// The meshes' pipeline state; the camera's draw (mesh.vert/.frag) and the observer's
-// (observer_mesh.vert/.frag, the decision colour) differ only in their shaders.
-VkPipeline createMeshPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat depthFormat,
-                              std::span<const uint32_t> vert, std::span<const uint32_t> frag) {
-  GraphicsPipelineDesc desc;
-  desc.vert = vert;
-  desc.frag = frag;
-  desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  desc.colorFormat = kTargetColorFormat;
-  desc.depthFormat = depthFormat;
-  // Mesh positions are vec4 (w = 1) in the buffer; the shader reads xyz.
-  desc.attributeFormat = VK_FORMAT_R32G32B32_SFLOAT;
-  // Meshes are wound so cross(b - a, c - a) points outward (scene/meshes.h). Tr is a rotation
-  // plus a translation, the scale r > 0, and the projection flips y, so an outward-facing
-  // triangle in front of the eye is clockwise in framebuffer coordinates: cull the others.
-  desc.cullMode = VK_CULL_MODE_BACK_BIT;
-  desc.frontFace = VK_FRONT_FACE_CLOCKWISE;
-  return createGraphicsPipeline(ctx, layout, desc);
-}
+}  // namespace
 
 constexpr uint32_t kBindingCount = 7;
-
-}  // namespace
 
 const char* drawPathName(DrawPath path) {
   return path == DrawPath::IndirectCount ? "IndirectCount" : "PerObjectFallback";
@@ -89,7 +52,10 @@ std::vector<MeshRange> meshRanges(const scene::MeshLibrary& meshes) {
 
 ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& meshes,
                                const ObjectRendererOptions& options)
-    : ctx_(ctx), submitter_(ctx) {
+    : ctx_(ctx), submitter_(ctx), clock_(ctx) {
+  cull_.r = this;
+  draw_.r = this;
+  readback_.r = this;
   if (meshes.meshes.empty() || meshes.vertices.empty() || meshes.indices.empty())
     throw std::runtime_error("ObjectRenderer: the mesh library is empty");
   drawIndirectCount_ = options.useDrawIndirectCount && ctx.features.drawIndirectCount;
@@ -103,152 +69,49 @@ ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& mes
   if (options.maxWorkGroups > 0) maxWorkGroups_ = std::min(maxWorkGroups_, options.maxWorkGroups);
   meshCount_ = uint32_t(meshes.meshes.size());
   depthFormat_ = targetDepthFormat(ctx);
-  try {
-    for (const scene::Mesh& m : meshes.meshes)
-      if (uint64_t(m.firstIndex) + m.indexCount > meshes.indices.size() || m.vertexOffset < 0)
-        throw std::runtime_error("ObjectRenderer: mesh '" + m.name + "' is outside the buffers");
-    const std::vector<MeshRange> ranges = meshRanges(meshes);
-    hostRanges_ = ranges;
-    vertices_ = Buffer(ctx, meshes.vertices.size() * sizeof(glm::vec4),
-                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       MemoryUse::DeviceLocal);
-    indices_ = Buffer(ctx, meshes.indices.size() * sizeof(uint32_t),
-                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                      MemoryUse::DeviceLocal);
-    meshRanges_ = storage(ctx, ranges.size() * sizeof(MeshRange), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    upload(ctx, submitter_, vertices_, std::as_bytes(std::span(meshes.vertices)));
-    upload(ctx, submitter_, indices_, std::as_bytes(std::span(meshes.indices)));
-    upload(ctx, submitter_, meshRanges_, std::as_bytes(std::span(ranges)));
-    stats_ = storage(ctx, sizeof(ObjectStats), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    statsReadback_ =
-        Buffer(ctx, sizeof(ObjectStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+  for (const scene::Mesh& m : meshes.meshes)
+    if (uint64_t(m.firstIndex) + m.indexCount > meshes.indices.size() || m.vertexOffset < 0)
+      throw std::runtime_error("ObjectRenderer: mesh '" + m.name + "' is outside the buffers");
+  const std::vector<MeshRange> ranges = meshRanges(meshes);
+  hostRanges_ = ranges;
+  vertices_ = Buffer(ctx, meshes.vertices.size() * sizeof(glm::vec4),
+                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                     MemoryUse::DeviceLocal);
+  indices_ = Buffer(ctx, meshes.indices.size() * sizeof(uint32_t),
+                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                    MemoryUse::DeviceLocal);
+  meshRanges_ = storage(ctx, ranges.size() * sizeof(MeshRange), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  upload(ctx, submitter_, vertices_, std::as_bytes(std::span(meshes.vertices)));
+  upload(ctx, submitter_, indices_, std::as_bytes(std::span(meshes.indices)));
+  upload(ctx, submitter_, meshRanges_, std::as_bytes(std::span(ranges)));
+  stats_ = storage(ctx, sizeof(ObjectStats), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  statsReadback_ =
+      Buffer(ctx, sizeof(ObjectStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
 
-    // One set for both pipelines: the cull reads and writes everything, the vertex shader reads
-    // the spheres and mesh ids (read-only, so vertexPipelineStoresAndAtomics is not needed).
-    std::array<VkDescriptorSetLayoutBinding, kBindingCount> bindings{};
-    const uint32_t numbers[kBindingCount] = {
-        kBindingObjectSpheres, kBindingObjectMeshIds,    kBindingMeshRanges, kBindingObjectTiles,
-        kBindingObjectCmds,    kBindingObjectDrawCounts, kBindingObjectStats};
-    for (uint32_t i = 0; i < kBindingCount; ++i) {
-      bindings[i].binding = numbers[i];
-      bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      bindings[i].descriptorCount = 1;
-      bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
-      if (numbers[i] == kBindingObjectSpheres || numbers[i] == kBindingObjectMeshIds)
-        bindings[i].stageFlags |= VK_SHADER_STAGE_VERTEX_BIT;
-    }
-    VkDescriptorSetLayoutCreateInfo setInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = kBindingCount;
-    setInfo.pBindings = bindings.data();
-    VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &setLayout_));
-
-    VkDescriptorPoolSize size = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount};
-    VkDescriptorPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool_));
-    VkDescriptorSetAllocateInfo allocInfo = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocInfo.descriptorPool = pool_;
-    allocInfo.descriptorSetCount = 1;
-    allocInfo.pSetLayouts = &setLayout_;
-    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &allocInfo, &set_));
-
-    VkPushConstantRange cullPush = {VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(ObjectCullParams)};
-    VkPipelineLayoutCreateInfo layoutInfo = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout_;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &cullPush;
-    VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &cullLayout_));
-    VkPushConstantRange drawPush = {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(MeshDrawParams)};
-    layoutInfo.pPushConstantRanges = &drawPush;
-    VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &drawLayout_));
-
-    cullPipeline_ = createComputePipeline(ctx, cullLayout_);
-    drawPipeline_ =
-        createMeshPipeline(ctx, drawLayout_, depthFormat_, spirv::meshVert(), spirv::meshFrag());
-
-    // The observer draw: set 0 as above (it reads the spheres), set 1 the main camera's
-    // ObjectCullParams (a uniform: with the view-projection it would not fit 128 bytes of push
-    // constants).
-    observerCull_ = Buffer(ctx, sizeof(ObjectCullParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                           MemoryUse::Upload);
-    VkDescriptorSetLayoutBinding cullBinding = {};
-    cullBinding.binding = kBindingObserverObjectCull;
-    cullBinding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    cullBinding.descriptorCount = 1;
-    cullBinding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT;
-    VkDescriptorSetLayoutCreateInfo observerSetInfo = {
-        VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    observerSetInfo.bindingCount = 1;
-    observerSetInfo.pBindings = &cullBinding;
-    VK_CHECK(
-        vkCreateDescriptorSetLayout(ctx.device, &observerSetInfo, nullptr, &observerSetLayout_));
-    VkDescriptorPoolSize uniformSize = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
-    poolInfo.pPoolSizes = &uniformSize;
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &observerPool_));
-    allocInfo.descriptorPool = observerPool_;
-    allocInfo.pSetLayouts = &observerSetLayout_;
-    VK_CHECK(vkAllocateDescriptorSets(ctx.device, &allocInfo, &observerSet_));
-    VkDescriptorBufferInfo cullInfo = {observerCull_.handle, 0, sizeof(ObjectCullParams)};
-    VkWriteDescriptorSet cullWrite = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    cullWrite.dstSet = observerSet_;
-    cullWrite.dstBinding = kBindingObserverObjectCull;
-    cullWrite.descriptorCount = 1;
-    cullWrite.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    cullWrite.pBufferInfo = &cullInfo;
-    vkUpdateDescriptorSets(ctx.device, 1, &cullWrite, 0, nullptr);
-    const VkDescriptorSetLayout observerSets[2] = {setLayout_, observerSetLayout_};
-    VkPushConstantRange observerPush = {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(ObserverMeshParams)};
-    layoutInfo.setLayoutCount = 2;
-    layoutInfo.pSetLayouts = observerSets;
-    layoutInfo.pPushConstantRanges = &observerPush;
-    VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &observerLayout_));
-    observerPipeline_ = createMeshPipeline(ctx, observerLayout_, depthFormat_,
-                                           spirv::observerMeshVert(), spirv::observerMeshFrag());
-
-    if (ctx.timestampValidBits > 0) {
-      VkQueryPoolCreateInfo info = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-      info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-      info.queryCount = kFrameTimestamps;
-      VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &timestamps_));
-    }
-    setObjects({}, {});
-  } catch (...) {
-    release();
-    throw;
+  // One set for both pipelines: the cull reads and writes everything, the vertex shader reads
+  // the spheres and mesh ids (read-only, so vertexPipelineStoresAndAtomics is not needed).
+  std::array<VkDescriptorSetLayoutBinding, kBindingCount> bindings{};
+  const uint32_t numbers[kBindingCount] = {
+      kBindingObjectSpheres, kBindingObjectMeshIds,    kBindingMeshRanges, kBindingObjectTiles,
+      kBindingObjectCmds,    kBindingObjectDrawCounts, kBindingObjectStats};
+  for (uint32_t i = 0; i < kBindingCount; ++i) {
+    const bool vertex = numbers[i] == kBindingObjectSpheres || numbers[i] == kBindingObjectMeshIds;
+    bindings[i] =
+        layoutBinding(numbers[i], VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                      VK_SHADER_STAGE_COMPUTE_BIT | (vertex ? VK_SHADER_STAGE_VERTEX_BIT : 0));
   }
-}
-
-ObjectRenderer::~ObjectRenderer() {
-  release();
-}
-
-void ObjectRenderer::release() {
-  VkDevice d = ctx_.device;
-  if (timestamps_) vkDestroyQueryPool(d, timestamps_, nullptr);
-  if (observerPipeline_) vkDestroyPipeline(d, observerPipeline_, nullptr);
-  if (observerLayout_) vkDestroyPipelineLayout(d, observerLayout_, nullptr);
-  if (observerPool_) vkDestroyDescriptorPool(d, observerPool_, nullptr);  // frees observerSet_
-  if (observerSetLayout_) vkDestroyDescriptorSetLayout(d, observerSetLayout_, nullptr);
-  observerPipeline_ = VK_NULL_HANDLE;
-  observerLayout_ = VK_NULL_HANDLE;
-  observerPool_ = VK_NULL_HANDLE;
-  observerSet_ = VK_NULL_HANDLE;
-  observerSetLayout_ = VK_NULL_HANDLE;
-  if (drawPipeline_) vkDestroyPipeline(d, drawPipeline_, nullptr);
-  if (cullPipeline_) vkDestroyPipeline(d, cullPipeline_, nullptr);
-  if (drawLayout_) vkDestroyPipelineLayout(d, drawLayout_, nullptr);
-  if (cullLayout_) vkDestroyPipelineLayout(d, cullLayout_, nullptr);
-  if (pool_) vkDestroyDescriptorPool(d, pool_, nullptr);  // frees set_
-  if (setLayout_) vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
-  timestamps_ = VK_NULL_HANDLE;
-  drawPipeline_ = cullPipeline_ = VK_NULL_HANDLE;
-  drawLayout_ = cullLayout_ = VK_NULL_HANDLE;
-  pool_ = VK_NULL_HANDLE;
-  set_ = VK_NULL_HANDLE;
-  setLayout_ = VK_NULL_HANDLE;
+  setLayout_ = makeSetLayout(ctx.device, bindings);
+  pool_ = makeDescriptorPool(ctx.device, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount}});
+  set_ = allocateSet(ctx.device, pool_, setLayout_);
+  cullLayout_ = makePipelineLayout(ctx.device, {setLayout_},
+                                   {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(ObjectCullParams)}});
+  drawLayout_ = makePipelineLayout(ctx.device, {setLayout_},
+                                   {{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(MeshDrawParams)}});
+  cullPipeline_ = makeComputePipeline(ctx, cullLayout_, spirv::cullObjectsComp());
+  drawPipeline_ =
+      createMeshPipeline(ctx, drawLayout_, depthFormat_, spirv::meshVert(), spirv::meshFrag());
+  makeObserverPipeline();
+  setObjects({}, {});
 }
 
 bool ObjectRenderer::supports(DrawPath path) const {
@@ -340,9 +203,21 @@ void ObjectRenderer::bindDescriptors() {
   vkUpdateDescriptorSets(ctx_.device, kBindingCount, writes.data(), 0, nullptr);
 }
 
-void ObjectRenderer::recordCull(VkCommandBuffer cmd, const ObjectFrameParams& params,
-                                DrawPath path) const {
-  // The previous frame's reads (indirect commands, copies) and writes (cull, copies into the
+void ObjectRenderer::setFrame(const ObjectFrameParams& params, DrawPath path,
+                              const ViewSettings& view, bool commands) {
+  checkPath(path);
+  params_ = params;
+  path_ = path;
+  view_ = view;
+  wantCommands_ = commands;
+  drawCalls_ = 0;
+  if (commands && cmdsReadback_.size < cmds_.size)
+    cmdsReadback_ = Buffer(ctx_, cmds_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+}
+
+void ObjectRenderer::recordCull(
+    VkCommandBuffer cmd) const {  // The previous frame's reads (indirect commands, copies) and
+                                  // writes (cull, copies into the
   // readback buffers) -> this frame's cull and copy writes: write-after-read needs the execution
   // dependency, write-after-write the memory one.
   memoryBarrier(cmd,
@@ -353,9 +228,9 @@ void ObjectRenderer::recordCull(VkCommandBuffer cmd, const ObjectFrameParams& pa
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
                     VK_ACCESS_2_TRANSFER_WRITE_BIT);
 
-  ObjectCullParams p = objectCullParams(params);
+  ObjectCullParams p = objectCullParams(params_);
   p.count = count_;
-  p.drawPath = path == DrawPath::IndirectCount ? kObjectModeCompact : kObjectModePerObject;
+  p.drawPath = path_ == DrawPath::IndirectCount ? kObjectModeCompact : kObjectModePerObject;
   p.drawsPerCall = drawsPerCall_;
   p.firstInstanceIsIndex = firstInstance_ ? 1u : 0u;
   p.meshCount = meshCount_;
@@ -393,33 +268,29 @@ void ObjectRenderer::recordCull(VkCommandBuffer cmd, const ObjectFrameParams& pa
                 VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
-uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& target,
-                                    const ObjectFrameParams& params, const ViewSettings& view,
-                                    DrawPath path) const {
-  checkPath(path);
+void ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& target) {
   // The pipeline was made for RenderTarget's formats (the same choice: sRGB colour, the first
   // depth format the device has of D32, X8_D24, D16).
   if (target.colorFormat() != kTargetColorFormat || target.depthFormat() != depthFormat_)
     throw std::runtime_error(
-        "ObjectRenderer: the render target's formats differ from the mesh "
-        "pipeline's");
+        "ObjectRenderer: the render target's formats differ from the mesh pipeline's");
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawLayout_, 0, 1, &set_, 0,
                           nullptr);
   VkDeviceSize zero = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices_.handle, &zero);
+  vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.handle.ptr(), &zero);
   vkCmdBindIndexBuffer(cmd, indices_.handle, 0, VK_INDEX_TYPE_UINT32);
   MeshDrawParams d{};
-  d.projection = projection(view);
-  d.TrRight = glm::row(params.Tr, 0);
-  d.TrUp = glm::row(params.Tr, 1);
-  d.TrOut = glm::row(params.Tr, 2);
-  d.depthNear = view.depthNear;
-  d.depthFar = view.depthFar > view.depthNear ? view.depthFar : view.depthNear + 1.0f;
+  d.projection = projection(view_);
+  d.TrRight = glm::row(params_.Tr, 0);
+  d.TrUp = glm::row(params_.Tr, 1);
+  d.TrOut = glm::row(params_.Tr, 2);
+  d.depthNear = view_.depthNear;
+  d.depthFar = view_.depthFar > view_.depthNear ? view_.depthFar : view_.depthNear + 1.0f;
   d.objectBase = 0;
   // Far meshes fade to the background; the default one is sent as 0 so its exact value is kept.
-  if (view.background != ViewSettings{}.background) {
-    const glm::vec4 c = glm::clamp(view.background, 0.0f, 1.0f);
+  if (view_.background != ViewSettings{}.background) {
+    const glm::vec4 c = glm::clamp(view_.background, 0.0f, 1.0f);
     d.fogColor = glm::packUnorm4x8(glm::vec4(glm::vec3(c), 1.0f));
   }
   vkCmdPushConstants(cmd, drawLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(d), &d);
@@ -427,7 +298,7 @@ uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& tar
   uint32_t calls = 0;
   const uint32_t L = drawsPerCall_;
   const uint32_t stride = uint32_t(kCmdSize);
-  if (path == DrawPath::IndirectCount) {
+  if (path_ == DrawPath::IndirectCount) {
     // Call k draws commands [k L, k L + L) and reads its count from drawCounts[k]: the GPU
     // decides how many of the maxDrawCount slots are real.
     for (uint32_t k = 0; k < callCount(); ++k, ++calls) {
@@ -455,39 +326,7 @@ uint32_t ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& tar
       vkCmdDrawIndexedIndirect(cmd, cmds_.handle, i * kCmdSize, 1, stride);
     }
   }
-  return calls;
-}
-
-uint32_t ObjectRenderer::recordObserverDraw(VkCommandBuffer cmd, const RenderTarget& target,
-                                            const glm::mat4& viewProjection,
-                                            const glm::vec3& observerEye,
-                                            const ObjectFrameParams& mainParams) {
-  if (target.colorFormat() != kTargetColorFormat || target.depthFormat() != depthFormat_)
-    throw std::runtime_error(
-        "ObjectRenderer: the render target's formats differ from the observer mesh pipeline's");
-  // Host write before the submission: vkQueueSubmit makes it visible to the device.
-  ObjectCullParams cull = objectCullParams(mainParams);
-  cull.count = count_;
-  cull.meshCount = meshCount_;
-  std::memcpy(observerCull_.mapped, &cull, sizeof(cull));
-  if (runs_.empty()) return 0;
-
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, observerPipeline_);
-  const VkDescriptorSet sets[2] = {set_, observerSet_};
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, observerLayout_, 0, 2, sets, 0,
-                          nullptr);
-  VkDeviceSize zero = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices_.handle, &zero);
-  vkCmdBindIndexBuffer(cmd, indices_.handle, 0, VK_INDEX_TYPE_UINT32);
-  ObserverMeshParams p{};
-  p.viewProjection = viewProjection;
-  p.observerEye = glm::vec4(observerEye, 1.0f);
-  vkCmdPushConstants(cmd, observerLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(p), &p);
-  for (const MeshRun& run : runs_) {
-    const MeshRange& m = hostRanges_[run.mesh];
-    vkCmdDrawIndexed(cmd, m.indexCount, run.count, m.firstIndex, m.vertexOffset, run.first);
-  }
-  return uint32_t(runs_.size());
+  drawCalls_ = calls;
 }
 
 void ObjectRenderer::checkPath(DrawPath path) const {
@@ -500,15 +339,18 @@ void ObjectRenderer::checkPath(DrawPath path) const {
         "' (or was turned off): use DrawPath::PerObjectFallback");
 }
 
-void ObjectRenderer::recordReadback(VkCommandBuffer cmd, bool commands) const {
+void ObjectRenderer::recordReadback(VkCommandBuffer cmd) const {
   const uint32_t calls = std::max(1u, callCount());
   copyBuffer(cmd, stats_, statsReadback_, sizeof(ObjectStats));
   copyBuffer(cmd, drawCounts_, countsReadback_, VkDeviceSize(calls) * sizeof(uint32_t));
   // The whole command range: how many are packed is known on the host only afterwards.
-  if (commands) copyBuffer(cmd, cmds_, cmdsReadback_, VkDeviceSize(count_) * kCmdSize);
+  if (wantCommands_) copyBuffer(cmd, cmds_, cmdsReadback_, VkDeviceSize(count_) * kCmdSize);
+  // The copies' writes -> the host's reads after the fence.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-ObjectFrame ObjectRenderer::readback(DrawPath path, std::vector<DrawIndexedCmd>* commands) const {
+void ObjectRenderer::collect() {
   ObjectFrame frame;
   std::memcpy(&frame.stats, statsReadback_.mapped, sizeof(ObjectStats));
   const uint32_t calls = std::max(1u, callCount());
@@ -520,58 +362,28 @@ ObjectFrame ObjectRenderer::readback(DrawPath path, std::vector<DrawIndexedCmd>*
                              " kept of " + std::to_string(count_) + " but draw counts adding to " +
                              std::to_string(total));
   frame.drawCount = uint32_t(total);
-  if (commands) {
+  frame.drawCalls = drawCalls_;
+  if (wantCommands_) {
     const auto* data = static_cast<const DrawIndexedCmd*>(cmdsReadback_.mapped);
-    commands->assign(data, data + (path == DrawPath::IndirectCount ? frame.drawCount : count_));
+    commands_.assign(data, data + (path_ == DrawPath::IndirectCount ? frame.drawCount : count_));
   }
-  return frame;
-}
-
-void ObjectRenderer::prepareCommandsReadback() {
-  if (cmdsReadback_.size < cmds_.size)
-    cmdsReadback_ = Buffer(ctx_, cmds_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+  frame_ = frame;
 }
 
 ObjectFrame ObjectRenderer::run(const ObjectFrameParams& params, const ViewSettings* view,
                                 DrawPath path, std::vector<DrawIndexedCmd>* commands) {
-  checkPath(path);
-  if (view && (!target_ || target_->width() != view->width || target_->height() != view->height))
-    target_ = std::make_unique<RenderTarget>(ctx_, view->width, view->height);
-  if (commands) prepareCommandsReadback();
-
-  VkCommandBuffer cmd = submitter_.begin();
-  if (timestamps_) {
-    vkCmdResetQueryPool(cmd, timestamps_, 0, kFrameTimestamps);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
-  }
-  recordCull(cmd, params, path);
-  if (timestamps_)
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, timestamps_, 1);
-  uint32_t drawCalls = 0;
-  if (view) {
-    target_->begin(cmd, view->background);
-    drawCalls = recordDraw(cmd, *target_, params, *view, path);
-    target_->end(cmd);
-  }
-  if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, timestamps_, 2);
-  recordReadback(cmd, commands != nullptr);
-  // The copies' writes (buffers and image) -> the host's reads after the fence.
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, timestamps_, 3);
-
-  const auto start = std::chrono::steady_clock::now();
-  submitter_.submitAndWait();
-  const double submitMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-  ObjectFrame frame = readback(path, commands);
-  frame.drawCalls = drawCalls;
-  frame.submitToFenceMs = submitMs;
-  if (timestamps_) {
-    frame.gpu = readFrameTimes(ctx_, timestamps_);
-  }
-  return frame;
+  setFrame(params, path, view ? *view : ViewSettings{}, commands != nullptr);
+  if (view && (!image_ || image_->width() != view->width || image_->height() != view->height))
+    image_ = std::make_unique<CameraView>(ctx_, view->width, view->height);
+  if (view) image_->set(view->background, {&draw_});
+  const Frame frame = {
+      clock_.start(),     &cull_,     clock_.afterCull(),  view ? image_.get() : nullptr,
+      clock_.afterDraw(), &readback_, clock_.afterCopies()};
+  const double ms = frame.run(submitter_);
+  frame_.submitToFenceMs = ms;
+  frame_.gpu = clock_.times();
+  if (commands) *commands = commands_;
+  return frame_;
 }
 
 ObjectFrame ObjectRenderer::cull(const ObjectFrameParams& params, DrawPath path,
@@ -585,16 +397,16 @@ ObjectFrame ObjectRenderer::render(const ObjectFrameParams& params, const ViewSe
 }
 
 std::span<const uint8_t> ObjectRenderer::pixels() const {
-  if (!target_) return {};
-  return target_->pixels();
+  if (!image_) return {};
+  return image_->pixels();
 }
 
 uint32_t ObjectRenderer::width() const {
-  return target_ ? target_->width() : 0;
+  return image_ ? image_->width() : 0;
 }
 
 uint32_t ObjectRenderer::height() const {
-  return target_ ? target_->height() : 0;
+  return image_ ? image_->height() : 0;
 }
 
 }  // namespace lookout::gpu

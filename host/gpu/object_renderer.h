@@ -1,10 +1,9 @@
-// The objects mode, one frame end to end: cull every object's bounding sphere on the GPU with
-// the article's tolerance (cull_objects.comp: keep iff (c - eye).Out > t - r), write the
-// VkDrawIndexedIndirectCommands the draw reads, draw the meshes (mesh.vert/.frag) into an
-// offscreen colour + depth image (its own RenderTarget), and copy the image, the stats, the draw
-// counts and (when asked) the commands back. Pipelines, buffers and the descriptor set are made
-// once and reused. The record*() calls put the same cull and draw into a caller's command buffer
-// and RenderTarget instead (PointRenderer's mixed frame: points and objects in one image).
+// The objects: every object's bounding sphere culled on the GPU with the article's tolerance
+// (cull_objects.comp: keep iff (c - eye).Out > t - r), the VkDrawIndexedIndirectCommands the draw
+// reads, and the kept objects' meshes (mesh.vert/.frag). Buffers, pipelines and the descriptor
+// set are made once and reused. The cull, the draw and the copies back are passes
+// (cullPass(), draw(), readbackPass()): cull() and render() run them in a frame of their own,
+// PointRenderer puts them in a mixed frame (points and objects in one image).
 //
 // Two draw paths, which draw the same image:
 // - IndirectCount: the kept objects' commands packed in input order plus a GPU-written draw
@@ -17,9 +16,12 @@
 // Calls are split at maxDrawIndirectCount draws (read off the device).
 #pragma once
 
-#include "gpu/point_renderer.h"  // ViewSettings, projection()
-#include "gpu/render_target.h"
+#include "gpu/camera_view.h"
+#include "gpu/cull_params.h"
+#include "gpu/frame.h"
+#include "gpu/owned.h"
 #include "gpu/resources.h"
+#include "gpu/view_settings.h"
 #include "math/camera.h"
 #include "scene/meshes.h"
 #include "shared.h"
@@ -46,13 +48,11 @@ struct ObjectRendererOptions {
   uint32_t maxWorkGroups = 0;
 };
 
-using ObjectTimes = GpuTimes;  // gpu/frame_timer.h
-
 struct ObjectFrame {
   ObjectStats stats{};     // objectsIn, kept, culled and each reason, as the GPU counted them
   uint32_t drawCount = 0;  // the sum of the GPU-written draw counts (== stats.kept)
   uint32_t drawCalls = 0;  // vkCmdDrawIndexedIndirect* calls recorded (0 for cull())
-  ObjectTimes gpu;
+  GpuTimes gpu;
   double submitToFenceMs = 0;  // host wall time of the submission
 };
 
@@ -64,9 +64,6 @@ class ObjectRenderer {
   // Uploads the meshes (at least one). Throws VulkanError / std::runtime_error on failure.
   ObjectRenderer(const Context& ctx, const scene::MeshLibrary& meshes,
                  const ObjectRendererOptions& options = {});
-  ~ObjectRenderer();
-  ObjectRenderer(const ObjectRenderer&) = delete;
-  ObjectRenderer& operator=(const ObjectRenderer&) = delete;
 
   // Uploads the objects: bounding spheres (c, r) and one mesh id each. NaN or Inf in a sphere is
   // allowed (culled and counted as non-finite). Throws std::invalid_argument, naming the object,
@@ -76,6 +73,8 @@ class ObjectRenderer {
   uint32_t objectCount() const { return count_; }
 
   bool supports(DrawPath path) const;
+  // Throws std::runtime_error when the path is not supported (the message says which feature).
+  void checkPath(DrawPath path) const;
   uint32_t drawsPerCall() const { return drawsPerCall_; }  // draws per indirect call, at most
 
   // Cull only. commands (optional): what the path draws from, as the GPU wrote it: the
@@ -90,22 +89,23 @@ class ObjectRenderer {
   uint32_t width() const;                   // of the last render's image; 0 before
   uint32_t height() const;
 
-  // --- the same frame recorded into a caller's command buffer (one submission, one target) ---
-  // Throws std::runtime_error when the path is not supported (the message says which feature).
-  void checkPath(DrawPath path) const;
-  // The cull, with its own barriers: the previous frame's reads of its buffers -> its writes, and
-  // its writes of the commands, counts and stats -> the indirect draw's reads and the copies.
-  void recordCull(VkCommandBuffer cmd, const ObjectFrameParams& params, DrawPath path) const;
-  // The draw of the kept objects, between target.begin() and target.end(), after recordCull in
-  // the same command buffer. Returns the indirect calls recorded. Throws if the target's formats
-  // are not the pipeline's.
-  uint32_t recordDraw(VkCommandBuffer cmd, const RenderTarget& target,
-                      const ObjectFrameParams& params, const ViewSettings& view,
-                      DrawPath path) const;
-  // The copies of the stats and draw counts (and, with `commands`, the commands; call
-  // prepareCommandsReadback() before recording) to host-visible buffers. The caller records the
-  // copy -> host barrier after them.
-  void prepareCommandsReadback();
+  // --- the passes of a frame ---
+  // This frame's decision, path and (for draw()) view; with `commands`, readbackPass() also
+  // copies the commands back. Throws when the path is not supported.
+  void setFrame(const ObjectFrameParams& params, DrawPath path, const ViewSettings& view,
+                bool commands = false);
+  // The cull (count, scan, write), with its own barriers: the previous frame's reads of its
+  // buffers -> its writes, and its writes of the commands, counts and stats -> the indirect
+  // draw's reads and the copies.
+  Pass& cullPass() { return cull_; }
+  // The kept objects' meshes, in the camera's target, after cullPass() in the same frame.
+  TargetDraw& draw() { return draw_; }
+  // The copies of the stats, draw counts (and commands) to the host; after the fence frame()
+  // has the counts (checked against each other) and the draw calls recorded.
+  Pass& readbackPass() { return readback_; }
+  const ObjectFrame& frame() const { return frame_; }
+  const std::vector<DrawIndexedCmd>& commands() const { return commands_; }  // when asked
+
   // The observer's view of EVERY object (observer_mesh.vert/.frag), each coloured by the main
   // camera's decision on `mainParams` (the same classification as cull_objects.comp: kept warm,
   // culled dim blue; non-finite ones are not drawn), between target.begin() and target.end().
@@ -116,17 +116,32 @@ class ObjectRenderer {
   uint32_t recordObserverDraw(VkCommandBuffer cmd, const RenderTarget& target,
                               const glm::mat4& viewProjection, const glm::vec3& observerEye,
                               const ObjectFrameParams& mainParams);
-  void recordReadback(VkCommandBuffer cmd, bool commands = false) const;
-  // After the submission's fence: the counts (checked against each other), drawCalls and the
-  // times left 0.
-  ObjectFrame readback(DrawPath path, std::vector<DrawIndexedCmd>* commands = nullptr) const;
 
  private:
+  struct CullStep : Pass {
+    ObjectRenderer* r = nullptr;
+    void record(VkCommandBuffer cmd) override { r->recordCull(cmd); }
+  };
+  struct DrawStep : TargetDraw {
+    ObjectRenderer* r = nullptr;
+    void recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) override {
+      r->recordDraw(cmd, target);
+    }
+  };
+  struct ReadbackStep : Pass {
+    ObjectRenderer* r = nullptr;
+    void record(VkCommandBuffer cmd) override { r->recordReadback(cmd); }
+    void collect() override { r->collect(); }
+  };
+  void recordCull(VkCommandBuffer cmd) const;
+  void recordDraw(VkCommandBuffer cmd, const RenderTarget& target);
+  void recordReadback(VkCommandBuffer cmd) const;
+  void collect();
   ObjectFrame run(const ObjectFrameParams& params, const ViewSettings* view, DrawPath path,
                   std::vector<DrawIndexedCmd>* commands);
   void bindDescriptors();
   uint32_t callCount() const;  // indirect calls for count_ draws of at most drawsPerCall_
-  void release();
+  void makeObserverPipeline();
 
   const Context& ctx_;
   bool drawIndirectCount_ = false, multiDraw_ = false, firstInstance_ = false;
@@ -135,6 +150,7 @@ class ObjectRenderer {
   uint32_t meshCount_ = 0;
   uint32_t count_ = 0;
   Submitter submitter_;
+  FrameClock clock_;
 
   Buffer vertices_, indices_, meshRanges_;
   Buffer spheres_, meshIds_, tiles_, cmds_, drawCounts_, stats_;
@@ -147,20 +163,31 @@ class ObjectRenderer {
   };
   std::vector<MeshRun> runs_;
   Buffer observerCull_;
-  std::unique_ptr<RenderTarget> target_;  // render()'s image, made at the first render's size
   VkFormat depthFormat_ = VK_FORMAT_UNDEFINED;
 
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  vk::DescriptorSetLayout setLayout_;
+  vk::DescriptorPool pool_;  // frees set_
   VkDescriptorSet set_ = VK_NULL_HANDLE;
-  VkPipelineLayout cullLayout_ = VK_NULL_HANDLE, drawLayout_ = VK_NULL_HANDLE;
-  VkPipeline cullPipeline_ = VK_NULL_HANDLE, drawPipeline_ = VK_NULL_HANDLE;
-  VkDescriptorSetLayout observerSetLayout_ = VK_NULL_HANDLE;  // set 1: the uniform
-  VkDescriptorPool observerPool_ = VK_NULL_HANDLE;
+  vk::PipelineLayout cullLayout_, drawLayout_;
+  vk::Pipeline cullPipeline_, drawPipeline_;
+  vk::DescriptorSetLayout observerSetLayout_;  // set 1: the uniform
+  vk::DescriptorPool observerPool_;
   VkDescriptorSet observerSet_ = VK_NULL_HANDLE;
-  VkPipelineLayout observerLayout_ = VK_NULL_HANDLE;
-  VkPipeline observerPipeline_ = VK_NULL_HANDLE;
-  VkQueryPool timestamps_ = VK_NULL_HANDLE;
+  vk::PipelineLayout observerLayout_;
+  vk::Pipeline observerPipeline_;
+
+  // This frame (setFrame) and what it produced.
+  ObjectFrameParams params_;
+  DrawPath path_ = DrawPath::PerObjectFallback;
+  ViewSettings view_;
+  bool wantCommands_ = false;
+  uint32_t drawCalls_ = 0;
+  ObjectFrame frame_;
+  std::vector<DrawIndexedCmd> commands_;
+  CullStep cull_;
+  DrawStep draw_;
+  ReadbackStep readback_;
+  std::unique_ptr<CameraView> image_;  // render()'s image, made at the first render's size
 };
 
 }  // namespace lookout::gpu

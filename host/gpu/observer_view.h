@@ -4,8 +4,9 @@
 // point P; Figure 9: P behind the camera), from the real camera and the real scene.
 #pragma once
 
-#include "gpu/point_renderer.h"
+#include "gpu/view_settings.h"
 #include "math/camera.h"
+#include "shared.h"
 
 #include <glm/glm.hpp>
 

@@ -38,71 +38,39 @@ uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, MemoryUse use) {
   return uint32_t(fallback);
 }
 
-VkDeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, MemoryUse use) {
+vk::DeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, MemoryUse use) {
   VkMemoryAllocateInfo info = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = req.size;
   info.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, use);
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VK_CHECK(vkAllocateMemory(ctx.device, &info, nullptr, &memory));
-  return memory;
+  return vk::DeviceMemory(ctx.device, memory);
 }
 
 }  // namespace
 
 Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use)
-    : size(bytes), device_(ctx.device) {
+    : size(bytes) {
   VkBufferCreateInfo info = {VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = bytes;
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &handle));
-  try {
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(device_, handle, &req);
-    memory_ = allocate(ctx, req, use);
-    VK_CHECK(vkBindBufferMemory(device_, handle, memory_, 0));
-    uint32_t type = findMemoryType(ctx, req.memoryTypeBits, use);
-    if (ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
-      VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped));
-  } catch (...) {
-    release();
-    throw;
-  }
-}
-
-void Buffer::release() {
-  if (!device_) return;
-  if (handle) vkDestroyBuffer(device_, handle, nullptr);
-  if (memory_) vkFreeMemory(device_, memory_, nullptr);  // unmaps implicitly
-  handle = VK_NULL_HANDLE;
-  memory_ = VK_NULL_HANDLE;
-  mapped = nullptr;
-  device_ = VK_NULL_HANDLE;
-}
-
-Buffer::~Buffer() {
-  release();
-}
-
-Buffer::Buffer(Buffer&& o) noexcept {
-  *this = std::move(o);
-}
-
-Buffer& Buffer::operator=(Buffer&& o) noexcept {
-  if (this != &o) {
-    release();
-    handle = std::exchange(o.handle, VK_NULL_HANDLE);
-    size = std::exchange(o.size, 0);
-    mapped = std::exchange(o.mapped, nullptr);
-    device_ = std::exchange(o.device_, VK_NULL_HANDLE);
-    memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
-  }
-  return *this;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateBuffer(ctx.device, &info, nullptr, &buffer));
+  handle = vk::Buffer(ctx.device, buffer);
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(ctx.device, handle, &req);
+  memory = allocate(ctx, req, use);
+  VK_CHECK(vkBindBufferMemory(ctx.device, handle, memory, 0));
+  const uint32_t type = findMemoryType(ctx, req.memoryTypeBits, use);
+  // Unmapped implicitly when the memory is freed.
+  if (ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+    VK_CHECK(vkMapMemory(ctx.device, memory, 0, VK_WHOLE_SIZE, 0, &mapped));
 }
 
 Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUsageFlags usage,
              VkImageAspectFlags aspect)
-    : format(fmt), width(w), height(h), device_(ctx.device) {
+    : format(fmt), width(w), height(h) {
   VkImageCreateInfo info = {VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = fmt;
@@ -114,74 +82,39 @@ Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUs
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(device_, &info, nullptr, &handle));
-  try {
-    VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(device_, handle, &req);
-    memory_ = allocate(ctx, req, MemoryUse::DeviceLocal);
-    VK_CHECK(vkBindImageMemory(device_, handle, memory_, 0));
-    VkImageViewCreateInfo viewInfo = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    viewInfo.image = handle;
-    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    viewInfo.format = fmt;
-    viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
-    VK_CHECK(vkCreateImageView(device_, &viewInfo, nullptr, &view));
-  } catch (...) {
-    release();
-    throw;
-  }
-}
-
-void Image::release() {
-  if (!device_) return;
-  if (view) vkDestroyImageView(device_, view, nullptr);
-  if (handle) vkDestroyImage(device_, handle, nullptr);
-  if (memory_) vkFreeMemory(device_, memory_, nullptr);
-  view = VK_NULL_HANDLE;
-  handle = VK_NULL_HANDLE;
-  memory_ = VK_NULL_HANDLE;
-  device_ = VK_NULL_HANDLE;
-}
-
-Image::~Image() {
-  release();
-}
-
-Image::Image(Image&& o) noexcept {
-  *this = std::move(o);
-}
-
-Image& Image::operator=(Image&& o) noexcept {
-  if (this != &o) {
-    release();
-    handle = std::exchange(o.handle, VK_NULL_HANDLE);
-    view = std::exchange(o.view, VK_NULL_HANDLE);
-    format = o.format;
-    width = o.width;
-    height = o.height;
-    device_ = std::exchange(o.device_, VK_NULL_HANDLE);
-    memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
-  }
-  return *this;
+  VkImage image = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image));
+  handle = vk::Image(ctx.device, image);
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(ctx.device, handle, &req);
+  memory = allocate(ctx, req, MemoryUse::DeviceLocal);
+  VK_CHECK(vkBindImageMemory(ctx.device, handle, memory, 0));
+  VkImageViewCreateInfo viewInfo = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  viewInfo.image = handle;
+  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.format = fmt;
+  viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+  VkImageView imageView = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImageView(ctx.device, &viewInfo, nullptr, &imageView));
+  view = vk::ImageView(ctx.device, imageView);
 }
 
 Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
+  VkCommandPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  poolInfo.queueFamilyIndex = ctx.queueFamily;
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateCommandPool(ctx.device, &poolInfo, nullptr, &pool));
+  pool_ = vk::CommandPool(ctx.device, pool);
   VkCommandBufferAllocateInfo info = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  info.commandPool = ctx.commandPool;
+  info.commandPool = pool_;
   info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   info.commandBufferCount = 1;
   VK_CHECK(vkAllocateCommandBuffers(ctx.device, &info, &cmd_));
   VkFenceCreateInfo fenceInfo = {VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkResult r = vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence_);
-  if (r != VK_SUCCESS) {
-    vkFreeCommandBuffers(ctx.device, ctx.commandPool, 1, &cmd_);
-    VK_CHECK(r);
-  }
-}
-
-Submitter::~Submitter() {
-  vkDestroyFence(ctx_.device, fence_, nullptr);
-  vkFreeCommandBuffers(ctx_.device, ctx_.commandPool, 1, &cmd_);
+  VkFence fence = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence));
+  fence_ = vk::Fence(ctx.device, fence);
 }
 
 VkCommandBuffer Submitter::begin() {
@@ -199,9 +132,10 @@ void Submitter::submitAndWait(double timeoutSeconds) {
   VkSubmitInfo2 submit = {VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
   submit.commandBufferInfoCount = 1;
   submit.pCommandBufferInfos = &cmdInfo;
-  VK_CHECK(vkResetFences(ctx_.device, 1, &fence_));
+  VK_CHECK(vkResetFences(ctx_.device, 1, fence_.ptr()));
   VK_CHECK(vkQueueSubmit2(ctx_.queue, 1, &submit, fence_));
-  VkResult r = vkWaitForFences(ctx_.device, 1, &fence_, VK_TRUE, uint64_t(timeoutSeconds * 1e9));
+  VkResult r =
+      vkWaitForFences(ctx_.device, 1, fence_.ptr(), VK_TRUE, uint64_t(timeoutSeconds * 1e9));
   if (r == VK_TIMEOUT)
     throw VulkanError(
         "vkWaitForFences: the GPU did not finish within " + std::to_string(timeoutSeconds) + " s",
@@ -242,15 +176,6 @@ void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccess
   dep.memoryBarrierCount = 1;
   dep.pMemoryBarriers = &barrier;
   vkCmdPipelineBarrier2(cmd, &dep);
-}
-
-VkShaderModule createShaderModule(VkDevice device, std::span<const uint32_t> spirv) {
-  VkShaderModuleCreateInfo info = {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = spirv.size_bytes();
-  info.pCode = spirv.data();
-  VkShaderModule module = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
-  return module;
 }
 
 }  // namespace lookout::gpu

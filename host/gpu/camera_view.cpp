@@ -1,0 +1,22 @@
+#include "gpu/camera_view.h"
+
+namespace lookout::gpu {
+
+CameraView::CameraView(const Context& ctx, uint32_t width, uint32_t height)
+    : target_(ctx, width, height) {}
+
+void CameraView::set(const vec4& background, std::initializer_list<TargetDraw*> draws) {
+  background_ = background;
+  draws_.clear();
+  for (TargetDraw* d : draws)
+    if (d) draws_.push_back(d);
+}
+
+void CameraView::record(VkCommandBuffer cmd) {
+  for (TargetDraw* d : draws_) d->recordBeforeTarget(cmd);
+  target_.begin(cmd, background_);
+  for (TargetDraw* d : draws_) d->recordInTarget(cmd, target_);
+  target_.end(cmd);
+}
+
+}  // namespace lookout::gpu

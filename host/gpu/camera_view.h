@@ -1,0 +1,47 @@
+// The camera's image as a pass: whatever the frame draws into it (the points through a
+// PointRaster, the kept objects' meshes), in one RenderTarget with one depth buffer, cleared to
+// the background, then copied back for the host. Draws run in the order given; inside one
+// rendering scope their attachment writes are ordered by rasterization order, so the meshes are
+// depth-tested against the points with no barrier between them.
+#pragma once
+
+#include "gpu/pass.h"
+#include "gpu/render_target.h"
+
+#include <cstdint>
+#include <initializer_list>
+#include <span>
+#include <vector>
+
+namespace lookout::gpu {
+
+// Something drawn into a camera's target. Work that cannot run inside a rendering scope (a
+// compute rasterizer's) goes in recordBeforeTarget.
+class TargetDraw {
+ public:
+  virtual ~TargetDraw() = default;
+  virtual void recordBeforeTarget(VkCommandBuffer) {}
+  virtual void recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) = 0;
+};
+
+class CameraView : public Pass {
+ public:
+  // Throws if the size is outside the device's image limits.
+  CameraView(const Context& ctx, uint32_t width, uint32_t height);
+
+  // This frame's background (linear RGBA) and draws; a null draw is skipped.
+  void set(const vec4& background, std::initializer_list<TargetDraw*> draws);
+  void record(VkCommandBuffer cmd) override;
+
+  // RGBA8, sRGB-encoded, row 0 at the top, valid after the frame's fence.
+  std::span<const uint8_t> pixels() const { return target_.pixels(); }
+  uint32_t width() const { return target_.width(); }
+  uint32_t height() const { return target_.height(); }
+
+ private:
+  RenderTarget target_;
+  vec4 background_{0, 0, 0, 1};
+  std::vector<TargetDraw*> draws_;
+};
+
+}  // namespace lookout::gpu

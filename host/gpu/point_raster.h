@@ -1,0 +1,36 @@
+// The seam where a frame turns the cull's survivors into pixels. A rasterizer reads the cull's
+// output as it is (the survivors, view-space vec4s, and one DrawCmd per segment) and lands each
+// point on the pixels the conventions give (docs/conventions.md), with the depth the meshes are
+// tested against. `pipeline` (gpu/pipeline_raster.h) draws the DrawCmds with
+// vkCmdDrawIndirect; a second implementation fills the same two calls.
+#pragma once
+
+#include "gpu/camera_view.h"
+#include "gpu/resources.h"
+#include "shared.h"
+
+#include <cstdint>
+
+namespace lookout::gpu {
+
+// What the cull wrote for this frame and how to draw it.
+struct PointDraw {
+  const Buffer* survivors = nullptr;  // vec4 per point, a segment's survivors at its front
+  const Buffer* drawCmds = nullptr;   // DrawCmd per segment
+  uint32_t segments = 0;
+  DrawParams params{};
+};
+
+// A rasterizer is a TargetDraw (gpu/camera_view.h) of this frame's PointDraw: work outside the
+// rendering scope in recordBeforeTarget (none for `pipeline`; the cull's writes are already
+// visible to indirect, vertex and copy reads), the points' colour and depth in recordInTarget.
+class PointRaster : public TargetDraw {
+ public:
+  virtual const char* name() const = 0;
+  void set(const PointDraw& draw) { draw_ = draw; }
+
+ protected:
+  PointDraw draw_;
+};
+
+}  // namespace lookout::gpu
