@@ -1,19 +1,10 @@
-// The keep/cull decision, classify(), on its own: included by cull_common.glsl (the cull
+// The points' keep/cull decision, classify(), on its own: included by cull_common.glsl (the cull
 // pipelines) and by observer_points.vert (which colours every input point by the main camera's
-// decision). The including shader declares `params`, a CullParams uniform. host/cpu/cull.cpp
-// mirrors classify() term by term; both must decide the same for every point, even within an
-// ulp of a plane.
+// decision). The including shader declares `params`, a CullParams uniform. It returns the
+// verdict codes of shared.h (kKept, kRemoved*). host/cpu/cull.cpp mirrors classify() term by
+// term; both must decide the same for every point, even within an ulp of a plane.
 #ifndef LOOKOUT_CULL_CLASSIFY_GLSL
 #define LOOKOUT_CULL_CLASSIFY_GLSL
-
-// classify() results: kKept, or a one in the byte of the SegmentStats member that counts the
-// removal, so the point cull tallies every reason with one add per point (a segment's
-// kPointsPerSegment <= 255 points fit a byte; layout_asserts.cpp).
-const uint kKept = 0u;
-const uint kRemovedNonFinite = 1u;
-const uint kRemovedBehind = 1u << 8;
-const uint kRemovedBeyondFar = 1u << 16;
-const uint kRemovedOutsideSides = 1u << 24;
 
 // The camera's values, read from the uniform once per invocation: read inside the loop, the
 // compiler reloads them after every storage write it cannot prove does not alias them.
@@ -23,7 +14,8 @@ struct View {
   vec4 Out;  // w: t
   uint mode;
   float farPlane;  // frustum mode
-  vec4 sides[4];   // frustum mode: unit normals of the side planes through the eye
+  vec4 sides[4];   // frustum mode: inward normals of the side planes through the eye, not unit
+                   // (tan Out -+ Right/Up): only the sign of (p - eye).n is used
 };
 View loadView() {
   return View(params.Tr, params.eye.xyz, params.Out, params.mode, params.farPlane.x,
@@ -39,8 +31,7 @@ float planeDistance(vec4 p, vec3 eye, vec4 n) {
 
 // The decision in the mode `frustum` says. Called with a constant, the other mode's code is
 // compiled out: a loop over points should call this once per mode (see cull_points.comp), since
-// lavapipe pays for a branch inside the loop even when no lane takes it (about 1.6x in
-// `lookout bench`).
+// lavapipe pays for a branch inside the loop even when no lane takes it (docs/performance.md).
 uint classifyIn(vec4 p, View v, const bool frustum) {
   // NaN fails d > t by itself, but an Inf can pass it (d = +Inf): reject non-finite first.
   // One test for both: NaN fails every comparison, and an Inf is above the largest float.
@@ -60,7 +51,7 @@ uint classifyIn(vec4 p, View v, const bool frustum) {
 
 // The decision in the frame's mode: for a shader that classifies one point.
 uint classify(vec4 p, View v) {
-  return v.mode == kModeFrustum ? classifyIn(p, v, true) : classifyIn(p, v, false);
+  return v.mode == kCullModeFrustum ? classifyIn(p, v, true) : classifyIn(p, v, false);
 }
 
 #endif  // LOOKOUT_CULL_CLASSIFY_GLSL

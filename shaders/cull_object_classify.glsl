@@ -1,22 +1,20 @@
 // The objects' keep/cull decision on one bounding sphere, on its own: included by
 // cull_objects.comp (the cull) and by observer_mesh.vert (which colours every object by the main
 // camera's decision). The including shader declares `params`, an ObjectCullParams (push constant
-// or uniform). host/cpu/cull_objects.cpp (cpu::keepObject) mirrors it term by term.
+// or uniform). It returns the points' verdict codes (shared.h): kKept, or kRemoved* with the
+// radius as the tolerance on every plane. host/cpu/cull_objects.cpp (cpu::classifyObject)
+// mirrors it term by term.
 #ifndef LOOKOUT_CULL_OBJECT_CLASSIFY_GLSL
 #define LOOKOUT_CULL_OBJECT_CLASSIFY_GLSL
 
-const uint kOutside = 0u;       // past the end of the input
-const uint kCulled = 1u;        // finite, and d <= t - r: the whole sphere behind the plane
-const uint kKept = 2u;          // d > t - r (and, in frustum mode, inside the other planes)
-const uint kNonFinite = 3u;     // a NaN or Inf in the centre or the radius (culled)
-const uint kBeyondFar = 4u;     // frustum mode: the whole sphere beyond the far plane
-const uint kOutsideSides = 5u;  // frustum mode: the whole sphere outside a side plane
-
-// kCulled, kKept, kNonFinite, kBeyondFar or kOutsideSides for the sphere s = (c, r).
+// The verdict on the sphere s = (c, r): kKept (d > t - r and, in frustum mode, inside the other
+// planes), kRemovedNonFinite (a NaN or Inf in the centre or the radius), kRemovedBehind (the
+// whole sphere behind the plane), kRemovedBeyondFar or kRemovedOutsideSides (frustum mode: the
+// whole sphere beyond the far plane, or outside a side plane).
 uint classifySphere(vec4 s) {
   // NaN fails d > t - r by itself, but an infinite centre (d = +Inf) or radius (t - r = -Inf) can
   // pass it: non-finite objects are culled and counted explicitly.
-  if (any(isnan(s)) || any(isinf(s))) return kNonFinite;
+  if (any(isnan(s)) || any(isinf(s))) return kRemovedNonFinite;
   const vec3 eye = params.eye.xyz;
   const vec3 o = params.Out.xyz;
   // Term by term and `precise` (no FMA contraction, no reordering): the CPU reference
@@ -25,20 +23,20 @@ uint classifySphere(vec4 s) {
   precise float limit = params.Out.w - s.w;
   // Exactly `d > t - r` (never `!(d <= t - r)`).
   if (d > limit) {
-    if (params.cullMode == kModeFrustum) {
+    if (params.cullMode == kCullModeFrustum) {
       // The same tolerance for the other planes: culled only when the whole sphere is beyond the
       // far plane (d >= far + r) or outside a side plane (distance < -r; the normals are unit).
       precise float farLimit = params.eye.w + s.w;
-      if (d >= farLimit) return kBeyondFar;
+      if (d >= farLimit) return kRemovedBeyondFar;
       for (uint k = 0u; k < 4u; ++k) {
         const vec3 n = params.sides[k].xyz;
         precise float side = (s.x - eye.x) * n.x + (s.y - eye.y) * n.y + (s.z - eye.z) * n.z;
-        if (side < -s.w) return kOutsideSides;
+        if (side < -s.w) return kRemovedOutsideSides;
       }
     }
     return kKept;
   }
-  return kCulled;
+  return kRemovedBehind;
 }
 
 #endif  // LOOKOUT_CULL_OBJECT_CLASSIFY_GLSL

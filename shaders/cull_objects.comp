@@ -37,8 +37,12 @@ shared uint scratch[kObjectCullWorkgroupSize];
 
 #include "cull_object_classify.glsl"
 
+// classify(i) for an i past the end of the input (the last tile's tail): neither kept nor
+// counted. Not a verdict code.
+const uint kPastEnd = 0xFFFFFFFFu;
+
 uint classify(uint i) {
-  if (i >= params.count) return kOutside;
+  if (i >= params.count) return kPastEnd;
   return classifySphere(spheres[i]);
 }
 
@@ -57,9 +61,9 @@ uint classifyRun(uint first, out uint nonFinite, out uint frustumRemoved) {
   for (uint j = 0u; j < kObjectsPerInvocation; ++j) {
     const uint c = classify(first + j);
     if (c == kKept) mask |= 1u << j;
-    if (c == kNonFinite) ++nonFinite;
-    if (c == kBeyondFar) frustumRemoved += 1u;
-    if (c == kOutsideSides) frustumRemoved += 1u << 16u;
+    if (c == kRemovedNonFinite) ++nonFinite;
+    if (c == kRemovedBeyondFar) frustumRemoved += 1u;
+    if (c == kRemovedOutsideSides) frustumRemoved += 1u << 16u;
   }
   return mask;
 }
@@ -111,7 +115,7 @@ void passCount() {
     // scan adds up both. Frustum mode's two reasons are packed the same way.
     uint total, frustumTotal = 0u;
     inclusiveScan(kept | (nonFinite << 16u), total);
-    if (params.cullMode == kModeFrustum) inclusiveScan(frustumRemoved, frustumTotal);
+    if (params.cullMode == kCullModeFrustum) inclusiveScan(frustumRemoved, frustumTotal);
     if (gl_LocalInvocationIndex == 0u) {
       tiles[tile].kept = total & 0xFFFFu;
       tiles[tile].nonFinite = total >> 16u;
@@ -174,7 +178,7 @@ void passWrite() {
     const uint first = runStart(tile);
     uint nonFinite, frustumRemoved;
     const uint mask = classifyRun(first, nonFinite, frustumRemoved);
-    if (params.mode == kObjectModePerObject) {
+    if (params.mode == kObjectCompactionPerObject) {
       // Input order by construction: command i draws object i, zero or one instance.
       for (uint j = 0u; j < kObjectsPerInvocation && first + j < params.count; ++j)
         cmds[first + j] = command(first + j, (mask >> j) & 1u);

@@ -67,7 +67,7 @@ void cullSegments(View v, const bool frustum) {
 
 void main() {
   const View v = loadView();
-  if (v.mode == kModeFrustum)
+  if (v.mode == kCullModeFrustum)
     cullSegments(v, true);
   else
     cullSegments(v, false);

@@ -26,7 +26,7 @@ void main() {
   // The draw's firstInstance is the object's index (a direct draw: no feature needed).
   const vec4 s = spheres[uint(gl_InstanceIndex)];
   const uint why = classifySphere(s);
-  if (why == kNonFinite) {
+  if (why == kRemovedNonFinite) {
     gl_Position = vec4(0.0, 0.0, -2.0, 1.0);  // z < 0: outside the clip volume, never drawn
     worldPos = vec3(0.0);
     baseColor = vec3(0.0);

@@ -27,9 +27,23 @@ using uint = std::uint32_t;
 LOOKOUT_CONST uint kCullWorkgroupSize = 64;
 LOOKOUT_CONST uint kPointsPerSegment = 128;
 
-// Cull modes.
-LOOKOUT_CONST uint kModeBehind = 0;   // the article's test: keep iff (p - eye).Out > t
-LOOKOUT_CONST uint kModeFrustum = 1;  // and nearer than far, and inside the four side planes
+// The cull mode (CullParams.mode, ObjectCullParams.cullMode): which planes the cull tests.
+LOOKOUT_CONST uint kCullModeBehind = 0u;   // the article's test: keep iff (p - eye).Out > t
+LOOKOUT_CONST uint kCullModeFrustum = 1u;  // and nearer than far, and inside the four side planes
+// The old names, still used by host/gpu and host/app. To be removed once they use kCullMode*.
+LOOKOUT_CONST uint kModeBehind = kCullModeBehind;
+LOOKOUT_CONST uint kModeFrustum = kCullModeFrustum;
+
+// The cull's verdict on one point or one object: kKept, or a one in the byte of the
+// SegmentStats member that counts the removal, so the point cull tallies every reason with one
+// add per point (a segment's kPointsPerSegment <= 255 points fit a byte). Returned by classify()
+// (cull_classify.glsl) and classifySphere() (cull_object_classify.glsl); cpu::Verdict has the
+// same values.
+LOOKOUT_CONST uint kKept = 0u;
+LOOKOUT_CONST uint kRemovedNonFinite = 1u;          // a NaN or Inf coordinate (or radius)
+LOOKOUT_CONST uint kRemovedBehind = 1u << 8;        // d <= t (objects: d <= t - r)
+LOOKOUT_CONST uint kRemovedBeyondFar = 1u << 16;    // frustum mode: beyond the far plane
+LOOKOUT_CONST uint kRemovedOutsideSides = 1u << 24;  // frustum mode: outside a side plane
 
 // Descriptor bindings of the point-cull pipelines (set 0).
 LOOKOUT_CONST uint kBindingCullParams = 0;     // uniform CullParams
@@ -135,9 +149,13 @@ LOOKOUT_CONST uint kObjectTileSize = 1024;  // kObjectCullWorkgroupSize * kObjec
 LOOKOUT_CONST uint kObjectPassCount = 0;  // per tile: how many kept, how many non-finite
 LOOKOUT_CONST uint kObjectPassScan = 1;   // one workgroup: exclusive scan of the tiles' counts
 LOOKOUT_CONST uint kObjectPassWrite = 2;  // per tile: write the DrawIndexedCmds
-// ObjectCullParams.mode.
-LOOKOUT_CONST uint kObjectModeCompact = 0;    // kept objects' commands packed in input order
-LOOKOUT_CONST uint kObjectModePerObject = 1;  // one command per object, instanceCount 0 or 1
+// The object compaction path (ObjectCullParams.mode): how pass Write lays out the commands.
+// Not the cull mode (ObjectCullParams.cullMode, kCullMode*).
+LOOKOUT_CONST uint kObjectCompactionPacked = 0u;     // kept objects' commands packed in input order
+LOOKOUT_CONST uint kObjectCompactionPerObject = 1u;  // one command per object, instanceCount 0 or 1
+// The old names, still used by host/gpu. To be removed once it uses kObjectCompaction*.
+LOOKOUT_CONST uint kObjectModeCompact = kObjectCompactionPacked;
+LOOKOUT_CONST uint kObjectModePerObject = kObjectCompactionPerObject;
 
 // Descriptor bindings (set 0), one set shared by the cull and the draw.
 LOOKOUT_CONST uint kBindingObjectSpheres = 0;     // vec4[]: (c, r) per object (cull, mesh.vert)

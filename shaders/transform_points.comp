@@ -36,7 +36,7 @@ void transformShare(View v, const bool frustum) {
 
 void main() {
   const View v = loadView();
-  if (v.mode == kModeFrustum)
+  if (v.mode == kCullModeFrustum)
     transformShare(v, true);
   else
     transformShare(v, false);

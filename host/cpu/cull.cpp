@@ -13,7 +13,7 @@ Verdict classify(const glm::vec4& p, const gpu::CullParams& params) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return Verdict::NonFinite;
   const float d = planeDistance(p, params, params.Out);
   if (d > params.Out.w) {
-    if (params.mode == gpu::kModeFrustum) {
+    if (params.mode == gpu::kCullModeFrustum) {
       if (d >= params.farPlane.x) return Verdict::BeyondFar;
       for (const glm::vec4& side : params.sides)
         if (planeDistance(p, params, side) < 0.0f) return Verdict::OutsideSides;

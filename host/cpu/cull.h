@@ -4,6 +4,7 @@
 // same output order (input order).
 #pragma once
 
+#include "cpu/verdict.h"
 #include "gpu/cull_stats.h"
 #include "shared.h"
 
@@ -22,7 +23,6 @@ struct CullResult {
 // (p - eye).n, term by term in float, in the shader's order.
 float planeDistance(const glm::vec4& p, const gpu::CullParams& params, const glm::vec4& n);
 
-enum class Verdict { Kept, NonFinite, Behind, BeyondFar, OutsideSides };
 // The shader's classify(): non-finite first, then the article's d > t, then (frustum mode) far
 // and the four side planes.
 Verdict classify(const glm::vec4& p, const gpu::CullParams& params);

@@ -14,31 +14,31 @@ bool finiteSphere(const glm::vec4& s) {
   return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) && std::isfinite(s.w);
 }
 
-ObjectVerdict classifyObject(const glm::vec4& s, const gpu::ObjectCullParams& p) {
-  if (!finiteSphere(s)) return ObjectVerdict::NonFinite;
+Verdict classifyObject(const glm::vec4& s, const gpu::ObjectCullParams& p) {
+  if (!finiteSphere(s)) return Verdict::NonFinite;
   const float d = objectDistance(s, p.eye, p.Out);
   const float limit = p.Out.w - s.w;  // t - r, rounded to float as the shader does
   if (d > limit) {
-    if (p.cullMode == gpu::kModeFrustum) {
+    if (p.cullMode == gpu::kCullModeFrustum) {
       const float farLimit = p.eye.w + s.w;
-      if (d >= farLimit) return ObjectVerdict::BeyondFar;
+      if (d >= farLimit) return Verdict::BeyondFar;
       for (const glm::vec4& n : p.sides)
-        if (objectDistance(s, p.eye, n) < -s.w) return ObjectVerdict::OutsideSides;
+        if (objectDistance(s, p.eye, n) < -s.w) return Verdict::OutsideSides;
     }
-    return ObjectVerdict::Kept;
+    return Verdict::Kept;
   }
-  return ObjectVerdict::Behind;
+  return Verdict::Behind;
 }
 
 bool keepObject(const glm::vec4& s, const gpu::ObjectCullParams& p) {
-  return classifyObject(s, p) == ObjectVerdict::Kept;
+  return classifyObject(s, p) == Verdict::Kept;
 }
 
 bool keepObject(const glm::vec4& s, const glm::vec4& eye, const glm::vec4& out) {
   gpu::ObjectCullParams p{};
   p.eye = eye;
   p.Out = out;
-  p.cullMode = gpu::kModeBehind;
+  p.cullMode = gpu::kCullModeBehind;
   return keepObject(s, p);
 }
 
@@ -47,19 +47,19 @@ ObjectCullResult cullObjects(std::span<const glm::vec4> spheres, const gpu::Obje
   r.stats.objectsIn = uint32_t(spheres.size());
   for (uint32_t i = 0; i < spheres.size(); ++i) {
     switch (classifyObject(spheres[i], p)) {
-      case ObjectVerdict::Kept:
+      case Verdict::Kept:
         r.keptIndices.push_back(i);
         break;
-      case ObjectVerdict::NonFinite:
+      case Verdict::NonFinite:
         ++r.stats.nonFinite;
         break;
-      case ObjectVerdict::Behind:
+      case Verdict::Behind:
         ++r.stats.behind;
         break;
-      case ObjectVerdict::BeyondFar:
+      case Verdict::BeyondFar:
         ++r.stats.beyondFar;
         break;
-      case ObjectVerdict::OutsideSides:
+      case Verdict::OutsideSides:
         ++r.stats.outsideSides;
         break;
     }
@@ -74,7 +74,7 @@ ObjectCullResult cullObjects(std::span<const glm::vec4> spheres, const glm::vec4
   gpu::ObjectCullParams p{};
   p.eye = eye;
   p.Out = out;
-  p.cullMode = gpu::kModeBehind;
+  p.cullMode = gpu::kCullModeBehind;
   return cullObjects(spheres, p);
 }
 

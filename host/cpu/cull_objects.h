@@ -3,6 +3,7 @@
 // commands in the same order, so the GPU's output can be compared with it byte for byte.
 #pragma once
 
+#include "cpu/verdict.h"
 #include "shared.h"
 
 #include <cstdint>
@@ -20,11 +21,10 @@ bool finiteSphere(const glm::vec4& sphere);
 // exactly so (never !(d <= t - r)). A non-finite centre or radius is culled: NaN fails d > t - r
 // by itself, but an infinite centre or radius can pass it.
 bool keepObject(const glm::vec4& sphere, const glm::vec4& eye, const glm::vec4& out);
-// The shader's classifySphere(): why an object is culled, or that it is kept. In frustum mode
-// (cullMode == kModeFrustum) it is also culled when d >= far + r (far = eye.w) or a side
-// distance < -r (unit normals in sides).
-enum class ObjectVerdict { Kept, NonFinite, Behind, BeyondFar, OutsideSides };
-ObjectVerdict classifyObject(const glm::vec4& sphere, const gpu::ObjectCullParams& params);
+// The shader's classifySphere(): why an object is culled, or that it is kept (the points'
+// Verdict, with the radius as the tolerance). In frustum mode (cullMode == kCullModeFrustum) it
+// is also culled when d >= far + r (far = eye.w) or a side distance < -r (unit normals in sides).
+Verdict classifyObject(const glm::vec4& sphere, const gpu::ObjectCullParams& params);
 // classifyObject(...) == Kept.
 bool keepObject(const glm::vec4& sphere, const gpu::ObjectCullParams& params);
 
