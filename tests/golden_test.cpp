@@ -198,7 +198,7 @@ TEST(ImageCompare, MismatchWritesTheActualAndADiffThatMarksTheFailingPixels) {
 using Golden = GpuTest;
 
 TEST_F(Golden, DefaultSceneFromTheArticleCamera) {
-  const scene::PointScene scene = scene::makeDefaultScene();
+  const scene::PointScene scene = scene::makeLatticeScene();
   const gpu::ViewSettings view = goldenView();
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(scene.points);
@@ -207,7 +207,7 @@ TEST_F(Golden, DefaultSceneFromTheArticleCamera) {
 }
 
 TEST_F(Golden, DefaultSceneInFrustumModeWithALowFarPlane) {
-  const scene::PointScene scene = scene::makeDefaultScene();
+  const scene::PointScene scene = scene::makeLatticeScene();
   const gpu::ViewSettings view = goldenView();
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(scene.points);
@@ -237,10 +237,10 @@ TEST_F(Golden, ObjectFieldDrawnWithIndirectCount) {
 
 TEST_F(Golden, SparseSceneAtPointSize3) {
   ASSERT_TRUE(ctx().features.largePoints) << "the device cannot draw points larger than 1";
-  scene::DefaultSceneOptions o;
+  scene::LatticeSceneOptions o;
   o.pointsPerSphere = 24;
   o.markerPoints = 100;
-  const scene::PointScene scene = scene::makeDefaultScene(o);
+  const scene::PointScene scene = scene::makeLatticeScene(o);
   gpu::ViewSettings view = goldenView();
   view.pointSize = 3.0f;
   gpu::PointRenderer renderer(ctx());

@@ -188,7 +188,7 @@ TEST(ObjectScenes, NamedScenesHaveObjectsAndMixHasPointsToo) {
   // The default mixes the lattice of point spheres with meshes at its empty corners.
   const auto def = scene::makeNamedObjectScene("default");
   ASSERT_TRUE(def);
-  EXPECT_EQ(def->points.points.size(), scene::makeDefaultScene().points.size());
+  EXPECT_EQ(def->points.points.size(), scene::makeLatticeScene().points.size());
   EXPECT_GT(def->objects.spheres.size(), 100u);
   EXPECT_FALSE(scene::makeNamedObjectScene("lattice"));
   EXPECT_THROW(scene::makeNamedObjectScene("objects:0"), std::invalid_argument);

@@ -129,10 +129,10 @@ TEST_F(Observer, OutVectorIsDrawnAlongItsProjection) {
 
 TEST_F(Observer, TheCameraViewIsTheSameWithAnObserver) {
   const Camera cam = articleCamera();
-  scene::DefaultSceneOptions small;
+  scene::LatticeSceneOptions small;
   small.latticeHalfCount = 2;
   small.pointsPerSphere = 64;
-  const scene::PointScene scene = scene::makeDefaultScene(small);
+  const scene::PointScene scene = scene::makeLatticeScene(small);
   const gpu::CullParams cull = gpu::makeCullParams(cam, 0.0f);
   const gpu::ViewSettings view = smallView();
   gpu::PointRenderer renderer(ctx());
@@ -209,10 +209,10 @@ TEST_F(Observer, TheCameraViewOfObjectsIsTheSameWithAnObserver) {
     spheres.push_back({6.0f * std::cos(a), 0.3f * float(i % 7) - 1.0f, 6.0f * std::sin(a), 0.6f});
     ids.push_back(uint32_t(i % 3));
   }
-  scene::DefaultSceneOptions small;
+  scene::LatticeSceneOptions small;
   small.latticeHalfCount = 2;
   small.pointsPerSphere = 64;
-  const scene::PointScene scene = scene::makeDefaultScene(small);
+  const scene::PointScene scene = scene::makeLatticeScene(small);
   gpu::ObjectRenderer objects(ctx(), meshes);
   objects.setObjects(spheres, ids);
   gpu::PointRenderer renderer(ctx());

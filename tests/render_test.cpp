@@ -135,7 +135,7 @@ TEST_F(Render, NearerPointWinsTheDepthTest) {
 
 TEST_F(Render, DefaultSceneCullsAboutHalfAndDrawsTheMarker) {
   const Camera cam = articleCamera();
-  const scene::PointScene scene = scene::makeDefaultScene();
+  const scene::PointScene scene = scene::makeLatticeScene();
   gpu::ViewSettings view = smallView();
   view.depthFar = 40;
   gpu::PointRenderer renderer(ctx());

@@ -27,7 +27,7 @@ void addSphere(std::vector<glm::vec4>& out, glm::vec3 centre, float radius, uint
 
 }  // namespace
 
-PointScene makeDefaultScene(const DefaultSceneOptions& o) {
+PointScene makeLatticeScene(const LatticeSceneOptions& o) {
   PointScene s;
   s.name = "default";
   std::mt19937 rng(o.seed);

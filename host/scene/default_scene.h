@@ -1,6 +1,8 @@
-// The embedded default scene: a lattice of point-sampled spheres all around the article's camera
-// (so about half of it is behind the camera and culled) and a small marker sphere on the point
-// the article verifies, (-2, sqrt 2, 2), which lands on the image centre.
+// The lattice scene (`--scene lattice`, and the points of the default scene, object_scenes.h): a
+// lattice of point-sampled spheres all around the article's camera (so about half of it is
+// behind the camera and culled) and a small marker sphere on the point the article verifies,
+// (-2, sqrt 2, 2), which lands on the image centre. Also PointScene, the type of every point
+// scene.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -17,7 +19,7 @@ struct PointScene {
   glm::vec3 boundsMin{0}, boundsMax{0};
 };
 
-struct DefaultSceneOptions {
+struct LatticeSceneOptions {
   int latticeHalfCount = 6;     // spheres per axis = 2 * this
   float latticeSpacing = 4.0f;  // centres at +-2, +-6, ... (spacing 4)
   float sphereRadius = 0.5f;
@@ -29,6 +31,6 @@ struct DefaultSceneOptions {
 
 // Deterministic: the same options give the same points, bit for bit, on every platform (no
 // std:: distributions, whose output is implementation-defined).
-PointScene makeDefaultScene(const DefaultSceneOptions& options = {});
+PointScene makeLatticeScene(const LatticeSceneOptions& options = {});
 
 }  // namespace lookout::scene

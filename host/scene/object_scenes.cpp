@@ -34,7 +34,7 @@ ObjectScene defaultMixed() {
   ObjectScene s;
   s.name = "default";
   s.meshes = makeMeshLibrary();
-  s.points = makeDefaultScene();
+  s.points = makeLatticeScene();
   const glm::vec3 eye(-1.0f, 0.0f, 1.0f);
   const glm::vec3 lineOfSight = glm::normalize(glm::vec3(-0.5f, std::sqrt(0.5f), 0.5f));
   uint32_t i = 0;

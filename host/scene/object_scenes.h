@@ -1,6 +1,6 @@
-// The embedded scenes with objects (`lookout render --scene objects|objects:N|mix`) and the mesh
-// file scene (`--scene FILE.obj`): an object field of instanced meshes, alone or standing on the
-// ground grid of points, so that points and meshes share one image and one depth buffer.
+// The embedded scenes with objects (`lookout render --scene default|objects|objects:N|mix`) and the
+// mesh file scene (`--scene FILE.obj`): an object field of instanced meshes, alone or standing on
+// the ground grid of points, so that points and meshes share one image and one depth buffer.
 #pragma once
 
 #include "scene/default_scene.h"
@@ -18,10 +18,11 @@ struct ObjectScene {
   ObjectField objects;
 };
 
-// "objects" (10000 objects in a cube of side 40 around the origin: around the article's camera,
-// so about half are behind it), "objects:N" (N of them) or "mix" (the ground grid, 1500 objects
-// standing on it and floating above it up to y = 12, and a point cloud of 200000 points around
-// (0, 6, 12)); nullopt for any other name. Throws std::invalid_argument for a malformed N.
+// "default" (the lattice of default_scene.h with meshes at its empty corners), "objects" (10000
+// objects in a cube of side 40 around the origin: around the article's camera, so about half are
+// behind it), "objects:N" (N of them) or "mix" (the ground grid, 1500 objects standing on it and
+// floating above it up to y = 12, and a point cloud of 200000 points around (0, 6, 12)); nullopt
+// for any other name. Throws std::invalid_argument for a malformed N.
 std::optional<ObjectScene> makeNamedObjectScene(const std::string& name);
 const char* objectSceneNames();  // for --help and errors
 

@@ -55,7 +55,7 @@ PointScene makePointCloud(const PointCloudOptions& o) {
 }
 
 std::optional<PointScene> makeNamedScene(const std::string& name) {
-  if (name == "lattice") return makeDefaultScene();
+  if (name == "lattice") return makeLatticeScene();
   if (name == "grid") return makeGroundGrid();
   if (name == "cloud") return makePointCloud();
   if (name.rfind("cloud:", 0) == 0) {

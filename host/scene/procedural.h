@@ -1,5 +1,6 @@
-// The other embedded point scenes of `lookout render --scene NAME` (the default is in
-// default_scene.h). Deterministic like it: the same options give the same points everywhere.
+// The other embedded point scenes of `lookout render --scene NAME` (the lattice is in
+// default_scene.h), and the choice by name. Deterministic like the lattice: the same options give
+// the same points everywhere.
 #pragma once
 
 #include "scene/default_scene.h"
@@ -28,7 +29,8 @@ struct PointCloudOptions {
 // timing frames of a given size.
 PointScene makePointCloud(const PointCloudOptions& options = {});
 
-// "default", "grid", "cloud" or "cloud:N" (N points); nullopt for any other name. Throws
+// "lattice", "grid", "cloud" or "cloud:N" (N points); nullopt for any other name ("default",
+// with its meshes, is an object scene: makeNamedObjectScene in object_scenes.h). Throws
 // std::invalid_argument for a malformed N.
 std::optional<PointScene> makeNamedScene(const std::string& name);
 // The names makeNamedScene knows, for --help and errors.
