@@ -458,7 +458,7 @@ TEST(Cli, ObjectsSceneRendersAlongAPath) {
 
 TEST(Cli, PointFileLandsOnThePixelsTheProjectionFormulaPredicts) {
   // Camera at the origin looking down +z (Right = +x, Up = +y), 60 degree vertical field of view,
-  // 129x97 pixels, point size 1. DESIGN.md: col = (x / (z tan(fov/2) aspect) + 1) / 2 W,
+  // 129x97 pixels, point size 1. docs/conventions.md: col = (x / (z tan(fov/2) aspect) + 1) / 2 W,
   // row = (1 - y / (z tan(fov/2))) / 2 H. Each point is placed at a pixel centre at z = 4.
   const int W = 129, H = 97;
   const double t = std::tan(3.14159265358979323846 / 6), aspect = double(W) / H, z = 4.0;

@@ -4,8 +4,9 @@
 //   NAME-actual.png and NAME-diff.png into the test build directory. A missing golden fails;
 //   LOOKOUT_UPDATE_GOLDEN=1 writes the goldens instead (look at them before committing them).
 // - projection: points at the edges of the field of view land on the first and last rows and
-//   columns, by DESIGN.md's formula, for a non-square image and a field of view other than 60
-//   degrees; the frustum cull keeps exactly the points inside, as the CPU reference does.
+//   columns, by the formula of docs/conventions.md, for a non-square image and a field of view
+//   other than 60 degrees; the frustum cull keeps exactly the points inside, as the CPU reference
+//   does.
 // render_test.cpp covers the image centre, points inside the image and the Up/Right senses.
 #include "cpu/cull.h"
 #include "gpu/object_renderer.h"
@@ -257,9 +258,10 @@ struct Pixel {
   bool operator<(const Pixel& o) const { return row != o.row ? row < o.row : col < o.col; }
 };
 
-// View-space point at depth z whose projection is the centre of pixel (col, row), by DESIGN.md:
-// col = (x / (z tan(fov/2) aspect) + 1) / 2 * W, row = (1 - y / (z tan(fov/2))) / 2 * H. Pixels
-// outside the image (col -1, row H, ...) give points just beyond the field of view.
+// View-space point at depth z whose projection is the centre of pixel (col, row), by the formula
+// of docs/conventions.md:
+//   col = (x / (z tan(fov/2) aspect) + 1) / 2 * W,  row = (1 - y / (z tan(fov/2))) / 2 * H.
+// Pixels outside the image (col -1, row H, ...) give points just beyond the field of view.
 glm::dvec3 viewAtPixelCentre(const gpu::ViewSettings& v, Pixel p, double z) {
   const double t = std::tan(v.fovYRadians / 2), aspect = double(v.width) / v.height;
   const double x = (2.0 * (p.col + 0.5) / v.width - 1.0) * z * t * aspect;

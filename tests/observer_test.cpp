@@ -41,8 +41,9 @@ gpu::ViewSettings smallView() {
   return v;
 }
 
-// World point at view depth z in `cam` whose projection is the centre of pixel p (DESIGN.md:
-// col = (x / (z tan(fov/2) aspect) + 1) / 2 * W, row = (1 - y / (z tan(fov/2))) / 2 * H).
+// World point at view depth z in `cam` whose projection is the centre of pixel p, by the formula
+// of docs/conventions.md:
+//   col = (x / (z tan(fov/2) aspect) + 1) / 2 * W,  row = (1 - y / (z tan(fov/2))) / 2 * H.
 glm::dvec3 worldAtPixelCentre(const Camera& cam, const gpu::ViewSettings& v, Pixel p, double z) {
   const double t = std::tan(v.fovYRadians / 2), aspect = double(v.width) / v.height;
   const double x = (2.0 * (p.col + 0.5) / v.width - 1.0) * z * t * aspect;

@@ -1,4 +1,4 @@
-// The draw pass: points land on the pixels the projection formula of DESIGN.md predicts.
+// The draw pass: points land on the pixels the projection formula of docs/conventions.md predicts.
 #include "gpu/point_renderer.h"
 #include "gpu_fixture.h"
 #include "io/png_write.h"
@@ -26,8 +26,9 @@ glm::dvec3 worldFromView(const Camera& cam, glm::dvec3 v) {
   return cam.eye + v.x * right(cam.R) + v.y * up(cam.R) + v.z * out(cam.R);
 }
 
-// View-space point at depth z whose projection is the centre of pixel (col, row), by DESIGN.md:
-// col = (x / (z tan(fov/2) aspect) + 1) / 2 * W, row = (1 - y / (z tan(fov/2))) / 2 * H.
+// View-space point at depth z whose projection is the centre of pixel (col, row), by the formula
+// of docs/conventions.md:
+//   col = (x / (z tan(fov/2) aspect) + 1) / 2 * W,  row = (1 - y / (z tan(fov/2))) / 2 * H.
 glm::dvec3 viewAtPixelCentre(const gpu::ViewSettings& v, Pixel p, double z) {
   const double t = std::tan(v.fovYRadians / 2), aspect = double(v.width) / v.height;
   const double x = (2.0 * (p.col + 0.5) / v.width - 1.0) * z * t * aspect;

@@ -1,5 +1,5 @@
-// PNG output through libpng (DESIGN.md: ~3x faster than stb_image_write at 1080p with zlib
-// level 1). Written atomically (io/atomic_file.h).
+// PNG output through libpng, at zlib level 1 with no filter: about 3x faster than
+// stb_image_write for a 1080p frame (docs/performance.md). Written atomically (io/atomic_file.h).
 #pragma once
 
 #include <cstdint>

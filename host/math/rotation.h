@@ -1,7 +1,7 @@
 // The article's rotation-matrix math ("The Mathematics of the 3D Rotation Matrix", D. Gruber,
 // 2000) on GLM, in double precision. No Vulkan here.
 //
-// Conventions (DESIGN.md):
+// Conventions (docs/conventions.md has them all):
 // - R is a 4x4 whose upper 3x3 rows are Right, Up, Out (the article's rows 1, 2, 3); the last row
 //   and column are (0,0,0,1). GLM stores column-major, so row i is glm::row(R, i): use right(),
 //   up(), out() and fromRows(), never index R by hand elsewhere.
