@@ -8,8 +8,8 @@
 // compaction, no atomic append), so the same input gives the same bytes on every run. Three
 // dispatches of this one shader, selected by params.pass, with a barrier between each:
 //   Count: each workgroup owns tiles of kObjectTileSize objects (kObjectsPerInvocation
-//          consecutive ones per invocation) and writes per tile how many it keeps (and how many
-//          are non-finite);
+//          consecutive ones per invocation) and writes per tile how many it keeps and how many
+//          are non-finite (and, in frustum mode, beyond far and outside the sides);
 //   Scan:  one workgroup turns the tiles' counts into an exclusive prefix sum (each tile's first
 //          output slot), and writes the stats and the draw count of each indirect-count call;
 //   Write: each tile recomputes its decisions (the same code, so the same bits), scans the

@@ -10,17 +10,16 @@
 // invocation is one SIMD lane and the lanes of a subgroup run together on one core: each lane
 // streams through its own memory, and nothing is exchanged between lanes. A GPU, which wants
 // neighbouring lanes to touch neighbouring addresses, gets cull_points_subgroup.comp instead;
-// both write the same survivors, DrawCmds and stats (tests/gpu_test.cpp).
+// both write the same survivors, DrawCmds and stats (tests/work_split_test.cpp).
 //
-// Measured on lavapipe with `lookout bench` (2 cores, 16M points, half culled), each choice
-// against the one before it: a segment per invocation rather than per subgroup (no ballots),
-// 1.3x; every point stored at the survivor cursor, a culled one overwritten by the next
-// survivor, rather than culled points at the back of the segment (one output stream per lane,
-// not two), 1.2x; the reasons counted a byte each in one word, 1.08x; a loop of its own for
-// each mode, so no branch on it runs per point, about 1.6x (lavapipe pays for a branch in the
-// loop even when no lane takes it). Tried and dropped: two points per loop step, 0.95x; behind
-// mode tallying only the non-finite points, no change; a loop of its own for writeIndex too, no
-// faster and 1.35x the cold start-up (more code for llvmpipe to compile).
+// Why it is written so (docs/performance.md has what each choice measured in `lookout bench`):
+// - a segment per invocation, not per subgroup: no ballots, nothing crosses lanes;
+// - every point stored at the survivor cursor, a culled one overwritten by the next survivor:
+//   one output stream per lane, and no store under divergent control flow;
+// - the removal reasons counted a byte each in one word: one add per point;
+// - a loop of its own for each cull mode: no branch on the mode runs per point;
+// - writeIndex tested inside the loop: a loop of its own for it is no faster and costs cold
+//   start-up (more code for llvmpipe to compile).
 #extension GL_EXT_control_flow_attributes : require
 #include "cull_common.glsl"
 
@@ -46,7 +45,7 @@ void cullSegments(View v, const bool writeIndex, const bool frustum) {
       removed += why;
       // Stored whether kept or not: a culled point's value is overwritten by the next
       // survivor, or left past the segment's vertexCount, where nothing reads it. A store under
-      // divergent control flow costs lavapipe a mispredicted branch per lane (0.6x).
+      // divergent control flow costs lavapipe a mispredicted branch per lane.
       survivors[slot] = vec4((v.Tr * vec4(p.xyz, 1.0)).xyz, 1.0);
       if (writeIndex) survivorIndex[slot] = firstPoint + i;
       slot += why == kKept ? 1u : 0u;

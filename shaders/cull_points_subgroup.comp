@@ -4,8 +4,8 @@
 // steps of gl_SubgroupSize consecutive points, one per lane, so neighbouring lanes read and write
 // neighbouring addresses; a ballot gives each kept point its slot, in input order, from the
 // segment's start, and one lane writes the segment's DrawCmd and SegmentStats. The host picks
-// this kernel for any device that is not a CPU (gpu/cull_pass.cpp); on lavapipe it runs at about
-// 0.5x of cull_points.comp (`lookout bench`, row stable_subgroups), and the tests run both.
+// this kernel for any device that is not a CPU (gpu/cull_pass.cpp). On lavapipe it is the slower
+// split (`lookout bench`, row stable_subgroups; docs/performance.md); the tests run both.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -45,7 +45,7 @@ void cullSegments(View v, const bool frustum) {
       const uvec4 ballot = subgroupBallot(kept);
       const uint keptBefore = subgroupBallotExclusiveBitCount(ballot);
       // Every point is stored, kept or not: lavapipe pays far more for a store under divergent
-      // control flow than for one more store (lookout bench).
+      // control flow than for one more store.
       if (i < count) {
         const uint at = kept ? slot + keptBefore : junk - (gl_SubgroupInvocationID - keptBefore);
         survivors[at] = view;

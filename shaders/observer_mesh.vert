@@ -3,8 +3,8 @@
 // scaled by the radius and moved to the centre of its bounding sphere, in world space, coloured
 // by what the MAIN camera's objects cull decides for it: classifySphere() from
 // cull_object_classify.glsl, the same code and float arithmetic as cull_objects.comp, on the
-// main camera's ObjectCullParams. The colours are the observer's point colours (kept: warm;
-// culled: dim blue), observer_points.vert.
+// main camera's ObjectCullParams. The colours are the observer's point colours
+// (observer_points.vert): kept is warm, culled for any reason dim blue.
 #include "shared.h"
 
 layout(push_constant) uniform Draw { ObserverMeshParams draw; };

@@ -23,7 +23,7 @@ using uint = std::uint32_t;
 // (firstVertex = segment start, vertexCount = its survivors), so one multi-draw over the segments
 // draws every survivor in input order with no global atomic. The subgroup kernel takes any
 // subgroup size that divides kCullWorkgroupSize. A segment's removals of one reason must fit a
-// byte (classify()'s codes), so kPointsPerSegment <= 255.
+// byte (the verdict codes below), so kPointsPerSegment <= 255.
 LOOKOUT_CONST uint kCullWorkgroupSize = 64;
 LOOKOUT_CONST uint kPointsPerSegment = 128;
 
@@ -146,7 +146,7 @@ LOOKOUT_CONST uint kObjectsPerInvocation = 16;
 LOOKOUT_CONST uint kObjectTileSize = 1024;  // kObjectCullWorkgroupSize * kObjectsPerInvocation
 
 // ObjectCullParams.pass: the three dispatches of one stable compaction.
-LOOKOUT_CONST uint kObjectPassCount = 0;  // per tile: how many kept, how many non-finite
+LOOKOUT_CONST uint kObjectPassCount = 0;  // per tile: how many kept, and each reason but behind
 LOOKOUT_CONST uint kObjectPassScan = 1;   // one workgroup: exclusive scan of the tiles' counts
 LOOKOUT_CONST uint kObjectPassWrite = 2;  // per tile: write the DrawIndexedCmds
 // The object compaction path (ObjectCullParams.mode): how pass Write lays out the commands.

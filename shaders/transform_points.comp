@@ -1,11 +1,10 @@
 #version 460
-// Bench ceiling: the stable cull's loads, decision, transform and stores, with no compaction
-// (every point written to its own place, w = 1 if kept). It uses the same work split as the
-// device's stable kernel, chosen by the host: a segment per invocation on a CPU device (as
-// cull_points.comp), else one point per invocation, neighbouring lanes on neighbouring points.
-// On lavapipe the first is the faster (1.96e8 against about 1.45e8 points/s in `lookout bench`,
-// measured before the loops were split by mode); the second is what a GPU's memory wants,
-// unmeasured here (no GPU).
+// Bench ceiling (`lookout bench`, row nocompact): the stable cull's loads, decision, transform
+// and stores, with no compaction (every point written to its own place, w = 1 if kept, 0 if
+// not), so the bench's ratio measures what compaction costs. Its work split follows the
+// device's stable kernel, chosen by the host (constant_id 0): a segment per invocation on a CPU
+// device, as cull_points.comp, which is the faster split there; else one point per invocation,
+// neighbouring lanes on neighbouring points, as a GPU's memory wants (docs/performance.md).
 #extension GL_EXT_control_flow_attributes : require
 #include "cull_common.glsl"
 
