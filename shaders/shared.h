@@ -40,9 +40,9 @@ LOOKOUT_CONST uint kModeFrustum = kCullModeFrustum;
 // (cull_classify.glsl) and classifySphere() (cull_object_classify.glsl); cpu::Verdict has the
 // same values.
 LOOKOUT_CONST uint kKept = 0u;
-LOOKOUT_CONST uint kRemovedNonFinite = 1u;          // a NaN or Inf coordinate (or radius)
-LOOKOUT_CONST uint kRemovedBehind = 1u << 8;        // d <= t (objects: d <= t - r)
-LOOKOUT_CONST uint kRemovedBeyondFar = 1u << 16;    // frustum mode: beyond the far plane
+LOOKOUT_CONST uint kRemovedNonFinite = 1u;           // a NaN or Inf coordinate (or radius)
+LOOKOUT_CONST uint kRemovedBehind = 1u << 8;         // d <= t (objects: d <= t - r)
+LOOKOUT_CONST uint kRemovedBeyondFar = 1u << 16;     // frustum mode: beyond the far plane
 LOOKOUT_CONST uint kRemovedOutsideSides = 1u << 24;  // frustum mode: outside a side plane
 
 // Descriptor bindings of the point-cull pipelines (set 0).
