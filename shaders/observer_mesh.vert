@@ -3,8 +3,8 @@
 // scaled by the radius and moved to the centre of its bounding sphere, in world space, coloured
 // by what the MAIN camera's objects cull decides for it: classifySphere() from
 // cull_object_classify.glsl, the same code and float arithmetic as cull_objects.comp, on the
-// main camera's ObjectCullParams. The colours are the observer's point colours (kept: warm;
-// culled: dim blue), observer_points.vert.
+// main camera's ObjectCullParams. The colours are the observer's point colours
+// (observer_points.vert): kept is warm, culled for any reason dim blue.
 #include "shared.h"
 
 layout(push_constant) uniform Draw { ObserverMeshParams draw; };
@@ -26,7 +26,7 @@ void main() {
   // The draw's firstInstance is the object's index (a direct draw: no feature needed).
   const vec4 s = spheres[uint(gl_InstanceIndex)];
   const uint why = classifySphere(s);
-  if (why == kNonFinite) {
+  if (why == kRemovedNonFinite) {
     gl_Position = vec4(0.0, 0.0, -2.0, 1.0);  // z < 0: outside the clip volume, never drawn
     worldPos = vec3(0.0);
     baseColor = vec3(0.0);

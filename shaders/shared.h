@@ -23,13 +23,24 @@ using uint = std::uint32_t;
 // (firstVertex = segment start, vertexCount = its survivors), so one multi-draw over the segments
 // draws every survivor in input order with no global atomic. The subgroup kernel takes any
 // subgroup size that divides kCullWorkgroupSize. A segment's removals of one reason must fit a
-// byte (classify()'s codes), so kPointsPerSegment <= 255.
+// byte (the verdict codes below), so kPointsPerSegment <= 255.
 LOOKOUT_CONST uint kCullWorkgroupSize = 64;
 LOOKOUT_CONST uint kPointsPerSegment = 128;
 
-// Cull modes.
-LOOKOUT_CONST uint kModeBehind = 0;   // the article's test: keep iff (p - eye).Out > t
-LOOKOUT_CONST uint kModeFrustum = 1;  // and nearer than far, and inside the four side planes
+// The cull mode (CullParams.mode, ObjectCullParams.cullMode): which planes the cull tests.
+LOOKOUT_CONST uint kCullModeBehind = 0u;   // the article's test: keep iff (p - eye).Out > t
+LOOKOUT_CONST uint kCullModeFrustum = 1u;  // and nearer than far, and inside the four side planes
+
+// The cull's verdict on one point or one object: kKept, or a one in the byte of the
+// SegmentStats member that counts the removal, so the point cull tallies every reason with one
+// add per point (a segment's kPointsPerSegment <= 255 points fit a byte). Returned by classify()
+// (cull_classify.glsl) and classifySphere() (cull_object_classify.glsl); cpu::Verdict has the
+// same values.
+LOOKOUT_CONST uint kKept = 0u;
+LOOKOUT_CONST uint kRemovedNonFinite = 1u;           // a NaN or Inf coordinate (or radius)
+LOOKOUT_CONST uint kRemovedBehind = 1u << 8;         // d <= t (objects: d <= t - r)
+LOOKOUT_CONST uint kRemovedBeyondFar = 1u << 16;     // frustum mode: beyond the far plane
+LOOKOUT_CONST uint kRemovedOutsideSides = 1u << 24;  // frustum mode: outside a side plane
 
 // Descriptor bindings of the point-cull pipelines (set 0).
 LOOKOUT_CONST uint kBindingCullParams = 0;     // uniform CullParams
@@ -46,7 +57,7 @@ struct CullParams {
   vec4 Out;       // xyz: Out, row 3 of R; w: the tolerance t (keep iff (p - eye).Out > t)
   vec4 sides[4];  // frustum mode: inward side-plane normals n (keep iff (p - eye).n >= 0)
   vec4 farPlane;  // frustum mode: x = far distance (keep iff (p - eye).Out < far)
-  uint mode;      // kModeBehind or kModeFrustum
+  uint cullMode;  // kCullModeBehind or kCullModeFrustum
   uint pad0;
   uint pad1;
   uint pad2;
@@ -132,12 +143,13 @@ LOOKOUT_CONST uint kObjectsPerInvocation = 16;
 LOOKOUT_CONST uint kObjectTileSize = 1024;  // kObjectCullWorkgroupSize * kObjectsPerInvocation
 
 // ObjectCullParams.pass: the three dispatches of one stable compaction.
-LOOKOUT_CONST uint kObjectPassCount = 0;  // per tile: how many kept, how many non-finite
+LOOKOUT_CONST uint kObjectPassCount = 0;  // per tile: how many kept, and each reason but behind
 LOOKOUT_CONST uint kObjectPassScan = 1;   // one workgroup: exclusive scan of the tiles' counts
 LOOKOUT_CONST uint kObjectPassWrite = 2;  // per tile: write the DrawIndexedCmds
-// ObjectCullParams.drawPath.
-LOOKOUT_CONST uint kObjectModeCompact = 0;    // kept objects' commands packed in input order
-LOOKOUT_CONST uint kObjectModePerObject = 1;  // one command per object, instanceCount 0 or 1
+// ObjectCullParams.compaction: how pass Write lays out the commands. Not the cull mode
+// (ObjectCullParams.cullMode, kCullMode*).
+LOOKOUT_CONST uint kObjectCompactionPacked = 0u;     // kept objects' commands packed in input order
+LOOKOUT_CONST uint kObjectCompactionPerObject = 1u;  // one command per object, instanceCount 0 or 1
 
 // Descriptor bindings (set 0), one set shared by the cull and the draw.
 LOOKOUT_CONST uint kBindingObjectSpheres = 0;     // vec4[]: (c, r) per object (cull, mesh.vert)
@@ -182,11 +194,11 @@ struct ObjectCullParams {
   vec4 sides[4];              // frustum mode: unit inward side-plane normals
   uint count;                 // objects
   uint pass;                  // kObjectPass*
-  uint drawPath;              // kObjectModeCompact or kObjectModePerObject
+  uint compaction;            // kObjectCompactionPacked or kObjectCompactionPerObject
   uint drawsPerCall;          // compact mode: draw counts are split into calls of at most this
   uint firstInstanceIsIndex;  // 1: firstInstance = object index; 0: firstInstance = 0
   uint meshCount;             // entries of MeshRange[]
-  uint cullMode;              // kModeBehind or kModeFrustum
+  uint cullMode;              // kCullModeBehind or kCullModeFrustum
   uint pad1;
 };
 

@@ -41,8 +41,9 @@ gpu::ViewSettings smallView() {
   return v;
 }
 
-// World point at view depth z in `cam` whose projection is the centre of pixel p (DESIGN.md:
-// col = (x / (z tan(fov/2) aspect) + 1) / 2 * W, row = (1 - y / (z tan(fov/2))) / 2 * H).
+// World point at view depth z in `cam` whose projection is the centre of pixel p, by the formula
+// of docs/conventions.md:
+//   col = (x / (z tan(fov/2) aspect) + 1) / 2 * W,  row = (1 - y / (z tan(fov/2))) / 2 * H.
 glm::dvec3 worldAtPixelCentre(const Camera& cam, const gpu::ViewSettings& v, Pixel p, double z) {
   const double t = std::tan(v.fovYRadians / 2), aspect = double(v.width) / v.height;
   const double x = (2.0 * (p.col + 0.5) / v.width - 1.0) * z * t * aspect;
@@ -129,10 +130,10 @@ TEST_F(Observer, OutVectorIsDrawnAlongItsProjection) {
 
 TEST_F(Observer, TheCameraViewIsTheSameWithAnObserver) {
   const Camera cam = articleCamera();
-  scene::DefaultSceneOptions small;
+  scene::LatticeSceneOptions small;
   small.latticeHalfCount = 2;
   small.pointsPerSphere = 64;
-  const scene::PointScene scene = scene::makeDefaultScene(small);
+  const scene::PointScene scene = scene::makeLatticeScene(small);
   const gpu::CullParams cull = gpu::makeCullParams(cam, 0.0f);
   const gpu::ViewSettings view = smallView();
   gpu::PointRenderer renderer(ctx());
@@ -211,10 +212,10 @@ TEST_F(Observer, TheCameraViewOfObjectsIsTheSameWithAnObserver) {
     spheres.push_back({6.0f * std::cos(a), 0.3f * float(i % 7) - 1.0f, 6.0f * std::sin(a), 0.6f});
     ids.push_back(uint32_t(i % 3));
   }
-  scene::DefaultSceneOptions small;
+  scene::LatticeSceneOptions small;
   small.latticeHalfCount = 2;
   small.pointsPerSphere = 64;
-  const scene::PointScene scene = scene::makeDefaultScene(small);
+  const scene::PointScene scene = scene::makeLatticeScene(small);
   gpu::ObjectRenderer objects(ctx(), meshes);
   objects.setObjects(spheres, ids);
   gpu::PointRenderer renderer(ctx());

@@ -59,12 +59,12 @@ std::vector<glm::vec4> makeChunk(uint64_t n, uint32_t seed, const Camera& cam,
     if (kind < 6) {
       // On the plane d == t, give or take the rounding to float.
       q = eye + (t + (unit() - 0.5) * 1e-6) * o + (unit() - 0.5) * 40 * r + (unit() - 0.5) * 40 * u;
-    } else if (kind < 9 && params.mode == gpu::kModeFrustum) {
+    } else if (kind < 9 && params.cullMode == gpu::kCullModeFrustum) {
       // On a side plane: (p - eye).n == 0 for one of the four normals.
       const glm::dvec3 n4 = glm::dvec3(params.sides[rng() % 4]);
       glm::dvec3 a = (unit() - 0.5) * 40 * r + (unit() - 0.5) * 40 * u + unit() * 30 * o;
       q = eye + a - (glm::dot(a, n4) / glm::dot(n4, n4)) * n4;
-    } else if (kind < 10 && params.mode == gpu::kModeFrustum) {
+    } else if (kind < 10 && params.cullMode == gpu::kCullModeFrustum) {
       q = eye + double(params.farPlane.x) * o + (unit() - 0.5) * 4 * r;  // on the far plane
     } else {
       q = eye + glm::dvec3(unit() - 0.5, unit() - 0.5, unit() - 0.5) * 40.0;
@@ -80,7 +80,7 @@ std::vector<glm::vec4> makeChunk(uint64_t n, uint32_t seed, const Camera& cam,
 std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& cam,
                                        const gpu::ObjectFrameParams& params) {
   const double t = params.Out.w;
-  const bool frustum = params.cullMode == gpu::kModeFrustum;
+  const bool frustum = params.cullMode == gpu::kCullModeFrustum;
   std::mt19937 rng(seed);
   auto unit = [&] { return double(rng() >> 5) * (1.0 / 134217728.0); };
   const glm::dvec3 eye = cam.eye, o = out(cam.R), r = right(cam.R), u = up(cam.R);

@@ -7,9 +7,9 @@ CullParams makeCullParams(const Camera& camera, const CullSettings& settings) {
   p.Tr = glm::mat4(transformOf(camera));
   p.eye = glm::vec4(glm::vec3(camera.eye), 1.0f);
   p.Out = glm::vec4(glm::vec3(out(camera.R)), settings.tolerance);
-  p.mode = kModeBehind;
+  p.cullMode = kCullModeBehind;
   if (settings.mode == CullMode::Frustum) {
-    p.mode = kModeFrustum;
+    p.cullMode = kCullModeFrustum;
     p.farPlane = glm::vec4(settings.far, 0, 0, 0);
     const auto n = frustumSidePlanes(camera, settings.fovY, settings.aspect);
     for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(glm::vec3(n[k]), 0);
@@ -23,7 +23,7 @@ ObjectFrameParams makeObjectFrameParams(const Camera& camera, const CullSettings
   p.eye = glm::vec4(glm::vec3(camera.eye), 1.0f);
   p.Out = glm::vec4(glm::vec3(out(camera.R)), settings.tolerance);
   if (settings.mode == CullMode::Frustum) {
-    p.cullMode = kModeFrustum;
+    p.cullMode = kCullModeFrustum;
     p.eye.w = settings.far;
     const auto n = frustumSidePlanes(camera, settings.fovY, settings.aspect);
     for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(glm::vec3(glm::normalize(n[k])), 0.0f);

@@ -23,7 +23,7 @@ struct ObjectFrameParams {
   glm::vec4 eye{0.0f};   // xyz: the camera position; w: frustum mode's far distance
   glm::vec4 Out{0.0f};   // xyz: Out (row 3 of R); w: the tolerance t
   glm::vec4 sides[4]{};  // frustum mode: unit inward side-plane normals
-  uint32_t cullMode = kModeBehind;
+  uint32_t cullMode = kCullModeBehind;
 };
 ObjectFrameParams makeObjectFrameParams(const Camera& camera, const CullSettings& settings);
 inline ObjectFrameParams makeObjectFrameParams(const Camera& camera, float tolerance = 0.0f) {

@@ -14,7 +14,7 @@ static_assert(offsetof(CullParams, eye) == 64);
 static_assert(offsetof(CullParams, Out) == 80);
 static_assert(offsetof(CullParams, sides) == 96);
 static_assert(offsetof(CullParams, farPlane) == 160);
-static_assert(offsetof(CullParams, mode) == 176);
+static_assert(offsetof(CullParams, cullMode) == 176);
 static_assert(sizeof(CullParams) % 16 == 0, "std140 uniform: whole vec4s");
 
 static_assert(sizeof(CullChunk) == 16);

@@ -230,7 +230,7 @@ void ObjectRenderer::recordCull(
 
   ObjectCullParams p = objectCullParams(params_);
   p.count = count_;
-  p.drawPath = path_ == DrawPath::IndirectCount ? kObjectModeCompact : kObjectModePerObject;
+  p.compaction = path_ == DrawPath::IndirectCount ? kObjectCompactionPacked : kObjectCompactionPerObject;
   p.drawsPerCall = drawsPerCall_;
   p.firstInstanceIsIndex = firstInstance_ ? 1u : 0u;
   p.meshCount = meshCount_;

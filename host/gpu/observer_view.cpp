@@ -57,7 +57,7 @@ ObserverView makeObserverView(const Camera& main, const CullParams& cull,
   const double tanY = std::tan(mainView.fovYRadians / 2);
   const double tanX = tanY * double(mainView.width) / mainView.height;
   const double t = cull.Out.w;
-  const bool frustum = cull.mode == kModeFrustum;
+  const bool frustum = cull.cullMode == kCullModeFrustum;
   const double length = 0.35 * reach;  // the drawn frustum's depth in behind mode
   const double zFar = frustum ? std::min(double(cull.farPlane.x), length) : length;
   const double zNear = std::max(t, double(mainView.nearPlane));
