@@ -30,7 +30,8 @@ target_compile_options(lookout_warnings INTERFACE -Wall -Wextra -Wshadow
 set(LOOKOUT_SHADERS
     cull_points.comp cull_points_subgroup.comp cull_points_atomic.comp cull_points_nocompact.comp
     points.vert points.frag cull_objects.comp mesh.vert mesh.frag observer_points.vert
-    observer_lines.vert observer.frag observer_mesh.vert observer_mesh.frag)
+    observer_lines.vert observer.frag observer_mesh.vert observer_mesh.frag raster_points64.comp
+    raster_points32.comp raster_resolve.vert raster_resolve.frag)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})
@@ -44,7 +45,8 @@ foreach(shader ${LOOKOUT_SHADERS})
     # Every shader depends on the shared header, so editing it rebuilds them all.
     DEPENDS ${LOOKOUT_SHADER_DIR}/${shader} ${LOOKOUT_SHADER_DIR}/shared.h
             ${LOOKOUT_SHADER_DIR}/cull_common.glsl ${LOOKOUT_SHADER_DIR}/cull_classify.glsl
-            ${LOOKOUT_SHADER_DIR}/cull_object_classify.glsl
+            ${LOOKOUT_SHADER_DIR}/cull_object_classify.glsl ${LOOKOUT_SHADER_DIR}/raster_common.glsl
+            ${LOOKOUT_SHADER_DIR}/points_color.glsl
     COMMENT "glslc ${shader}"
     VERBATIM)
   list(APPEND LOOKOUT_SPV_INCS ${inc})
@@ -74,6 +76,7 @@ add_library(lookout_core STATIC
   host/gpu/view_settings.cpp
   host/gpu/camera_view.cpp
   host/gpu/pipeline_raster.cpp
+  host/gpu/compute_raster.cpp
   host/gpu/observer_view.cpp
   host/gpu/observer_pass.cpp
   host/gpu/point_renderer.cpp
@@ -84,6 +87,7 @@ add_library(lookout_core STATIC
   host/scene/obj_mesh.cpp
   host/scene/object_scenes.cpp
   host/cpu/cull_objects.cpp
+  host/cpu/raster.cpp
   host/gpu/object_renderer.cpp
   host/gpu/object_observer_draw.cpp
   host/io/png_write.cpp
@@ -99,7 +103,8 @@ target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threa
                       PRIVATE tinyobjloader::tinyobjloader lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
-set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu/raster.cpp
+                            PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 
 # --- the CLI ---------------------------------------------------------------------------------

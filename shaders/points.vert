@@ -1,6 +1,7 @@
 #version 460
 // Draws the cull's survivors, already in view space (x = Right, y = Up, z = Out distance).
 #include "shared.h"
+#include "points_color.glsl"
 
 layout(push_constant) uniform Params { DrawParams params; };
 
@@ -10,6 +11,5 @@ layout(location = 0) out float depth01;
 void main() {
   gl_Position = params.projection * vec4(viewPos.xyz, 1.0);
   gl_PointSize = params.pointSize;
-  depth01 = clamp((viewPos.z - params.depthRange.x) / (params.depthRange.y - params.depthRange.x),
-                  0.0, 1.0);
+  depth01 = depth01Of(viewPos.z, params.depthRange);
 }

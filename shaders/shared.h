@@ -108,6 +108,38 @@ struct DrawParams {
   float pad2;
 };
 
+// ---- Compute raster (raster_points*.comp, raster_resolve.*, host/gpu/compute_raster) -------
+// A second way to draw the cull's output: a compute pass reads the segment DrawCmds as its work
+// list and keeps, for every pixel, the nearest point that covers it in one 8-byte word (a
+// uvec2, row 0 at the top): x = the point's slot (its index in the survivors buffer), y = the
+// bits of its depth (the float the pipeline's depth test compares, >= 0, so its bits order as
+// the floats do). Read as one little-endian uint64 that is depth << 32 | slot, so one 64-bit
+// atomicMin keeps the nearest point and, of equal depths, the lower slot: the point earlier in
+// input order, as the pipeline's LESS test keeps the first one drawn. kRasterEmpty in both
+// words where no point landed. A resolve draw turns the words into colour and depth.
+LOOKOUT_CONST uint kRasterEmpty = 0xFFFFFFFFu;
+LOOKOUT_CONST uint kRasterWorkgroupSize = 64;
+LOOKOUT_CONST uint kBindingRasterSurvivors = 0;  // vec4[]: the cull's survivors (this chunk)
+LOOKOUT_CONST uint kBindingRasterDrawCmds = 1;   // DrawCmd[]: one per segment (this chunk)
+LOOKOUT_CONST uint kBindingRasterPixels = 2;     // uvec2[]: one per pixel (the whole image)
+// RasterParams.pass: the 64-bit kernel's one pass, or the 32-bit fallback's two.
+LOOKOUT_CONST uint kRasterPassPacked = 0;  // atomicMin of depth << 32 | slot
+LOOKOUT_CONST uint kRasterPassDepth = 1;   // fallback: atomicMin of the depth bits
+LOOKOUT_CONST uint kRasterPassSlot = 2;    // fallback: atomicMin of the slot where depth matches
+
+struct RasterParams {
+  mat4 projection;   // as DrawParams.projection
+  vec4 depthRange;   // as DrawParams.depthRange (the resolve's colour ramp)
+  float pointSize;   // already clamped to the device's point size range
+  uint width;
+  uint height;
+  uint segments;      // this chunk's
+  uint firstSegment;  // this chunk's first, global
+  uint firstPoint;    // this chunk's first survivor slot, global
+  uint pass;          // kRasterPass*
+  float subpixels;    // 2^subPixelPrecisionBits: framebuffer positions snap to 1/subpixels
+};
+
 // ---- Observer view (observer_points.vert, observer_lines.vert, host/gpu/observer_pass) -------
 // A second camera draws every input point coloured by the main camera's classify() (the
 // main camera's CullParams, uniform at kBindingCullParams), and the main camera's Out vector

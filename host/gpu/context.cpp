@@ -286,6 +286,8 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     features.pipelineStatisticsQuery = available.core.features.pipelineStatisticsQuery;
     features.drawIndirectCount = available.v12.drawIndirectCount;
     features.drawIndirectFirstInstance = available.core.features.drawIndirectFirstInstance;
+    features.int64Atomics =
+        available.core.features.shaderInt64 && available.v12.shaderBufferInt64Atomics;
 
     FeatureChain enable;
     enable.core.features.largePoints = features.largePoints;
@@ -293,6 +295,8 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     enable.core.features.pipelineStatisticsQuery = features.pipelineStatisticsQuery;
     enable.v12.drawIndirectCount = features.drawIndirectCount;
     enable.core.features.drawIndirectFirstInstance = features.drawIndirectFirstInstance;
+    enable.core.features.shaderInt64 = features.int64Atomics;
+    enable.v12.shaderBufferInt64Atomics = features.int64Atomics;
     enable.v13.synchronization2 = VK_TRUE;
     enable.v13.dynamicRendering = VK_TRUE;
     // glslc targeting Vulkan 1.3 (SPIR-V 1.6) declares the workgroup size as LocalSizeId, which

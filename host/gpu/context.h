@@ -48,6 +48,9 @@ struct OptionalFeatures {
   // firstInstance-00554): the objects draw passes each object's index there.
   bool drawIndirectFirstInstance = false;
   bool pipelineStatisticsQuery = false;
+  // 64-bit atomicMin on storage buffers (Vulkan 1.2 shaderBufferInt64Atomics, with shaderInt64):
+  // the compute rasterizer's one-pass kernel; without it, its two-pass 32-bit fallback.
+  bool int64Atomics = false;
 };
 
 // Validation and performance messages (warning or error) as the messenger received them. Shared,

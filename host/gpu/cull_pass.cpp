@@ -162,13 +162,15 @@ void CullPass::bind(const CullBindings& b, const std::vector<Chunk>& chunks, uin
 }
 
 void CullPass::record(VkCommandBuffer cmd) {
-  // The previous frame's reads of the cull's outputs (indirect, vertex, copies) -> this frame's
-  // writes of them (write-after-read: an execution dependency is enough).
-  memoryBarrier(cmd,
-                VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
-                    VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-                0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                0);
+  // The previous frame's reads of the cull's outputs (indirect, vertex, copies, the compute
+  // rasterizer's splat and resolve) -> this frame's writes of them (write-after-read: an
+  // execution dependency is enough).
+  memoryBarrier(
+      cmd,
+      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
+          VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+      0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
   invocations_.begin(cmd);
   if (!chunks_.empty()) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kernel_));

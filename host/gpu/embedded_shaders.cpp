@@ -46,6 +46,18 @@ constexpr uint32_t kObserverMeshVert[] = {
 constexpr uint32_t kObserverMeshFrag[] = {
 #include "observer_mesh.frag.inc"
 };
+constexpr uint32_t kRasterPoints64Comp[] = {
+#include "raster_points64.comp.inc"
+};
+constexpr uint32_t kRasterPoints32Comp[] = {
+#include "raster_points32.comp.inc"
+};
+constexpr uint32_t kRasterResolveVert[] = {
+#include "raster_resolve.vert.inc"
+};
+constexpr uint32_t kRasterResolveFrag[] = {
+#include "raster_resolve.frag.inc"
+};
 }  // namespace
 
 std::span<const uint32_t> cullPointsComp() {
@@ -89,6 +101,19 @@ std::span<const uint32_t> observerMeshVert() {
 }
 std::span<const uint32_t> observerMeshFrag() {
   return kObserverMeshFrag;
+}
+
+std::span<const uint32_t> rasterPoints64Comp() {
+  return kRasterPoints64Comp;
+}
+std::span<const uint32_t> rasterPoints32Comp() {
+  return kRasterPoints32Comp;
+}
+std::span<const uint32_t> rasterResolveVert() {
+  return kRasterResolveVert;
+}
+std::span<const uint32_t> rasterResolveFrag() {
+  return kRasterResolveFrag;
 }
 
 }  // namespace lookout::gpu::spirv

@@ -21,5 +21,9 @@ std::span<const uint32_t> observerLinesVert();
 std::span<const uint32_t> observerFrag();
 std::span<const uint32_t> observerMeshVert();
 std::span<const uint32_t> observerMeshFrag();
+std::span<const uint32_t> rasterPoints64Comp();
+std::span<const uint32_t> rasterPoints32Comp();
+std::span<const uint32_t> rasterResolveVert();
+std::span<const uint32_t> rasterResolveFrag();
 
 }  // namespace lookout::gpu::spirv

@@ -25,9 +25,9 @@ vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
   VkVertexInputAttributeDescription attribute = {0, 0, desc.attributeFormat, 0};
   VkPipelineVertexInputStateCreateInfo vertexInput = {
       VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertexInput.vertexBindingDescriptionCount = 1;
+  vertexInput.vertexBindingDescriptionCount = desc.vertexInput ? 1 : 0;
   vertexInput.pVertexBindingDescriptions = &binding;
-  vertexInput.vertexAttributeDescriptionCount = 1;
+  vertexInput.vertexAttributeDescriptionCount = desc.vertexInput ? 1 : 0;
   vertexInput.pVertexAttributeDescriptions = &attribute;
 
   VkPipelineInputAssemblyStateCreateInfo assembly = {

@@ -18,6 +18,7 @@ struct GraphicsPipelineDesc {
   VkFormat colorFormat = VK_FORMAT_UNDEFINED, depthFormat = VK_FORMAT_UNDEFINED;
   // What the shader reads of each vec4 (xyzw; meshes read xyz).
   VkFormat attributeFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  bool vertexInput = true;  // false: no vertex buffer (the shader makes its vertices)
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
   VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
 };

@@ -19,15 +19,25 @@ struct PointDraw {
   const Buffer* drawCmds = nullptr;   // DrawCmd per segment
   uint32_t segments = 0;
   DrawParams params{};
+  uint32_t width = 0, height = 0;  // the target's
 };
 
 // A rasterizer is a TargetDraw (gpu/camera_view.h) of this frame's PointDraw: work outside the
 // rendering scope in recordBeforeTarget (none for `pipeline`; the cull's writes are already
 // visible to indirect, vertex and copy reads), the points' colour and depth in recordInTarget.
+enum class RasterKind {
+  Auto,       // compute where the device and the frame allow it, else pipeline
+  Pipeline,   // fixed-function points from vkCmdDrawIndirect (gpu/pipeline_raster.h)
+  Compute,    // the compute rasterizer, 64-bit atomics (gpu/compute_raster.h)
+  Compute32,  // the compute rasterizer's 32-bit two-pass fallback
+};
+const char* rasterKindName(RasterKind kind);  // "auto", "pipeline", "compute", "compute32"
+
 class PointRaster : public TargetDraw {
  public:
   virtual const char* name() const = 0;
-  void set(const PointDraw& draw) { draw_ = draw; }
+  // Before the frame is recorded (a rasterizer may make buffers for the size here).
+  virtual void set(const PointDraw& draw) { draw_ = draw; }
 
  protected:
   PointDraw draw_;

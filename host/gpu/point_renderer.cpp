@@ -1,6 +1,7 @@
 #include "gpu/point_renderer.h"
 
 #include "gpu/check.h"
+#include "gpu/compute_raster.h"
 #include "gpu/object_renderer.h"
 #include "gpu/pipeline_raster.h"
 
@@ -32,7 +33,8 @@ PointRenderer::PointRenderer(const Context& ctx)
       clock_(ctx),
       stable_(kernelCode(ctx, CullKernel::Stable)),
       cull_(ctx),
-      raster_(std::make_unique<PipelineRaster>(ctx)) {
+      pipeline_(std::make_unique<PipelineRaster>(ctx)),
+      raster_(pipeline_.get()) {
   readback_.r = this;
   params_ = Buffer(ctx, sizeof(CullParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
   setPoints({});
@@ -42,6 +44,9 @@ void PointRenderer::setLimits(const CullLimits& limits) {
   limits_ = limits;
   chunks_ = planChunks(count_, limits_);
   cull_.bind(cullBindings(), chunks_, limits_.maxGroups);
+  if (compute_)
+    static_cast<ComputeRaster&>(*compute_).bindCull(survivors_, drawCmds_, chunks_,
+                                                    limits_.maxGroups);
 }
 
 CullBindings PointRenderer::cullBindings() const {
@@ -205,8 +210,10 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
   }
   writeParams(params);
   cull_.setKernel(stable_, false);
-  raster_->set({&survivors_, &drawCmds_, segmentCount(), makeDrawParams(view)});
-  view_->set(view.background, {raster_.get(), objects ? &objects->renderer.draw() : nullptr});
+  raster_ = chooseRaster(view);
+  raster_->set(
+      {&survivors_, &drawCmds_, segmentCount(), makeDrawParams(view), view.width, view.height});
+  view_->set(view.background, {raster_, objects ? &objects->renderer.draw() : nullptr});
   readback_.output = nullptr;
   ObjectRenderer* o = objects ? &objects->renderer : nullptr;
   const Frame frame = {
@@ -220,6 +227,58 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
     objects->result.submitToFenceMs = r.submitToFenceMs;
   }
   return r;
+}
+
+const char* rasterKindName(RasterKind kind) {
+  switch (kind) {
+    case RasterKind::Auto:
+      return "auto";
+    case RasterKind::Pipeline:
+      return "pipeline";
+    case RasterKind::Compute:
+      return "compute";
+    case RasterKind::Compute32:
+      return "compute32";
+  }
+  return "?";
+}
+
+void PointRenderer::setRaster(RasterKind kind) {
+  if (kind == RasterKind::Compute || kind == RasterKind::Compute32) {
+    const bool packed = kind == RasterKind::Compute;
+    auto* made = static_cast<ComputeRaster*>(compute_.get());
+    if (!made || (std::string(made->name()) == "compute") != packed) {
+      compute_.reset();  // the old one first: a throw below leaves no half-made rasterizer
+      auto raster = std::make_unique<ComputeRaster>(ctx_, packed);
+      raster->bindCull(survivors_, drawCmds_, chunks_, limits_.maxGroups);
+      raster->keepWords(keepWords_);
+      compute_ = std::move(raster);
+    }
+  }
+  rasterKind_ = kind;
+}
+
+PointRaster* PointRenderer::chooseRaster(const ViewSettings& view) {
+  if (rasterKind_ == RasterKind::Pipeline) return pipeline_.get();
+  if (rasterKind_ == RasterKind::Auto) {
+    const bool fits = ComputeRaster::fits(ctx_, view.width, view.height) &&
+                      survivors_.size <= ctx_.properties.limits.maxStorageBufferRange;
+    if (!fits) return pipeline_.get();
+    if (!compute_)
+      setRaster(ctx_.features.int64Atomics ? RasterKind::Compute : RasterKind::Compute32);
+    rasterKind_ = RasterKind::Auto;
+  }
+  return compute_.get();
+}
+
+void PointRenderer::keepRasterWords(bool keep) {
+  keepWords_ = keep;
+  if (compute_) static_cast<ComputeRaster&>(*compute_).keepWords(keep);
+}
+
+std::span<const glm::uvec2> PointRenderer::rasterWords() const {
+  if (!compute_ || raster_ != compute_.get()) return {};
+  return static_cast<const ComputeRaster&>(*compute_).words();
 }
 
 std::span<const uint8_t> PointRenderer::observerPixels() const {

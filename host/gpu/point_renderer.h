@@ -82,7 +82,15 @@ class PointRenderer {
                      const FrameLayers& layers = {});
   std::span<const uint8_t> pixels() const;          // RGBA8 sRGB, row 0 at the top
   std::span<const uint8_t> observerPixels() const;  // as pixels(); empty before an observer frame
-  const char* rasterName() const { return raster_->name(); }
+  // The rasterizer of the next frames (default Pipeline). Auto: the compute rasterizer, 64-bit
+  // where the device has the atomics, else 32-bit, unless the image or the points exceed what
+  // its bindings hold. Throws when an explicit compute kind cannot run here.
+  void setRaster(RasterKind kind);
+  const char* rasterName() const { return raster_->name(); }  // of the last frame
+  // The compute rasterizer's words of the last frame (ComputeRaster::words) when keepWords is
+  // set; empty with the pipeline rasterizer.
+  void keepRasterWords(bool keep);
+  std::span<const glm::uvec2> rasterWords() const;
 
  private:
   // The copies of the counts (and, for cull(..., output), the survivors) to the host; after the
@@ -104,7 +112,11 @@ class PointRenderer {
   FrameClock clock_;
   CullKernelCode stable_;
   CullPass cull_;
-  std::unique_ptr<PointRaster> raster_;
+  PointRaster* chooseRaster(const ViewSettings& view);
+  RasterKind rasterKind_ = RasterKind::Pipeline;
+  bool keepWords_ = false;
+  std::unique_ptr<PointRaster> pipeline_, compute_;  // made on first use
+  PointRaster* raster_ = nullptr;
   std::unique_ptr<CameraView> view_;
   std::unique_ptr<ObserverPass> observer_;
   Readback readback_;

@@ -1,0 +1,209 @@
+#include "gpu/compute_raster.h"
+
+#include "gpu/check.h"
+#include "gpu/embedded_shaders.h"
+#include "gpu/graphics_pipeline.h"
+#include "gpu/vk_objects.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace lookout::gpu {
+
+namespace {
+
+constexpr VkDeviceSize kWordBytes = sizeof(glm::uvec2);
+
+VkDescriptorSetLayoutBinding storageBinding(uint32_t binding, VkShaderStageFlags stages) {
+  return layoutBinding(binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stages);
+}
+
+}  // namespace
+
+float ComputeRaster::subpixels(const Context& ctx) {
+  return float(1u << std::min(ctx.properties.limits.subPixelPrecisionBits, 16u));
+}
+
+bool ComputeRaster::fits(const Context& ctx, uint32_t width, uint32_t height) {
+  return uint64_t(width) * height * kWordBytes <= ctx.properties.limits.maxStorageBufferRange;
+}
+
+ComputeRaster::ComputeRaster(const Context& ctx, bool packed) : ctx_(ctx), packed_(packed) {
+  if (packed && !ctx.features.int64Atomics)
+    throw std::runtime_error("device '" + ctx.info().name +
+                             "' has no 64-bit storage-buffer atomics (shaderBufferInt64Atomics); "
+                             "the compute rasterizer's 32-bit fallback works without them");
+  maxPointSize_ = ctx.features.largePoints ? ctx.properties.limits.pointSizeRange[1] : 1.0f;
+  const VkDescriptorSetLayoutBinding splat[3] = {
+      storageBinding(kBindingRasterSurvivors, VK_SHADER_STAGE_COMPUTE_BIT),
+      storageBinding(kBindingRasterDrawCmds, VK_SHADER_STAGE_COMPUTE_BIT),
+      storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_COMPUTE_BIT)};
+  splatLayout_ = makeSetLayout(ctx.device, splat);
+  const VkDescriptorSetLayoutBinding resolve[2] = {
+      storageBinding(kBindingRasterSurvivors, VK_SHADER_STAGE_FRAGMENT_BIT),
+      storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_FRAGMENT_BIT)};
+  resolveLayout_ = makeSetLayout(ctx.device, resolve);
+  splatPipelineLayout_ = makePipelineLayout(
+      ctx.device, {splatLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(RasterParams)}});
+  resolvePipelineLayout_ = makePipelineLayout(
+      ctx.device, {resolveLayout_}, {{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(RasterParams)}});
+  splat_ = makeComputePipeline(ctx, splatPipelineLayout_,
+                               packed ? spirv::rasterPoints64Comp() : spirv::rasterPoints32Comp());
+  GraphicsPipelineDesc desc;
+  desc.vert = spirv::rasterResolveVert();
+  desc.frag = spirv::rasterResolveFrag();
+  desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  desc.vertexInput = false;
+  desc.colorFormat = kTargetColorFormat;
+  desc.depthFormat = targetDepthFormat(ctx);
+  resolve_ = createGraphicsPipeline(ctx, resolvePipelineLayout_, desc);
+  resolvePool_ = makeDescriptorPool(ctx.device, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
+  resolveSet_ = allocateSet(ctx.device, resolvePool_, resolveLayout_);
+}
+
+void ComputeRaster::bindCull(const Buffer& survivors, const Buffer& drawCmds,
+                             const std::vector<Chunk>& chunks, uint32_t maxGroups) {
+  // The resolve reads any survivor by its slot: the whole buffer in one binding.
+  if (survivors.size > ctx_.properties.limits.maxStorageBufferRange)
+    throw std::runtime_error("the compute rasterizer reads the survivors in one binding: " +
+                             std::to_string(survivors.size / sizeof(vec4)) + " points exceed '" +
+                             ctx_.info().name +
+                             "''s maxStorageBufferRange (use --raster pipeline)");
+  survivors_ = &survivors;
+  drawCmds_ = &drawCmds;
+  chunks_ = chunks;
+  maxGroups_ = std::max(maxGroups, 1u);
+  chunkSets_.clear();
+  chunkPool_.reset();
+  width_ = height_ = 0;  // the sets are written with the words' buffer in prepareImage
+  if (chunks.empty()) return;
+  const uint32_t n = uint32_t(chunks.size());
+  chunkPool_ = makeDescriptorPool(ctx_.device, n, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * n}});
+  for (uint32_t c = 0; c < n; ++c) {
+    const Chunk& k = chunks[c];
+    chunkSets_.push_back(allocateSet(ctx_.device, chunkPool_, splatLayout_));
+    writeBufferDescriptor(ctx_.device, chunkSets_[c], kBindingRasterSurvivors,
+                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, survivors.handle,
+                          VkDeviceSize(k.firstPoint) * sizeof(vec4),
+                          VkDeviceSize(k.count) * sizeof(vec4));
+    writeBufferDescriptor(ctx_.device, chunkSets_[c], kBindingRasterDrawCmds,
+                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, drawCmds.handle,
+                          VkDeviceSize(k.firstSegment) * sizeof(DrawCmd),
+                          VkDeviceSize(k.segments) * sizeof(DrawCmd));
+  }
+}
+
+// The words for this size, and every set that reads them (the previous frame has finished).
+void ComputeRaster::prepareImage() {
+  if (!survivors_) throw std::logic_error("ComputeRaster: bindCull before the first frame");
+  const uint32_t w = draw_.width, h = draw_.height;
+  if (!fits(ctx_, w, h))
+    throw std::runtime_error("a " + std::to_string(w) + "x" + std::to_string(h) +
+                             " image's raster words exceed one storage binding on '" +
+                             ctx_.info().name + "' (use --raster pipeline)");
+  if (w == width_ && h == height_ && (!keepWords_ || pixelsReadback_.size)) return;
+  const VkDeviceSize bytes = VkDeviceSize(w) * h * kWordBytes;
+  if (pixels_.size != bytes)
+    pixels_ = Buffer(ctx_, bytes,
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                     MemoryUse::DeviceLocal);
+  if (keepWords_ && pixelsReadback_.size != bytes)
+    pixelsReadback_ = Buffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+  for (VkDescriptorSet set : chunkSets_)
+    writeBufferDescriptor(ctx_.device, set, kBindingRasterPixels, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                          pixels_.handle, 0, bytes);
+  writeBufferDescriptor(ctx_.device, resolveSet_, kBindingRasterSurvivors,
+                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, survivors_->handle, 0, VK_WHOLE_SIZE);
+  writeBufferDescriptor(ctx_.device, resolveSet_, kBindingRasterPixels,
+                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, pixels_.handle, 0, bytes);
+  width_ = w;
+  height_ = h;
+}
+
+RasterParams ComputeRaster::params(uint32_t pass, const Chunk* chunk) const {
+  RasterParams p{};
+  p.projection = draw_.params.projection;
+  p.depthRange = draw_.params.depthRange;
+  p.pointSize = std::min(draw_.params.pointSize, maxPointSize_);
+  p.width = width_;
+  p.height = height_;
+  if (chunk) {
+    p.segments = chunk->segments;
+    p.firstSegment = chunk->firstSegment;
+    p.firstPoint = chunk->firstPoint;
+  }
+  p.pass = pass;
+  p.subpixels = subpixels(ctx_);
+  return p;
+}
+
+void ComputeRaster::set(const PointDraw& draw) {
+  draw_ = draw;
+  prepareImage();
+}
+
+void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd) {
+  // The previous frame's splat writes, resolve reads and copy of the words -> this clear.
+  memoryBarrier(cmd,
+                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                    VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  vkCmdFillBuffer(cmd, pixels_.handle, 0, pixels_.size, kRasterEmpty);
+  // The clear (transfer write) and the cull's survivors and DrawCmds (compute writes) -> the
+  // splat's atomics and reads.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_);
+  const uint32_t passes[2] = {packed_ ? kRasterPassPacked : kRasterPassDepth, kRasterPassSlot};
+  for (uint32_t k = 0; k < (packed_ ? 1u : 2u); ++k) {
+    if (k == 1)
+      // The depth pass's atomics -> the slot pass's reads of the depths and its atomics.
+      memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    for (size_t c = 0; c < chunks_.size(); ++c) {
+      const RasterParams p = params(passes[k], &chunks_[c]);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splatPipelineLayout_, 0, 1,
+                              &chunkSets_[c], 0, nullptr);
+      vkCmdPushConstants(cmd, splatPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+      const uint64_t slots = uint64_t(chunks_[c].segments) * kPointsPerSegment;
+      const uint64_t groups = (slots + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
+      vkCmdDispatch(cmd, uint32_t(std::min<uint64_t>(groups, maxGroups_)), 1, 1);
+    }
+  }
+  // The splat's words -> the resolve's reads (and the copy back).
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+  if (keepWords_) {
+    const VkBufferCopy region = {0, 0, pixels_.size};
+    vkCmdCopyBuffer(cmd, pixels_.handle, pixelsReadback_.handle, 1, &region);
+    // The copy's writes -> the host's reads after the fence.
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  }
+}
+
+void ComputeRaster::recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) {
+  if (target.width() != width_ || target.height() != height_)
+    throw std::logic_error("ComputeRaster: the target's size is not the frame's");
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolvePipelineLayout_, 0, 1,
+                          &resolveSet_, 0, nullptr);
+  const RasterParams p = params(kRasterPassPacked, nullptr);
+  vkCmdPushConstants(cmd, resolvePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
+}
+
+std::span<const glm::uvec2> ComputeRaster::words() const {
+  if (!pixelsReadback_.mapped) return {};
+  return {static_cast<const glm::uvec2*>(pixelsReadback_.mapped),
+          size_t(pixelsReadback_.size / kWordBytes)};
+}
+
+}  // namespace lookout::gpu

@@ -1,0 +1,66 @@
+// The `compute` rasterizer: the cull's segment DrawCmds are its work list. A compute pass keeps,
+// for every pixel, the nearest covering point as one word (depth << 32 | slot, shared.h "Compute
+// raster"), with one 64-bit atomicMin per covered pixel, or, on a device without 64-bit buffer
+// atomics (or when asked, so tests run it), in two 32-bit passes that leave the same words. A
+// resolve draw inside the camera's target then writes each won pixel's colour and depth, so the
+// meshes drawn after are depth-tested against the points as with the `pipeline` rasterizer.
+#pragma once
+
+#include "gpu/chunks.h"
+#include "gpu/owned.h"
+#include "gpu/point_raster.h"
+
+#include <span>
+#include <vector>
+
+namespace lookout::gpu {
+
+class ComputeRaster : public PointRaster {
+ public:
+  // `packed`: the 64-bit kernel (throws if the device lacks it); else the 32-bit fallback.
+  ComputeRaster(const Context& ctx, bool packed);
+  const char* name() const override { return packed_ ? "compute" : "compute32"; }
+  // Binds to the cull's buffers when they or the chunks change (a new set of points).
+  void bindCull(const Buffer& survivors, const Buffer& drawCmds, const std::vector<Chunk>& chunks,
+                uint32_t maxGroups);
+  // Also copy the words back for the host (words(), after the fence): `lookout verify --raster`.
+  void keepWords(bool keep) { keepWords_ = keep; }
+
+  // The frame's draw; makes the words' buffer for its size (the previous frame has finished).
+  void set(const PointDraw& draw) override;
+  // Clear the words, the splat (per chunk), and, with keepWords, the copy back.
+  void recordBeforeTarget(VkCommandBuffer cmd) override;
+  // The resolve: one triangle over the target.
+  void recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) override;
+  // One uvec2 per pixel (x: slot, y: depth bits), row 0 at the top, after a keepWords frame.
+  std::span<const glm::uvec2> words() const;
+
+  // The largest image whose words fit one storage binding on this device.
+  static bool fits(const Context& ctx, uint32_t width, uint32_t height);
+  // 2^subPixelPrecisionBits: the grid the device's rasterizer snaps framebuffer positions to.
+  static float subpixels(const Context& ctx);
+
+ private:
+  RasterParams params(uint32_t pass, const Chunk* chunk) const;
+  void prepareImage();
+
+  const Context& ctx_;
+  bool packed_;
+  bool keepWords_ = false;
+  float maxPointSize_ = 1.0f;
+  vk::DescriptorSetLayout splatLayout_, resolveLayout_;
+  vk::PipelineLayout splatPipelineLayout_, resolvePipelineLayout_;
+  vk::Pipeline splat_, resolve_;
+  vk::DescriptorPool chunkPool_;  // one splat set per chunk
+  std::vector<VkDescriptorSet> chunkSets_;
+  vk::DescriptorPool resolvePool_;
+  VkDescriptorSet resolveSet_ = VK_NULL_HANDLE;
+  const Buffer* survivors_ = nullptr;
+  const Buffer* drawCmds_ = nullptr;
+  std::vector<Chunk> chunks_;
+  uint32_t maxGroups_ = 1;
+  uint32_t width_ = 0, height_ = 0;
+  Buffer pixels_, pixelsReadback_;
+};
+
+}  // namespace lookout::gpu

@@ -1,0 +1,58 @@
+// The compute rasterizer's projection and coverage rule, shared by its kernels (and mirrored term
+// by term by host/cpu/raster.cpp). A survivor v (view space) goes through RasterParams'
+// projection as points.vert sends it to the pipeline; a point whose vertex is outside the view
+// volume is discarded, as the pipeline clips points; otherwise its framebuffer position is snapped
+// to the device's subpixel precision (subPixelPrecisionBits) and it covers the pixels whose centres
+// lie in the size x size square around its framebuffer position, left and top edges in, right and
+// bottom edges out (the top-left rule the pipeline's point quads follow).
+#include "shared.h"
+
+layout(push_constant) uniform Params { RasterParams params; };
+layout(std430, binding = kBindingRasterSurvivors) readonly buffer Survivors { vec4 survivors[]; };
+layout(std430, binding = kBindingRasterDrawCmds) readonly buffer DrawCmds { DrawCmd drawCmds[]; };
+
+struct Splat {
+  ivec2 lo, hi;  // inclusive pixel range, clamped to the image; empty when lo > hi
+  uint depthBits;
+};
+
+Splat splatOf(vec4 v) {
+  Splat s;
+  s.lo = ivec2(1);
+  s.hi = ivec2(0);
+  s.depthBits = kRasterEmpty;
+  const mat4 P = params.projection;
+  // Term by term and `precise`, in the CPU reference's order.
+  precise float cx = P[0][0] * v.x + P[1][0] * v.y + P[2][0] * v.z + P[3][0];
+  precise float cy = P[0][1] * v.x + P[1][1] * v.y + P[2][1] * v.z + P[3][1];
+  precise float cz = P[0][2] * v.x + P[1][2] * v.y + P[2][2] * v.z + P[3][2];
+  precise float cw = P[0][3] * v.x + P[1][3] * v.y + P[2][3] * v.z + P[3][3];
+  if (!(cw > 0.0) || !(abs(cx) <= cw) || !(abs(cy) <= cw) || !(cz >= 0.0) || !(cz <= cw))
+    return s;
+  precise float z = cz / cw;
+  // The framebuffer position, snapped to the device's subpixel grid as its rasterizer snaps it.
+  precise float xf = roundEven((cx / cw * 0.5 + 0.5) * float(params.width) * params.subpixels) /
+                     params.subpixels;
+  precise float yf = roundEven((cy / cw * 0.5 + 0.5) * float(params.height) * params.subpixels) /
+                     params.subpixels;
+  const float halfSize = params.pointSize * 0.5;
+  precise float x0 = ceil(xf - halfSize - 0.5), x1 = ceil(xf + halfSize - 0.5) - 1.0;
+  precise float y0 = ceil(yf - halfSize - 0.5), y1 = ceil(yf + halfSize - 0.5) - 1.0;
+  s.lo = ivec2(max(x0, 0.0), max(y0, 0.0));
+  s.hi = ivec2(min(x1, float(params.width) - 1.0), min(y1, float(params.height) - 1.0));
+  s.depthBits = floatBitsToUint(z);
+  return s;
+}
+
+// This invocation's share of the chunk's slots: every slot of every segment, a point per
+// invocation, neighbouring invocations on neighbouring slots; slots past a segment's
+// vertexCount hold no survivor and are skipped.
+#define FOR_EACH_SURVIVOR(slot, v)                                                       \
+  const uint slotCount_ = params.segments * kPointsPerSegment;                           \
+  const uint stride_ = gl_NumWorkGroups.x * gl_WorkGroupSize.x;                          \
+  for (uint i_ = gl_GlobalInvocationID.x; i_ < slotCount_; i_ += stride_) {              \
+    const DrawCmd cmd_ = drawCmds[i_ / kPointsPerSegment];                               \
+    if (i_ % kPointsPerSegment >= cmd_.vertexCount) continue;                            \
+    const uint slot = cmd_.firstVertex + i_ % kPointsPerSegment;                         \
+    const vec4 v = survivors[slot - params.firstPoint];
+#define END_FOR_EACH_SURVIVOR }

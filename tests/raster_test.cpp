@@ -1,0 +1,262 @@
+// The compute rasterizer: its words equal the CPU reference's exactly (the cull's survivors
+// through host/cpu/raster.cpp), in both kernels, and its image is the pipeline rasterizer's.
+#include "cpu/raster.h"
+#include "gpu/compute_raster.h"
+#include "gpu/object_renderer.h"
+#include "gpu/point_renderer.h"
+#include "gpu_fixture.h"
+#include "image_compare.h"
+#include "scene/default_scene.h"
+#include "scene/meshes.h"
+
+#include <cmath>
+#include <random>
+
+namespace lookout::test {
+namespace {
+
+class Raster : public GpuTest, public ::testing::WithParamInterface<gpu::RasterKind> {
+ protected:
+  gpu::RasterKind kind() const { return GetParam(); }
+  bool available() { return kind() != gpu::RasterKind::Compute || ctx().features.int64Atomics; }
+};
+
+Camera articleCamera() {
+  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
+  pitch(cam, kPi / 4);
+  return cam;
+}
+
+gpu::ViewSettings view(uint32_t w, uint32_t h, float pointSize) {
+  gpu::ViewSettings v;
+  v.width = w;
+  v.height = h;
+  v.pointSize = pointSize;
+  v.depthNear = 0;
+  v.depthFar = 12;
+  return v;
+}
+
+// Points in front of the camera: a ball around a point ahead, some on the near plane, some
+// behind, NaN and Inf among them.
+std::vector<glm::vec4> pointsAhead(const Camera& cam, size_t n, uint32_t seed, double spread) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const glm::dvec3 centre = cam.eye + 4.0 * out(cam.R);
+  std::vector<glm::vec4> p(n);
+  for (size_t i = 0; i < n; ++i) {
+    const glm::dvec3 q = centre + spread * glm::dvec3(u(rng), u(rng), u(rng));
+    p[i] = glm::vec4(glm::vec3(q), 1.0f);
+  }
+  if (n > 10) {
+    p[3] = glm::vec4(NAN, 0, 0, 1);
+    p[4] = glm::vec4(INFINITY, 1, 2, 1);
+    p[5] = glm::vec4(glm::vec3(cam.eye + 0.05 * out(cam.R)), 1.0f);  // on the near plane
+    p[6] = glm::vec4(glm::vec3(cam.eye - 2.0 * out(cam.R)), 1.0f);   // behind
+  }
+  return p;
+}
+
+// The GPU's words for one frame, checked against the CPU reference on the same survivors.
+void expectWordsMatchReference(gpu::Context& ctx, gpu::RasterKind kind,
+                               const std::vector<glm::vec4>& points, const gpu::ViewSettings& v,
+                               const gpu::CullParams& params) {
+  gpu::PointRenderer renderer(ctx);
+  renderer.setPoints(points);
+  renderer.setRaster(kind);
+  renderer.keepRasterWords(true);
+  renderer.render(params, v);
+  const std::span<const glm::uvec2> gpuWords = renderer.rasterWords();
+  ASSERT_EQ(gpuWords.size(), size_t(v.width) * v.height);
+  gpu::CullOutput out;
+  renderer.cull(params, &out);
+  cpu::RasterInput in;
+  in.survivors = out.survivors;
+  in.drawCmds = out.drawCmds;
+  in.projection = gpu::projection(v);
+  in.pointSize = v.pointSize;
+  in.width = v.width;
+  in.height = v.height;
+  in.subpixels = gpu::ComputeRaster::subpixels(ctx);
+  const std::vector<glm::uvec2> cpuWords = cpu::rasterize(in);
+  size_t differ = 0, lit = 0, first = SIZE_MAX;
+  for (size_t i = 0; i < cpuWords.size(); ++i) {
+    if (cpuWords[i] != gpuWords[i]) {
+      if (first == SIZE_MAX) first = i;
+      ++differ;
+    }
+    lit += cpuWords[i].y != gpu::kRasterEmpty;
+  }
+  EXPECT_EQ(differ, 0u) << "of " << cpuWords.size() << " pixels; first at (" << first % v.width
+                        << ", " << first / v.width << ")";
+  EXPECT_GT(lit, 0u) << "nothing landed: the test would prove nothing";
+}
+
+// The pipeline's image against the compute rasterizer's: at most `budget` of the pixels may
+// differ by more than 2 in a channel (a point within an ulp of a pixel edge may land on either
+// side: the two projections round differently).
+void expectSameImage(std::span<const uint8_t> pipeline, std::span<const uint8_t> compute,
+                     const gpu::ViewSettings& v, double budget) {
+  io::PngImage a{v.width, v.height, {compute.begin(), compute.end()}};
+  io::PngImage b{v.width, v.height, {pipeline.begin(), pipeline.end()}};
+  const uint64_t allowed = uint64_t(budget * v.width * v.height);
+  const CompareResult r = compare(a, b, 2, allowed);
+  EXPECT_TRUE(r.passed) << describe(r, 2, allowed);
+}
+
+TEST_P(Raster, SparseCloudMatchesTheCpuReference) {
+  if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
+  const Camera cam = articleCamera();
+  expectWordsMatchReference(ctx(), kind(), pointsAhead(cam, 3000, 1, 3.0), view(161, 97, 1.0f),
+                            gpu::makeCullParams(cam, 0.0f));
+}
+
+TEST_P(Raster, DenseCloudWithManyTiesMatchesTheCpuReference) {
+  if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
+  const Camera cam = articleCamera();
+  // Many points per pixel, and exact duplicates: equal depths that only the slot can order.
+  std::vector<glm::vec4> p = pointsAhead(cam, 20000, 2, 0.3);
+  for (size_t i = 0; i + 1 < p.size(); i += 7) p[i + 1] = p[i];
+  expectWordsMatchReference(ctx(), kind(), p, view(64, 48, 3.0f), gpu::makeCullParams(cam, 0.0f));
+}
+
+TEST_P(Raster, PointsOnPixelEdgesAndLargeSizesMatchTheCpuReference) {
+  if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
+  const Camera cam = articleCamera();
+  const gpu::ViewSettings v = view(40, 30, 1.0f);
+  // View-space points projected exactly onto pixel corners and edges, at several depths.
+  std::vector<glm::vec4> p;
+  const double t = std::tan(v.fovYRadians / 2), aspect = double(v.width) / v.height;
+  for (int row = 0; row <= 30; row += 3)
+    for (int col = 0; col <= 40; col += 4) {
+      const double z = 1.0 + 0.25 * ((row + col) % 5);
+      const double x = (2.0 * col / v.width - 1.0) * z * t * aspect;
+      const double y = (1.0 - 2.0 * row / v.height) * z * t;
+      p.push_back(
+          glm::vec4(glm::vec3(cam.eye + x * right(cam.R) + y * up(cam.R) + z * out(cam.R)), 1.0f));
+    }
+  for (const float size : {1.0f, 2.0f, 5.0f, 8.0f}) {
+    gpu::ViewSettings sized = v;
+    sized.pointSize = size;
+    expectWordsMatchReference(ctx(), kind(), p, sized, gpu::makeCullParams(cam, 0.0f));
+  }
+}
+
+TEST_P(Raster, FrustumModeAndChunkSeamsMatchTheCpuReference) {
+  if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
+  const Camera cam = articleCamera();
+  const gpu::ViewSettings v = view(96, 54, 2.0f);
+  const std::vector<glm::vec4> points = pointsAhead(cam, 5000, 3, 4.0);
+  const gpu::CullParams params = gpu::makeCullParams(
+      cam, CullSettings{CullMode::Frustum, 0.05f, 6.0f, v.fovYRadians, 96.0 / 54.0});
+  gpu::PointRenderer renderer(ctx());
+  gpu::CullLimits small = gpu::cullLimitsOf(ctx());
+  small.maxBindingBytes = 3 * 128 * sizeof(glm::vec4);  // a chunk seam every 3 segments
+  small.maxGroups = 2;
+  renderer.setLimits(small);
+  renderer.setPoints(points);
+  ASSERT_GT(renderer.chunks().size(), 5u);
+  renderer.setRaster(kind());
+  renderer.keepRasterWords(true);
+  renderer.render(params, v);
+  const std::vector<glm::uvec2> seamed(renderer.rasterWords().begin(),
+                                       renderer.rasterWords().end());
+  expectWordsMatchReference(ctx(), kind(), points, v, params);
+  gpu::PointRenderer whole(ctx());
+  whole.setPoints(points);
+  whole.setRaster(kind());
+  whole.keepRasterWords(true);
+  whole.render(params, v);
+  EXPECT_TRUE(std::equal(seamed.begin(), seamed.end(), whole.rasterWords().begin()));
+}
+
+TEST_P(Raster, OnePixelSparseCloudLightsThePipelinesPixels) {
+  if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
+  const Camera cam = articleCamera();
+  const gpu::ViewSettings v = view(201, 113, 1.0f);
+  const std::vector<glm::vec4> points = pointsAhead(cam, 1500, 4, 3.0);
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(points);
+  renderer.render(gpu::makeCullParams(cam, 0.0f), v);
+  const std::vector<uint8_t> pipeline(renderer.pixels().begin(), renderer.pixels().end());
+  renderer.setRaster(kind());
+  renderer.render(gpu::makeCullParams(cam, 0.0f), v);
+  EXPECT_STREQ(renderer.rasterName(), kind() == gpu::RasterKind::Compute ? "compute" : "compute32");
+  const std::span<const uint8_t> compute = renderer.pixels();
+  // The same pixels lit, with the same colours.
+  size_t differ = 0;
+  for (size_t i = 0; i < pipeline.size(); ++i) {
+    if (pipeline[i] != compute[i] && differ++ < 30)
+      ADD_FAILURE() << "pixel " << (i / 4) % v.width << "," << (i / 4) / v.width << " ch " << i % 4
+                    << ": pipeline " << int(pipeline[i]) << " compute " << int(compute[i]);
+  }
+  EXPECT_EQ(differ, 0u);
+}
+
+TEST_P(Raster, TheDefaultSceneLooksLikeThePipelines) {
+  if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
+  const scene::PointScene scene = scene::makeLatticeScene();
+  gpu::ViewSettings v = view(320, 180, 2.0f);
+  v.depthFar = 30;
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(scene.points);
+  const gpu::CullParams params = gpu::makeCullParams(articleCamera(), 0.0f);
+  renderer.render(params, v);
+  const std::vector<uint8_t> pipeline(renderer.pixels().begin(), renderer.pixels().end());
+  renderer.setRaster(kind());
+  renderer.render(params, v);
+  expectSameImage(pipeline, renderer.pixels(), v, 0.002);
+}
+
+TEST_P(Raster, TiesResolveTheSameOnEveryRun) {
+  if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
+  const Camera cam = articleCamera();
+  std::vector<glm::vec4> p = pointsAhead(cam, 30000, 5, 0.2);
+  for (size_t i = 0; i + 2 < p.size(); i += 3) p[i + 2] = p[i + 1] = p[i];
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(p);
+  renderer.setRaster(kind());
+  renderer.keepRasterWords(true);
+  const gpu::ViewSettings v = view(48, 32, 4.0f);
+  renderer.render(gpu::makeCullParams(cam, 0.0f), v);
+  const std::vector<glm::uvec2> first(renderer.rasterWords().begin(), renderer.rasterWords().end());
+  for (int run = 0; run < 3; ++run) {
+    renderer.render(gpu::makeCullParams(cam, 0.0f), v);
+    EXPECT_TRUE(std::equal(first.begin(), first.end(), renderer.rasterWords().begin()));
+  }
+}
+
+TEST_P(Raster, MeshesInFrontAndBehindShareTheDepthTest) {
+  if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
+  const Camera cam = articleCamera();
+  const gpu::ViewSettings v = view(96, 64, 3.0f);
+  const std::vector<glm::vec4> points = pointsAhead(cam, 4000, 6, 1.5);
+  // A cube nearer than the cloud on the left, one farther on the right.
+  const glm::dvec3 o = out(cam.R), r = right(cam.R);
+  const std::vector<glm::vec4> spheres = {glm::vec4(glm::vec3(cam.eye + 2.0 * o - 1.2 * r), 0.5f),
+                                          glm::vec4(glm::vec3(cam.eye + 7.0 * o + 1.2 * r), 0.8f)};
+  const std::vector<uint32_t> ids = {scene::kMeshCube, scene::kMeshCube};
+  const scene::MeshLibrary meshes = scene::makeMeshLibrary();
+  gpu::ObjectRenderer objects(ctx(), meshes);
+  objects.setObjects(spheres, ids);
+  gpu::PointRenderer renderer(ctx());
+  renderer.setPoints(points);
+  std::vector<uint8_t> images[2];
+  for (int k = 0; k < 2; ++k) {
+    if (k == 1) renderer.setRaster(kind());
+    gpu::ObjectFrame of;
+    const gpu::ObjectLayer layer{objects, gpu::makeObjectFrameParams(cam, 0.0f),
+                                 gpu::DrawPath::PerObjectFallback, of};
+    renderer.render(gpu::makeCullParams(cam, 0.0f), v, {nullptr, &layer});
+    EXPECT_EQ(of.stats.kept, 2u);
+    images[k].assign(renderer.pixels().begin(), renderer.pixels().end());
+  }
+  expectSameImage(images[0], images[1], v, 0.002);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, Raster,
+                         ::testing::Values(gpu::RasterKind::Compute, gpu::RasterKind::Compute32),
+                         [](const auto& p) { return std::string(gpu::rasterKindName(p.param)); });
+
+}  // namespace
+}  // namespace lookout::test
