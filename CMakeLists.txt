@@ -56,6 +56,7 @@ set_source_files_properties(host/gpu/embedded_shaders.cpp PROPERTIES OBJECT_DEPE
 add_library(lookout_core STATIC
   host/math/rotation.cpp
   host/math/camera.cpp
+  host/math/move.cpp
   host/cull/cull_settings.cpp
   host/cpu/cull.cpp
   host/gpu/cull_params.cpp

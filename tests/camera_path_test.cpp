@@ -10,7 +10,6 @@ namespace {
 
 using scene::CameraPathError;
 using scene::parseCameraPath;
-using scene::PathStep;
 
 // The message of the error parsing `text` throws ("" if it parses).
 std::string errorOf(const std::string& text) {
@@ -31,16 +30,19 @@ TEST(CameraPath, ParsesEveryCommandWithItsLine) {
       "forward 0.5\nstrafe -1\nrise 1e-1\n",
       "walk.path");
   ASSERT_EQ(steps.size(), 7u);
-  EXPECT_EQ(steps[0].kind, PathStep::LookAt);
+  EXPECT_TRUE(steps[0].lookAt);
   EXPECT_EQ(steps[0].eye, glm::dvec3(0, 0, -5));
   EXPECT_EQ(steps[0].target, glm::dvec3(0, 0, 0));
   EXPECT_EQ(steps[0].line, 2u);
-  const PathStep::Kind kinds[] = {PathStep::Yaw,     PathStep::Pitch,  PathStep::Roll,
-                                  PathStep::Forward, PathStep::Strafe, PathStep::Rise};
+  const Move::Kind kinds[] = {Move::Yaw,     Move::Pitch,  Move::Roll,
+                              Move::Forward, Move::Strafe, Move::Rise};
   const double amounts[] = {2, -1.5, 3, 0.5, -1, 0.1};
   for (int i = 0; i < 6; ++i) {
-    EXPECT_EQ(steps[i + 1].kind, kinds[i]);
-    EXPECT_EQ(steps[i + 1].amount, amounts[i]);
+    EXPECT_FALSE(steps[i + 1].lookAt);
+    EXPECT_EQ(steps[i + 1].move.kind, kinds[i]);
+    EXPECT_EQ(steps[i + 1].move.given, amounts[i]);
+    // Degrees become radians at the parse, the CLI edge; units stay units.
+    EXPECT_EQ(steps[i + 1].move.amount, i < 3 ? glm::radians(amounts[i]) : amounts[i]);
     EXPECT_EQ(steps[i + 1].frames, 1u);
     EXPECT_EQ(steps[i + 1].line, size_t(i + 4));
   }
@@ -50,11 +52,11 @@ TEST(CameraPath, ParsesEveryCommandWithItsLine) {
 TEST(CameraPath, FramesRepeatsThePreviousCommandNMoreTimes) {
   const auto steps = parseCameraPath("yaw 2\nframes 9\nforward 1\nframes 3\nframes 2\n", "p");
   ASSERT_EQ(steps.size(), 5u);
-  EXPECT_EQ(steps[1].kind, PathStep::Yaw);
-  EXPECT_EQ(steps[1].amount, 2);
+  EXPECT_EQ(steps[1].move.kind, Move::Yaw);
+  EXPECT_EQ(steps[1].move.given, 2);
   EXPECT_EQ(steps[1].frames, 9u);
   EXPECT_EQ(steps[1].line, 2u);
-  EXPECT_EQ(steps[4].kind, PathStep::Forward);
+  EXPECT_EQ(steps[4].move.kind, Move::Forward);
   EXPECT_EQ(steps[4].frames, 2u);
   EXPECT_EQ(scene::frameCount(steps), 1u + 9 + 1 + 3 + 2);
 }
@@ -64,7 +66,7 @@ TEST(CameraPath, AcceptsCrlfTabsBomAndSpacesAroundCommas) {
   ASSERT_EQ(steps.size(), 2u);
   EXPECT_EQ(steps[0].eye, glm::dvec3(1, 2, 3));
   EXPECT_EQ(steps[0].target, glm::dvec3(4, 5, 6));
-  EXPECT_EQ(steps[1].kind, PathStep::Yaw);
+  EXPECT_EQ(steps[1].move.kind, Move::Yaw);
 }
 
 TEST(CameraPath, LastLineNeedsNoNewline) {
@@ -160,6 +162,17 @@ TEST(CameraPath, LookAtReplacesTheCameraButKeepsWorldUpAndRepair) {
   EXPECT_EQ(c.reorthonormalizeEvery, 7);
   EXPECT_NEAR(out(c.R).z, 1, 1e-12);
   EXPECT_NEAR(up(c.R).x, 1, 1e-12);  // Up follows the kept World Up
+}
+
+TEST(CameraPath, StepsApplyTheSameMoveAsTheCommandLine) {
+  Camera viaPath = makeCamera({0, 0, 0}, {0, 0, 1});
+  Camera viaMove = viaPath;
+  for (const auto& step : parseCameraPath("pitch 33.3\nstrafe 0.25\n", "p"))
+    scene::applyStep(viaPath, step);
+  applyMove(viaMove, moveFrom(Move::Pitch, 33.3));
+  applyMove(viaMove, moveFrom(Move::Strafe, 0.25));
+  EXPECT_EQ(viaPath.R, viaMove.R);
+  EXPECT_EQ(viaPath.eye, viaMove.eye);
 }
 
 TEST(CameraPath, DescribeNamesTheCommand) {

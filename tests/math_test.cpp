@@ -14,6 +14,7 @@
 #include <string>
 
 #include "math/camera.h"
+#include "math/move.h"
 #include "math/rotation.h"
 
 namespace lookout {
@@ -620,6 +621,34 @@ TEST(Drift, MillionSmallRotationsStayOrthonormalAndRepairBoundsTheDrift) {
   EXPECT_TRUE(std::isfinite(worstError(finalUnrepaired)));
   // Unrepaired, round-off random-walks for 1e6 steps (~sqrt(n) eps); repaired, for at most 100.
   EXPECT_LT(worstError(finalRepaired), worstError(finalUnrepaired));
+}
+
+// ---- Move (math/move.h): one type for the command-line moves and the camera path ----------
+
+TEST(Move, RotationsAreGivenInDegreesAndAppliedInRadians) {
+  const Move m = moveFrom(Move::Yaw, 90.0);
+  EXPECT_EQ(m.amount, glm::radians(90.0));
+  EXPECT_EQ(m.given, 90.0);
+  Camera viaMove = makeCamera({0, 0, 0}, {0, 0, 1});
+  Camera direct = viaMove;
+  applyMove(viaMove, m);
+  yaw(direct, glm::radians(90.0));
+  EXPECT_EQ(viaMove.R, direct.R);
+}
+
+TEST(Move, MotionsAreUnits) {
+  const Move m = moveFrom(Move::Rise, -2.5);
+  EXPECT_EQ(m.amount, -2.5);
+  Camera c = makeCamera({0, 0, 0}, {0, 0, 1});
+  applyMove(c, m);
+  EXPECT_EQ(c.eye, glm::dvec3(0, -2.5, 0));
+}
+
+TEST(Move, DescribeEchoesTheNumberAsGiven) {
+  EXPECT_EQ(describe(moveFrom(Move::Pitch, 45)), "pitch +45\u00b0");
+  EXPECT_EQ(describe(moveFrom(Move::Forward, -2)), "forward -2");
+  EXPECT_EQ(describe(moveFrom(Move::Roll, -0.0)), "roll +0\u00b0");
+  EXPECT_EQ(describe(moveFrom(Move::Yaw, 0.1234567891)), "yaw +0.123456789\u00b0");
 }
 
 }  // namespace

@@ -90,12 +90,6 @@ CLI::Validator vec3Check() {
   return CLI::Validator([](std::string& text) { return vec3Problem(text, nullptr); }, "", "VEC3");
 }
 
-const char* moveName(Move::Kind kind) {
-  static const char* const names[kMoveKinds] = {"yaw",     "pitch",  "roll",
-                                                "forward", "strafe", "rise"};
-  return names[kind];
-}
-
 void addCameraOptions(CLI::App& cmd, CameraArgs& args) {
   const char* const group = "Camera (see below)";
   args.eyeOption =
@@ -126,7 +120,7 @@ void addCameraOptions(CLI::App& cmd, CameraArgs& args) {
       "move the eye N units along Up (eye += N Up); negative moves down",
   };
   for (int k = 0; k < kMoveKinds; ++k) {
-    const bool rotation = k <= Move::Roll;
+    const bool rotation = isRotation(Move::Kind(k));
     // CLI11 2.1 lets a vector option swallow every following non-option argument ("--yaw 1 2"
     // would be two yaws); one value per occurrence keeps "in the order given" unambiguous.
     args.moveOptions[k] =
@@ -161,7 +155,7 @@ std::vector<Move> movesInOrder(const CLI::App& cmd, const CameraArgs& args) {
       if (next[k] >= args.amounts[k].size())
         throw std::logic_error(std::string("camera options: more --") + moveName(Move::Kind(k)) +
                                " in the parse order than values");
-      moves.push_back({Move::Kind(k), args.amounts[k][next[k]++]});
+      moves.push_back(moveFrom(Move::Kind(k), args.amounts[k][next[k]++]));
     }
   }
   for (int k = 0; k < kMoveKinds; ++k)
@@ -194,7 +188,7 @@ CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args) {
 
   s.initial = makeCamera(s.eye, s.target, s.worldUp);  // MathError: no line of sight, etc.
   s.initial.reorthonormalizeEvery = args.reorthonormalizeEvery;
-  s.moves = s.articleDefault ? std::vector<Move>{{Move::Pitch, kArticlePitchDegrees}}
+  s.moves = s.articleDefault ? std::vector<Move>{moveFrom(Move::Pitch, kArticlePitchDegrees)}
                              : movesInOrder(cmd, args);
   s.final = s.initial;
   for (const Move& m : s.moves) applyMove(s.final, m);
@@ -210,37 +204,6 @@ CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args) {
     }
   }
   return s;
-}
-
-void applyMove(Camera& c, const Move& m) {
-  switch (m.kind) {
-    case Move::Yaw:
-      yaw(c, glm::radians(m.amount));
-      break;
-    case Move::Pitch:
-      pitch(c, glm::radians(m.amount));
-      break;
-    case Move::Roll:
-      roll(c, glm::radians(m.amount));
-      break;
-    case Move::Forward:
-      moveForward(c, m.amount);
-      break;
-    case Move::Strafe:
-      strafe(c, m.amount);
-      break;
-    case Move::Rise:
-      rise(c, m.amount);
-      break;
-  }
-}
-
-std::string describe(const Move& m) {
-  char buf[64];
-  const double amount = m.amount == 0 ? 0.0 : m.amount;  // no "-0"
-  std::snprintf(buf, sizeof buf, "%s %+.9g%s", moveName(m.kind), amount,
-                m.kind <= Move::Roll ? "\u00b0" : "");
-  return buf;
 }
 
 }  // namespace lookout::app

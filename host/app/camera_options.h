@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "math/camera.h"
+#include "math/move.h"
 
 namespace lookout::app {
 
@@ -20,12 +20,6 @@ namespace lookout::app {
 inline const glm::dvec3 kArticleEye{-1, 0, 1};
 inline const glm::dvec3 kArticleTarget{-2, 0, 2};
 inline const double kArticlePitchDegrees = 45.0;
-
-struct Move {
-  enum Kind { Yaw, Pitch, Roll, Forward, Strafe, Rise } kind;
-  double amount;  // degrees (Yaw, Pitch, Roll) or units (Forward, Strafe, Rise), as given
-};
-inline constexpr int kMoveKinds = 6;
 
 // Storage CLI11 fills, plus the options themselves so buildCamera can tell which were given and
 // in which order. Must outlive the parse (keep it with the subcommand's callback).
@@ -54,13 +48,6 @@ struct CameraSetup {
 // Call after parsing (e.g. in the subcommand's callback). Throws CLI::ValidationError for a bad
 // vector value (a usage error) and MathError for a camera with no rotation matrix (eye == target).
 CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args);
-
-void applyMove(Camera& c, const Move& m);
-
-// "pitch +45°", "forward -2".
-std::string describe(const Move& m);
-// "yaw", "pitch", ...: the option's name without the dashes.
-const char* moveName(Move::Kind kind);
 
 // "x,y,z" as three finite numbers. Throws CLI::ValidationError naming `option` and the text.
 glm::dvec3 parseVec3(const std::string& option, const std::string& text);

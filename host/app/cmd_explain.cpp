@@ -141,10 +141,10 @@ void explainMoves(const CameraSetup& s) {
   for (const Move& m : s.moves) {
     ++step;
     const std::string what = describe(m);
-    if (m.kind <= Move::Roll) {
+    if (isRotation(m.kind)) {
       static const char* const names[] = {"R_Yrot", "R_Xrot", "R_Zrot"};
       static const char* const about[] = {"Up", "Right", "Out"};
-      const double a = glm::radians(m.amount);
+      const double a = m.amount;
       const glm::dmat4 Rrot = m.kind == Move::Yaw     ? rotY(a)
                               : m.kind == Move::Pitch ? rotX(a)
                                                       : rotZ(a);

@@ -1,6 +1,5 @@
 // The camera path format (camera_path.h): a line-by-line parser with no state beyond the
-// previous command, and the step applied to a camera with the same functions the command-line
-// moves use.
+// previous command, and the step applied to a camera with the command-line moves' applyMove.
 #include "scene/camera_path.h"
 
 #include <cerrno>
@@ -15,20 +14,11 @@
 namespace lookout::scene {
 namespace {
 
-struct CommandName {
-  const char* word;
-  PathStep::Kind kind;
-};
-constexpr CommandName kCommands[] = {
-    {"lookat", PathStep::LookAt}, {"yaw", PathStep::Yaw},         {"pitch", PathStep::Pitch},
-    {"roll", PathStep::Roll},     {"forward", PathStep::Forward}, {"strafe", PathStep::Strafe},
-    {"rise", PathStep::Rise},
-};
-
-const char* nameOf(PathStep::Kind kind) {
-  for (const CommandName& c : kCommands)
-    if (c.kind == kind) return c.word;
-  return "?";
+// The move a command word names ("yaw" ... "rise"), or nullopt.
+std::optional<Move::Kind> moveKindOf(const std::string& word) {
+  for (int k = 0; k < kMoveKinds; ++k)
+    if (word == moveName(Move::Kind(k))) return Move::Kind(k);
+  return std::nullopt;
 }
 
 bool isBlank(char c) {
@@ -131,24 +121,22 @@ std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& 
       steps.push_back(repeat);
       continue;
     }
-    const CommandName* found = nullptr;
-    for (const CommandName& c : kCommands)
-      if (command == c.word) found = &c;
-    if (!found)
+    const std::optional<Move::Kind> kind = moveKindOf(command);
+    if (command != "lookat" && !kind)
       throw fail("unknown command '" + command +
                  "' (expected lookat, yaw, pitch, roll, forward, strafe, rise or frames)");
     PathStep step;
-    step.kind = found->kind;
+    step.lookAt = !kind;
     step.line = lineNo;
-    if (step.kind == PathStep::LookAt) {
+    if (step.lookAt) {
       wantArgs(2, "lookat ex,ey,ez tx,ty,tz");
       step.eye = vec3(words[1], "eye");
       step.target = vec3(words[2], "target");
       if (step.eye == step.target) throw fail("lookat: eye equals target (no line of sight)");
     } else {
-      const bool rotation = step.kind <= PathStep::Roll;
+      const bool rotation = isRotation(*kind);
       wantArgs(1, rotation ? "D degrees" : "N units");
-      step.amount = finite(words[1], rotation ? "angle" : "distance");
+      step.move = moveFrom(*kind, finite(words[1], rotation ? "angle" : "distance"));
     }
     steps.push_back(step);
   }
@@ -172,44 +160,20 @@ uint64_t frameCount(const std::vector<PathStep>& steps) {
 }
 
 void applyStep(Camera& camera, const PathStep& step) {
-  switch (step.kind) {
-    case PathStep::LookAt: {
-      Camera next = makeCamera(step.eye, step.target, camera.worldUp);
-      next.reorthonormalizeEvery = camera.reorthonormalizeEvery;
-      camera = next;
-      break;
-    }
-    case PathStep::Yaw:
-      yaw(camera, glm::radians(step.amount));
-      break;
-    case PathStep::Pitch:
-      pitch(camera, glm::radians(step.amount));
-      break;
-    case PathStep::Roll:
-      roll(camera, glm::radians(step.amount));
-      break;
-    case PathStep::Forward:
-      moveForward(camera, step.amount);
-      break;
-    case PathStep::Strafe:
-      strafe(camera, step.amount);
-      break;
-    case PathStep::Rise:
-      rise(camera, step.amount);
-      break;
+  if (!step.lookAt) {
+    applyMove(camera, step.move);
+    return;
   }
+  Camera next = makeCamera(step.eye, step.target, camera.worldUp);
+  next.reorthonormalizeEvery = camera.reorthonormalizeEvery;
+  camera = next;
 }
 
 std::string describe(const PathStep& step) {
+  if (!step.lookAt) return describe(step.move);
   char buf[160];
-  if (step.kind == PathStep::LookAt) {
-    std::snprintf(buf, sizeof buf, "lookat (%.9g, %.9g, %.9g) -> (%.9g, %.9g, %.9g)", step.eye.x,
-                  step.eye.y, step.eye.z, step.target.x, step.target.y, step.target.z);
-  } else {
-    const double amount = step.amount == 0 ? 0.0 : step.amount;  // no "-0"
-    std::snprintf(buf, sizeof buf, "%s %+.9g%s", nameOf(step.kind), amount,
-                  step.kind <= PathStep::Roll ? "\u00b0" : "");
-  }
+  std::snprintf(buf, sizeof buf, "lookat (%.9g, %.9g, %.9g) -> (%.9g, %.9g, %.9g)", step.eye.x,
+                step.eye.y, step.eye.z, step.target.x, step.target.y, step.target.z);
   return buf;
 }
 

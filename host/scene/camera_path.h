@@ -12,7 +12,7 @@
 // `frames` after `lookat` holds that view for N more frames.
 #pragma once
 
-#include "math/camera.h"
+#include "math/move.h"
 
 #include <cstdint>
 #include <stdexcept>
@@ -22,10 +22,11 @@
 
 namespace lookout::scene {
 
+// A lookat or one of the command-line moves (math/move.h).
 struct PathStep {
-  enum Kind { LookAt, Yaw, Pitch, Roll, Forward, Strafe, Rise } kind = Yaw;
-  double amount = 0;             // degrees (Yaw, Pitch, Roll) or units (Forward, Strafe, Rise)
-  glm::dvec3 eye{0}, target{0};  // LookAt only
+  bool lookAt = false;           // a new camera at eye looking at target; else `move`
+  Move move;                     // not lookAt
+  glm::dvec3 eye{0}, target{0};  // lookAt only
   uint32_t frames = 1;           // times the step is applied, each followed by a frame
   size_t line = 0;               // 1-based line in the file it came from
 };
@@ -49,8 +50,8 @@ std::vector<PathStep> loadCameraPath(const std::string& path);
 uint64_t frameCount(const std::vector<PathStep>& steps);
 
 // Applies the step once: a lookat replaces the camera (keeping its World Up and its
-// re-orthonormalization interval), a move changes it as the command-line moves do. May throw
-// MathError (from makeCamera).
+// re-orthonormalization interval), a move is applied with applyMove, as the command-line moves
+// are. May throw MathError.
 void applyStep(Camera& camera, const PathStep& step);
 
 // "lookat (0, 0, 5) -> (0, 0, 0)", "yaw +2°", "forward -0.5".
