@@ -17,6 +17,7 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # One place for the warning set; no fast-math anywhere (the cull relies on NaN comparisons).
 # -Wno-missing-field-initializers: the Vulkan idiom `VkXxxCreateInfo info = {VK_STRUCTURE_TYPE_..};`
@@ -86,6 +87,8 @@ add_library(lookout_core STATIC
   host/io/png_write.cpp
   host/io/atomic_file.cpp
   host/io/png_queue.cpp
+  host/io/compose.cpp
+  host/io/json_out.cpp
   host/scene/camera_path.cpp
 )
 target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
@@ -93,7 +96,7 @@ target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
 target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE
                            GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
-                      PRIVATE tinyobjloader::tinyobjloader lookout_warnings)
+                      nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
 set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp PROPERTIES COMPILE_OPTIONS
