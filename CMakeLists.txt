@@ -82,6 +82,7 @@ add_library(lookout_core STATIC
   host/scene/meshes.cpp
   host/scene/obj_mesh.cpp
   host/scene/object_scenes.cpp
+  host/scene/scene_source.cpp
   host/cpu/cull_objects.cpp
   host/gpu/object_renderer.cpp
   host/io/png_write.cpp
@@ -107,6 +108,11 @@ add_executable(lookout
   host/app/main.cpp
   host/app/camera_options.cpp
   host/app/cmd_render.cpp
+  host/app/render_frame.cpp
+  host/app/render_path.cpp
+  host/app/render_report.cpp
+  host/app/progress.cpp
+  host/app/view_options.cpp
   host/app/cmd_explain.cpp
   host/app/cmd_devices.cpp
   host/app/report.cpp

@@ -52,5 +52,8 @@ lookout_test(json_out_test SOURCES json_out_test.cpp)
 lookout_test(objects_test GPU SOURCES objects_test.cpp gpu_fixture.cpp)
 lookout_test(observer_test GPU SOURCES observer_test.cpp gpu_fixture.cpp)
 lookout_test(mixed_test GPU SOURCES mixed_test.cpp gpu_fixture.cpp)
+# The CLI tests read the commands' JSON back with the library that wrote it.
+target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cli_explain_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test lookout)
 add_dependencies(cli_explain_test lookout)

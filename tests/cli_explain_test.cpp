@@ -3,9 +3,10 @@
 // line on stderr, 64 usage error).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,70 +18,58 @@ namespace {
 const double kS = 1.0 / std::sqrt(2.0);
 const double kTol = 1e-12;
 
-// ---- a tiny reader for the flat JSON object explain prints (no JSON library is available) ----
+// ---- reading explain's JSON (nlohmann, keys in the order printed) ----------------------------
 
-// Where the value of "key" starts, or npos.
-std::size_t valueAt(const std::string& json, const std::string& key) {
-  const std::string needle = "\"" + key + "\":";
-  const std::size_t pos = json.find(needle);
-  return pos == std::string::npos ? pos : pos + needle.size();
+using Json = nlohmann::ordered_json;
+
+// The value of the first "key" in document order, at any depth, or null if there is none.
+const Json* find(const Json& j, const std::string& key) {
+  if (!j.is_structured()) return nullptr;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (j.is_object() && it.key() == key) return &it.value();
+    if (const Json* inner = find(it.value(), key)) return inner;
+  }
+  return nullptr;
+}
+
+// Parses the whole output: throws (and fails the test) unless it is one JSON document.
+std::optional<Json> valueOf(const std::string& json, const std::string& key) {
+  const Json j = Json::parse(json);
+  const Json* v = find(j, key);
+  return v ? std::optional<Json>(*v) : std::nullopt;
 }
 
 bool hasKey(const std::string& json, const std::string& key) {
-  return valueAt(json, key) != std::string::npos;
+  return valueOf(json, key).has_value();
 }
 
-// The numbers in the value of "key" (a number, or arrays of them nested to any depth, read in
-// order), or nullopt if the key is missing. `null` gives no numbers.
+void flatten(const Json& j, std::vector<double>& out) {
+  if (j.is_number()) out.push_back(j.get<double>());
+  if (j.is_array())
+    for (const Json& v : j) flatten(v, out);
+}
+
+// The numbers in the value of "key" (a number, or arrays of them nested to any depth, in order),
+// or nullopt if the key is missing. `null` gives no numbers.
 std::optional<std::vector<double>> numbers(const std::string& json, const std::string& key) {
-  const std::size_t start = valueAt(json, key);
-  if (start == std::string::npos) return std::nullopt;
-  std::vector<double> v;
-  const char* p = json.c_str() + start;
-  int depth = 0;
-  do {
-    if (*p == '[') {
-      ++depth, ++p;
-    } else if (*p == ']') {
-      --depth, ++p;
-    } else if (*p == ',' || *p == ' ') {
-      ++p;
-    } else if (std::strncmp(p, "null", 4) == 0) {
-      p += 4;
-    } else {
-      char* end = nullptr;
-      const double d = std::strtod(p, &end);
-      if (end == p) {
-        ADD_FAILURE() << "not a number at: " << p;
-        return std::nullopt;
-      }
-      v.push_back(d);
-      p = end;
-    }
-  } while (depth > 0 && *p != '\0');
-  return v;
+  const std::optional<Json> v = valueOf(json, key);
+  if (!v) return std::nullopt;
+  std::vector<double> out;
+  flatten(*v, out);
+  return out;
 }
 
 std::optional<bool> boolean(const std::string& json, const std::string& key) {
-  const std::size_t start = valueAt(json, key);
-  if (start == std::string::npos) return std::nullopt;
-  if (json.compare(start, 4, "true") == 0) return true;
-  if (json.compare(start, 5, "false") == 0) return false;
-  return std::nullopt;
+  const std::optional<Json> v = valueOf(json, key);
+  if (!v || !v->is_boolean()) return std::nullopt;
+  return v->get<bool>();
 }
 
-// The strings of a flat array of strings (no escapes in explain's output).
+// The strings of an array of strings.
 std::vector<std::string> strings(const std::string& json, const std::string& key) {
-  std::vector<std::string> v;
-  std::size_t p = valueAt(json, key);
-  if (p == std::string::npos || json[p] != '[') return v;
-  const std::size_t end = json.find(']', p);
-  while ((p = json.find('"', p + 1)) < end) {
-    const std::size_t close = json.find('"', p + 1);
-    v.push_back(json.substr(p + 1, close - p - 1));
-    p = close;
-  }
-  return v;
+  const std::optional<Json> v = valueOf(json, key);
+  if (!v || !v->is_array()) return {};
+  return v->get<std::vector<std::string>>();
 }
 
 void expectNumbers(const std::string& json, const std::string& key, const std::vector<double>& want,

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -21,6 +23,13 @@ fs::path scratchDir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
+}
+
+using Json = nlohmann::ordered_json;
+
+Json readJson(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return Json::parse(in);  // throws (and fails the test) unless the file is one JSON document
 }
 
 TEST(Cli, NoArgumentsRendersTheDefaultSceneToLookoutPng) {
@@ -46,10 +55,14 @@ TEST(Cli, RenderWritesStatsJsonWithTheCounts) {
   const CommandResult r =
       runCommand("render --size 64x48 --out a.png --stats s.json", dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  std::ifstream in(dir / "s.json");
-  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (const char* key : {"\"points_in\"", "\"kept\"", "\"culled\"", "\"stages_ms\""})
-    EXPECT_NE(json.find(key), std::string::npos) << key << " missing in " << json;
+  const Json j = readJson(dir / "s.json");
+  for (const char* key : {"points_in", "kept", "culled"})
+    EXPECT_TRUE(j["stats"].contains(key)) << key << " missing in " << j;
+  EXPECT_EQ(j["stats"]["points_in"].get<uint64_t>(),
+            j["stats"]["kept"].get<uint64_t>() + j["stats"]["culled"].get<uint64_t>());
+  EXPECT_EQ(j["eye"], Json::array({-1, 0, 1}));
+  for (const char* stage : {"scene", "vulkan_init", "upload", "gpu_frame", "png", "total"})
+    EXPECT_TRUE(j["stages_ms"][stage].is_number()) << stage << " missing in " << j;
 }
 
 TEST(Cli, BadSizeIsOneLineNamingTheOption) {
@@ -173,13 +186,19 @@ TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
       "bench --count 200000 --repeat 1 --render-points 20000 --render-frames 1 --json b.json",
       dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const std::string json = readFile(dir / "b.json");
-  for (const char* key :
-       {"\"results\"", "\"points_per_s\"", "\"ms_median\"", "\"ms_min\"", "\"ms_max\"",
-        "\"stable_over_nocompact\"", "\"stable_over_atomic\"", "\"name\": \"stable\"",
-        "\"name\": \"atomic\"", "\"name\": \"nocompact\"", "\"render\": {", "\"fps\"",
-        "\"startup_cold_ms\"", "\"startup_cached_ms\"", "\"default_run_ms\""})
-    EXPECT_NE(json.find(key), std::string::npos) << key << " missing in " << json;
+  const Json j = readJson(dir / "b.json");
+  std::set<std::string> names;
+  for (const Json& row : j["results"]) {
+    names.insert(row["name"].get<std::string>());
+    for (const char* key : {"n", "points_per_s", "ms_median", "ms_min", "ms_max"})
+      EXPECT_TRUE(row[key].is_number()) << key << " missing in " << row;
+  }
+  for (const char* name : {"stable", "atomic", "nocompact"})
+    EXPECT_TRUE(names.count(name)) << name << " missing in " << j;
+  for (const char* key : {"stable_over_nocompact", "stable_over_atomic"})
+    EXPECT_TRUE(j["ratios"][key].is_number()) << key << " missing in " << j;
+  for (const char* key : {"fps", "startup_cold_ms", "startup_cached_ms", "default_run_ms"})
+    EXPECT_TRUE(j["render"][key].is_number()) << key << " missing in " << j;
 }
 
 // --- render --path, --scene FILE, --background ----------------------------------------------
@@ -187,12 +206,6 @@ TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
 // Five points around the origin, seen from (0, 0, -5): all in front of the camera.
 const char* const kFivePoints = "0 0 0\n0.5 0 0\n0 0.5 0\n-0.5 0 0\n0 -0.5 0\n";
 const char* const kLookAtOrigin = " --eye 0,0,-5 --target 0,0,0";
-
-size_t countOf(const std::string& text, const std::string& word) {
-  size_t n = 0;
-  for (size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
-  return n;
-}
 
 TEST(Cli, RenderPathWritesExactlyTheNumberedFrames) {
   const fs::path dir = scratchDir("path");
@@ -272,12 +285,16 @@ TEST(Cli, RenderStatsWithPathHasOneEntryPerFrame) {
                                          kLookAtOrigin,
                                      dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const std::string json = readFile(dir / "s.json");
-  EXPECT_NE(json.find("\"frames\": ["), std::string::npos) << json;
-  EXPECT_EQ(countOf(json, "\"frame\": "), 4u) << json;
-  EXPECT_EQ(countOf(json, "\"points_in\": 5"), 4u) << json;
-  EXPECT_NE(json.find("\"file\": \"f_0004.png\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"stages_ms\""), std::string::npos) << json;
+  const Json j = readJson(dir / "s.json");
+  ASSERT_EQ(j["frames"].size(), 4u) << j;
+  EXPECT_EQ(j["frame_count"], 4);
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(j["frames"][i]["frame"], i + 1) << j;
+    EXPECT_EQ(j["frames"][i]["stats"]["points_in"], 5) << j;
+    EXPECT_TRUE(j["frames"][i]["stages_ms"]["gpu_frame"].is_number()) << j;
+  }
+  EXPECT_EQ(j["frames"][3]["file"], "f_0004.png") << j;
+  EXPECT_TRUE(j["stages_ms"]["frames"].is_number()) << j;
 }
 
 TEST(Cli, RenderObserverSideBySideIsTwiceAsWide) {
@@ -377,10 +394,9 @@ TEST(Cli, ObjectsSceneRendersAndPrintsTheCountsAndTheDrawPath) {
   EXPECT_FALSE(has(r.out, "points  ")) << "an objects-only scene printed points: " << r.out;
   const io::PngImage png = io::readPng((dir / "o.png").string());
   EXPECT_EQ(png.width, 96u);
-  std::ifstream in(dir / "s.json");
-  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_TRUE(has(json, "\"objects_in\": 500")) << json;
-  EXPECT_TRUE(has(json, "\"draw_path\": \"IndirectCount\"")) << json;
+  const Json j = readJson(dir / "s.json");
+  EXPECT_EQ(j["objects"]["objects_in"], 500) << j;
+  EXPECT_EQ(j["objects"]["draw_path"], "IndirectCount") << j;
 }
 
 TEST(Cli, DrawPathPerObjectDrawsTheSameImage) {

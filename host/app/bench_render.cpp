@@ -1,5 +1,6 @@
 #include "app/bench_render.h"
 
+#include "app/stopwatch.h"
 #include "gpu/point_renderer.h"
 #include "io/png_write.h"
 
@@ -7,7 +8,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
@@ -18,11 +18,6 @@
 namespace lookout::app {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -170,21 +165,23 @@ void printRenderBench(const RenderBench& r) {
     std::printf("default `lookout` run, end to end: %.0f ms (median of 3)\n", r.defaultRunMs);
 }
 
-std::string renderBenchJson(const RenderBench& r) {
-  char buf[768];
-  std::snprintf(buf, sizeof(buf),
-                "{\"points\": %" PRIu64
-                ", \"width\": %u, \"height\": %u, \"frames\": %d, "
-                "\"fps\": %.4g, \"frame_ms_median\": %.3f, \"gpu_cull_ms\": %.3f, "
-                "\"gpu_draw_ms\": %.3f, \"gpu_copy_ms\": %.3f, \"png_ms\": %.3f, "
-                "\"startup_cold_ms\": %.3f, \"startup_cached_ms\": %.3f, "
-                "\"startup_cached_over_cold\": %.4f, \"startup_pipeline_cache_only_ms\": %.3f, "
-                "\"default_run_ms\": %.3f}",
-                r.points, r.width, r.height, r.frames, r.fps(), r.frameMsMedian, r.cullMs, r.drawMs,
-                r.copyMs, r.pngMs, r.startupColdMs, r.startupCachedMs,
-                r.startupColdMs > 0 ? r.startupCachedMs / r.startupColdMs : 0.0,
-                r.startupPipelineCacheOnlyMs, r.defaultRunMs);
-  return buf;
+io::Json renderBenchJson(const RenderBench& r) {
+  return {
+      {"points", r.points},
+      {"width", r.width},
+      {"height", r.height},
+      {"frames", r.frames},
+      {"fps", r.fps()},
+      {"frame_ms_median", r.frameMsMedian},
+      {"gpu_cull_ms", r.cullMs},
+      {"gpu_draw_ms", r.drawMs},
+      {"gpu_copy_ms", r.copyMs},
+      {"png_ms", r.pngMs},
+      {"startup_cold_ms", r.startupColdMs},
+      {"startup_cached_ms", r.startupCachedMs},
+      {"startup_cached_over_cold", r.startupColdMs > 0 ? r.startupCachedMs / r.startupColdMs : 0.0},
+      {"startup_pipeline_cache_only_ms", r.startupPipelineCacheOnlyMs},
+      {"default_run_ms", r.defaultRunMs}};
 }
 
 }  // namespace lookout::app

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "app/gpu_session.h"
+#include "io/json_out.h"
 
 #include <cstdint>
 #include <string>
@@ -32,6 +33,6 @@ struct RenderBench {
 
 RenderBench benchRender(const RenderBenchArgs& args, const DeviceArgs& device);
 void printRenderBench(const RenderBench& r);
-std::string renderBenchJson(const RenderBench& r);
+io::Json renderBenchJson(const RenderBench& r);
 
 }  // namespace lookout::app

@@ -8,6 +8,7 @@
 #include "cpu/cull.h"
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
+#include "io/json_out.h"
 
 #include <algorithm>
 #include <cinttypes>
@@ -115,29 +116,28 @@ Ratios ratiosOf(const std::vector<Row>& rows) {
           stable.bestPointsPerSecond() / atomic.bestPointsPerSecond()};
 }
 
-void writeJson(const std::string& path, const std::vector<Row>& rows, const Ratios& q,
-               const std::string& device, const std::string& render) {
-  io::writeAtomically(path, [&](std::FILE* f) {
-    std::fprintf(f, "{\n  \"device\": \"%s\",\n  \"results\": [\n", device.c_str());
-    for (size_t i = 0; i < rows.size(); ++i) {
-      const Row& r = rows[i];
-      std::fprintf(f,
-                   "    {\"name\": \"%s\", \"n\": %" PRIu64
-                   ", \"points_per_s\": %.6g, "
-                   "\"ms_median\": %.4f, \"ms_min\": %.4f, \"ms_max\": %.4f}%s\n",
-                   r.name.c_str(), r.n, r.pointsPerSecond(), r.medianMs, r.minMs, r.maxMs,
-                   i + 1 < rows.size() ? "," : "");
-    }
-    std::fprintf(f,
-                 "  ],\n  \"ratios\": {\"stable_over_nocompact\": %.4f, \"stable_over_atomic\": "
-                 "%.4f, \"frustum_over_behind\": %.4f, \"stable_over_nocompact_best\": %.4f, "
-                 "\"stable_over_atomic_best\": %.4f},\n  \"render\": %s\n}\n",
-                 q.overNocompact, q.overAtomic, q.frustumOverBehind, q.bestOverNocompact,
-                 q.bestOverAtomic, render.empty() ? "null" : render.c_str());
-  });
+io::Json benchJson(const std::vector<Row>& rows, const Ratios& q, const std::string& device,
+                   const io::Json& render) {
+  io::Json results = io::Json::array();
+  for (const Row& r : rows)
+    results.push_back({{"name", r.name},
+                       {"n", r.n},
+                       {"points_per_s", r.pointsPerSecond()},
+                       {"ms_median", r.medianMs},
+                       {"ms_min", r.minMs},
+                       {"ms_max", r.maxMs}});
+  return {{"device", device},
+          {"results", results},
+          {"ratios",
+           {{"stable_over_nocompact", q.overNocompact},
+            {"stable_over_atomic", q.overAtomic},
+            {"frustum_over_behind", q.frustumOverBehind},
+            {"stable_over_nocompact_best", q.bestOverNocompact},
+            {"stable_over_atomic_best", q.bestOverAtomic}}},
+          {"render", render}};
 }
 
-int bench(const BenchArgs& args) {
+void checkArgs(const BenchArgs& args) {
   if (args.count == 0 || args.count > UINT32_MAX)
     throw std::invalid_argument("--count: expected 1..4294967295 points, got " +
                                 std::to_string(args.count));
@@ -150,7 +150,10 @@ int bench(const BenchArgs& args) {
   if (args.render.points == 0 || args.render.points > UINT32_MAX)
     throw std::invalid_argument("--render-points: expected 1..4294967295, got " +
                                 std::to_string(args.render.points));
+}
 
+int bench(const BenchArgs& args) {
+  checkArgs(args);
   gpu::Context ctx(contextOptions(args.device));
   std::printf("device  %s\n", ctx.info().name.c_str());
   std::fprintf(stderr, "bench: generating %" PRIu64 " points...\n", args.count);
@@ -208,7 +211,7 @@ int bench(const BenchArgs& args) {
       "dispatch%s of %u segments)\n",
       args.repeat, uint32_t(renderer.chunks().size()), renderer.chunks().size() == 1 ? "" : "es",
       uint32_t((args.count + gpu::kPointsPerSegment - 1) / gpu::kPointsPerSegment));
-  std::string renderJson;
+  io::Json renderJson;  // null with --no-render
   if (!args.skipRender) {
     std::fprintf(stderr, "bench: render...\n");
     const RenderBench r = benchRender(args.render, args.device);
@@ -216,7 +219,7 @@ int bench(const BenchArgs& args) {
     renderJson = renderBenchJson(r);
   }
   if (!args.json.empty()) {
-    writeJson(args.json, rows, q, ctx.info().name, renderJson);
+    io::writeJsonFile(args.json, benchJson(rows, q, ctx.info().name, renderJson));
     std::printf("wrote   %s\n", args.json.c_str());
   }
   return validationExitCode(ctx, 0);

@@ -5,15 +5,16 @@
 #include "app/cull_options.h"
 #include "app/gpu_session.h"
 #include "app/report.h"
+#include "app/stopwatch.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
 #include "gpu/object_renderer.h"
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
+#include "io/json_out.h"
 #include "scene/point_file.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cinttypes>
 #include <cstdio>
 
@@ -31,11 +32,6 @@ struct CullCmdArgs {
   CullArgs cull;
   DeviceArgs device;
 };
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 void writeCsv(const std::string& path, const std::vector<uint32_t>& indices,
               const std::vector<glm::vec4>& view) {
@@ -70,9 +66,7 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     std::printf("backend cpu (the reference: the shader's decision, term by term)\n");
     printCullStats(stdout, stats);
     if (!args.stats.empty())
-      io::writeAtomically(args.stats, [&](std::FILE* file) {
-        std::fprintf(file, "{\"backend\": \"cpu\", \"stats\": %s}\n", cullStatsJson(stats).c_str());
-      });
+      io::writeJsonFile(args.stats, {{"backend", "cpu"}, {"stats", cullStatsJson(stats)}});
   } else {
     gpu::Context ctx(contextOptions(args.device));
     gpu::PointRenderer renderer(ctx);
@@ -98,15 +92,12 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     if (out.drawCmds.size() > 4) std::printf("        ...\n");
     printGpuTimes(stdout, f, false);
     if (!args.stats.empty())
-      io::writeAtomically(args.stats, [&](std::FILE* file) {
-        std::fprintf(file,
-                     "{\"backend\": \"gpu\", \"stats\": %s, \"segments\": %u, \"dispatches\": %u, "
-                     "\"compute_invocations\": %" PRIu64
-                     ", \"gpu_ms\": {\"cull\": %.4f, "
-                     "\"copy\": %.4f}}\n",
-                     cullStatsJson(stats).c_str(), f.segments, f.chunks, f.computeInvocations,
-                     f.gpu.cullMs, f.gpu.copyMs);
-      });
+      io::writeJsonFile(args.stats, {{"backend", "gpu"},
+                                     {"stats", cullStatsJson(stats)},
+                                     {"segments", f.segments},
+                                     {"dispatches", f.chunks},
+                                     {"compute_invocations", f.computeInvocations},
+                                     {"gpu_ms", {{"cull", f.gpu.cullMs}, {"copy", f.gpu.copyMs}}}});
     code = validationExitCode(ctx, 0);
   }
   const double cullMs = msSince(t);

@@ -12,6 +12,7 @@
 
 #include "app/camera_options.h"
 #include "app/commands.h"
+#include "io/json_out.h"
 
 namespace lookout::app {
 namespace {
@@ -225,95 +226,75 @@ void explainText(const CameraSetup& s, const std::optional<glm::dvec3>& point, b
 
 // ---- JSON ------------------------------------------------------------------------------------
 
-std::string jnum(double v) {
+// Every number of the document: finite (an overflow is an error, not a null) and never -0.
+double jnum(double v) {
   if (!std::isfinite(v)) throw std::runtime_error("explain: a value is not finite (overflow)");
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v == 0 ? 0.0 : v);  // round-trips; no "-0"
-  return buf;
+  return v == 0 ? 0.0 : v;
 }
 
-std::string jvec(const glm::dvec3& v) {
-  return "[" + jnum(v.x) + "," + jnum(v.y) + "," + jnum(v.z) + "]";
+io::Json jvec(const glm::dvec3& v) {
+  return io::Json::array({jnum(v.x), jnum(v.y), jnum(v.z)});
 }
 
-std::string jrows3(const glm::dmat4& R) {
-  return "[" + jvec(right(R)) + "," + jvec(up(R)) + "," + jvec(out(R)) + "]";
+io::Json jrows3(const glm::dmat4& R) {
+  return io::Json::array({jvec(right(R)), jvec(up(R)), jvec(out(R))});
 }
 
-std::string jrows4(const glm::dmat4& M) {
-  std::string s = "[";
+io::Json jrows4(const glm::dmat4& M) {
+  io::Json rows = io::Json::array();
   for (int i = 0; i < 4; ++i) {
     const glm::dvec4 r = rowOf(M, i);
-    s += (i ? ",[" : "[") + jnum(r.x) + "," + jnum(r.y) + "," + jnum(r.z) + "," + jnum(r.w) + "]";
+    rows.push_back(io::Json::array({jnum(r.x), jnum(r.y), jnum(r.z), jnum(r.w)}));
   }
-  return s + "]";
+  return rows;
 }
-
-std::string jstr(const std::string& text) {
-  std::string s = "\"";
-  for (char ch : text) {
-    if (ch == '"' || ch == '\\') s += '\\';
-    if (static_cast<unsigned char>(ch) < 0x20) continue;  // no control characters are produced
-    s += ch;
-  }
-  return s + "\"";
-}
-
-struct JsonObject {
-  std::string body;
-  void add(const char* key, const std::string& value) {
-    body += (body.empty() ? "{\"" : ",\"") + std::string(key) + "\":" + value;
-  }
-  std::string str() const { return body + "}"; }
-};
 
 void explainJson(const CameraSetup& s, const std::optional<glm::dvec3>& point) {
   const Camera& c0 = s.initial;
   const Camera& c = s.final;
   const glm::dvec3 los = s.target - s.eye;
   const glm::dvec3 upW = c0.fallbackAxis ? *c0.fallbackAxis : s.worldUp / norm(s.worldUp);
-  JsonObject j;
-  j.add("eye", jvec(s.eye));
-  j.add("target", jvec(s.target));
-  j.add("world_up", jvec(s.worldUp));
-  j.add("article_camera", s.articleDefault ? "true" : "false");
-  j.add("fallback_axis", c0.fallbackAxis ? jvec(*c0.fallbackAxis) : "null");
+  io::Json j = io::Json::object();
+  j["eye"] = jvec(s.eye);
+  j["target"] = jvec(s.target);
+  j["world_up"] = jvec(s.worldUp);
+  j["article_camera"] = s.articleDefault;
+  j["fallback_axis"] = c0.fallbackAxis ? jvec(*c0.fallbackAxis) : io::Json(nullptr);
   // The look-at, as the article works it ("Building a Rotation Matrix").
-  j.add("out_unnormalized", jvec(los));
-  j.add("out_norm", jnum(norm(los)));
-  j.add("d_world_up", jnum(glm::dot(out(c0.R), upW)));
-  j.add("lookat_out", jvec(out(c0.R)));
-  j.add("lookat_up", jvec(up(c0.R)));
-  j.add("lookat_right", jvec(right(c0.R)));
-  j.add("lookat_R", jrows3(c0.R));
-  j.add("lookat_T", jrows4(translation(-s.eye)));
-  j.add("lookat_Tr", jrows4(transformOf(c0)));
+  j["out_unnormalized"] = jvec(los);
+  j["out_norm"] = jnum(norm(los));
+  j["d_world_up"] = jnum(glm::dot(out(c0.R), upW));
+  j["lookat_out"] = jvec(out(c0.R));
+  j["lookat_up"] = jvec(up(c0.R));
+  j["lookat_right"] = jvec(right(c0.R));
+  j["lookat_R"] = jrows3(c0.R);
+  j["lookat_T"] = jrows4(translation(-s.eye));
+  j["lookat_Tr"] = jrows4(transformOf(c0));
   // After the relative moves (the article's R' and final Tr).
-  std::string moves = "[";
-  for (const Move& m : s.moves) moves += (moves.size() > 1 ? "," : "") + jstr(describe(m));
-  j.add("moves", moves + "]");
-  j.add("eye_final", jvec(c.eye));
-  j.add("out", jvec(out(c.R)));
-  j.add("up", jvec(up(c.R)));
-  j.add("right", jvec(right(c.R)));
-  j.add("R", jrows3(c.R));
-  j.add("T", jrows4(translation(-c.eye)));
-  j.add("Tr", jrows4(transformOf(c)));
+  io::Json moves = io::Json::array();
+  for (const Move& m : s.moves) moves.push_back(describe(m));
+  j["moves"] = moves;
+  j["eye_final"] = jvec(c.eye);
+  j["out"] = jvec(out(c.R));
+  j["up"] = jvec(up(c.R));
+  j["right"] = jvec(right(c.R));
+  j["R"] = jrows3(c.R);
+  j["T"] = jrows4(translation(-c.eye));
+  j["Tr"] = jrows4(transformOf(c));
   const RotationCheck check = checkRotation(c.R, kCheckTolerance);
-  JsonObject jc;
-  jc.add("max_norm_error", jnum(check.maxNormError));
-  jc.add("max_dot", jnum(check.maxDot));
-  jc.add("det", jnum(check.det));
-  jc.add("ok", check.ok ? "true" : "false");
-  jc.add("tolerance", jnum(kCheckTolerance));
-  j.add("check", jc.str());
+  j["check"] = {{"max_norm_error", jnum(check.maxNormError)},
+                {"max_dot", jnum(check.maxDot)},
+                {"det", jnum(check.det)},
+                {"ok", check.ok},
+                {"tolerance", jnum(kCheckTolerance)}};
   if (point) {
-    j.add("point", jvec(*point));
-    j.add("point_view", jvec(glm::dvec3(transformOf(c) * glm::dvec4(*point, 1.0))));
-    j.add("d", jnum(signedDistance(*point, c.eye, out(c.R))));
-    j.add("behind", pointInFront(*point, c.eye, out(c.R)) ? "false" : "true");
+    j["point"] = jvec(*point);
+    j["point_view"] = jvec(glm::dvec3(transformOf(c) * glm::dvec4(*point, 1.0)));
+    j["d"] = jnum(signedDistance(*point, c.eye, out(c.R)));
+    j["behind"] = !pointInFront(*point, c.eye, out(c.R));
   }
-  std::printf("%s\n", j.str().c_str());  // built whole first: an error prints nothing half
+  // Built whole first: an error prints nothing half.
+  std::printf("%s\n", io::jsonText(j, io::JsonLayout::Compact, io::JsonDigits::All17).c_str());
 }
 
 }  // namespace

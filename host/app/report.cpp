@@ -19,14 +19,11 @@ void printCullStats(std::FILE* out, const CullStats& s) {
   std::fprintf(out, ", %" PRIu64 " non-finite\n", s.nonFinite);
 }
 
-std::string cullStatsJson(const CullStats& s) {
-  char buf[512];
-  std::snprintf(buf, sizeof(buf),
-                "{\"points_in\": %" PRIu64 ", \"kept\": %" PRIu64 ", \"culled\": %" PRIu64
-                ", \"behind\": %" PRIu64 ", \"beyond_far\": %" PRIu64
-                ", \"outside_sides\": %" PRIu64 ", \"non_finite\": %" PRIu64 "}",
-                s.pointsIn, s.kept, s.culled, s.behind, s.beyondFar, s.outsideSides, s.nonFinite);
-  return buf;
+io::Json cullStatsJson(const CullStats& s) {
+  return {{"points_in", s.pointsIn},   {"kept", s.kept},
+          {"culled", s.culled},        {"behind", s.behind},
+          {"beyond_far", s.beyondFar}, {"outside_sides", s.outsideSides},
+          {"non_finite", s.nonFinite}};
 }
 
 void printObjectCounts(std::FILE* out, const gpu::ObjectStats& s) {
@@ -40,13 +37,11 @@ void printObjectCounts(std::FILE* out, const gpu::ObjectStats& s) {
   std::fprintf(out, ", %u non-finite", s.nonFinite);
 }
 
-std::string objectCountsJson(const gpu::ObjectStats& s) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "\"objects_in\": %u, \"kept\": %u, \"culled\": %u, \"behind\": %u, "
-                "\"beyond_far\": %u, \"outside_sides\": %u, \"non_finite\": %u",
-                s.objectsIn, s.kept, s.culled, s.behind, s.beyondFar, s.outsideSides, s.nonFinite);
-  return buf;
+io::Json objectCountsJson(const gpu::ObjectStats& s) {
+  return {{"objects_in", s.objectsIn}, {"kept", s.kept},
+          {"culled", s.culled},        {"behind", s.behind},
+          {"beyond_far", s.beyondFar}, {"outside_sides", s.outsideSides},
+          {"non_finite", s.nonFinite}};
 }
 
 bool sameObjectCounts(const gpu::ObjectStats& a, const gpu::ObjectStats& b) {

@@ -1,0 +1,50 @@
+#include "app/render_frame.h"
+
+#include "io/compose.h"
+
+namespace lookout::app {
+
+FrameInputs frameInputs(const Camera& camera, const CullSettings& cull, gpu::ViewSettings view,
+                        ObserverMode observer, const scene::SceneSource& source) {
+  const scene::DepthRamp ramp = scene::depthRamp(source, camera);
+  view.depthNear = ramp.depthNear;
+  view.depthFar = ramp.depthFar;
+  FrameInputs in{view, gpu::makeCullParams(camera, cull), gpu::makeObjectFrameParams(camera, cull),
+                 std::nullopt};
+  if (observer != ObserverMode::None)
+    in.observer = gpu::makeObserverView(camera, in.cull, in.view, source.scene.boundsMin,
+                                        source.scene.boundsMax);
+  return in;
+}
+
+Frame renderFrame(const Gpu& g, const FrameInputs& in) {
+  Frame f;
+  f.path = g.path;
+  if (g.objects) {
+    f.objects.emplace();
+    f.points = in.observer ? g.renderer.render(in.cull, in.view, *in.observer, *g.objects,
+                                               in.objects, g.path, *f.objects)
+                           : g.renderer.render(in.cull, in.view, *g.objects, in.objects, g.path,
+                                               *f.objects);
+  } else {
+    f.points = in.observer ? g.renderer.render(in.cull, in.view, *in.observer)
+                           : g.renderer.render(in.cull, in.view);
+  }
+  return f;
+}
+
+OutImage outImage(ObserverMode observer, const gpu::PointRenderer& renderer,
+                  const gpu::ViewSettings& view, std::vector<uint8_t>& scratch) {
+  switch (observer) {
+    case ObserverMode::None:
+      return {renderer.pixels(), view.width, view.height};
+    case ObserverMode::Only:
+      return {renderer.observerPixels(), view.width, view.height};
+    case ObserverMode::SideBySide:
+      break;
+  }
+  io::sideBySide(renderer.pixels(), renderer.observerPixels(), view.width, view.height, scratch);
+  return {scratch, 2 * view.width, view.height};
+}
+
+}  // namespace lookout::app

@@ -1,0 +1,74 @@
+#include "app/view_options.h"
+
+#include "app/camera_options.h"
+#include "math/angles.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace lookout::app {
+
+namespace {
+
+void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
+  unsigned long pw = 0, ph = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%lu%c%lu%c", &pw, &x, &ph, &extra) != 3 ||
+      (x != 'x' && x != 'X') || pw == 0 || ph == 0 || pw > 16384 || ph > 16384)
+    throw std::invalid_argument("--size: expected WxH with 1..16384 each (e.g. 1280x720), got '" +
+                                text + "'");
+  w = uint32_t(pw);
+  h = uint32_t(ph);
+}
+
+// --background takes the colour as it appears in the PNG (sRGB-encoded, 0..1, like a colour
+// picker's value / 255); the clear colour of the sRGB attachment is linear, so decode it here.
+const char* const kBackgroundProblem = "expected r,g,b, each 0..1 as it appears in the PNG";
+
+float srgbToLinear(double v) {
+  return float(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+}
+
+}  // namespace
+
+CLI::Validator backgroundCheck() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          const glm::dvec3 c = parseVec3("--background", text);
+          for (int i = 0; i < 3; ++i)
+            if (!(c[i] >= 0.0 && c[i] <= 1.0)) throw CLI::ValidationError("range");
+        } catch (const CLI::ValidationError&) {
+          return std::string(kBackgroundProblem) + ", got '" + text + "'";
+        }
+        return "";
+      },
+      "", "R,G,B");
+}
+
+gpu::ViewSettings viewSettings(const ViewArgs& args) {
+  gpu::ViewSettings view;
+  parseSize(args.size, view.width, view.height);
+  if (!(args.fovDegrees > 0.0 && args.fovDegrees < 180.0))
+    throw std::invalid_argument("--fov: expected degrees in (0, 180), got " +
+                                std::to_string(args.fovDegrees));
+  if (!(args.nearPlane > 0.0 && args.farPlane > args.nearPlane))
+    throw std::invalid_argument("--near/--far: expected 0 < near < far, got near " +
+                                std::to_string(args.nearPlane) + ", far " +
+                                std::to_string(args.farPlane));
+  if (!(args.pointSize >= 1.0f && args.pointSize <= 64.0f))
+    throw std::invalid_argument("--point-size: expected 1..64 pixels, got " +
+                                std::to_string(args.pointSize));
+  view.fovYRadians = radians(args.fovDegrees);
+  view.nearPlane = float(args.nearPlane);
+  view.farPlane = float(args.farPlane);
+  view.pointSize = args.pointSize;
+  if (!args.background.empty()) {
+    const glm::dvec3 c = parseVec3("--background", args.background);
+    view.background = glm::vec4(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), 1.0f);
+  }
+  return view;
+}
+
+}  // namespace lookout::app

@@ -1,0 +1,113 @@
+#include "scene/scene_source.h"
+
+#include "scene/point_file.h"
+#include "scene/procedural.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace lookout::scene {
+
+namespace {
+
+SceneSource fromObjectScene(ObjectScene&& o) {
+  SceneSource s;
+  s.scene = std::move(o.points);
+  s.scene.name = o.name;
+  s.hasObjects = true;
+  s.meshes = std::move(o.meshes);
+  s.objects = std::move(o.objects);
+  return s;
+}
+
+std::invalid_argument noObjects(const std::string& name) {
+  return std::invalid_argument("--mesh: scene '" + name + "' has no objects; use it with " +
+                               objectSceneNames());
+}
+
+SceneSource objectScene(ObjectScene&& objects, const std::string& mesh) {
+  if (mesh.empty()) return fromObjectScene(std::move(objects));
+  const ObjMesh m = addObjMesh(objects.meshes, mesh);
+  useMesh(objects, m.meshId);
+  SceneSource s = fromObjectScene(std::move(objects));
+  s.objMesh = m;
+  s.objPath = mesh;
+  return s;
+}
+
+// --scene FILE.obj: the mesh drawn once where the file puts it.
+SceneSource meshFile(const std::string& name, const std::string& mesh) {
+  if (!mesh.empty())
+    throw std::invalid_argument("--mesh: --scene " + name +
+                                " is a mesh already; --mesh is for object scenes (" +
+                                objectSceneNames() + ")");
+  ObjectScene o = makeMeshFileScene(name);
+  const uint32_t id = o.objects.meshIds.front();
+  const size_t triangles = o.meshes.meshes[id].indexCount / 3;
+  SceneSource s = fromObjectScene(std::move(o));
+  s.fromFile = true;
+  s.objMesh = ObjMesh{id, triangles, glm::vec3(s.objects.spheres[0]), s.objects.spheres[0].w};
+  s.objPath = name;
+  return s;
+}
+
+SceneSource pointFile(const std::string& name) {
+  SceneSource s;
+  s.fromFile = true;
+  s.scene.name = name;
+  s.scene.points = loadPoints(name);
+  // Bounds of the finite points: a NaN or Inf point is culled, and must not stretch the ramp.
+  bool any = false;
+  for (const glm::vec4& p : s.scene.points) {
+    const glm::vec3 v(p);
+    if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) continue;
+    s.scene.boundsMin = any ? glm::min(s.scene.boundsMin, v) : v;
+    s.scene.boundsMax = any ? glm::max(s.scene.boundsMax, v) : v;
+    any = true;
+  }
+  return s;
+}
+
+}  // namespace
+
+SceneSource loadScene(const std::string& name, const std::string& mesh) {
+  if (std::optional<PointScene> named = makeNamedScene(name)) {
+    if (!mesh.empty()) throw noObjects(name);
+    SceneSource s;
+    s.scene = std::move(*named);
+    return s;
+  }
+  if (std::optional<ObjectScene> objects = makeNamedObjectScene(name))
+    return objectScene(std::move(*objects), mesh);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(name, ec))
+    throw std::invalid_argument("--scene: '" + name + "' is neither a scene name (" + sceneNames() +
+                                ", " + objectSceneNames() +
+                                ") nor a point file (.ply .xyz .csv .txt .f32) or mesh (.obj)");
+  if (isObjFile(name)) return meshFile(name, mesh);
+  if (!mesh.empty()) throw noObjects(name);
+  return pointFile(name);
+}
+
+// The default scene surrounds the camera and most of what is visible lies well inside the
+// farthest corner of its bounds; a file is usually an object seen from outside, so its ramp runs
+// from the nearest to the farthest corner of its bounds along Out.
+DepthRamp depthRamp(const SceneSource& s, const Camera& camera) {
+  const glm::vec3 eye(camera.eye), lo = s.scene.boundsMin, hi = s.scene.boundsMax;
+  if (!s.fromFile)
+    return {0.0f, 0.6f * glm::length(glm::max(glm::abs(lo - eye), glm::abs(hi - eye)))};
+  const glm::vec3 o(out(camera.R));
+  float zMin = INFINITY, zMax = -INFINITY;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+    const float z = glm::dot(corner - eye, o);
+    zMin = std::min(zMin, z);
+    zMax = std::max(zMax, z);
+  }
+  const float depthNear = std::max(zMin, 0.0f);
+  return {depthNear, std::max(zMax, depthNear + 1e-3f)};  // never a zero-width ramp
+}
+
+}  // namespace lookout::scene

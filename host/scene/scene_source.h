@@ -1,0 +1,39 @@
+// What `lookout render --scene NAME|FILE [--mesh FILE.obj]` draws, loaded once: the points, the
+// objects and their meshes, and where they came from (for the depth ramp and the mesh note).
+#pragma once
+
+#include "math/camera.h"
+#include "scene/meshes.h"
+#include "scene/obj_mesh.h"
+#include "scene/object_scenes.h"
+
+#include <optional>
+#include <string>
+
+namespace lookout::scene {
+
+struct SceneSource {
+  PointScene scene;  // the points (none for objects, FILE.obj); bounds include objects
+  bool fromFile = false;
+  bool hasObjects = false;
+  MeshLibrary meshes;
+  ObjectField objects;
+  std::optional<ObjMesh> objMesh;  // the mesh loaded from --mesh or --scene FILE.obj
+  std::string objPath;
+};
+
+// An embedded scene by name (scene/procedural.h, scene/object_scenes.h), else an OBJ mesh
+// (.obj), else a point file (the loaders `lookout cull` uses). A name wins over a file of the
+// same name. `mesh` (--mesh, "" for none) replaces the meshes of an object scene. Throws
+// std::invalid_argument naming --scene or --mesh for a name that is neither, or a --mesh that
+// does not fit the scene; the loaders' errors otherwise.
+SceneSource loadScene(const std::string& name, const std::string& mesh);
+
+// The view-space depths the colour ramp spans from this camera (the renderer's
+// ViewSettings::depthNear/depthFar).
+struct DepthRamp {
+  float depthNear = 0, depthFar = 0;
+};
+DepthRamp depthRamp(const SceneSource& s, const Camera& camera);
+
+}  // namespace lookout::scene
