@@ -17,6 +17,7 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # One place for the warning set; no fast-math anywhere (the cull relies on NaN comparisons).
 # -Wno-missing-field-initializers: the Vulkan idiom `VkXxxCreateInfo info = {VK_STRUCTURE_TYPE_..};`
@@ -58,6 +59,7 @@ set_source_files_properties(host/gpu/embedded_shaders.cpp PROPERTIES OBJECT_DEPE
 add_library(lookout_core STATIC
   host/math/rotation.cpp
   host/math/camera.cpp
+  host/math/move.cpp
   host/cull/cull_settings.cpp
   host/cpu/cull.cpp
   host/gpu/cull_params.cpp
@@ -86,6 +88,7 @@ add_library(lookout_core STATIC
   host/scene/meshes.cpp
   host/scene/obj_mesh.cpp
   host/scene/object_scenes.cpp
+  host/scene/scene_source.cpp
   host/cpu/cull_objects.cpp
   host/cpu/raster.cpp
   host/gpu/object_renderer.cpp
@@ -93,6 +96,8 @@ add_library(lookout_core STATIC
   host/io/png_write.cpp
   host/io/atomic_file.cpp
   host/io/png_queue.cpp
+  host/io/compose.cpp
+  host/io/json_out.cpp
   host/scene/camera_path.cpp
 )
 target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
@@ -100,7 +105,7 @@ target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
 target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE
                            GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
-                      PRIVATE tinyobjloader::tinyobjloader lookout_warnings)
+                      nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
 set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu/raster.cpp
@@ -112,6 +117,11 @@ add_executable(lookout
   host/app/main.cpp
   host/app/camera_options.cpp
   host/app/cmd_render.cpp
+  host/app/render_frame.cpp
+  host/app/render_path.cpp
+  host/app/render_report.cpp
+  host/app/progress.cpp
+  host/app/view_options.cpp
   host/app/cmd_explain.cpp
   host/app/cmd_devices.cpp
   host/app/report.cpp
