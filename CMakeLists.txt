@@ -15,6 +15,10 @@ find_package(Vulkan REQUIRED COMPONENTS glslc)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+# libdeflate (Debian's 1.14 ships a pkg-config file, no CMake package): the PNG encoder.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Threads REQUIRED)
 find_package(tinyobjloader REQUIRED)
 
@@ -87,6 +91,7 @@ add_library(lookout_core STATIC
   host/gpu/object_renderer.cpp
   host/gpu/object_observer_draw.cpp
   host/io/png_write.cpp
+  host/io/png_encode.cpp
   host/io/atomic_file.cpp
   host/io/png_queue.cpp
   host/scene/camera_path.cpp
@@ -96,7 +101,8 @@ target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
 target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE
                            GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
-                      PRIVATE tinyobjloader::tinyobjloader lookout_warnings)
+                      PRIVATE tinyobjloader::tinyobjloader ZLIB::ZLIB PkgConfig::LIBDEFLATE
+                      lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
 set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp PROPERTIES COMPILE_OPTIONS
@@ -115,6 +121,7 @@ add_executable(lookout
   host/app/cmd_bench.cpp
   host/app/bench_render.cpp
   host/app/bench_kernels.cpp
+  host/app/bench_png.cpp
   host/app/cmd_cull.cpp
   host/app/cmd_verify.cpp
 )
