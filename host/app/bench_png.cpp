@@ -186,12 +186,14 @@ std::vector<PngBenchRow> benchPng(uint32_t width, uint32_t height, int repeat) {
     std::vector<std::vector<double>> ms(list.size());
     std::vector<size_t> bytes(list.size());
     for (int round = 0; round < repeat; ++round)
-      for (size_t i = 0; i < list.size(); ++i) {
+      for (size_t k = 0; k < list.size(); ++k) {
+        // Each round starts one encoder later, so none always runs right after the same one.
+        const size_t i = (k + size_t(round)) % list.size();
         const auto start = Clock::now();
         const std::vector<uint8_t> png = io::encodePng(rgba, width, height, list[i].options);
         ms[i].push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
         bytes[i] = png.size();
-        if (round > 0) continue;
+        if (round > 0) continue;  // check each encoder's output once
         const std::string name = std::string(pngBenchFrameName(frame)) + "/" + list[i].name;
         const io::PngImage back = io::decodePng(png, name + "'s PNG");
         if (back.width != width || back.height != height || back.rgba != rgba)
