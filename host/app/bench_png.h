@@ -32,7 +32,7 @@ constexpr const char* kPngBenchBaseline = "libpng-1-none";
 
 // Each encoder's median over `repeat` rounds (>= 1); in a round every encoder runs once, in
 // turn, so a machine that slows down slows them alike. Every encoder's output is decoded once
-// and compared with the frame; a difference throws std::runtime_error. About 12 s at 1080p
+// and compared with the frame; a difference throws std::runtime_error. About 9 s at 1080p
 // with repeat 5 on 2 cores.
 std::vector<PngBenchRow> benchPng(uint32_t width, uint32_t height, int repeat);
 // A table: name, median ms, bytes, and time and size as ratios to the frame's baseline row.

@@ -51,7 +51,8 @@ void putChunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data, 
 void putHeader(std::vector<uint8_t>& out, uint32_t width, uint32_t height) {
   static const uint8_t signature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
   append(out, signature, 8);
-  uint8_t ihdr[13] = {0, 0, 0, 0, 0, 0, 0, 0, 8, 6, 0, 0, 0};  // 8 bits, RGBA, deflate, -, -
+  // Width, height, then 8 bits, colour type 6 (RGBA), deflate, filter method 0, no interlace.
+  uint8_t ihdr[13] = {0, 0, 0, 0, 0, 0, 0, 0, 8, 6, 0, 0, 0};
   store32(ihdr, width);
   store32(ihdr + 4, height);
   putChunk(out, "IHDR", ihdr, sizeof ihdr);
