@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -47,6 +48,7 @@ struct RenderArgs {
   std::string observer;  // "" = none, "only" or "side-by-side"
   std::string mesh;      // --mesh FILE.obj: the mesh of every object of an object scene
   std::string drawPath = "auto";
+  gpu::RasterKind raster = gpu::RasterKind::Auto;
   DeviceArgs device;
   CameraArgs camera;
 };
@@ -154,6 +156,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   t = Clock::now();
   gpu::Context ctx(contextOptions(args.device));
   gpu::PointRenderer renderer(ctx);
+  renderer.setRaster(args.raster);  // an explicit compute kind the device lacks fails here
   std::optional<gpu::ObjectRenderer> objects;
   gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
   if (source.hasObjects) {
@@ -210,6 +213,28 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
                   "instanceCount 0 or 1; every device), or auto (count when the device has it)")
       ->type_name("auto|count|per-object")
       ->capture_default_str();
+  const std::map<std::string, gpu::RasterKind> rasters = {
+      {"auto", gpu::RasterKind::Auto},
+      {"pipeline", gpu::RasterKind::Pipeline},
+      {"compute", gpu::RasterKind::Compute},
+      {"compute32", gpu::RasterKind::Compute32}};
+  cmd->add_option("--raster", a.raster,
+                  "How points are drawn: compute (a compute pass keeps the nearest point of each "
+                  "pixel with one 64-bit atomicMin, then one draw resolves it; far faster on a CPU "
+                  "device), compute32 (its two-pass 32-bit fallback, for devices without 64-bit "
+                  "atomics), pipeline (fixed-function points from vkCmdDrawIndirect), or auto "
+                  "(compute when the device and the image allow it). Same pixels either way")
+      ->transform(CLI::Validator(
+          [rasters](std::string& text) -> std::string {
+            const auto it = rasters.find(text);
+            if (it == rasters.end())
+              return "expected auto, compute, compute32 or pipeline, got '" + text + "'";
+            text = std::to_string(int(it->second));
+            return "";
+          },
+          "", ""))
+      ->type_name("auto|compute|compute32|pipeline")
+      ->default_str("auto");
 }
 
 void addImageAndCullOptions(CLI::App* cmd, RenderArgs& a) {

@@ -68,6 +68,7 @@ void addFrameJson(io::Json& j, const Camera& camera, const Frame& frame) {
   if (f.gpu.valid)
     j["gpu_ms"] = {{"cull", f.gpu.cullMs}, {"draw", f.gpu.drawMs}, {"copy", f.gpu.copyMs}};
   j["compute_invocations"] = f.computeInvocations;
+  j["raster"] = f.raster;
 }
 
 }  // namespace lookout::app

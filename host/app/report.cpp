@@ -53,7 +53,9 @@ bool sameObjectCounts(const gpu::ObjectStats& a, const gpu::ObjectStats& b) {
 void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew) {
   if (!f.gpu.valid) return;
   std::fprintf(out, "gpu     cull %.2f ms", f.gpu.cullMs);
-  if (drew) std::fprintf(out, "  draw %.2f ms", f.gpu.drawMs);
+  if (drew)
+    std::fprintf(out, "  draw %.2f ms%s%s%s", f.gpu.drawMs, *f.raster ? " (" : "", f.raster,
+                 *f.raster ? " raster)" : "");
   std::fprintf(out, "  copy %.2f ms (timestamps)", f.gpu.copyMs);
   // Scenes of objects only have no point dispatch to report.
   if (f.chunks > 0)

@@ -221,7 +221,8 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
       clock_.afterCull(),  view_.get(), layers.observer ? observer_.get() : nullptr,
       clock_.afterDraw(),  &readback_,  o ? &o->readbackPass() : nullptr,
       clock_.afterCopies()};
-  const FrameResult r = result(frame.run(submitter_));
+  FrameResult r = result(frame.run(submitter_));
+  r.raster = raster_->name();
   if (objects) {
     objects->result = o->frame();
     objects->result.submitToFenceMs = r.submitToFenceMs;

@@ -33,6 +33,7 @@ struct FrameResult {
   uint64_t computeInvocations = 0;  // pipeline statistics query; 0 when unsupported
   GpuTimes gpu;
   double submitToFenceMs = 0;  // host wall time of the submission
+  const char* raster = "";     // the rasterizer that drew the points ("" for a cull only)
 };
 
 // The cull's output brought back to the host and gathered from the segments, in input order.
