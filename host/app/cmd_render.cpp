@@ -220,7 +220,7 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
       {"compute32", gpu::RasterKind::Compute32}};
   cmd->add_option("--raster", a.raster,
                   "How points are drawn: compute (a compute pass keeps the nearest point of each "
-                  "pixel with one 64-bit atomicMin, then one draw resolves it; far faster on a CPU "
+                  "pixel with one 64-bit atomicMin, then one draw resolves it; faster on a CPU "
                   "device), compute32 (its two-pass 32-bit fallback, for devices without 64-bit "
                   "atomics), pipeline (fixed-function points from vkCmdDrawIndirect), or auto "
                   "(compute when the device and the image allow it). Same pixels either way")
