@@ -89,6 +89,7 @@ add_library(lookout_core STATIC
   host/scene/default_scene.cpp
   host/scene/procedural.cpp
   host/scene/point_file.cpp
+  host/scene/ply_file.cpp
   host/scene/meshes.cpp
   host/scene/obj_mesh.cpp
   host/scene/object_scenes.cpp

@@ -1,4 +1,4 @@
-// The camera options every subcommand that looks at something shares (DESIGN.md "CLI"):
+// The camera options every subcommand that looks at something shares (docs/conventions.md):
 //   --eye x,y,z --target x,y,z [--world-up x,y,z]   the article's look-at ("Building a Rotation
 //                                                    Matrix")
 //   --yaw D --pitch D --roll D                       "Relative Rotation", degrees

@@ -237,99 +237,107 @@ std::vector<DeviceInfo> listDevices() {
 Context::Context(const ContextOptions& options) : log_(std::make_shared<ValidationLog>()) {
   // A throw below destroys, through the members' owners, what was made before it.
   instance = vk::Instance(nullptr, createInstance(options.validation, log_.get()));
-  {
-    if (options.validation) {
-      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-          vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
-      if (!create) throw std::runtime_error("vkCreateDebugUtilsMessengerEXT is not available");
-      VkDebugUtilsMessengerCreateInfoEXT info = messengerInfo(log_.get());
-      VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
-      VK_CHECK(create(instance, &info, nullptr, &messenger));
-      messenger_ = vk::DebugMessenger(instance, messenger);
-    }
-    std::vector<VkPhysicalDevice> pds = physicalDevices(instance);
-    for (VkPhysicalDevice pd : pds) devices.push_back(describe(pd));
-    chosen = chooseDevice(devices, options.device);
-    physical = pds[chosen];
-    vkGetPhysicalDeviceProperties(physical, &properties);
-    vkGetPhysicalDeviceMemoryProperties(physical, &memory);
-    {
-      VkPhysicalDeviceVulkan11Properties v11 = {
-          VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
-      VkPhysicalDeviceVulkan13Properties v13 = {
-          VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES};
-      v11.pNext = &v13;
-      VkPhysicalDeviceProperties2 props2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
-      props2.pNext = &v11;
-      vkGetPhysicalDeviceProperties2(physical, &props2);
-      maxMemoryAllocationSize = v11.maxMemoryAllocationSize;
-      maxBufferSize = v13.maxBufferSize;
-      maxSubgroupSize = v13.maxSubgroupSize;
-      subgroupSize = v11.subgroupSize;
-      for (uint32_t h = 0; h < memory.memoryHeapCount; ++h)
-        if (memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
-          largestDeviceLocalHeap = std::max(largestDeviceLocalHeap, memory.memoryHeaps[h].size);
-    }
-    queueFamily = uint32_t(findQueueFamily(physical));
-    {
-      uint32_t n = 0;
-      vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, nullptr);
-      std::vector<VkQueueFamilyProperties> families(n);
-      vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, families.data());
-      timestampValidBits = families[queueFamily].timestampValidBits;
-    }
-
-    FeatureChain available;
-    vkGetPhysicalDeviceFeatures2(physical, &available.core);
-    features.largePoints = available.core.features.largePoints;
-    features.multiDrawIndirect = available.core.features.multiDrawIndirect;
-    features.pipelineStatisticsQuery = available.core.features.pipelineStatisticsQuery;
-    features.drawIndirectCount = available.v12.drawIndirectCount;
-    features.drawIndirectFirstInstance = available.core.features.drawIndirectFirstInstance;
-    features.int64Atomics =
-        available.core.features.shaderInt64 && available.v12.shaderBufferInt64Atomics;
-
-    FeatureChain enable;
-    enable.core.features.largePoints = features.largePoints;
-    enable.core.features.multiDrawIndirect = features.multiDrawIndirect;
-    enable.core.features.pipelineStatisticsQuery = features.pipelineStatisticsQuery;
-    enable.v12.drawIndirectCount = features.drawIndirectCount;
-    enable.core.features.drawIndirectFirstInstance = features.drawIndirectFirstInstance;
-    enable.core.features.shaderInt64 = features.int64Atomics;
-    enable.v12.shaderBufferInt64Atomics = features.int64Atomics;
-    enable.v13.synchronization2 = VK_TRUE;
-    enable.v13.dynamicRendering = VK_TRUE;
-    // glslc targeting Vulkan 1.3 (SPIR-V 1.6) declares the workgroup size as LocalSizeId, which
-    // needs maintenance4 (VUID-RuntimeSpirv-LocalSizeId-06434); every 1.3 device supports it.
-    enable.v13.maintenance4 = VK_TRUE;
-    // REQUIRE_FULL_SUBGROUPS on the stable cull (both are required features of Vulkan 1.3).
-    enable.v13.subgroupSizeControl = VK_TRUE;
-    enable.v13.computeFullSubgroups = VK_TRUE;
-
-    float priority = 1.0f;
-    VkDeviceQueueCreateInfo queueInfo = {VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-    queueInfo.queueFamilyIndex = queueFamily;
-    queueInfo.queueCount = 1;
-    queueInfo.pQueuePriorities = &priority;
-    VkDeviceCreateInfo info = {VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-    info.pNext = &enable.core;
-    info.queueCreateInfoCount = 1;
-    info.pQueueCreateInfos = &queueInfo;
-    VkDevice created = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDevice(physical, &info, nullptr, &created));
-    device = vk::Device(nullptr, created);
-    vkGetDeviceQueue(device, queueFamily, 0, &queue);
-
-    pipelineCacheFile = pipelineCachePath(properties);
-    const std::vector<std::byte> cached = loadPipelineCache(pipelineCacheFile, properties);
-    VkPipelineCacheCreateInfo cacheInfo = {VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-    cacheInfo.initialDataSize = cached.size();
-    cacheInfo.pInitialData = cached.empty() ? nullptr : cached.data();
-    VkPipelineCache cache = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
-    pipelineCache = vk::PipelineCache(device, cache);
-    pipelineCacheBytesLoaded = cached.size();
+  if (options.validation) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) throw std::runtime_error("vkCreateDebugUtilsMessengerEXT is not available");
+    VkDebugUtilsMessengerCreateInfoEXT info = messengerInfo(log_.get());
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    VK_CHECK(create(instance, &info, nullptr, &messenger));
+    messenger_ = vk::DebugMessenger(instance, messenger);
   }
+  std::vector<VkPhysicalDevice> pds = physicalDevices(instance);
+  for (VkPhysicalDevice pd : pds) devices.push_back(describe(pd));
+  chosen = chooseDevice(devices, options.device);
+  physical = pds[chosen];
+  readProperties();
+  createDevice();
+  createPipelineCache();
+}
+
+void Context::readProperties() {
+  vkGetPhysicalDeviceProperties(physical, &properties);
+  vkGetPhysicalDeviceMemoryProperties(physical, &memory);
+  {
+    VkPhysicalDeviceVulkan11Properties v11 = {
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+    VkPhysicalDeviceVulkan13Properties v13 = {
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES};
+    v11.pNext = &v13;
+    VkPhysicalDeviceProperties2 props2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props2.pNext = &v11;
+    vkGetPhysicalDeviceProperties2(physical, &props2);
+    maxMemoryAllocationSize = v11.maxMemoryAllocationSize;
+    maxBufferSize = v13.maxBufferSize;
+    maxSubgroupSize = v13.maxSubgroupSize;
+    subgroupSize = v11.subgroupSize;
+    for (uint32_t h = 0; h < memory.memoryHeapCount; ++h)
+      if (memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+        largestDeviceLocalHeap = std::max(largestDeviceLocalHeap, memory.memoryHeaps[h].size);
+  }
+  queueFamily = uint32_t(findQueueFamily(physical));
+  {
+    uint32_t n = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, nullptr);
+    std::vector<VkQueueFamilyProperties> families(n);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &n, families.data());
+    timestampValidBits = families[queueFamily].timestampValidBits;
+  }
+}
+
+void Context::createDevice() {
+  FeatureChain available;
+  vkGetPhysicalDeviceFeatures2(physical, &available.core);
+  features.largePoints = available.core.features.largePoints;
+  features.multiDrawIndirect = available.core.features.multiDrawIndirect;
+  features.pipelineStatisticsQuery = available.core.features.pipelineStatisticsQuery;
+  features.drawIndirectCount = available.v12.drawIndirectCount;
+  features.drawIndirectFirstInstance = available.core.features.drawIndirectFirstInstance;
+  features.int64Atomics =
+      available.core.features.shaderInt64 && available.v12.shaderBufferInt64Atomics;
+
+  FeatureChain enable;
+  enable.core.features.largePoints = features.largePoints;
+  enable.core.features.multiDrawIndirect = features.multiDrawIndirect;
+  enable.core.features.pipelineStatisticsQuery = features.pipelineStatisticsQuery;
+  enable.v12.drawIndirectCount = features.drawIndirectCount;
+  enable.core.features.drawIndirectFirstInstance = features.drawIndirectFirstInstance;
+  enable.core.features.shaderInt64 = features.int64Atomics;
+  enable.v12.shaderBufferInt64Atomics = features.int64Atomics;
+  enable.v13.synchronization2 = VK_TRUE;
+  enable.v13.dynamicRendering = VK_TRUE;
+  // glslc targeting Vulkan 1.3 (SPIR-V 1.6) declares the workgroup size as LocalSizeId, which
+  // needs maintenance4 (VUID-RuntimeSpirv-LocalSizeId-06434); every 1.3 device supports it.
+  enable.v13.maintenance4 = VK_TRUE;
+  // REQUIRE_FULL_SUBGROUPS on the stable cull (both are required features of Vulkan 1.3).
+  enable.v13.subgroupSizeControl = VK_TRUE;
+  enable.v13.computeFullSubgroups = VK_TRUE;
+
+  float priority = 1.0f;
+  VkDeviceQueueCreateInfo queueInfo = {VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queueInfo.queueFamilyIndex = queueFamily;
+  queueInfo.queueCount = 1;
+  queueInfo.pQueuePriorities = &priority;
+  VkDeviceCreateInfo info = {VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  info.pNext = &enable.core;
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queueInfo;
+  VkDevice created = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDevice(physical, &info, nullptr, &created));
+  device = vk::Device(nullptr, created);
+  vkGetDeviceQueue(device, queueFamily, 0, &queue);
+}
+
+void Context::createPipelineCache() {
+  pipelineCacheFile = pipelineCachePath(properties);
+  const std::vector<std::byte> cached = loadPipelineCache(pipelineCacheFile, properties);
+  VkPipelineCacheCreateInfo cacheInfo = {VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  cacheInfo.initialDataSize = cached.size();
+  cacheInfo.pInitialData = cached.empty() ? nullptr : cached.data();
+  VkPipelineCache cache = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
+  pipelineCache = vk::PipelineCache(device, cache);
+  pipelineCacheBytesLoaded = cached.size();
 }
 
 Context::~Context() {

@@ -73,6 +73,9 @@ class Context {
 
   // Made in this order, destroyed in the reverse (gpu/owned.h); the log outlives the messenger.
  private:
+  void readProperties();       // properties, limits, memory, the queue family
+  void createDevice();         // the features used, the device and its queue
+  void createPipelineCache();  // from the user's cache directory
   std::shared_ptr<ValidationLog> log_;
 
  public:

@@ -1,0 +1,109 @@
+// What the point-file readers share (host/scene/point_file.cpp, ply_file.cpp): ASCII tests that
+// ignore the C locale, a value quoted for a one-line message, float parsing that reports
+// overflow, and a line reader that accepts CRLF.
+#pragma once
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <span>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <type_traits>
+
+namespace lookout::scene::parse {
+
+inline bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+// ASCII only, whatever the C locale says (std::isalpha and std::tolower consult it).
+inline bool isLetter(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+// A value from the file, quoted for a message: control bytes escaped and long values cut, so
+// what() stays one readable line whatever the file holds.
+inline std::string quoteValue(std::string_view s) {
+  constexpr size_t kMax = 40;
+  std::string out = "'";
+  for (size_t i = 0; i < std::min(s.size(), kMax); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  if (s.size() > kMax) out += "...";
+  return out + "'";
+}
+
+enum class Number { Ok, NotANumber, OutOfRange };
+
+// std::from_chars: locale-independent, accepts nan/inf (legal input: the cull counts them), and
+// reports overflow instead of returning inf. A value too small for float (1e-50) is rounded to 0
+// or a denormal through double rather than rejected: it is a coordinate, just a tiny one.
+inline Number parseFloat(std::string_view s, float& out) {
+  const char* first = s.data();
+  const char* last = first + s.size();
+  if (first != last && *first == '+') ++first;  // from_chars takes no '+', files may have one
+  if (first == last || *first == '+' || (first != s.data() && *first == '-'))
+    return Number::NotANumber;
+  const auto [end, ec] = std::from_chars(first, last, out);
+  if (end != last) return Number::NotANumber;
+  if (ec == std::errc()) return Number::Ok;
+  if (ec != std::errc::result_out_of_range) return Number::NotANumber;
+  double d = 0;
+  const auto [end2, ec2] = std::from_chars(first, last, d);
+  if (ec2 == std::errc() && end2 == last && std::fabs(d) < 1.0) {
+    out = float(d);
+    return Number::Ok;
+  }
+  return Number::OutOfRange;
+}
+
+inline std::string badNumber(Number status, std::string_view field) {
+  return quoteValue(field) +
+         (status == Number::OutOfRange ? " is out of range for float" : " is not a number");
+}
+
+// One line at a time; '\n' ends a line, a '\r' before it is dropped (CRLF files).
+struct LineReader {
+  std::string_view text;
+  size_t pos = 0;
+  size_t lineNo = 0;  // number of the line last returned
+
+  bool next(std::string_view& line) {
+    if (pos >= text.size()) return false;
+    size_t eol = text.find('\n', pos);
+    if (eol == std::string_view::npos) eol = text.size();
+    line = text.substr(pos, eol - pos);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    pos = eol + 1;
+    ++lineNo;
+    return true;
+  }
+};
+
+inline std::string_view asText(std::span<const std::byte> bytes) {
+  return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+}
+
+// A little-endian unsigned integer at p (the binary formats' byte order, whatever the host's).
+template <class U>
+inline U loadLE(const std::byte* p) {
+  static_assert(std::is_unsigned_v<U>);
+  U u = 0;
+  for (size_t i = 0; i < sizeof(U); ++i) u = U(u | U(U(std::to_integer<uint8_t>(p[i])) << (8 * i)));
+  return u;
+}
+
+}  // namespace lookout::scene::parse
