@@ -12,7 +12,7 @@ struct View {
   mat4 Tr;
   vec3 eye;
   vec4 Out;  // w: t
-  uint mode;
+  uint cullMode;
   float farPlane;  // frustum mode
   vec4 sides[4];   // frustum mode: inward normals of the side planes through the eye, not unit
                    // (tan Out -+ Right/Up): only the sign of (p - eye).n is used
@@ -51,7 +51,7 @@ uint classifyIn(vec4 p, View v, const bool frustum) {
 
 // The decision in the frame's mode: for a shader that classifies one point.
 uint classify(vec4 p, View v) {
-  return v.mode == kCullModeFrustum ? classifyIn(p, v, true) : classifyIn(p, v, false);
+  return v.cullMode == kCullModeFrustum ? classifyIn(p, v, true) : classifyIn(p, v, false);
 }
 
 #endif  // LOOKOUT_CULL_CLASSIFY_GLSL

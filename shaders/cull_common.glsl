@@ -11,3 +11,13 @@ layout(std430, binding = kBindingSegmentStats) writeonly buffer Stats { SegmentS
 layout(std430, binding = kBindingSurvivorIndex) writeonly buffer SurvivorIndex { uint survivorIndex[]; };
 
 #include "cull_classify.glsl"
+
+// The cull mode the pipeline is made for (constant_id 1): kCullModeBehind or kCullModeFrustum
+// compiles only that mode's loop (llvmpipe compiles a pipeline's code at its first dispatch, and
+// a run uses one mode); kSpecModeAny keeps both and reads the mode from the uniform.
+const uint kSpecModeAny = 2u;
+layout(constant_id = 1) const uint kSpecCullMode = kSpecModeAny;
+bool frustumMode(View v) {
+  return kSpecCullMode == kSpecModeAny ? v.cullMode == kCullModeFrustum
+                                       : kSpecCullMode == kCullModeFrustum;
+}

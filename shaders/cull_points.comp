@@ -60,7 +60,7 @@ void main() {
   // Read once (see loadView); push constants too, else they are reloaded after every store.
   const View v = loadView();
   const bool writeIndex = (chunk.flags & kChunkWriteIndex) != 0u;
-  if (v.mode == kCullModeFrustum)
+  if (frustumMode(v))
     cullSegments(v, writeIndex, true);
   else
     cullSegments(v, writeIndex, false);

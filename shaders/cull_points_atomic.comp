@@ -22,7 +22,7 @@ void cullShare(View v, const bool frustum) {
 
 void main() {
   const View v = loadView();
-  if (v.mode == kCullModeFrustum)
+  if (frustumMode(v))
     cullShare(v, true);
   else
     cullShare(v, false);

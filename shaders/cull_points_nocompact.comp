@@ -35,7 +35,7 @@ void transformShare(View v, const bool frustum) {
 
 void main() {
   const View v = loadView();
-  if (v.mode == kCullModeFrustum)
+  if (frustumMode(v))
     transformShare(v, true);
   else
     transformShare(v, false);

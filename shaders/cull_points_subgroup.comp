@@ -67,7 +67,7 @@ void cullSegments(View v, const bool frustum) {
 
 void main() {
   const View v = loadView();
-  if (v.mode == kCullModeFrustum)
+  if (frustumMode(v))
     cullSegments(v, true);
   else
     cullSegments(v, false);

@@ -48,7 +48,7 @@ void BaselineCull::ResetCounters::record(VkCommandBuffer cmd) {
 gpu::FrameResult BaselineCull::run(Baseline baseline, const gpu::CullParams& params) {
   // The previous frame has finished (its fence was waited for): the uniform can be rewritten.
   std::memcpy(params_.mapped, &params, sizeof(params));
-  cull_.setKernel(code(baseline), false);
+  cull_.setKernel(code(baseline), params.cullMode, false);
   const gpu::Frame frame = {
       clock_.start(),
       baseline == Baseline::Atomic && renderer_.pointCount() > 0 ? &reset_ : nullptr,

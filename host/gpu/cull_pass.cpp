@@ -5,6 +5,7 @@
 #include "gpu/vk_objects.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <string>
 
 namespace lookout::gpu {
@@ -87,20 +88,31 @@ CullPass::CullPass(const Context& ctx)
                                {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(CullChunk)}});
 }
 
-void CullPass::setKernel(const CullKernelCode& kernel, bool writeIndex) {
+void CullPass::setKernel(const CullKernelCode& kernel, uint32_t cullMode, bool writeIndex) {
   kernel_ = kernel;
+  cullMode_ = cullMode;
   writeIndex_ = writeIndex;
 }
 
-VkPipeline CullPass::pipeline(const CullKernelCode& kernel) {
-  const std::string key = kernel.name + (kernel.constant0 ? (*kernel.constant0 ? "+1" : "+0") : "");
+VkPipeline CullPass::pipeline(const CullKernelCode& kernel, uint32_t cullMode) {
+  const std::string key = kernel.name +
+                          (kernel.constant0 ? (*kernel.constant0 ? "+1" : "+0") : "") + "/" +
+                          std::to_string(cullMode);
   vk::Pipeline& p = pipelines_[key];
   if (p) return p;
-  const VkBool32 value = kernel.constant0.value_or(false);
-  const VkSpecializationMapEntry entry = {0, 0, sizeof(VkBool32)};
-  const VkSpecializationInfo spec = {1, &entry, sizeof(value), &value};
+  // constant_id 0: the kernel's own bool, when it takes one; 1: the cull mode.
+  const struct {
+    VkBool32 constant0;
+    uint32_t cullMode;
+  } values = {kernel.constant0.value_or(false), cullMode};
+  const VkSpecializationMapEntry entries[2] = {
+      {0, offsetof(decltype(values), constant0), sizeof(VkBool32)},
+      {1, offsetof(decltype(values), cullMode), sizeof(uint32_t)}};
+  const VkSpecializationInfo spec = {kernel.constant0 ? 2u : 1u,
+                                     kernel.constant0 ? entries : entries + 1, sizeof(values),
+                                     &values};
   // The subgroup kernel maps points to (subgroup, lane): every subgroup must be full.
-  p = makeComputePipeline(ctx_, layout_, kernel.spirv, kernel.constant0 ? &spec : nullptr,
+  p = makeComputePipeline(ctx_, layout_, kernel.spirv, &spec,
                           kernel.split == WorkSplit::SegmentPerSubgroup
                               ? VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT
                               : 0);
@@ -173,7 +185,7 @@ void CullPass::record(VkCommandBuffer cmd) {
       0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
   invocations_.begin(cmd);
   if (!chunks_.empty()) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kernel_));
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kernel_, cullMode_));
     for (size_t c = 0; c < chunks_.size(); ++c) {
       const Chunk& k = chunks_[c];
       const CullChunk push = {k.count, k.firstPoint, k.firstSegment,

@@ -58,9 +58,11 @@ class CullPass : public Pass {
   // Makes one descriptor set per chunk, each buffer bound at the chunk's range. No dispatch has
   // more than maxGroups workgroups (the shaders stride over the rest).
   void bind(const CullBindings& buffers, const std::vector<Chunk>& chunks, uint32_t maxGroups);
-  // The kernel the next frames run (its pipeline is made on first use: JIT is not free), and
-  // whether they write each survivor's input index.
-  void setKernel(const CullKernelCode& kernel, bool writeIndex);
+  // The kernel the next frames run, its pipeline made for `cullMode` (kCullModeBehind or
+  // kCullModeFrustum, the CullParams' mode) on first use: llvmpipe compiles a pipeline at its
+  // first dispatch, so a run compiles only the mode it uses. And whether they write each
+  // survivor's input index.
+  void setKernel(const CullKernelCode& kernel, uint32_t cullMode, bool writeIndex);
 
   // The previous frame's reads of the outputs -> these writes; one dispatch per chunk (chunks
   // write disjoint ranges, so no barrier between them); the writes -> the indirect draw's, the
@@ -69,7 +71,7 @@ class CullPass : public Pass {
   uint64_t invocations() const { return invocations_.count(); }  // after the fence
 
  private:
-  VkPipeline pipeline(const CullKernelCode& kernel);
+  VkPipeline pipeline(const CullKernelCode& kernel, uint32_t cullMode);
   uint64_t groupsFor(const CullKernelCode& kernel, const Chunk& chunk) const;
 
   const Context& ctx_;
@@ -81,6 +83,7 @@ class CullPass : public Pass {
   std::vector<Chunk> chunks_;
   uint32_t maxGroups_ = 0;
   CullKernelCode kernel_;
+  uint32_t cullMode_ = kCullModeBehind;
   bool writeIndex_ = false;
   InvocationCounter invocations_;
 };

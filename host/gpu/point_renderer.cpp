@@ -187,7 +187,7 @@ FrameResult PointRenderer::cull(const CullParams& params, CullOutput* output, Cu
   }
   writeParams(params);
   cull_.setKernel(kernel == CullKernel::Stable ? stable_ : kernelCode(ctx_, kernel),
-                  output != nullptr);
+                  params.cullMode, output != nullptr);
   readback_.output = output;
   const Frame frame = {clock_.start(),     &cull_,     clock_.afterCull(),
                        clock_.afterDraw(), &readback_, clock_.afterCopies()};
@@ -209,7 +209,7 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
     observer_->set(points_, count_, params, o, objects ? &seen : nullptr);
   }
   writeParams(params);
-  cull_.setKernel(stable_, false);
+  cull_.setKernel(stable_, params.cullMode, false);
   raster_ = chooseRaster(view);
   raster_->set(
       {&survivors_, &drawCmds_, segmentCount(), makeDrawParams(view), view.width, view.height});
