@@ -135,6 +135,8 @@ add_executable(lookout
   host/app/gpu_session.cpp
   host/app/cmd_bench.cpp
   host/app/bench_render.cpp
+  host/app/bench_scene.cpp
+  host/app/bench_startup.cpp
   host/app/bench_kernels.cpp
   host/app/bench_png.cpp
   host/app/cmd_cull.cpp

@@ -8,7 +8,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <iterator>
 #include <sstream>
 #include <tuple>
@@ -249,12 +248,6 @@ TEST(PngBench, TheBackgroundIsTheDefaultClearColourInSrgb) {
   const std::vector<uint8_t> rgba = app::makePngBenchFrame(app::PngBenchFrame::Ball, 64, 36);
   EXPECT_EQ(std::vector<uint8_t>(rgba.begin(), rgba.begin() + 4),
             (std::vector<uint8_t>{13, 13, 29, 255}));
-}
-
-// The measurement behind docs/performance.md ("PNG encoding"); run by hand:
-//   build/tests/png_write_test --gtest_also_run_disabled_tests --gtest_filter='*Measure1080p'
-TEST(PngBench, DISABLED_Measure1080p) {
-  app::printPngBench(std::cout, app::benchPng(1920, 1080, 5));
 }
 
 }  // namespace

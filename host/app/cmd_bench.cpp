@@ -1,8 +1,12 @@
-// `lookout bench`: throughput of the point cull, the stable kernel against its two baselines
-// measured in the same run on the same data (the transform-only ceiling and the peers'
-// atomic-append cull), printed as a table and ratios, optionally as JSON.
+// `lookout bench`: every number of docs/performance.md as a ratio against a baseline measured
+// in the same run, interleaved. Sections: the point cull (the stable kernel against the
+// transform-only ceiling and the peers' atomic-append cull), the render rows and camera-path
+// sequences per rasterizer (app/bench_render.h), start-up and the default run with warm and
+// disabled caches (app/bench_startup.h), the PNG encoders (app/bench_png.h). Optionally as JSON.
 #include "app/bench_kernels.h"
+#include "app/bench_png.h"
 #include "app/bench_render.h"
+#include "app/bench_startup.h"
 #include "app/commands.h"
 #include "app/gpu_session.h"
 #include "app/report.h"
@@ -16,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <iostream>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -30,7 +35,10 @@ struct BenchArgs {
   std::string json;
   DeviceArgs device;
   RenderBenchArgs render;
-  bool skipRender = false;
+  int defaultRuns = 3;
+  int pngRepeat = 5;
+  bool skipCull = false, skipRender = false, skipSequence = false, skipStartup = false,
+       skipPng = false;
 };
 
 struct Row {
@@ -117,46 +125,14 @@ Ratios ratiosOf(const std::vector<Row>& rows) {
           stable.bestPointsPerSecond() / atomic.bestPointsPerSecond()};
 }
 
-io::Json benchJson(const std::vector<Row>& rows, const Ratios& q, const std::string& device,
-                   const io::Json& render) {
-  io::Json results = io::Json::array();
-  for (const Row& r : rows)
-    results.push_back({{"name", r.name},
-                       {"n", r.n},
-                       {"points_per_s", r.pointsPerSecond()},
-                       {"ms_median", r.medianMs},
-                       {"ms_min", r.minMs},
-                       {"ms_max", r.maxMs}});
-  return {{"device", device},
-          {"results", results},
-          {"ratios",
-           {{"stable_over_nocompact", q.overNocompact},
-            {"stable_over_atomic", q.overAtomic},
-            {"frustum_over_behind", q.frustumOverBehind},
-            {"stable_over_nocompact_best", q.bestOverNocompact},
-            {"stable_over_atomic_best", q.bestOverAtomic}}},
-          {"render", render}};
-}
+// The cull section: both stable kernels checked against the CPU, then the table and ratios.
+// Its renderer (16M points by default) is gone before the render rows make theirs.
+struct CullBench {
+  std::vector<Row> rows;
+  Ratios ratios;
+};
 
-void checkArgs(const BenchArgs& args) {
-  if (args.count == 0 || args.count > UINT32_MAX)
-    throw std::invalid_argument("--count: expected 1..4294967295 points, got " +
-                                std::to_string(args.count));
-  if (args.repeat < 1 || args.repeat > 1000)
-    throw std::invalid_argument("--repeat: expected 1..1000, got " + std::to_string(args.repeat));
-  if (!args.json.empty()) io::checkWritable(args.json);
-  if (args.render.frames < 1 || args.render.frames > 1000)
-    throw std::invalid_argument("--render-frames: expected 1..1000, got " +
-                                std::to_string(args.render.frames));
-  if (args.render.points == 0 || args.render.points > UINT32_MAX)
-    throw std::invalid_argument("--render-points: expected 1..4294967295, got " +
-                                std::to_string(args.render.points));
-}
-
-int bench(const BenchArgs& args) {
-  checkArgs(args);
-  gpu::Context ctx(contextOptions(args.device));
-  std::printf("device  %s\n", ctx.info().name.c_str());
+CullBench benchCull(const gpu::Context& ctx, const BenchArgs& args) {
   std::fprintf(stderr, "bench: generating %" PRIu64 " points...\n", args.count);
   const std::vector<glm::vec4> points = benchPoints(args.count);
   gpu::PointRenderer renderer(ctx);
@@ -197,13 +173,14 @@ int bench(const BenchArgs& args) {
                                          {"stable", stable(chosen, behind)},
                                          {"stable_frustum", stable(chosen, frustum)},
                                          {gpu::kernelName(other), stable(other, behind)}};
-  const std::vector<Row> rows = measure(variants, renderer.pointCount(), args.repeat);
+  CullBench b;
+  b.rows = measure(variants, renderer.pointCount(), args.repeat);
   std::printf("\n%-16s %12s %14s %10s %10s %10s\n", "kernel", "points", "points/s", "median ms",
               "min ms", "max ms");
-  for (const Row& r : rows)
+  for (const Row& r : b.rows)
     std::printf("%-16s %12" PRIu64 " %14.4g %10.2f %10.2f %10.2f\n", r.name.c_str(), r.n,
                 r.pointsPerSecond(), r.medianMs, r.minMs, r.maxMs);
-  const Ratios q = ratiosOf(rows);
+  const Ratios& q = b.ratios = ratiosOf(b.rows);
   std::printf("\n                   medians  fastest rounds\n");
   std::printf("stable / nocompact  %7.3f  %7.3f   (target >= 0.9)\n", q.overNocompact,
               q.bestOverNocompact);
@@ -217,15 +194,117 @@ int bench(const BenchArgs& args) {
       "dispatch%s of %u segments)\n",
       args.repeat, uint32_t(renderer.chunks().size()), renderer.chunks().size() == 1 ? "" : "es",
       uint32_t((args.count + gpu::kPointsPerSegment - 1) / gpu::kPointsPerSegment));
-  io::Json renderJson;  // null with --no-render
+  return b;
+}
+
+io::Json cullRowsJson(const std::vector<Row>& rows) {
+  io::Json results = io::Json::array();
+  for (const Row& r : rows)
+    results.push_back({{"name", r.name},
+                       {"n", r.n},
+                       {"points_per_s", r.pointsPerSecond()},
+                       {"ms_median", r.medianMs},
+                       {"ms_min", r.minMs},
+                       {"ms_max", r.maxMs}});
+  return results;
+}
+
+io::Json ratiosJson(const Ratios& q) {
+  return {{"stable_over_nocompact", q.overNocompact},
+          {"stable_over_atomic", q.overAtomic},
+          {"frustum_over_behind", q.frustumOverBehind},
+          {"stable_over_nocompact_best", q.bestOverNocompact},
+          {"stable_over_atomic_best", q.bestOverAtomic}};
+}
+
+io::Json pngJson(const std::vector<PngBenchRow>& rows) {
+  io::Json j = io::Json::array();
+  const PngBenchRow* base = nullptr;
+  for (const PngBenchRow& r : rows) {
+    const std::string frame = r.name.substr(0, r.name.find('/'));
+    if (r.name == frame + "/" + kPngBenchBaseline) base = &r;
+    j.push_back({{"name", r.name},
+                 {"ms_median", r.msMedian},
+                 {"bytes", r.bytes},
+                 {"time_over_baseline", base ? r.msMedian / base->msMedian : 0.0},
+                 {"size_over_baseline", base ? r.bytes / base->bytes : 0.0}});
+  }
+  return j;
+}
+
+// A measurement for the JSON: null when it was not made (0, or -1 for a failed run).
+io::Json measuredOrNull(double v) {
+  return v > 0 ? io::Json(v) : io::Json();
+}
+
+void checkArgs(const BenchArgs& args) {
+  if (args.count == 0 || args.count > UINT32_MAX)
+    throw std::invalid_argument("--count: expected 1..4294967295 points, got " +
+                                std::to_string(args.count));
+  if (args.repeat < 1 || args.repeat > 1000)
+    throw std::invalid_argument("--repeat: expected 1..1000, got " + std::to_string(args.repeat));
+  if (!args.json.empty()) io::checkWritable(args.json);
+  const auto range = [](const char* name, int v, int hi) {
+    if (v < 1 || v > hi)
+      throw std::invalid_argument(std::string(name) + ": expected 1.." + std::to_string(hi) +
+                                  ", got " + std::to_string(v));
+  };
+  range("--render-frames", args.render.frames, 1000);
+  range("--sequence-frames", args.render.sequenceFrames, 10000);
+  range("--sequences", args.render.sequenceRounds, 100);
+  range("--default-runs", args.defaultRuns, 100);
+  range("--png-repeat", args.pngRepeat, 1000);
+  if (args.render.points == 0 || args.render.points > UINT32_MAX)
+    throw std::invalid_argument("--render-points: expected 1..4294967295, got " +
+                                std::to_string(args.render.points));
+}
+
+int bench(BenchArgs args) {
+  checkArgs(args);
+  args.render.rows = !args.skipRender;
+  args.render.sequences = !args.skipRender && !args.skipSequence;
+  gpu::Context ctx(contextOptions(args.device));
+  std::printf("device  %s\n", ctx.info().name.c_str());
+  io::Json j = {{"device", ctx.info().name}, {"results", io::Json::array()}, {"ratios", nullptr}};
+  if (!args.skipCull) {
+    const CullBench c = benchCull(ctx, args);
+    j["results"] = cullRowsJson(c.rows);
+    j["ratios"] = ratiosJson(c.ratios);
+  }
+  j["render"] = nullptr;  // null with --no-render
+  j["raster_compute_over_pipeline"] = nullptr;
+  j["raster_compute32_over_pipeline"] = nullptr;
+  j["sequence_fps_compute_over_pipeline"] = nullptr;
+  j["default_run_cold_cache_ms"] = nullptr;
   if (!args.skipRender) {
-    std::fprintf(stderr, "bench: render...\n");
-    const RenderBench r = benchRender(args.render, args.device);
+    const RenderBench r = benchRender(ctx, args.render);
     printRenderBench(r);
-    renderJson = renderBenchJson(r);
+    j["render"] = renderBenchJson(r);
+    j["raster_compute_over_pipeline"] = measuredOrNull(r.rasterOverPipeline("compute"));
+    j["raster_compute32_over_pipeline"] = measuredOrNull(r.rasterOverPipeline("compute32"));
+    j["sequence_fps_compute_over_pipeline"] = measuredOrNull(r.sequenceComputeOverPipeline());
+  }
+  if (!args.skipStartup) {
+    std::fprintf(stderr, "bench: start-up and the default run...\n");
+    const StartupBench s = benchStartup(args.device, args.defaultRuns);
+    printStartupBench(s);
+    if (j["render"].is_null()) j["render"] = io::Json::object();
+    addStartupJson(j["render"], s);
+    j["default_run_cold_cache_ms"] = measuredOrNull(s.defaultRunColdMs);
+  }
+  if (!args.skipPng) {
+    std::fprintf(stderr, "bench: PNG encoders...\n");
+    const std::vector<PngBenchRow> rows =
+        benchPng(args.render.width, args.render.height, args.pngRepeat);
+    std::printf(
+        "\npng     encoders on generated %ux%u frames, median of %d interleaved rounds, "
+        "each against libpng level 1 (every output decoded and compared first):\n",
+        args.render.width, args.render.height, args.pngRepeat);
+    printPngBench(std::cout, rows);
+    j["png"] = pngJson(rows);
   }
   if (!args.json.empty()) {
-    io::writeJsonFile(args.json, benchJson(rows, q, ctx.info().name, renderJson));
+    io::writeJsonFile(args.json, j);
     std::printf("wrote   %s\n", args.json.c_str());
   }
   return validationExitCode(ctx, 0);
@@ -237,22 +316,45 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   static BenchArgs args;
   auto* cmd = app.add_subcommand(
       "bench",
-      "Measure the point cull's throughput: the stable kernel lookout uses (in both modes)\n"
-      "against a transform-only kernel with no compaction (the device's ceiling) and the\n"
-      "peers' atomicAdd-per-point cull, plus the other work split of the stable cull, on the\n"
-      "same points in the same run. Both stable kernels are checked against the CPU first.\n"
-      "The kernels run in interleaved rounds, so a machine that slows down slows them alike;\n"
-      "times are GPU timestamps around the dispatches. Ratios are printed of the medians and\n"
-      "of the fastest rounds. Then the render rows: frames/s, start-up, the default run.");
+      "Measure lookout against baselines measured in the same run, interleaved (a machine\n"
+      "that slows down slows every variant alike), medians. Sections, each skippable:\n"
+      "  cull      the stable cull kernel (both modes, --count points, half behind the eye)\n"
+      "            against a transform-only kernel with no compaction (the device's ceiling),\n"
+      "            the peers' atomicAdd-per-point cull and the other work split; both stable\n"
+      "            kernels are checked against the CPU first. GPU timestamps of the dispatches.\n"
+      "  render    --render-points uniform in the article camera's frustum at 1920x1080, point\n"
+      "            size 1, per rasterizer (pipeline, compute, compute32; compute needs 64-bit\n"
+      "            atomics): frames/s and GPU cull, raster and copy times, the PNG write; the\n"
+      "            raster-stage ratio pipeline ms / compute ms (> 1: compute is faster).\n"
+      "  sequence  a --sequence-frames camera path writing PNGs through the writer thread, as\n"
+      "            `render --path` does, pipeline against compute in alternating sequences:\n"
+      "            end-to-end frames/s and their ratio.\n"
+      "  startup   context + pipelines + first frame with empty and warm caches; the default\n"
+      "            `lookout` run (a subprocess) with caches warm and disabled\n"
+      "            (MESA_SHADER_CACHE_DISABLE=true, LOOKOUT_PIPELINE_CACHE=0), alternating.\n"
+      "  png       the PNG encoders on generated frames against libpng level 1 (bytes, time).\n"
+      "About 2-3 minutes at the defaults on a 2-core lavapipe machine.");
   cmd->add_option("--count", args.count, "Points to cull (default 16M)")->capture_default_str();
-  cmd->add_option("--repeat", args.repeat, "Timed rounds (the median is reported)")
+  cmd->add_option("--repeat", args.repeat, "Timed rounds of the cull (the median is reported)")
       ->capture_default_str();
   cmd->add_option("--json", args.json, "Also write the results and ratios as JSON");
-  cmd->add_option("--render-points", args.render.points, "Points in the render rows")
+  cmd->add_option("--render-points", args.render.points, "Points in the render rows and sequences")
       ->capture_default_str();
-  cmd->add_option("--render-frames", args.render.frames, "Timed frames in the render rows")
+  cmd->add_option("--render-frames", args.render.frames, "Timed rounds of the render rows")
       ->capture_default_str();
-  cmd->add_flag("--no-render", args.skipRender, "Skip the render rows");
+  cmd->add_option("--sequence-frames", args.render.sequenceFrames, "Frames of each sequence")
+      ->capture_default_str();
+  cmd->add_option("--sequences", args.render.sequenceRounds, "Sequences of each rasterizer")
+      ->capture_default_str();
+  cmd->add_option("--default-runs", args.defaultRuns, "Default runs of each kind (warm, cold)")
+      ->capture_default_str();
+  cmd->add_option("--png-repeat", args.pngRepeat, "Rounds of the PNG encoders")
+      ->capture_default_str();
+  cmd->add_flag("--no-cull", args.skipCull, "Skip the cull section");
+  cmd->add_flag("--no-render", args.skipRender, "Skip the render rows and the sequences");
+  cmd->add_flag("--no-sequence", args.skipSequence, "Skip the sequences");
+  cmd->add_flag("--no-startup", args.skipStartup, "Skip start-up and the default runs");
+  cmd->add_flag("--no-png", args.skipPng, "Skip the PNG encoders");
   addDeviceOptions(*cmd, args.device);
   cmd->callback([&exitCode] { exitCode = bench(args); });
 }
