@@ -183,7 +183,8 @@ TEST(Cli, VerifyObjectsMatchesOnEveryDrawPath) {
 TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
   const fs::path dir = scratchDir("bench");
   const CommandResult r = runCommand(
-      "bench --count 200000 --repeat 1 --render-points 20000 --render-frames 1 --json b.json",
+      "bench --count 200000 --repeat 1 --render-points 20000 --render-frames 1 --sequence-frames 2 "
+      "--sequences 1 --default-runs 1 --no-png --json b.json",
       dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const Json j = readJson(dir / "b.json");
@@ -197,6 +198,10 @@ TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
     EXPECT_TRUE(names.count(name)) << name << " missing in " << j;
   for (const char* key : {"stable_over_nocompact", "stable_over_atomic"})
     EXPECT_TRUE(j["ratios"][key].is_number()) << key << " missing in " << j;
+  // The compute rasterizer's rows against the pipeline's, measured in the same run.
+  for (const char* key : {"raster_compute_over_pipeline", "sequence_fps_compute_over_pipeline",
+                          "default_run_cold_cache_ms"})
+    EXPECT_TRUE(j[key].is_number()) << key << " missing in " << j;
   for (const char* key : {"fps", "startup_cold_ms", "startup_cached_ms", "default_run_ms"})
     EXPECT_TRUE(j["render"][key].is_number()) << key << " missing in " << j;
 }
