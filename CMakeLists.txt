@@ -139,6 +139,8 @@ add_executable(lookout
   host/app/bench_png.cpp
   host/app/cmd_cull.cpp
   host/app/cmd_verify.cpp
+  host/app/verify_raster.cpp
+  host/app/verify_raster_scenes.cpp
 )
 target_link_libraries(lookout PRIVATE lookout_core CLI11::CLI11 lookout_warnings)
 

@@ -180,6 +180,37 @@ TEST(Cli, VerifyObjectsMatchesOnEveryDrawPath) {
   EXPECT_NE(r.out.find("PerObjectFallback"), std::string::npos) << r.out;
 }
 
+// Occurrences of `text` in `s`.
+size_t countOf(const std::string& s, const std::string& text) {
+  size_t n = 0;
+  for (size_t at = s.find(text); at != std::string::npos; at = s.find(text, at + 1)) ++n;
+  return n;
+}
+
+TEST(Cli, VerifyRasterMatchesTheCpuReferenceInEachComputeKernel) {
+  const CommandResult r =
+      runCommand("verify --raster --seed 3", scratchDir("verifyraster").string());
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("seed 3"), std::string::npos) << r.out;
+  // lavapipe has 64-bit buffer atomics: both kernels, each with its own MATCH line.
+  EXPECT_NE(r.out.find("gpu     compute (the one auto uses here)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gpu     compute32:"), std::string::npos) << r.out;
+  EXPECT_EQ(countOf(r.out, "\nresult  MATCH: 0 pixels differ"), 2u) << r.out;
+  EXPECT_EQ(r.out.find("MISMATCH"), std::string::npos) << r.out;
+  // Every scene drew something the comparison could disagree on.
+  EXPECT_EQ(countOf(r.out, "\nscene   "), 6u) << r.out;
+  EXPECT_EQ(r.out.find(" 0 survive"), std::string::npos) << r.out;
+}
+
+TEST(Cli, VerifyRasterRejectsTheCullChecksOptions) {
+  for (const char* extra : {"--count 10", "--objects", "--mode frustum"}) {
+    const CommandResult r =
+        runCommand(std::string("verify --raster ") + extra, scratchDir("verifyrasterbad").string());
+    EXPECT_EQ(r.exitCode, 64) << extra << ": " << r.out << r.err;
+    EXPECT_NE(r.err.find("excludes"), std::string::npos) << extra << ": " << r.err;
+  }
+}
+
 TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
   const fs::path dir = scratchDir("bench");
   const CommandResult r = runCommand(

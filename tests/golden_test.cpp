@@ -3,10 +3,13 @@
 //   with a per-channel tolerance and a budget of failing pixels. On a mismatch the test writes
 //   NAME-actual.png and NAME-diff.png into the test build directory. A missing golden fails;
 //   LOOKOUT_UPDATE_GOLDEN=1 writes the goldens instead (look at them before committing them).
+// - the compute rasterizer (both kernels) on the same golden scenes, against the same goldens,
+//   outside a band along the image's sides where the two rasterizers' rules differ
+//   (GoldenCompute).
 // - projection: points at the edges of the field of view land on the first and last rows and
 //   columns, by the formula of docs/conventions.md, for a non-square image and a field of view
-//   other than 60 degrees; the frustum cull keeps exactly the points inside, as the CPU reference
-//   does.
+//   other than 60 degrees, with each rasterizer; the frustum cull keeps exactly the points
+//   inside, as the CPU reference does.
 // render_test.cpp covers the image centre, points inside the image and the Up/Right senses.
 #include "cpu/cull.h"
 #include "gpu/object_renderer.h"
@@ -195,28 +198,58 @@ TEST(ImageCompare, MismatchWritesTheActualAndADiffThatMarksTheFailingPixels) {
   EXPECT_LT(px(3, 3)[0], 50);  // a dimmed copy elsewhere
 }
 
-using Golden = GpuTest;
-
-TEST_F(Golden, DefaultSceneFromTheArticleCamera) {
+// The golden point scenes, drawn by the rasterizer asked for (the goldens are the pipeline's).
+std::vector<uint8_t> drawDefaultScene(gpu::Context& ctx, gpu::RasterKind raster) {
   const scene::PointScene scene = scene::makeLatticeScene();
-  const gpu::ViewSettings view = goldenView();
-  gpu::PointRenderer renderer(ctx());
+  gpu::PointRenderer renderer(ctx);
+  renderer.setRaster(raster);
   renderer.setPoints(scene.points);
-  renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), view);
-  expectMatchesGolden("default_scene", renderer.pixels(), view.width, view.height);
+  const auto frame = renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), goldenView());
+  EXPECT_STREQ(frame.raster, gpu::rasterKindName(raster));
+  return {renderer.pixels().begin(), renderer.pixels().end()};
 }
 
-TEST_F(Golden, DefaultSceneInFrustumModeWithALowFarPlane) {
+std::vector<uint8_t> drawDefaultSceneFrustumFar12(gpu::Context& ctx, gpu::RasterKind raster) {
   const scene::PointScene scene = scene::makeLatticeScene();
   const gpu::ViewSettings view = goldenView();
-  gpu::PointRenderer renderer(ctx());
+  gpu::PointRenderer renderer(ctx);
+  renderer.setRaster(raster);
   renderer.setPoints(scene.points);
   const auto frame = renderer.render(
       gpu::makeCullParams(articleCamera(),
                           CullSettings{CullMode::Frustum, 0.0f, 12.0f, view.fovYRadians, 1.0}),
       view);
   EXPECT_GT(frame.stats.beyondFar, 0u);  // the far plane removes part of the scene
-  expectMatchesGolden("default_scene_frustum_far12", renderer.pixels(), view.width, view.height);
+  EXPECT_STREQ(frame.raster, gpu::rasterKindName(raster));
+  return {renderer.pixels().begin(), renderer.pixels().end()};
+}
+
+std::vector<uint8_t> drawSparseSceneAtPointSize3(gpu::Context& ctx, gpu::RasterKind raster) {
+  EXPECT_TRUE(ctx.features.largePoints) << "the device cannot draw points larger than 1";
+  scene::LatticeSceneOptions o;
+  o.pointsPerSphere = 24;
+  o.markerPoints = 100;
+  const scene::PointScene scene = scene::makeLatticeScene(o);
+  gpu::ViewSettings view = goldenView();
+  view.pointSize = 3.0f;
+  gpu::PointRenderer renderer(ctx);
+  renderer.setRaster(raster);
+  renderer.setPoints(scene.points);
+  const auto frame = renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), view);
+  EXPECT_STREQ(frame.raster, gpu::rasterKindName(raster));
+  return {renderer.pixels().begin(), renderer.pixels().end()};
+}
+
+using Golden = GpuTest;
+
+TEST_F(Golden, DefaultSceneFromTheArticleCamera) {
+  expectMatchesGolden("default_scene", drawDefaultScene(ctx(), gpu::RasterKind::Pipeline), 128,
+                      128);
+}
+
+TEST_F(Golden, DefaultSceneInFrustumModeWithALowFarPlane) {
+  expectMatchesGolden("default_scene_frustum_far12",
+                      drawDefaultSceneFrustumFar12(ctx(), gpu::RasterKind::Pipeline), 128, 128);
 }
 
 TEST_F(Golden, ObjectFieldDrawnWithIndirectCount) {
@@ -238,18 +271,76 @@ TEST_F(Golden, ObjectFieldDrawnWithIndirectCount) {
 }
 
 TEST_F(Golden, SparseSceneAtPointSize3) {
-  ASSERT_TRUE(ctx().features.largePoints) << "the device cannot draw points larger than 1";
-  scene::LatticeSceneOptions o;
-  o.pointsPerSphere = 24;
-  o.markerPoints = 100;
-  const scene::PointScene scene = scene::makeLatticeScene(o);
-  gpu::ViewSettings view = goldenView();
-  view.pointSize = 3.0f;
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(scene.points);
-  renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), view);
-  expectMatchesGolden("sparse_scene_point_size3", renderer.pixels(), view.width, view.height);
+  expectMatchesGolden("sparse_scene_point_size3",
+                      drawSparseSceneAtPointSize3(ctx(), gpu::RasterKind::Pipeline), 128, 128);
 }
+
+// The compute rasterizer's images against the same goldens, never written from them, except in
+// a band along the image's sides. There the two differ by rule, not by rounding: lavapipe's
+// pipeline draws the part of a wide point whose centre lies just outside the image (its vertex
+// outside the clip volume) that falls inside, and the compute rasterizer discards such a point
+// (shaders/raster_common.glsl). Measured on lavapipe (Mesa 22.3), both kernels: 18 pixels of
+// default_scene and 37 of sparse_scene_point_size3 differ, every one on the first or last row or
+// column; inside the band none. The budget is for points within an ulp of a pixel edge on
+// another CPU or Mesa, where the two projections may round to different sides.
+constexpr Tolerance kComputeGoldenTolerance{2, 8};
+
+// The actual image with the band of `margin` pixels along each side copied from the golden.
+io::PngImage withGoldenBorder(io::PngImage actual, const io::PngImage& golden, uint32_t margin) {
+  if (golden.width != actual.width || golden.height != actual.height) return actual;
+  for (uint32_t row = 0; row < actual.height; ++row)
+    for (uint32_t col = 0; col < actual.width; ++col) {
+      const bool border = row < margin || col < margin || row + margin >= actual.height ||
+                          col + margin >= actual.width;
+      const size_t at = (size_t(row) * actual.width + col) * 4;
+      if (border) std::copy_n(golden.rgba.begin() + at, 4, actual.rgba.begin() + at);
+    }
+  return actual;
+}
+
+class GoldenCompute : public GpuTest, public ::testing::WithParamInterface<gpu::RasterKind> {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    if (GetParam() == gpu::RasterKind::Compute && !ctx().features.int64Atomics)
+      GTEST_FAIL() << "this device has no 64-bit atomics for the compute rasterizer";
+  }
+  // `pointSize`'s reach beyond its centre gives the band: a point centred outside the image
+  // lights at most ceil(size / 2 - 1/2) columns or rows inside it.
+  void expectCloseToGolden(const std::string& name, const std::vector<uint8_t>& rgba,
+                           float pointSize) {
+    const uint32_t margin = uint32_t(std::ceil(pointSize / 2 - 0.5f));
+    const io::PngImage golden = io::readPng(std::string(LOOKOUT_TEST_GOLDEN) + "/" + name + ".png");
+    const io::PngImage actual = withGoldenBorder(
+        io::PngImage{goldenView().width, goldenView().height, rgba}, golden, margin);
+    // This kernel's -actual and -diff images in a directory of their own: the pipeline's test
+    // of the same golden may run at the same time.
+    const std::string outDir =
+        std::string(LOOKOUT_TEST_OUT) + "/golden_" + gpu::rasterKindName(GetParam());
+    std::filesystem::create_directories(outDir);
+    const std::string failure = checkGolden(LOOKOUT_TEST_GOLDEN, outDir, name, actual,
+                                            kComputeGoldenTolerance, /*update=*/false);
+    EXPECT_EQ(failure, "") << "(" << gpu::rasterKindName(GetParam()) << ")";
+  }
+};
+
+TEST_P(GoldenCompute, DefaultSceneFromTheArticleCamera) {
+  expectCloseToGolden("default_scene", drawDefaultScene(ctx(), GetParam()), 2);
+}
+
+TEST_P(GoldenCompute, DefaultSceneInFrustumModeWithALowFarPlane) {
+  expectCloseToGolden("default_scene_frustum_far12",
+                      drawDefaultSceneFrustumFar12(ctx(), GetParam()), 2);
+}
+
+TEST_P(GoldenCompute, SparseSceneAtPointSize3) {
+  expectCloseToGolden("sparse_scene_point_size3", drawSparseSceneAtPointSize3(ctx(), GetParam()),
+                      3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, GoldenCompute,
+                         ::testing::Values(gpu::RasterKind::Compute, gpu::RasterKind::Compute32),
+                         [](const auto& p) { return std::string(gpu::rasterKindName(p.param)); });
 
 // ---- projection at the edges of the field of view ----------------------------------------------
 
@@ -333,9 +424,17 @@ std::vector<glm::vec4> pointsAt(const Camera& cam, const gpu::ViewSettings& v,
   return points;
 }
 
-using Projection = GpuTest;
+// The two tests that draw run once per rasterizer.
+class ProjectionDrawn : public GpuTest, public ::testing::WithParamInterface<gpu::RasterKind> {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    if (GetParam() == gpu::RasterKind::Compute && !ctx().features.int64Atomics)
+      GTEST_FAIL() << "this device has no 64-bit atomics for the compute rasterizer";
+  }
+};
 
-TEST_F(Projection, EdgeOfTheFieldOfViewLandsOnTheFirstAndLastRowsAndColumns) {
+TEST_P(ProjectionDrawn, EdgeOfTheFieldOfViewLandsOnTheFirstAndLastRowsAndColumns) {
   // Points half a pixel inside +-fov/2 vertically and +-atan(tan(fov/2) aspect) horizontally
   // project to the centres of the edge pixels.
   const Camera cam = tiltedCamera();
@@ -343,15 +442,17 @@ TEST_F(Projection, EdgeOfTheFieldOfViewLandsOnTheFirstAndLastRowsAndColumns) {
     SCOPED_TRACE(viewName(view));
     const std::vector<Pixel> targets = edgePixels(view);
     gpu::PointRenderer renderer(ctx());
+    renderer.setRaster(GetParam());
     renderer.setPoints(pointsAt(cam, view, targets));
-    renderer.render(gpu::makeCullParams(cam, 0.0f), view);
+    const auto frame = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
+    EXPECT_STREQ(frame.raster, gpu::rasterKindName(GetParam()));
     std::vector<Pixel> expected = targets;
     std::sort(expected.begin(), expected.end());
     EXPECT_EQ(litPixels(renderer.pixels(), view), expected);
   }
 }
 
-TEST_F(Projection, JustBeyondTheFieldOfViewNothingIsDrawn) {
+TEST_P(ProjectionDrawn, JustBeyondTheFieldOfViewNothingIsDrawn) {
   // Half a pixel beyond the edges: in front of the camera, so the behind test keeps them, but
   // outside the image.
   const Camera cam = tiltedCamera();
@@ -359,12 +460,21 @@ TEST_F(Projection, JustBeyondTheFieldOfViewNothingIsDrawn) {
     SCOPED_TRACE(viewName(view));
     const std::vector<glm::vec4> points = pointsAt(cam, view, beyondEdgePixels(view));
     gpu::PointRenderer renderer(ctx());
+    renderer.setRaster(GetParam());
     renderer.setPoints(points);
     const auto frame = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
+    EXPECT_STREQ(frame.raster, gpu::rasterKindName(GetParam()));
     EXPECT_EQ(frame.stats.kept, points.size());
     EXPECT_EQ(litPixels(renderer.pixels(), view), std::vector<Pixel>{});
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Rasters, ProjectionDrawn,
+                         ::testing::Values(gpu::RasterKind::Pipeline, gpu::RasterKind::Compute,
+                                           gpu::RasterKind::Compute32),
+                         [](const auto& p) { return std::string(gpu::rasterKindName(p.param)); });
+
+using Projection = GpuTest;
 
 gpu::CullParams frustumFor(const Camera& cam, const gpu::ViewSettings& v, float far) {
   return gpu::makeCullParams(

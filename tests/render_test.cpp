@@ -1,15 +1,35 @@
-// The draw pass: points land on the pixels the projection formula of docs/conventions.md predicts.
+// The draw pass: points land on the pixels the projection formula of docs/conventions.md predicts,
+// with each rasterizer (the pipeline's fixed-function points and both compute kernels).
 #include "gpu/point_renderer.h"
 #include "gpu_fixture.h"
 #include "io/png_write.h"
 #include "scene/default_scene.h"
 
 #include <cmath>
+#include <memory>
+#include <string>
 
 namespace lookout::test {
 namespace {
 
-using Render = GpuTest;
+// Each test runs once per rasterizer; the renderer it gets draws with that one.
+class Render : public GpuTest, public ::testing::WithParamInterface<gpu::RasterKind> {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    if (GetParam() == gpu::RasterKind::Compute && !ctx().features.int64Atomics)
+      GTEST_FAIL() << "this device has no 64-bit atomics for the compute rasterizer";
+  }
+  std::unique_ptr<gpu::PointRenderer> makeRenderer() {
+    auto r = std::make_unique<gpu::PointRenderer>(ctx());
+    r->setRaster(GetParam());
+    return r;
+  }
+  // After a frame: the rasterizer asked for is the one that drew.
+  void expectDrawnByTheRasterAskedFor(const gpu::FrameResult& f) {
+    EXPECT_STREQ(f.raster, gpu::rasterKindName(GetParam()));
+  }
+};
 
 struct Pixel {
   int col, row;
@@ -60,21 +80,22 @@ gpu::ViewSettings smallView() {
   return v;
 }
 
-TEST_F(Render, ArticlePointLandsOnTheImageCentre) {
+TEST_P(Render, ArticlePointLandsOnTheImageCentre) {
   // The article's verified point (-2, sqrt 2, 2) is straight ahead after the 45 degree pitch.
   const Camera cam = articleCamera();
   const gpu::ViewSettings view = smallView();
   std::vector<glm::vec4> points = {glm::vec4(-2.0f, std::sqrt(2.0f), 2.0f, 1.0f)};
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
-  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
+  const auto renderer = makeRenderer();
+  renderer->setPoints(points);
+  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  expectDrawnByTheRasterAskedFor(f);
   EXPECT_EQ(f.stats.kept, 1u);
-  const auto pixels = litPixels(renderer.pixels(), view.width, view.height);
+  const auto pixels = litPixels(renderer->pixels(), view.width, view.height);
   ASSERT_EQ(pixels.size(), 1u);
   EXPECT_EQ(pixels[0], (Pixel{64, 48}));
 }
 
-TEST_F(Render, KnownPointsLandOnPredictedPixels) {
+TEST_P(Render, KnownPointsLandOnPredictedPixels) {
   const Camera cam = articleCamera();
   const gpu::ViewSettings view = smallView();
   const std::vector<Pixel> targets = {{64, 48}, {3, 5},  {120, 90}, {100, 10},
@@ -85,11 +106,12 @@ TEST_F(Render, KnownPointsLandOnPredictedPixels) {
                         1.0f);
   // And one behind the camera, which the cull removes (it would otherwise project mirrored).
   points.emplace_back(glm::vec3(worldFromView(cam, {0.3, 0.2, -3.0})), 1.0f);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
-  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
+  const auto renderer = makeRenderer();
+  renderer->setPoints(points);
+  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  expectDrawnByTheRasterAskedFor(f);
   EXPECT_EQ(f.stats.culled, 1u);
-  auto pixels = litPixels(renderer.pixels(), view.width, view.height);
+  auto pixels = litPixels(renderer->pixels(), view.width, view.height);
   auto expected = targets;
   auto byPos = [](const Pixel& a, const Pixel& b) {
     return a.row != b.row ? a.row < b.row : a.col < b.col;
@@ -99,16 +121,17 @@ TEST_F(Render, KnownPointsLandOnPredictedPixels) {
   EXPECT_EQ(pixels, expected);
 }
 
-TEST_F(Render, UpAppearsUpAndRightAppearsRight) {
+TEST_P(Render, UpAppearsUpAndRightAppearsRight) {
   const Camera cam = articleCamera();
   const gpu::ViewSettings view = smallView();
   // One point up (+Up) and one to the right (+Right) of the Out axis, 4 units ahead.
   std::vector<glm::vec4> points = {glm::vec4(glm::vec3(worldFromView(cam, {0, 1, 4})), 1),
                                    glm::vec4(glm::vec3(worldFromView(cam, {1, 0, 4})), 1)};
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
-  renderer.render(gpu::makeCullParams(cam, 0.0f), view);
-  const auto pixels = litPixels(renderer.pixels(), view.width, view.height);
+  const auto renderer = makeRenderer();
+  renderer->setPoints(points);
+  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  expectDrawnByTheRasterAskedFor(f);
+  const auto pixels = litPixels(renderer->pixels(), view.width, view.height);
   ASSERT_EQ(pixels.size(), 2u);
   // Rows grow downward: the +Up point is above the centre row, on the centre column.
   const Pixel upPx = pixels[0].row < pixels[1].row ? pixels[0] : pixels[1];
@@ -119,39 +142,47 @@ TEST_F(Render, UpAppearsUpAndRightAppearsRight) {
   EXPECT_EQ(rightPx.row, 48);
 }
 
-TEST_F(Render, NearerPointWinsTheDepthTest) {
+TEST_P(Render, NearerPointWinsTheDepthTest) {
   // Two points on the same pixel: the nearer one's colour (warm) must be the one drawn, whatever
   // the order the cull appended them in.
   const Camera cam = articleCamera();
   gpu::ViewSettings view = smallView();
   std::vector<glm::vec4> points = {glm::vec4(glm::vec3(worldFromView(cam, {0, 0, 9})), 1),
                                    glm::vec4(glm::vec3(worldFromView(cam, {0, 0, 1})), 1)};
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
-  renderer.render(gpu::makeCullParams(cam, 0.0f), view);
-  const uint8_t* px = renderer.pixels().data() + (size_t(48) * view.width + 64) * 4;
+  const auto renderer = makeRenderer();
+  renderer->setPoints(points);
+  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  expectDrawnByTheRasterAskedFor(f);
+  const uint8_t* px = renderer->pixels().data() + (size_t(48) * view.width + 64) * 4;
   EXPECT_GT(px[0], px[2]) << "expected the near (warm) colour, got r=" << int(px[0])
                           << " b=" << int(px[2]);
 }
 
-TEST_F(Render, DefaultSceneCullsAboutHalfAndDrawsTheMarker) {
+TEST_P(Render, DefaultSceneCullsAboutHalfAndDrawsTheMarker) {
   const Camera cam = articleCamera();
   const scene::PointScene scene = scene::makeLatticeScene();
   gpu::ViewSettings view = smallView();
   view.depthFar = 40;
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(scene.points);
-  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
+  const auto renderer = makeRenderer();
+  renderer->setPoints(scene.points);
+  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  expectDrawnByTheRasterAskedFor(f);
   EXPECT_EQ(f.stats.pointsIn, scene.points.size());
   EXPECT_EQ(f.stats.kept + f.stats.culled, f.stats.pointsIn);
   const double culledShare = double(f.stats.culled) / f.stats.pointsIn;
   EXPECT_GT(culledShare, 0.3);
   EXPECT_LT(culledShare, 0.7);
   // The marker sphere on the article's point covers the image centre.
-  EXPECT_TRUE(lit(renderer.pixels(), view.width, {64, 48}));
-  io::writePng(std::string(LOOKOUT_TEST_OUT) + "/default_scene_small.png", renderer.pixels(),
-               view.width, view.height);
+  EXPECT_TRUE(lit(renderer->pixels(), view.width, {64, 48}));
+  io::writePng(std::string(LOOKOUT_TEST_OUT) + "/default_scene_small_" +
+                   gpu::rasterKindName(GetParam()) + ".png",
+               renderer->pixels(), view.width, view.height);
 }
+
+INSTANTIATE_TEST_SUITE_P(Rasters, Render,
+                         ::testing::Values(gpu::RasterKind::Pipeline, gpu::RasterKind::Compute,
+                                           gpu::RasterKind::Compute32),
+                         [](const auto& p) { return std::string(gpu::rasterKindName(p.param)); });
 
 }  // namespace
 }  // namespace lookout::test

@@ -1,11 +1,13 @@
 // `lookout verify`: the GPU cull against the CPU reference on generated data, chunk by chunk, so
 // any count fits in memory. Exit 1 on any difference in what was kept, in the order, in the
-// counts, or in a value beyond the stated tolerance.
+// counts, or in a value beyond the stated tolerance. `--raster` checks the compute rasterizer
+// instead (app/verify_raster.h).
 #include "app/camera_options.h"
 #include "app/commands.h"
 #include "app/cull_options.h"
 #include "app/gpu_session.h"
 #include "app/report.h"
+#include "app/verify_raster.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
 #include "gpu/object_renderer.h"
@@ -36,6 +38,7 @@ struct VerifyArgs {
   uint32_t seed = 1;
   uint64_t chunk = uint64_t(1) << 22;
   bool objects = false;
+  bool raster = false;
   std::string kernel = "both";
   CameraArgs camera;
   CullArgs cull;
@@ -264,13 +267,15 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
   return validationExitCode(ctx, all ? 0 : 1);
 }
 
-// Points, then spheres: one run covers both culls, in the same mode.
+// Points, then spheres, in the same mode, then the rasterizer: one run checks every kernel.
 int verify(const VerifyArgs& args, const CameraSetup& cam) {
+  if (args.raster) return verifyRaster(args.seed, cam.final, args.device);
   if (args.objects) return verifyObjects(args, cam);
   const int points = verifyPoints(args, cam);
   VerifyArgs spheres = args;
   spheres.count = std::min<uint64_t>(args.count, uint64_t(1) << 20);
-  return std::max(points, verifyObjects(spheres, cam));
+  const int objects = verifyObjects(spheres, cam);
+  return std::max({points, objects, verifyRaster(args.seed, cam.final, args.device)});
 }
 
 }  // namespace
@@ -284,7 +289,10 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
       "in content and order, the counts equal, and each survivor coordinate within 1e-5 x\n"
       "(1 + |v|). Works chunk by chunk, so --count may be 100M or more. Then the objects cull\n"
       "on spheres (straddling the plane, on the limit d == t - r, NaN/Inf), every draw path,\n"
-      "commands compared byte for byte. Exit 1 on any mismatch.");
+      "commands compared byte for byte. Then the compute rasterizer (see --raster), since every\n"
+      "image lookout renders goes through it: on lavapipe (2 cores) it adds 0.7 s with the\n"
+      "shader caches warm, about 10 s on a first run while llvmpipe compiles its kernels.\n"
+      "Exit 1 on any mismatch.");
   cmd->add_option("--count", args.count, "Points to generate")->capture_default_str();
   cmd->add_option("--seed", args.seed, "Seed of the generator")->capture_default_str();
   cmd->add_option("--chunk", args.chunk, "Points generated and compared at a time")
@@ -293,7 +301,20 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
       "--objects", args.objects,
       "Verify only the objects cull: spheres (uniform, straddling the plane, on the limit "
       "d == t - r, NaN/Inf), every draw path, commands compared byte for byte. Without "
-      "it, verify runs the points and then up to 1M spheres");
+      "it, verify runs the points, then up to 1M spheres, then the rasterizer");
+  auto* raster = cmd->add_flag(
+      "--raster", args.raster,
+      "Verify only the compute rasterizer, the pixels the cull's survivors land on: six "
+      "generated scenes (sparse; dense with duplicated "
+      "points, equal depths only the slot orders; points on pixel corners and edges and half a "
+      "subpixel off them; depths at the near and far planes and between the eye and the near "
+      "plane; NaN, Inf and overflowing coordinates; the frustum cull in chunks of three "
+      "segments), at point sizes 1 to 8, drawn by every compute kernel the device has "
+      "(compute needs 64-bit buffer atomics, compute32 runs anywhere) and by the CPU reference "
+      "(host/cpu/raster.cpp), compared word for word: each pixel's slot (which point won) and "
+      "depth bits. The scenes fix their own counts, sizes and cull modes, so only --seed and "
+      "the camera options apply (the others are refused with it; without it, they shape the "
+      "cull's check and the rasterizer's scenes stay these)");
   cmd->add_option("--kernel", args.kernel,
                   "Which stable point kernels to compare: both, lanes (a segment per invocation, "
                   "what CPU devices use) or subgroups (a segment per subgroup, what GPUs use)")
@@ -301,6 +322,9 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);
+  for (const char* name : {"--objects", "--count", "--chunk", "--kernel", "--mode", "--tolerance",
+                           "--fov", "--aspect", "--far"})
+    raster->excludes(cmd->get_option(name));
   cmd->callback([cmd, &exitCode] { exitCode = verify(args, buildCamera(*cmd, args.camera)); });
 }
 
