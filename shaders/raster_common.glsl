@@ -1,7 +1,8 @@
 // The compute rasterizer's projection and coverage rule, shared by its kernels (and mirrored term
 // by term by host/cpu/raster.cpp). A survivor v (view space) goes through RasterParams'
 // projection as points.vert sends it to the pipeline; a point whose vertex is outside the view
-// volume is discarded, as the pipeline clips points; otherwise its framebuffer position is snapped
+// volume's near or far plane is discarded, and one outside its sides too where the device's
+// pointClippingBehavior clips points at every plane; otherwise its framebuffer position is snapped
 // to the device's subpixel precision (subPixelPrecisionBits) and it covers the pixels whose centres
 // lie in the size x size square around its framebuffer position, left and top edges in, right and
 // bottom edges out (the top-left rule the pipeline's point quads follow).
@@ -27,8 +28,8 @@ Splat splatOf(vec4 v) {
   precise float cy = P[0][1] * v.x + P[1][1] * v.y + P[2][1] * v.z + P[3][1];
   precise float cz = P[0][2] * v.x + P[1][2] * v.y + P[2][2] * v.z + P[3][2];
   precise float cw = P[0][3] * v.x + P[1][3] * v.y + P[2][3] * v.z + P[3][3];
-  if (!(cw > 0.0) || !(abs(cx) <= cw) || !(abs(cy) <= cw) || !(cz >= 0.0) || !(cz <= cw))
-    return s;
+  if (!(cw > 0.0) || !(cz >= 0.0) || !(cz <= cw)) return s;
+  if (params.clipXY != 0u && (!(abs(cx) <= cw) || !(abs(cy) <= cw))) return s;
   precise float z = cz / cw;
   // The framebuffer position, snapped to the device's subpixel grid as its rasterizer snaps it.
   precise float xf = roundEven((cx / cw * 0.5 + 0.5) * float(params.width) * params.subpixels) /
@@ -38,8 +39,10 @@ Splat splatOf(vec4 v) {
   const float halfSize = params.pointSize * 0.5;
   precise float x0 = ceil(xf - halfSize - 0.5), x1 = ceil(xf + halfSize - 0.5) - 1.0;
   precise float y0 = ceil(yf - halfSize - 0.5), y1 = ceil(yf + halfSize - 0.5) - 1.0;
-  s.lo = ivec2(max(x0, 0.0), max(y0, 0.0));
-  s.hi = ivec2(min(x1, float(params.width) - 1.0), min(y1, float(params.height) - 1.0));
+  // Clamped before the conversion: a point far off the image (clipXY 0) stays an empty range.
+  const vec2 size = vec2(params.width, params.height);
+  s.lo = ivec2(clamp(vec2(x0, y0), vec2(0.0), size));
+  s.hi = ivec2(clamp(vec2(x1, y1), vec2(-1.0), size - 1.0));
   s.depthBits = floatBitsToUint(z);
   return s;
 }

@@ -138,6 +138,11 @@ struct RasterParams {
   uint firstPoint;    // this chunk's first survivor slot, global
   uint pass;          // kRasterPass*
   float subpixels;    // 2^subPixelPrecisionBits: framebuffer positions snap to 1/subpixels
+  uint clipXY;        // 1: a point whose vertex is outside the view volume's sides is dropped
+                      // (pointClippingBehavior ALL_CLIP_PLANES); 0: it is drawn where it covers
+  uint pad0;
+  uint pad1;
+  uint pad2;
 };
 
 // ---- Observer view (observer_points.vert, observer_lines.vert, host/gpu/observer_pass) -------

@@ -78,6 +78,7 @@ void expectWordsMatchReference(gpu::Context& ctx, gpu::RasterKind kind,
   in.width = v.width;
   in.height = v.height;
   in.subpixels = gpu::ComputeRaster::subpixels(ctx);
+  in.clipXY = ctx.pointsClippedAtSides;
   const std::vector<glm::uvec2> cpuWords = cpu::rasterize(in);
   size_t differ = 0, lit = 0, first = SIZE_MAX;
   for (size_t i = 0; i < cpuWords.size(); ++i) {

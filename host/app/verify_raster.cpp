@@ -110,6 +110,7 @@ std::vector<std::vector<glm::uvec2>> referenceWords(gpu::PointRenderer& renderer
       in.width = view.width;
       in.height = view.height;
       in.subpixels = gpu::ComputeRaster::subpixels(ctx);
+      in.clipXY = ctx.pointsClippedAtSides;
       frames.push_back(cpu::rasterize(in));
     }
   }

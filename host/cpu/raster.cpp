@@ -23,9 +23,8 @@ bool splatOf(const glm::vec4& v, const RasterInput& in, PixelRange& r) {
   const float cy = P[0][1] * v.x + P[1][1] * v.y + P[2][1] * v.z + P[3][1];
   const float cz = P[0][2] * v.x + P[1][2] * v.y + P[2][2] * v.z + P[3][2];
   const float cw = P[0][3] * v.x + P[1][3] * v.y + P[2][3] * v.z + P[3][3];
-  if (!(cw > 0.0f) || !(std::abs(cx) <= cw) || !(std::abs(cy) <= cw) || !(cz >= 0.0f) ||
-      !(cz <= cw))
-    return false;
+  if (!(cw > 0.0f) || !(cz >= 0.0f) || !(cz <= cw)) return false;
+  if (in.clipXY && (!(std::abs(cx) <= cw) || !(std::abs(cy) <= cw))) return false;
   const float z = cz / cw;
   const float s = in.subpixels;
   const float xf = std::nearbyint((cx / cw * 0.5f + 0.5f) * float(in.width) * s) / s;
@@ -33,10 +32,10 @@ bool splatOf(const glm::vec4& v, const RasterInput& in, PixelRange& r) {
   const float halfSize = in.pointSize * 0.5f;
   const float x0 = std::ceil(xf - halfSize - 0.5f), x1 = std::ceil(xf + halfSize - 0.5f) - 1.0f;
   const float y0 = std::ceil(yf - halfSize - 0.5f), y1 = std::ceil(yf + halfSize - 0.5f) - 1.0f;
-  r.x0 = int(std::max(x0, 0.0f));
-  r.y0 = int(std::max(y0, 0.0f));
-  r.x1 = int(std::min(x1, float(in.width) - 1.0f));
-  r.y1 = int(std::min(y1, float(in.height) - 1.0f));
+  r.x0 = int(std::clamp(x0, 0.0f, float(in.width)));
+  r.y0 = int(std::clamp(y0, 0.0f, float(in.height)));
+  r.x1 = int(std::clamp(x1, -1.0f, float(in.width) - 1.0f));
+  r.y1 = int(std::clamp(y1, -1.0f, float(in.height) - 1.0f));
   r.depthBits = bitsOf(z);
   return true;
 }

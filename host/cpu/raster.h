@@ -22,6 +22,7 @@ struct RasterInput {
   float pointSize = 1.0f;  // as the GPU uses it (clamped to the device's range)
   uint32_t width = 0, height = 0;
   float subpixels = 256.0f;  // 2^subPixelPrecisionBits of the device
+  bool clipXY = true;        // the device clips points at the view volume's sides too
 };
 
 // One uvec2 per pixel, row 0 at the top: x = slot, y = depth bits; kRasterEmpty in both where no

@@ -136,6 +136,7 @@ RasterParams ComputeRaster::params(uint32_t pass, const Chunk* chunk) const {
   }
   p.pass = pass;
   p.subpixels = subpixels(ctx_);
+  p.clipXY = ctx_.pointsClippedAtSides ? 1u : 0u;
   return p;
 }
 

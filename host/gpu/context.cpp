@@ -271,6 +271,7 @@ void Context::readProperties() {
     maxBufferSize = v13.maxBufferSize;
     maxSubgroupSize = v13.maxSubgroupSize;
     subgroupSize = v11.subgroupSize;
+    pointsClippedAtSides = v11.pointClippingBehavior == VK_POINT_CLIPPING_BEHAVIOR_ALL_CLIP_PLANES;
     for (uint32_t h = 0; h < memory.memoryHeapCount; ++h)
       if (memory.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
         largestDeviceLocalHeap = std::max(largestDeviceLocalHeap, memory.memoryHeaps[h].size);

@@ -101,6 +101,9 @@ class Context {
   VkDeviceSize largestDeviceLocalHeap = 0;   // bytes
   uint32_t maxSubgroupSize = 0;              // Vulkan 1.3 subgroup size control
   uint32_t subgroupSize = 0;                 // the default subgroup size
+  // pointClippingBehavior ALL_CLIP_PLANES: a point whose vertex is outside the view volume's
+  // sides is dropped; USER_CLIP_PLANES_ONLY: drawn where its square covers the image.
+  bool pointsClippedAtSides = true;
   // Every pipeline is created through this cache, loaded from and saved to the user's cache
   // directory (gpu/pipeline_cache.h).
   vk::PipelineCache pipelineCache;
