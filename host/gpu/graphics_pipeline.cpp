@@ -7,19 +7,34 @@
 
 namespace lookout::gpu {
 
+namespace {
+
+VkPipelineShaderStageCreateInfo stage(VkShaderStageFlagBits which, VkShaderModule module) {
+  VkPipelineShaderStageCreateInfo info = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  info.stage = which;
+  info.module = module;
+  info.pName = "main";
+  return info;
+}
+
+// Test LESS and write, or neither (drawn over everything).
+VkPipelineDepthStencilStateCreateInfo depthState(bool test) {
+  VkPipelineDepthStencilStateCreateInfo depth = {
+      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = test ? VK_TRUE : VK_FALSE;
+  depth.depthWriteEnable = test ? VK_TRUE : VK_FALSE;
+  depth.depthCompareOp = VK_COMPARE_OP_LESS;
+  return depth;
+}
+
+}  // namespace
+
 vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
                                     const GraphicsPipelineDesc& desc) {
   const vk::ShaderModule vert = makeShaderModule(ctx.device, desc.vert);
   const vk::ShaderModule frag = makeShaderModule(ctx.device, desc.frag);
-  VkPipelineShaderStageCreateInfo stages[2] = {
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vert;
-  stages[0].pName = "main";
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = frag;
-  stages[1].pName = "main";
+  const VkPipelineShaderStageCreateInfo stages[2] = {stage(VK_SHADER_STAGE_VERTEX_BIT, vert),
+                                                     stage(VK_SHADER_STAGE_FRAGMENT_BIT, frag)};
 
   VkVertexInputBindingDescription binding = {0, sizeof(vec4), VK_VERTEX_INPUT_RATE_VERTEX};
   VkVertexInputAttributeDescription attribute = {0, 0, desc.attributeFormat, 0};
@@ -50,11 +65,7 @@ vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
       VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
 
-  VkPipelineDepthStencilStateCreateInfo depth = {
-      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
-  depth.depthWriteEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
-  depth.depthCompareOp = VK_COMPARE_OP_LESS;
+  const VkPipelineDepthStencilStateCreateInfo depth = depthState(desc.depthTest);
 
   VkPipelineColorBlendAttachmentState blendAttachment = {};
   blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
