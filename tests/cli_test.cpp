@@ -172,6 +172,29 @@ TEST(Cli, VerifyKernelPicksOneWorkSplitAndRejectsOthers) {
   EXPECT_NE(bad.err.find("'warp'"), std::string::npos) << bad.err;
 }
 
+// A count that compares nothing, a chunk that would divide by zero, a negative count that would
+// wrap to 2^64 - 1: each refused in one line naming the option, with no MATCH printed.
+TEST(Cli, VerifyRefusesCountsThatCompareNothingOrCannotEnd) {
+  const fs::path dir = scratchDir("verifycounts");
+  const struct {
+    const char* args;
+    int exitCode;
+    const char* says;
+  } cases[] = {{"verify --objects --chunk 0", 2, "--chunk: expected 1024..67108864 points, got 0"},
+               {"verify --chunk 0", 2, "--chunk: expected"},
+               {"verify --count 0", 2, "--count: expected 1..4294967296, got 0"},
+               {"verify --objects --count 0", 2, "--count: expected 1..4294967296, got 0"},
+               {"verify --count 1099511627776", 2, "got 1099511627776"},
+               {"verify --count -1", 64, "--count: expected a whole number, got '-1'"},
+               {"verify --objects --chunk -5", 64, "--chunk: expected a whole number, got '-5'"}};
+  for (const auto& c : cases) {
+    const CommandResult r = runCommand(c.args, dir.string());
+    EXPECT_EQ(r.exitCode, c.exitCode) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.out.find("MATCH"), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
 TEST(Cli, VerifyObjectsMatchesOnEveryDrawPath) {
   const CommandResult r =
       runCommand("verify --objects --count 100000", scratchDir("verifyobj").string());

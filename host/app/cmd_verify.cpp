@@ -213,12 +213,18 @@ void compare(KernelTally& t, const gpu::CullOutput& gpu, const cpu::CullResult& 
       }
 }
 
-int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
-  if (args.count > uint64_t(1) << 32)
-    throw std::invalid_argument("--count: at most 2^32, got " + std::to_string(args.count));
+// Before any work, for the points and the objects alike: a count of 0 would compare nothing and
+// print MATCH, a chunk of 0 would divide by zero.
+void checkCounts(const VerifyArgs& args) {
+  if (args.count < 1 || args.count > uint64_t(1) << 32)
+    throw std::invalid_argument("--count: expected 1..4294967296, got " +
+                                std::to_string(args.count));
   if (args.chunk < 1024 || args.chunk > (uint64_t(1) << 26))
     throw std::invalid_argument("--chunk: expected 1024..67108864 points, got " +
                                 std::to_string(args.chunk));
+}
+
+int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
   std::vector<KernelTally> tallies;
   for (gpu::CullKernel k : kernelsToVerify(args.kernel)) tallies.push_back({k});
   const gpu::CullParams params = makeParams(cam.final, args.cull);
@@ -270,12 +276,24 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
 // Points, then spheres, in the same mode, then the rasterizer: one run checks every kernel.
 int verify(const VerifyArgs& args, const CameraSetup& cam) {
   if (args.raster) return verifyRaster(args.seed, cam.final, args.device);
+  checkCounts(args);
   if (args.objects) return verifyObjects(args, cam);
   const int points = verifyPoints(args, cam);
   VerifyArgs spheres = args;
   spheres.count = std::min<uint64_t>(args.count, uint64_t(1) << 20);
   const int objects = verifyObjects(spheres, cam);
   return std::max({points, objects, verifyRaster(args.seed, cam.final, args.device)});
+}
+
+// Digits only: else CLI11 reads "-1" into an unsigned count as 2^64 - 1.
+CLI::Validator wholeNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+          return "expected a whole number, got '" + text + "'";
+        return "";
+      },
+      "", "");
 }
 
 }  // namespace
@@ -293,9 +311,12 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
       "image lookout renders goes through it: on lavapipe (2 cores) it adds 0.7 s with the\n"
       "shader caches warm, about 10 s on a first run while llvmpipe compiles its kernels.\n"
       "Exit 1 on any mismatch.");
-  cmd->add_option("--count", args.count, "Points to generate")->capture_default_str();
+  cmd->add_option("--count", args.count, "Points to generate (1..2^32)")
+      ->check(wholeNumber())
+      ->capture_default_str();
   cmd->add_option("--seed", args.seed, "Seed of the generator")->capture_default_str();
-  cmd->add_option("--chunk", args.chunk, "Points generated and compared at a time")
+  cmd->add_option("--chunk", args.chunk, "Points generated and compared at a time (1024..2^26)")
+      ->check(wholeNumber())
       ->capture_default_str();
   cmd->add_flag(
       "--objects", args.objects,
