@@ -1,4 +1,5 @@
 #include "app/bench_png.h"
+#include "app/bench_util.h"
 
 #include "io/png_write.h"
 
@@ -18,24 +19,6 @@
 namespace lookout::app {
 
 namespace {
-
-// PCG32 (O'Neill, 2014): the same sequence on every platform, unlike std's distributions.
-struct Pcg32 {
-  uint64_t state = 0x853c49e6748fea9bull;
-  explicit Pcg32(uint64_t seed) {
-    next();
-    state += seed;
-    next();
-  }
-  uint32_t next() {
-    const uint64_t old = state;
-    state = old * 6364136223846793005ull + 1442695040888963407ull;
-    const uint32_t x = uint32_t(((old >> 18u) ^ old) >> 27u);
-    const uint32_t rot = uint32_t(old >> 59u);
-    return (x >> rot) | (x << ((32 - rot) & 31));
-  }
-  float unit() { return float(next() >> 8) * (1.0f / 16777216.0f); }  // [0, 1)
-};
 
 // The sRGB transfer function (IEC 61966-2-1), as the R8G8B8A8_SRGB attachment applies it.
 uint8_t srgbByte(float linear) {
@@ -118,12 +101,6 @@ std::vector<Candidate> candidates(PngBenchFrame frame) {
           {"libdeflate-3", libdeflate(3)}};
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
 }  // namespace
 
 const char* pngBenchFrameName(PngBenchFrame frame) {
@@ -155,12 +132,12 @@ std::vector<uint8_t> makePngBenchFrame(PngBenchFrame frame, uint32_t width, uint
     if (frame == PngBenchFrame::Ball) {
       float bx, by, bz;
       do {  // uniform in the unit ball
-        bx = 2 * rng.unit() - 1, by = 2 * rng.unit() - 1, bz = 2 * rng.unit() - 1;
+        bx = 2 * rng.unitFloat() - 1, by = 2 * rng.unitFloat() - 1, bz = 2 * rng.unitFloat() - 1;
       } while (bx * bx + by * by + bz * bz > 1);
       x = 0.5f * width + radius * bx, y = 0.5f * height + radius * by;
       d = 0.3f + 0.25f * bz;
     } else {  // uniform in a view frustum: uniform on screen, depth with density d^2
-      x = rng.unit() * width, y = rng.unit() * height, d = std::cbrt(rng.unit());
+      x = rng.unitFloat() * width, y = rng.unitFloat() * height, d = std::cbrt(rng.unitFloat());
     }
     const std::array<uint8_t, 4>& c = ramp[size_t(d * (ramp.size() - 1) + 0.5f)];
     // A 2x2 splat: the pixels whose centres fall in the square of side 2 around the point.

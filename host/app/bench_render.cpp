@@ -1,4 +1,5 @@
 #include "app/bench_render.h"
+#include "app/bench_util.h"
 
 #include "app/bench_scene.h"
 #include "app/render_path.h"
@@ -22,14 +23,6 @@ namespace lookout::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The middle value; of an even count, the mean of the two middle ones.
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 // The sequences' path: a slow walk into the points, turning left.
 constexpr double kPathYawDegrees = 0.25, kPathForward = 0.1;

@@ -1,32 +1,11 @@
 #include "app/bench_scene.h"
+#include "app/bench_util.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace lookout::app {
-
-namespace {
-
-// PCG32 (O'Neill, 2014): the same sequence on every platform, unlike std's distributions.
-struct Pcg32 {
-  uint64_t state = 0x853c49e6748fea9bull;
-  explicit Pcg32(uint64_t seed) {
-    next();
-    state += seed;
-    next();
-  }
-  uint32_t next() {
-    const uint64_t old = state;
-    state = old * 6364136223846793005ull + 1442695040888963407ull;
-    const uint32_t x = uint32_t(((old >> 18u) ^ old) >> 27u);
-    const uint32_t rot = uint32_t(old >> 59u);
-    return (x >> rot) | (x << ((32 - rot) & 31));
-  }
-  double unit() { return double(next()) * (1.0 / 4294967296.0); }  // [0, 1)
-};
-
-}  // namespace
 
 Camera benchCamera() {
   Camera c = makeCamera({-1, 0, 1}, {-2, 0, 2});

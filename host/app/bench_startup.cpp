@@ -1,4 +1,5 @@
 #include "app/bench_startup.h"
+#include "app/bench_util.h"
 
 #include "app/bench_scene.h"
 #include "app/stopwatch.h"
@@ -22,13 +23,6 @@ namespace lookout::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 // Context, pipelines and the first frame of a small render: what a run pays before its work.
 double startup(const DeviceArgs& device, const std::vector<glm::vec4>& points) {
