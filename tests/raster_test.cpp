@@ -261,3 +261,24 @@ INSTANTIATE_TEST_SUITE_P(Kernels, Raster,
 
 }  // namespace
 }  // namespace lookout::test
+
+namespace lookout::test {
+namespace {
+
+// auto: the compute rasterizer where the device has it and there are points to draw; a frame
+// with no points costs the pipeline nothing and the compute rasterizer a clear and a resolve.
+using RasterChoice = GpuTest;
+
+TEST_F(RasterChoice, AutoPicksComputeForPointsAndThePipelineForNone) {
+  const gpu::ViewSettings v = view(64, 48, 2.0f);
+  gpu::PointRenderer renderer(ctx());
+  renderer.setRaster(gpu::RasterKind::Auto);
+  renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), v);
+  EXPECT_STREQ(renderer.rasterName(), "pipeline");
+  renderer.setPoints(pointsAhead(articleCamera(), 500, 7, 2.0));
+  const gpu::FrameResult f = renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), v);
+  EXPECT_STREQ(f.raster, ctx().features.int64Atomics ? "compute" : "compute32");
+}
+
+}  // namespace
+}  // namespace lookout::test

@@ -262,6 +262,9 @@ void PointRenderer::setRaster(RasterKind kind) {
 PointRaster* PointRenderer::chooseRaster(const ViewSettings& view) {
   if (rasterKind_ == RasterKind::Pipeline) return pipeline_.get();
   if (rasterKind_ == RasterKind::Auto) {
+    // No points: the pipeline draws nothing for free, the compute rasterizer would still clear
+    // and resolve the whole image.
+    if (count_ == 0) return pipeline_.get();
     const bool fits = ComputeRaster::fits(ctx_, view.width, view.height) &&
                       survivors_.size <= ctx_.properties.limits.maxStorageBufferRange;
     if (!fits) return pipeline_.get();

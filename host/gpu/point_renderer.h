@@ -84,8 +84,8 @@ class PointRenderer {
   std::span<const uint8_t> pixels() const;          // RGBA8 sRGB, row 0 at the top
   std::span<const uint8_t> observerPixels() const;  // as pixels(); empty before an observer frame
   // The rasterizer of the next frames (default Pipeline). Auto: the compute rasterizer, 64-bit
-  // where the device has the atomics, else 32-bit, unless the image or the points exceed what
-  // its bindings hold. Throws when an explicit compute kind cannot run here.
+  // where the device has the atomics, else 32-bit, unless there are no points or the image or
+  // the points exceed what its bindings hold. Throws when an explicit compute kind cannot run.
   void setRaster(RasterKind kind);
   const char* rasterName() const { return raster_->name(); }  // of the last frame
   // The compute rasterizer's words of the last frame (ComputeRaster::words) when keepWords is
