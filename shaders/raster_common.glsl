@@ -47,15 +47,23 @@ Splat splatOf(vec4 v) {
   return s;
 }
 
-// This invocation's share of the chunk's slots: every slot of every segment, a point per
-// invocation, neighbouring invocations on neighbouring slots; slots past a segment's
-// vertexCount hold no survivor and are skipped.
-#define FOR_EACH_SURVIVOR(slot, v)                                                       \
-  const uint slotCount_ = params.segments * kPointsPerSegment;                           \
-  const uint stride_ = gl_NumWorkGroups.x * gl_WorkGroupSize.x;                          \
-  for (uint i_ = gl_GlobalInvocationID.x; i_ < slotCount_; i_ += stride_) {              \
-    const DrawCmd cmd_ = drawCmds[i_ / kPointsPerSegment];                               \
-    if (i_ % kPointsPerSegment >= cmd_.vertexCount) continue;                            \
-    const uint slot = cmd_.firstVertex + i_ % kPointsPerSegment;                         \
-    const vec4 v = survivors[slot - params.firstPoint];
-#define END_FOR_EACH_SURVIVOR }
+// The work split (constant_id 0), chosen by the host by the kind of device as for the cull: a
+// whole segment per invocation on a CPU device, where an invocation is a SIMD lane and each lane
+// then streams through its own survivors; else a slot per invocation, neighbouring invocations
+// on neighbouring slots. Slots past a segment's vertexCount hold no survivor and are skipped.
+layout(constant_id = 0) const bool kSegmentPerInvocation = false;
+
+#define FOR_EACH_SURVIVOR(slot, v)                                                         \
+  const uint stride_ = gl_NumWorkGroups.x * gl_WorkGroupSize.x;                            \
+  const uint items_ =                                                                      \
+      kSegmentPerInvocation ? params.segments : params.segments * kPointsPerSegment;       \
+  for (uint i_ = gl_GlobalInvocationID.x; i_ < items_; i_ += stride_) {                    \
+    const DrawCmd cmd_ = drawCmds[kSegmentPerInvocation ? i_ : i_ / kPointsPerSegment];    \
+    const uint k0_ = kSegmentPerInvocation ? 0u : i_ % kPointsPerSegment;                  \
+    const uint k1_ = kSegmentPerInvocation ? cmd_.vertexCount : min(k0_ + 1u, cmd_.vertexCount); \
+    for (uint k_ = k0_; k_ < k1_; ++k_) {                                                  \
+      const uint slot = cmd_.firstVertex + k_;                                             \
+      const vec4 v = survivors[slot - params.firstPoint];
+#define END_FOR_EACH_SURVIVOR \
+  }                           \
+  }

@@ -15,10 +15,20 @@
 namespace lookout::test {
 namespace {
 
-class Raster : public GpuTest, public ::testing::WithParamInterface<gpu::RasterKind> {
+// A compute kernel in one work split: the device's, and the other one forced, so a CPU device
+// also runs the split a GPU gets.
+struct Rasterizer {
+  gpu::RasterKind kind;
+  gpu::RasterSplit split;
+  const char* name;
+};
+
+class Raster : public GpuTest, public ::testing::WithParamInterface<Rasterizer> {
  protected:
-  gpu::RasterKind kind() const { return GetParam(); }
-  bool available() { return kind() != gpu::RasterKind::Compute || ctx().features.int64Atomics; }
+  const Rasterizer& kind() const { return GetParam(); }
+  bool available() {
+    return kind().kind != gpu::RasterKind::Compute || ctx().features.int64Atomics;
+  }
 };
 
 Camera articleCamera() {
@@ -58,12 +68,12 @@ std::vector<glm::vec4> pointsAhead(const Camera& cam, size_t n, uint32_t seed, d
 }
 
 // The GPU's words for one frame, checked against the CPU reference on the same survivors.
-void expectWordsMatchReference(gpu::Context& ctx, gpu::RasterKind kind,
+void expectWordsMatchReference(gpu::Context& ctx, const Rasterizer& kind,
                                const std::vector<glm::vec4>& points, const gpu::ViewSettings& v,
                                const gpu::CullParams& params) {
   gpu::PointRenderer renderer(ctx);
   renderer.setPoints(points);
-  renderer.setRaster(kind);
+  renderer.setRaster(kind.kind, kind.split);
   renderer.keepRasterWords(true);
   renderer.render(params, v);
   const std::span<const glm::uvec2> gpuWords = renderer.rasterWords();
@@ -157,7 +167,7 @@ TEST_P(Raster, FrustumModeAndChunkSeamsMatchTheCpuReference) {
   renderer.setLimits(small);
   renderer.setPoints(points);
   ASSERT_GT(renderer.chunks().size(), 5u);
-  renderer.setRaster(kind());
+  renderer.setRaster(kind().kind, kind().split);
   renderer.keepRasterWords(true);
   renderer.render(params, v);
   const std::vector<glm::uvec2> seamed(renderer.rasterWords().begin(),
@@ -165,7 +175,7 @@ TEST_P(Raster, FrustumModeAndChunkSeamsMatchTheCpuReference) {
   expectWordsMatchReference(ctx(), kind(), points, v, params);
   gpu::PointRenderer whole(ctx());
   whole.setPoints(points);
-  whole.setRaster(kind());
+  whole.setRaster(kind().kind, kind().split);
   whole.keepRasterWords(true);
   whole.render(params, v);
   EXPECT_TRUE(std::equal(seamed.begin(), seamed.end(), whole.rasterWords().begin()));
@@ -180,9 +190,10 @@ TEST_P(Raster, OnePixelSparseCloudLightsThePipelinesPixels) {
   renderer.setPoints(points);
   renderer.render(gpu::makeCullParams(cam, 0.0f), v);
   const std::vector<uint8_t> pipeline(renderer.pixels().begin(), renderer.pixels().end());
-  renderer.setRaster(kind());
+  renderer.setRaster(kind().kind, kind().split);
   renderer.render(gpu::makeCullParams(cam, 0.0f), v);
-  EXPECT_STREQ(renderer.rasterName(), kind() == gpu::RasterKind::Compute ? "compute" : "compute32");
+  EXPECT_STREQ(renderer.rasterName(),
+               kind().kind == gpu::RasterKind::Compute ? "compute" : "compute32");
   const std::span<const uint8_t> compute = renderer.pixels();
   // The same pixels lit, with the same colours.
   size_t differ = 0;
@@ -204,7 +215,7 @@ TEST_P(Raster, TheDefaultSceneLooksLikeThePipelines) {
   const gpu::CullParams params = gpu::makeCullParams(articleCamera(), 0.0f);
   renderer.render(params, v);
   const std::vector<uint8_t> pipeline(renderer.pixels().begin(), renderer.pixels().end());
-  renderer.setRaster(kind());
+  renderer.setRaster(kind().kind, kind().split);
   renderer.render(params, v);
   expectSameImage(pipeline, renderer.pixels(), v, 0.002);
 }
@@ -216,7 +227,7 @@ TEST_P(Raster, TiesResolveTheSameOnEveryRun) {
   for (size_t i = 0; i + 2 < p.size(); i += 3) p[i + 2] = p[i + 1] = p[i];
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(p);
-  renderer.setRaster(kind());
+  renderer.setRaster(kind().kind, kind().split);
   renderer.keepRasterWords(true);
   const gpu::ViewSettings v = view(48, 32, 4.0f);
   renderer.render(gpu::makeCullParams(cam, 0.0f), v);
@@ -244,7 +255,7 @@ TEST_P(Raster, MeshesInFrontAndBehindShareTheDepthTest) {
   renderer.setPoints(points);
   std::vector<uint8_t> images[2];
   for (int k = 0; k < 2; ++k) {
-    if (k == 1) renderer.setRaster(kind());
+    if (k == 1) renderer.setRaster(kind().kind, kind().split);
     gpu::ObjectFrame of;
     const gpu::ObjectLayer layer{objects, gpu::makeObjectFrameParams(cam, 0.0f),
                                  gpu::DrawPath::PerObjectFallback, of};
@@ -255,9 +266,15 @@ TEST_P(Raster, MeshesInFrontAndBehindShareTheDepthTest) {
   expectSameImage(images[0], images[1], v, 0.002);
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, Raster,
-                         ::testing::Values(gpu::RasterKind::Compute, gpu::RasterKind::Compute32),
-                         [](const auto& p) { return std::string(gpu::rasterKindName(p.param)); });
+INSTANTIATE_TEST_SUITE_P(
+    Kernels, Raster,
+    ::testing::Values(
+        Rasterizer{gpu::RasterKind::Compute, gpu::RasterSplit::SegmentPerInvocation, "compute"},
+        Rasterizer{gpu::RasterKind::Compute32, gpu::RasterSplit::SegmentPerInvocation, "compute32"},
+        Rasterizer{gpu::RasterKind::Compute, gpu::RasterSplit::SlotPerInvocation, "compute_slots"},
+        Rasterizer{gpu::RasterKind::Compute32, gpu::RasterSplit::SlotPerInvocation,
+                   "compute32_slots"}),
+    [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace lookout::test

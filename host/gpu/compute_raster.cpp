@@ -1,6 +1,7 @@
 #include "gpu/compute_raster.h"
 
 #include "gpu/check.h"
+#include "gpu/cull_pass.h"
 #include "gpu/embedded_shaders.h"
 #include "gpu/graphics_pipeline.h"
 #include "gpu/vk_objects.h"
@@ -29,7 +30,8 @@ bool ComputeRaster::fits(const Context& ctx, uint32_t width, uint32_t height) {
   return uint64_t(width) * height * kWordBytes <= ctx.properties.limits.maxStorageBufferRange;
 }
 
-ComputeRaster::ComputeRaster(const Context& ctx, bool packed) : ctx_(ctx), packed_(packed) {
+ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
+    : ctx_(ctx), packed_(packed) {
   if (packed && !ctx.features.int64Atomics)
     throw std::runtime_error("device '" + ctx.info().name +
                              "' has no 64-bit storage-buffer atomics (shaderBufferInt64Atomics); "
@@ -48,8 +50,16 @@ ComputeRaster::ComputeRaster(const Context& ctx, bool packed) : ctx_(ctx), packe
       ctx.device, {splatLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(RasterParams)}});
   resolvePipelineLayout_ = makePipelineLayout(
       ctx.device, {resolveLayout_}, {{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(RasterParams)}});
+  // The work split by the kind of device, as the cull's (stableKernelFor), unless forced.
+  segmentPerInvocation_ = split == RasterSplit::Device
+                              ? stableKernelFor(ctx) == CullKernel::StableLanes
+                              : split == RasterSplit::SegmentPerInvocation;
+  const VkBool32 perSegment = segmentPerInvocation_;
+  const VkSpecializationMapEntry entry = {0, 0, sizeof(VkBool32)};
+  const VkSpecializationInfo spec = {1, &entry, sizeof(perSegment), &perSegment};
   splat_ = makeComputePipeline(ctx, splatPipelineLayout_,
-                               packed ? spirv::rasterPoints64Comp() : spirv::rasterPoints32Comp());
+                               packed ? spirv::rasterPoints64Comp() : spirv::rasterPoints32Comp(),
+                               &spec);
   GraphicsPipelineDesc desc;
   desc.vert = spirv::rasterResolveVert();
   desc.frag = spirv::rasterResolveFrag();
@@ -172,8 +182,9 @@ void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd) {
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splatPipelineLayout_, 0, 1,
                               &chunkSets_[c], 0, nullptr);
       vkCmdPushConstants(cmd, splatPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
-      const uint64_t slots = uint64_t(chunks_[c].segments) * kPointsPerSegment;
-      const uint64_t groups = (slots + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
+      const uint64_t items =
+          uint64_t(chunks_[c].segments) * (segmentPerInvocation_ ? 1 : kPointsPerSegment);
+      const uint64_t groups = (items + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
       vkCmdDispatch(cmd, uint32_t(std::min<uint64_t>(groups, maxGroups_)), 1, 1);
     }
   }

@@ -18,7 +18,7 @@ namespace lookout::gpu {
 class ComputeRaster : public PointRaster {
  public:
   // `packed`: the 64-bit kernel (throws if the device lacks it); else the 32-bit fallback.
-  ComputeRaster(const Context& ctx, bool packed);
+  ComputeRaster(const Context& ctx, bool packed, RasterSplit split = RasterSplit::Device);
   const char* name() const override { return packed_ ? "compute" : "compute32"; }
   // Binds to the cull's buffers when they or the chunks change (a new set of points).
   void bindCull(const Buffer& survivors, const Buffer& drawCmds, const std::vector<Chunk>& chunks,
@@ -47,6 +47,7 @@ class ComputeRaster : public PointRaster {
   const Context& ctx_;
   bool packed_;
   bool keepWords_ = false;
+  bool segmentPerInvocation_ = false;  // the splat's work split (raster_common.glsl)
   float maxPointSize_ = 1.0f;
   vk::DescriptorSetLayout splatLayout_, resolveLayout_;
   vk::PipelineLayout splatPipelineLayout_, resolvePipelineLayout_;

@@ -33,6 +33,10 @@ enum class RasterKind {
 };
 const char* rasterKindName(RasterKind kind);  // "auto", "pipeline", "compute", "compute32"
 
+// The compute rasterizer's work split: the device's (a segment per invocation on a CPU device,
+// a slot per invocation elsewhere), or one of the two forced, so tests run both on any device.
+enum class RasterSplit { Device, SegmentPerInvocation, SlotPerInvocation };
+
 class PointRaster : public TargetDraw {
  public:
   virtual const char* name() const = 0;

@@ -244,13 +244,14 @@ const char* rasterKindName(RasterKind kind) {
   return "?";
 }
 
-void PointRenderer::setRaster(RasterKind kind) {
+void PointRenderer::setRaster(RasterKind kind, RasterSplit split) {
   if (kind == RasterKind::Compute || kind == RasterKind::Compute32) {
     const bool packed = kind == RasterKind::Compute;
     auto* made = static_cast<ComputeRaster*>(compute_.get());
-    if (!made || (std::string(made->name()) == "compute") != packed) {
+    if (!made || (std::string(made->name()) == "compute") != packed || split != rasterSplit_) {
       compute_.reset();  // the old one first: a throw below leaves no half-made rasterizer
-      auto raster = std::make_unique<ComputeRaster>(ctx_, packed);
+      rasterSplit_ = split;
+      auto raster = std::make_unique<ComputeRaster>(ctx_, packed, split);
       raster->bindCull(survivors_, drawCmds_, chunks_, limits_.maxGroups);
       raster->keepWords(keepWords_);
       compute_ = std::move(raster);

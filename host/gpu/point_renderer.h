@@ -86,7 +86,8 @@ class PointRenderer {
   // The rasterizer of the next frames (default Pipeline). Auto: the compute rasterizer, 64-bit
   // where the device has the atomics, else 32-bit, unless there are no points or the image or
   // the points exceed what its bindings hold. Throws when an explicit compute kind cannot run.
-  void setRaster(RasterKind kind);
+  // `split` forces the compute rasterizer's work split (tests run both).
+  void setRaster(RasterKind kind, RasterSplit split = RasterSplit::Device);
   const char* rasterName() const { return raster_->name(); }  // of the last frame
   // The compute rasterizer's words of the last frame (ComputeRaster::words) when keepWords is
   // set; empty with the pipeline rasterizer.
@@ -115,6 +116,7 @@ class PointRenderer {
   CullPass cull_;
   PointRaster* chooseRaster(const ViewSettings& view);
   RasterKind rasterKind_ = RasterKind::Pipeline;
+  RasterSplit rasterSplit_ = RasterSplit::Device;
   bool keepWords_ = false;
   std::unique_ptr<PointRaster> pipeline_, compute_;  // made on first use
   PointRaster* raster_ = nullptr;
