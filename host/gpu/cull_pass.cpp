@@ -89,9 +89,14 @@ CullPass::CullPass(const Context& ctx)
 }
 
 void CullPass::setKernel(const CullKernelCode& kernel, uint32_t cullMode, bool writeIndex) {
+  writeIndex_ = writeIndex;
+  // Set every frame: the pipeline is looked up (and made, on first use) only on a change.
+  if (current_ && kernel.name == kernel_.name && kernel.constant0 == kernel_.constant0 &&
+      cullMode == cullMode_)
+    return;
   kernel_ = kernel;
   cullMode_ = cullMode;
-  writeIndex_ = writeIndex;
+  current_ = VK_NULL_HANDLE;
 }
 
 VkPipeline CullPass::pipeline(const CullKernelCode& kernel, uint32_t cullMode) {
@@ -185,7 +190,8 @@ void CullPass::record(VkCommandBuffer cmd) {
       0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
   invocations_.begin(cmd);
   if (!chunks_.empty()) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline(kernel_, cullMode_));
+    if (!current_) current_ = pipeline(kernel_, cullMode_);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, current_);
     for (size_t c = 0; c < chunks_.size(); ++c) {
       const Chunk& k = chunks_[c];
       const CullChunk push = {k.count, k.firstPoint, k.firstSegment,

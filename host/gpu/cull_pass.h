@@ -84,6 +84,7 @@ class CullPass : public Pass {
   uint32_t maxGroups_ = 0;
   CullKernelCode kernel_;
   uint32_t cullMode_ = kCullModeBehind;
+  VkPipeline current_ = VK_NULL_HANDLE;  // pipelines_'s entry for kernel_ and cullMode_
   bool writeIndex_ = false;
   InvocationCounter invocations_;
 };

@@ -22,12 +22,6 @@ namespace {
 
 constexpr VkDeviceSize kCmdSize = sizeof(DrawIndexedCmd);
 
-void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize size) {
-  if (size == 0) return;
-  VkBufferCopy region = {0, 0, size};
-  vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region);
-}
-
 // A zero-size buffer is invalid (VUID-VkBufferCreateInfo-size-00912): at least `minimum` bytes.
 Buffer storage(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags extra,
                VkDeviceSize minimum = 16) {
@@ -230,7 +224,8 @@ void ObjectRenderer::recordCull(
 
   ObjectCullParams p = objectCullParams(params_);
   p.count = count_;
-  p.compaction = path_ == DrawPath::IndirectCount ? kObjectCompactionPacked : kObjectCompactionPerObject;
+  p.compaction =
+      path_ == DrawPath::IndirectCount ? kObjectCompactionPacked : kObjectCompactionPerObject;
   p.drawsPerCall = drawsPerCall_;
   p.firstInstanceIsIndex = firstInstance_ ? 1u : 0u;
   p.meshCount = meshCount_;
@@ -341,10 +336,10 @@ void ObjectRenderer::checkPath(DrawPath path) const {
 
 void ObjectRenderer::recordReadback(VkCommandBuffer cmd) const {
   const uint32_t calls = std::max(1u, callCount());
-  copyBuffer(cmd, stats_, statsReadback_, sizeof(ObjectStats));
-  copyBuffer(cmd, drawCounts_, countsReadback_, VkDeviceSize(calls) * sizeof(uint32_t));
+  copyBuffer(cmd, stats_, statsReadback_, 0, sizeof(ObjectStats));
+  copyBuffer(cmd, drawCounts_, countsReadback_, 0, VkDeviceSize(calls) * sizeof(uint32_t));
   // The whole command range: how many are packed is known on the host only afterwards.
-  if (wantCommands_) copyBuffer(cmd, cmds_, cmdsReadback_, VkDeviceSize(count_) * kCmdSize);
+  if (wantCommands_) copyBuffer(cmd, cmds_, cmdsReadback_, 0, VkDeviceSize(count_) * kCmdSize);
   // The copies' writes -> the host's reads after the fence.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);

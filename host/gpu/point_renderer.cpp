@@ -13,13 +13,6 @@ namespace lookout::gpu {
 
 namespace {
 
-void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
-                VkDeviceSize size) {
-  if (size == 0) return;
-  VkBufferCopy region = {0, dstOffset, size};
-  vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region);
-}
-
 std::string mib(uint64_t bytes) {
   return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MiB";
 }

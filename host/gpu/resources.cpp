@@ -165,6 +165,13 @@ void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
   submitter.submitAndWait();
 }
 
+void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
+                VkDeviceSize size) {
+  if (size == 0) return;
+  const VkBufferCopy region = {0, dstOffset, size};
+  vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region);
+}
+
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
   VkMemoryBarrier2 barrier = {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};

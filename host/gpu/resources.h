@@ -63,6 +63,11 @@ class Submitter {
 void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
             std::span<const std::byte> bytes);
 
+// Copies `size` bytes from the start of `src` to `dstOffset` in `dst`; nothing for 0 bytes (a
+// zero-size region is invalid).
+void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
+                VkDeviceSize size);
+
 // One global memory barrier (synchronization2): `src` writes made available and visible to `dst`.
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);

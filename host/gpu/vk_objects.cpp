@@ -2,8 +2,6 @@
 
 #include "gpu/check.h"
 
-#include <vector>
-
 namespace lookout::gpu {
 
 vk::ShaderModule makeShaderModule(VkDevice device, std::span<const uint32_t> spirv) {
