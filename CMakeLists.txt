@@ -36,7 +36,7 @@ set(LOOKOUT_SHADERS
     cull_points.comp cull_points_subgroup.comp cull_points_atomic.comp cull_points_nocompact.comp
     points.vert points.frag cull_objects.comp mesh.vert mesh.frag observer_points.vert
     observer_lines.vert observer.frag observer_mesh.vert observer_mesh.frag raster_points64.comp
-    raster_points32.comp raster_resolve.vert raster_resolve.frag)
+    raster_points32.comp raster_resolve.comp)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})
@@ -51,7 +51,7 @@ foreach(shader ${LOOKOUT_SHADERS})
     DEPENDS ${LOOKOUT_SHADER_DIR}/${shader} ${LOOKOUT_SHADER_DIR}/shared.h
             ${LOOKOUT_SHADER_DIR}/cull_common.glsl ${LOOKOUT_SHADER_DIR}/cull_classify.glsl
             ${LOOKOUT_SHADER_DIR}/cull_object_classify.glsl ${LOOKOUT_SHADER_DIR}/raster_common.glsl
-            ${LOOKOUT_SHADER_DIR}/points_color.glsl
+            ${LOOKOUT_SHADER_DIR}/points_color.glsl ${LOOKOUT_SHADER_DIR}/srgb.glsl
     COMMENT "glslc ${shader}"
     VERBATIM)
   list(APPEND LOOKOUT_SPV_INCS ${inc})

@@ -1,8 +1,9 @@
 #version 460
+#include "srgb.glsl"
 // Flat shading: each triangle's normal from the screen-space derivatives of the view position
 // (planar across the triangle, so the cross product is the face normal), lit by a fixed light in
 // view space, then faded toward the background with distance so depth reads at a glance. Output
-// is linear; the sRGB attachment encodes it.
+// is linear until encodeSrgb (srgb.glsl) writes it to the UNORM target.
 layout(location = 0) in vec3 viewPos;
 layout(location = 1) in float depth01;
 layout(location = 2) flat in vec3 baseColor;
@@ -19,5 +20,5 @@ void main() {
   if (dot(n, viewPos) > 0.0) n = -n;
   const float diffuse = max(dot(n, kToLight), 0.0);
   const vec3 lit = baseColor * (0.15 + 0.85 * diffuse);
-  color = vec4(mix(lit, fogColor, 0.85 * depth01), 1.0);
+  color = encodeSrgb(vec4(mix(lit, fogColor, 0.85 * depth01), 1.0));
 }

@@ -1,5 +1,5 @@
 // The points' colour by distance along Out, one definition for both rasterizers: near is warm
-// and bright, far is cool and dim, so depth reads at a glance. Linear; the sRGB target encodes it.
+// and bright, far is cool and dim, so depth reads at a glance. Linear; srgb.glsl encodes it.
 float depth01Of(float viewZ, vec4 depthRange) {
   return clamp((viewZ - depthRange.x) / (depthRange.y - depthRange.x), 0.0, 1.0);
 }

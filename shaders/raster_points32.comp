@@ -1,6 +1,6 @@
 #version 460
 // The compute rasterizer for a device without 64-bit atomics, in two passes over the same
-// survivors: the nearest depth of each pixel, then the lowest slot of those at that depth. The
+// survivors: the nearest depth of each pixel, then the lowest payload of those at that depth. The
 // words end as the 64-bit kernel leaves them (shared.h, "Compute raster").
 #include "raster_common.glsl"
 
@@ -16,7 +16,7 @@ void main() {
         if (params.pass == kRasterPassDepth)
           atomicMin(pixels[p].y, s.depthBits);
         else if (pixels[p].y == s.depthBits)
-          atomicMin(pixels[p].x, slot);
+          atomicMin(pixels[p].x, floatBitsToUint(v.z));
       }
   END_FOR_EACH_SURVIVOR
 }

@@ -1,6 +1,6 @@
 #version 460
 // The compute rasterizer with 64-bit atomics: every covered pixel keeps
-// min(depth << 32 | slot) (shared.h, "Compute raster").
+// min(depth << 32 | payload) (shared.h, "Compute raster").
 #extension GL_EXT_shader_atomic_int64 : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #include "raster_common.glsl"
@@ -11,7 +11,7 @@ layout(std430, binding = kBindingRasterPixels) buffer Pixels { uint64_t pixels[]
 void main() {
   FOR_EACH_SURVIVOR(slot, v)
     const Splat s = splatOf(v);
-    const uint64_t word = (uint64_t(s.depthBits) << 32) | uint64_t(slot);
+    const uint64_t word = (uint64_t(s.depthBits) << 32) | uint64_t(floatBitsToUint(v.z));
     for (int y = s.lo.y; y <= s.hi.y; ++y)
       for (int x = s.lo.x; x <= s.hi.x; ++x)
         atomicMin(pixels[uint(y) * params.width + uint(x)], word);

@@ -111,21 +111,27 @@ struct DrawParams {
 // ---- Compute raster (raster_points*.comp, raster_resolve.*, host/gpu/compute_raster) -------
 // A second way to draw the cull's output: a compute pass reads the segment DrawCmds as its work
 // list and keeps, for every pixel, the nearest point that covers it in one 8-byte word (a
-// uvec2, row 0 at the top): x = the point's slot (its index in the survivors buffer), y = the
-// bits of its depth (the float the pipeline's depth test compares, >= 0, so its bits order as
-// the floats do). Read as one little-endian uint64 that is depth << 32 | slot, so one 64-bit
-// atomicMin keeps the nearest point and, of equal depths, the lower slot: the point earlier in
-// input order, as the pipeline's LESS test keeps the first one drawn. kRasterEmpty in both
-// words where no point landed. A resolve draw turns the words into colour and depth.
+// uvec2, row 0 at the top): x = the point's payload, the bits of its view z (what its colour is
+// computed from), y = the bits of its depth (the float the pipeline's depth test compares, >= 0,
+// so its bits order as the floats do). Read as one little-endian uint64 that is
+// depth << 32 | payload, so one 64-bit atomicMin keeps the nearest point and, of equal depths,
+// the lower payload: a fixed rule, so the image is the same on every run whatever order the
+// invocations ran in. kRasterEmpty in both words where no point landed. A compute resolve turns
+// the words into colour and depth texels, copied into the target in place of its clear.
 LOOKOUT_CONST uint kRasterEmpty = 0xFFFFFFFFu;
 LOOKOUT_CONST uint kRasterWorkgroupSize = 64;
 LOOKOUT_CONST uint kBindingRasterSurvivors = 0;  // vec4[]: the cull's survivors (this chunk)
 LOOKOUT_CONST uint kBindingRasterDrawCmds = 1;   // DrawCmd[]: one per segment (this chunk)
 LOOKOUT_CONST uint kBindingRasterPixels = 2;     // uvec2[]: one per pixel (the whole image)
+LOOKOUT_CONST uint kBindingRasterColors = 3;     // uint[]: the resolve's RGBA8 texels
+LOOKOUT_CONST uint kBindingRasterDepths = 4;     // uint[]: the resolve's depth texels
+// The resolve's depth texels (its constant_id 0), by the target's depth format.
+LOOKOUT_CONST uint kRasterDepthFloat = 1;    // VK_FORMAT_D32_SFLOAT: the float's bits
+LOOKOUT_CONST uint kRasterDepthUnorm24 = 2;  // VK_FORMAT_X8_D24_UNORM_PACK32: round(z * (2^24-1))
 // RasterParams.pass: the 64-bit kernel's one pass, or the 32-bit fallback's two.
-LOOKOUT_CONST uint kRasterPassPacked = 0;  // atomicMin of depth << 32 | slot
-LOOKOUT_CONST uint kRasterPassDepth = 1;   // fallback: atomicMin of the depth bits
-LOOKOUT_CONST uint kRasterPassSlot = 2;    // fallback: atomicMin of the slot where depth matches
+LOOKOUT_CONST uint kRasterPassPacked = 0;   // atomicMin of depth << 32 | payload
+LOOKOUT_CONST uint kRasterPassDepth = 1;    // fallback: atomicMin of the depth bits
+LOOKOUT_CONST uint kRasterPassPayload = 2;  // fallback: atomicMin of the payload where depth matches
 
 struct RasterParams {
   mat4 projection;   // as DrawParams.projection
@@ -140,8 +146,8 @@ struct RasterParams {
   float subpixels;    // 2^subPixelPrecisionBits: framebuffer positions snap to 1/subpixels
   uint clipXY;        // 1: a point whose vertex is outside the view volume's sides is dropped
                       // (pointClippingBehavior ALL_CLIP_PLANES); 0: it is drawn where it covers
-  uint pad0;
-  uint pad1;
+  uint background;    // the resolve's empty pixels: RGBA8, sRGB-encoded (gpu/srgb.h)
+  uint resolveDepth;  // 1: the resolve writes depth texels (a later draw tests depth)
   uint pad2;
 };
 

@@ -125,7 +125,7 @@ TEST_P(Raster, SparseCloudMatchesTheCpuReference) {
 TEST_P(Raster, DenseCloudWithManyTiesMatchesTheCpuReference) {
   if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
   const Camera cam = articleCamera();
-  // Many points per pixel, and exact duplicates: equal depths that only the slot can order.
+  // Many points per pixel, and exact duplicates: equal depths that only the payload can order.
   std::vector<glm::vec4> p = pointsAhead(cam, 20000, 2, 0.3);
   for (size_t i = 0; i + 1 < p.size(); i += 7) p[i + 1] = p[i];
   expectWordsMatchReference(ctx(), kind(), p, view(64, 48, 3.0f), gpu::makeCullParams(cam, 0.0f));

@@ -30,13 +30,15 @@ struct KernelTally {
   std::optional<Difference> first;
 };
 
-// "slot 12, depth 0x3f7d70a4 (0.99)" or "empty".
+// "view z 0x40a00000 (5), depth 0x3f7d70a4 (0.99)" or "empty".
 std::string describeWord(glm::uvec2 w) {
   if (w.x == gpu::kRasterEmpty && w.y == gpu::kRasterEmpty) return "empty";
-  float depth;
+  float depth, viewZ;
   std::memcpy(&depth, &w.y, sizeof(depth));
-  char text[96];
-  std::snprintf(text, sizeof(text), "slot %u, depth 0x%08x (%.9g)", w.x, w.y, double(depth));
+  std::memcpy(&viewZ, &w.x, sizeof(viewZ));
+  char text[128];
+  std::snprintf(text, sizeof(text), "view z 0x%08x (%.9g), depth 0x%08x (%.9g)", w.x, double(viewZ),
+                w.y, double(depth));
   return text;
 }
 
@@ -167,7 +169,7 @@ int verifyRaster(uint32_t seed, const Camera& cam, const DeviceArgs& device) {
                 gpu::rasterKindName(t.kind), t.kind == chosen ? " (the one auto uses here)" : "",
                 t.frames, t.pixels);
     std::printf("result  %s: %" PRIu64
-                " pixels differ from the CPU reference (word for word: slot and depth bits)\n",
+                " pixels differ from the CPU reference (word for word: payload and depth bits)\n",
                 t.differ ? "MISMATCH" : "MATCH", t.differ);
     if (t.first)
       std::printf("first   scene '%s', size %g, pixel (%u, %u): gpu %s; cpu %s\n",

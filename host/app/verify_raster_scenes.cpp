@@ -49,7 +49,7 @@ RasterScene sparse(Random& r, const Camera& cam) {
   return s;
 }
 
-// Many points per pixel and exact duplicates (equal depths that only the slot can order), some
+// Many points per pixel and exact duplicates (equal depths that only the payload can order), some
 // copied from the far end of the input, so the tie crosses segments and chunks.
 RasterScene denseTies(Random& r, const Camera& cam) {
   RasterScene s{"dense ties", {}, viewOf(64, 48), gpu::makeCullParams(cam, 0.0f), {1, 2, 5, 8}};

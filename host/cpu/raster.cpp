@@ -48,12 +48,13 @@ std::vector<glm::uvec2> rasterize(const RasterInput& in) {
     for (uint32_t k = 0; k < cmd.vertexCount; ++k, ++next) {
       PixelRange r;
       if (!splatOf(in.survivors[next], in, r)) continue;
-      const uint32_t slot = cmd.firstVertex + k;
+      const uint32_t payload = bitsOf(in.survivors[next].z);
       for (int y = r.y0; y <= r.y1; ++y)
         for (int x = r.x0; x <= r.x1; ++x) {
           glm::uvec2& w = words[size_t(y) * in.width + size_t(x)];
-          // The 64-bit word's order: depth first, then slot.
-          if (r.depthBits < w.y || (r.depthBits == w.y && slot < w.x)) w = {slot, r.depthBits};
+          // The 64-bit word's order: depth first, then payload.
+          if (r.depthBits < w.y || (r.depthBits == w.y && payload < w.x))
+            w = {payload, r.depthBits};
         }
     }
   }

@@ -1,7 +1,7 @@
 // The CPU reference of the compute rasterizer (shaders/raster_common.glsl and its kernels): the
 // same projection computed term by term in float (this file is built with -ffp-contract=off; the
 // shader's are `precise`), the same clipping and coverage rule, and the same word per pixel: the
-// nearest point's depth bits and, of equal depths, the lowest slot. So the GPU's words can be
+// nearest point's depth bits and, of equal depths, the lowest payload (its view z's bits). So the GPU's words can be
 // compared with it exactly (`lookout verify --raster`, tests/raster_test.cpp).
 #pragma once
 
@@ -25,8 +25,8 @@ struct RasterInput {
   bool clipXY = true;        // the device clips points at the view volume's sides too
 };
 
-// One uvec2 per pixel, row 0 at the top: x = slot, y = depth bits; kRasterEmpty in both where no
-// point landed.
+// One uvec2 per pixel, row 0 at the top: x = payload (the point's view z bits), y = depth bits;
+// kRasterEmpty in both where no point landed.
 std::vector<glm::uvec2> rasterize(const RasterInput& input);
 
 // The pixels one view-space point covers, as the shader decides: false when it is clipped.

@@ -13,8 +13,11 @@ void CameraView::set(const vec4& background, std::initializer_list<TargetDraw*> 
 }
 
 void CameraView::record(VkCommandBuffer cmd) {
-  for (TargetDraw* d : draws_) d->recordBeforeTarget(cmd);
-  target_.begin(cmd, background_);
+  TargetFill fill;
+  fill.depthTestedLater = draws_.size() > 1;
+  for (size_t i = 0; i < draws_.size(); ++i)
+    draws_[i]->recordBeforeTarget(cmd, i == 0 ? &fill : nullptr);
+  target_.begin(cmd, background_, fill);
   for (TargetDraw* d : draws_) d->recordInTarget(cmd, target_);
   target_.end(cmd);
 }

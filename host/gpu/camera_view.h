@@ -16,11 +16,12 @@
 namespace lookout::gpu {
 
 // Something drawn into a camera's target. Work that cannot run inside a rendering scope (a
-// compute rasterizer's) goes in recordBeforeTarget.
+// compute rasterizer's) goes in recordBeforeTarget; the frame's first draw is handed the
+// target's TargetFill (render_target.h) there, and may fill every pixel in place of the clear.
 class TargetDraw {
  public:
   virtual ~TargetDraw() = default;
-  virtual void recordBeforeTarget(VkCommandBuffer) {}
+  virtual void recordBeforeTarget(VkCommandBuffer, TargetFill* /*first draw only*/) {}
   virtual void recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) = 0;
 };
 

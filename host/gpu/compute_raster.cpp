@@ -4,6 +4,7 @@
 #include "gpu/cull_pass.h"
 #include "gpu/embedded_shaders.h"
 #include "gpu/graphics_pipeline.h"
+#include "gpu/srgb.h"
 #include "gpu/vk_objects.h"
 
 #include <algorithm>
@@ -36,20 +37,31 @@ ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
     throw std::runtime_error("device '" + ctx.info().name +
                              "' has no 64-bit storage-buffer atomics (shaderBufferInt64Atomics); "
                              "the compute rasterizer's 32-bit fallback works without them");
+  if (!targetFillable(ctx))
+    throw std::runtime_error("device '" + ctx.info().name +
+                             "' cannot copy into its colour or depth attachments (transfer dst), "
+                             "which the compute rasterizer fills");
+  const VkFormat depthFormat = targetDepthFormat(ctx);
+  if (depthFormat != VK_FORMAT_D32_SFLOAT && depthFormat != VK_FORMAT_X8_D24_UNORM_PACK32)
+    throw std::runtime_error(
+        "the compute rasterizer writes D32_SFLOAT or X8_D24 depth, not the "
+        "depth format of '" +
+        ctx.info().name + "'");
   maxPointSize_ = ctx.features.largePoints ? ctx.properties.limits.pointSizeRange[1] : 1.0f;
   const VkDescriptorSetLayoutBinding splat[3] = {
       storageBinding(kBindingRasterSurvivors, VK_SHADER_STAGE_COMPUTE_BIT),
       storageBinding(kBindingRasterDrawCmds, VK_SHADER_STAGE_COMPUTE_BIT),
       storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_COMPUTE_BIT)};
   splatLayout_ = makeSetLayout(ctx.device, splat);
-  const VkDescriptorSetLayoutBinding resolve[2] = {
-      storageBinding(kBindingRasterSurvivors, VK_SHADER_STAGE_FRAGMENT_BIT),
-      storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_FRAGMENT_BIT)};
+  const VkDescriptorSetLayoutBinding resolve[3] = {
+      storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_COMPUTE_BIT),
+      storageBinding(kBindingRasterColors, VK_SHADER_STAGE_COMPUTE_BIT),
+      storageBinding(kBindingRasterDepths, VK_SHADER_STAGE_COMPUTE_BIT)};
   resolveLayout_ = makeSetLayout(ctx.device, resolve);
   splatPipelineLayout_ = makePipelineLayout(
       ctx.device, {splatLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(RasterParams)}});
   resolvePipelineLayout_ = makePipelineLayout(
-      ctx.device, {resolveLayout_}, {{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(RasterParams)}});
+      ctx.device, {resolveLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(RasterParams)}});
   // The work split by the kind of device, as the cull's (stableKernelFor), unless forced.
   segmentPerInvocation_ = split == RasterSplit::Device
                               ? stableKernelFor(ctx) == CullKernel::StableLanes
@@ -60,15 +72,13 @@ ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
   splat_ = makeComputePipeline(ctx, splatPipelineLayout_,
                                packed ? spirv::rasterPoints64Comp() : spirv::rasterPoints32Comp(),
                                &spec);
-  GraphicsPipelineDesc desc;
-  desc.vert = spirv::rasterResolveVert();
-  desc.frag = spirv::rasterResolveFrag();
-  desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  desc.vertexInput = false;
-  desc.colorFormat = kTargetColorFormat;
-  desc.depthFormat = targetDepthFormat(ctx);
-  resolve_ = createGraphicsPipeline(ctx, resolvePipelineLayout_, desc);
-  resolvePool_ = makeDescriptorPool(ctx.device, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
+  const uint32_t depthTexel =
+      depthFormat == VK_FORMAT_D32_SFLOAT ? kRasterDepthFloat : kRasterDepthUnorm24;
+  const VkSpecializationMapEntry texelEntry = {0, 0, sizeof(uint32_t)};
+  const VkSpecializationInfo texelSpec = {1, &texelEntry, sizeof(depthTexel), &depthTexel};
+  resolve_ =
+      makeComputePipeline(ctx, resolvePipelineLayout_, spirv::rasterResolveComp(), &texelSpec);
+  resolvePool_ = makeDescriptorPool(ctx.device, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}});
   resolveSet_ = allocateSet(ctx.device, resolvePool_, resolveLayout_);
 }
 
@@ -114,20 +124,27 @@ void ComputeRaster::prepareImage() {
                              ctx_.info().name + "' (use --raster pipeline)");
   if (w == width_ && h == height_ && (!keepWords_ || pixelsReadback_.size)) return;
   const VkDeviceSize bytes = VkDeviceSize(w) * h * kWordBytes;
-  if (pixels_.size != bytes)
+  if (pixels_.size != bytes) {
     pixels_ = Buffer(ctx_, bytes,
                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                          VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                      MemoryUse::DeviceLocal);
+    const VkBufferUsageFlags texels =
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    colors_ = Buffer(ctx_, VkDeviceSize(w) * h * 4, texels, MemoryUse::DeviceLocal);
+    depths_ = Buffer(ctx_, VkDeviceSize(w) * h * 4, texels, MemoryUse::DeviceLocal);
+  }
   if (keepWords_ && pixelsReadback_.size != bytes)
     pixelsReadback_ = Buffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
   for (VkDescriptorSet set : chunkSets_)
     writeBufferDescriptor(ctx_.device, set, kBindingRasterPixels, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                           pixels_.handle, 0, bytes);
-  writeBufferDescriptor(ctx_.device, resolveSet_, kBindingRasterSurvivors,
-                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, survivors_->handle, 0, VK_WHOLE_SIZE);
   writeBufferDescriptor(ctx_.device, resolveSet_, kBindingRasterPixels,
                         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, pixels_.handle, 0, bytes);
+  writeBufferDescriptor(ctx_.device, resolveSet_, kBindingRasterColors,
+                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, colors_.handle, 0, VK_WHOLE_SIZE);
+  writeBufferDescriptor(ctx_.device, resolveSet_, kBindingRasterDepths,
+                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, depths_.handle, 0, VK_WHOLE_SIZE);
   width_ = w;
   height_ = h;
 }
@@ -147,6 +164,7 @@ RasterParams ComputeRaster::params(uint32_t pass, const Chunk* chunk) const {
   p.pass = pass;
   p.subpixels = subpixels(ctx_);
   p.clipXY = ctx_.pointsClippedAtSides ? 1u : 0u;
+  p.background = packSrgb(draw_.background);
   return p;
 }
 
@@ -155,11 +173,10 @@ void ComputeRaster::set(const PointDraw& draw) {
   prepareImage();
 }
 
-void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd) {
+void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd, TargetFill* fill) {
+  if (!fill) throw std::logic_error("ComputeRaster: it fills the target, so it draws first");
   // The previous frame's splat writes, resolve reads and copy of the words -> this clear.
-  memoryBarrier(cmd,
-                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
-                    VK_PIPELINE_STAGE_2_COPY_BIT,
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
   vkCmdFillBuffer(cmd, pixels_.handle, 0, pixels_.size, kRasterEmpty);
@@ -170,7 +187,7 @@ void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd) {
                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splat_);
-  const uint32_t passes[2] = {packed_ ? kRasterPassPacked : kRasterPassDepth, kRasterPassSlot};
+  const uint32_t passes[2] = {packed_ ? kRasterPassPacked : kRasterPassDepth, kRasterPassPayload};
   for (uint32_t k = 0; k < (packed_ ? 1u : 2u); ++k) {
     if (k == 1)
       // The depth pass's atomics -> the slot pass's reads of the depths and its atomics.
@@ -188,10 +205,27 @@ void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd) {
       vkCmdDispatch(cmd, uint32_t(std::min<uint64_t>(groups, maxGroups_)), 1, 1);
     }
   }
-  // The splat's words -> the resolve's reads (and the copy back).
+  // The splat's words -> the resolve's reads (and the copy back). The previous frame's copies of
+  // the texels into the target -> this resolve's writes of them (WAR).
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                    VK_ACCESS_2_TRANSFER_READ_BIT);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipelineLayout_, 0, 1,
+                          &resolveSet_, 0, nullptr);
+  RasterParams p = params(kRasterPassPacked, nullptr);
+  p.resolveDepth = fill->depthTestedLater ? 1u : 0u;
+  vkCmdPushConstants(cmd, resolvePipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+  const uint64_t groups =
+      (uint64_t(width_) * height_ + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
+  vkCmdDispatch(cmd, uint32_t(std::min<uint64_t>(groups, maxGroups_)), 1, 1);
+  // The resolve's texels -> the target's copies of them (RenderTarget::begin).
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  fill->color = &colors_;
+  fill->depth = fill->depthTestedLater ? &depths_ : nullptr;
   if (keepWords_) {
     const VkBufferCopy region = {0, 0, pixels_.size};
     vkCmdCopyBuffer(cmd, pixels_.handle, pixelsReadback_.handle, 1, &region);
@@ -201,15 +235,10 @@ void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd) {
   }
 }
 
-void ComputeRaster::recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) {
+void ComputeRaster::recordInTarget(VkCommandBuffer, const RenderTarget& target) {
+  // Everything was drawn by the fill; the size check is all that is left.
   if (target.width() != width_ || target.height() != height_)
     throw std::logic_error("ComputeRaster: the target's size is not the frame's");
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolve_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, resolvePipelineLayout_, 0, 1,
-                          &resolveSet_, 0, nullptr);
-  const RasterParams p = params(kRasterPassPacked, nullptr);
-  vkCmdPushConstants(cmd, resolvePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(p), &p);
-  vkCmdDraw(cmd, 3, 1, 0, 0);
 }
 
 std::span<const glm::uvec2> ComputeRaster::words() const {

@@ -1,9 +1,11 @@
 // The `compute` rasterizer: the cull's segment DrawCmds are its work list. A compute pass keeps,
-// for every pixel, the nearest covering point as one word (depth << 32 | slot, shared.h "Compute
-// raster"), with one 64-bit atomicMin per covered pixel, or, on a device without 64-bit buffer
-// atomics (or when asked, so tests run it), in two 32-bit passes that leave the same words. A
-// resolve draw inside the camera's target then writes each won pixel's colour and depth, so the
-// meshes drawn after are depth-tested against the points as with the `pipeline` rasterizer.
+// for every pixel, the nearest covering point as one word (depth << 32 | payload, shared.h
+// "Compute raster"), with one 64-bit atomicMin per covered pixel, or, on a device without 64-bit
+// buffer atomics (or when asked, so tests run it), in two 32-bit passes that leave the same
+// words. A compute resolve turns the words into every pixel's colour and (when a later draw tests
+// depth) depth, which the camera's target copies in place of its clear; so the meshes drawn after
+// are depth-tested against the points as with the `pipeline` rasterizer, and no fragment work
+// is spent on the points at all.
 #pragma once
 
 #include "gpu/chunks.h"
@@ -28,11 +30,12 @@ class ComputeRaster : public PointRaster {
 
   // The frame's draw; makes the words' buffer for its size (the previous frame has finished).
   void set(const PointDraw& draw) override;
-  // Clear the words, the splat (per chunk), and, with keepWords, the copy back.
-  void recordBeforeTarget(VkCommandBuffer cmd) override;
-  // The resolve: one triangle over the target.
+  // Clear the words, the splat (per chunk), with keepWords the copy back, and the resolve into
+  // the fill's buffers. It must be the frame's first draw (`fill` is non-null).
+  void recordBeforeTarget(VkCommandBuffer cmd, TargetFill* fill) override;
+  // Nothing: the fill drew the points.
   void recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) override;
-  // One uvec2 per pixel (x: slot, y: depth bits), row 0 at the top, after a keepWords frame.
+  // One uvec2 per pixel (x: payload, y: depth bits), row 0 at the top, after a keepWords frame.
   std::span<const glm::uvec2> words() const;
 
   // The largest image whose words fit one storage binding on this device.
@@ -62,6 +65,7 @@ class ComputeRaster : public PointRaster {
   uint32_t maxGroups_ = 1;
   uint32_t width_ = 0, height_ = 0;
   Buffer pixels_, pixelsReadback_;
+  Buffer colors_, depths_;  // the resolve's texels, copied into the target
 };
 
 }  // namespace lookout::gpu

@@ -52,11 +52,8 @@ constexpr uint32_t kRasterPoints64Comp[] = {
 constexpr uint32_t kRasterPoints32Comp[] = {
 #include "raster_points32.comp.inc"
 };
-constexpr uint32_t kRasterResolveVert[] = {
-#include "raster_resolve.vert.inc"
-};
-constexpr uint32_t kRasterResolveFrag[] = {
-#include "raster_resolve.frag.inc"
+constexpr uint32_t kRasterResolveComp[] = {
+#include "raster_resolve.comp.inc"
 };
 }  // namespace
 
@@ -109,11 +106,8 @@ std::span<const uint32_t> rasterPoints64Comp() {
 std::span<const uint32_t> rasterPoints32Comp() {
   return kRasterPoints32Comp;
 }
-std::span<const uint32_t> rasterResolveVert() {
-  return kRasterResolveVert;
-}
-std::span<const uint32_t> rasterResolveFrag() {
-  return kRasterResolveFrag;
+std::span<const uint32_t> rasterResolveComp() {
+  return kRasterResolveComp;
 }
 
 }  // namespace lookout::gpu::spirv

@@ -23,7 +23,6 @@ std::span<const uint32_t> observerMeshVert();
 std::span<const uint32_t> observerMeshFrag();
 std::span<const uint32_t> rasterPoints64Comp();
 std::span<const uint32_t> rasterPoints32Comp();
-std::span<const uint32_t> rasterResolveVert();
-std::span<const uint32_t> rasterResolveFrag();
+std::span<const uint32_t> rasterResolveComp();
 
 }  // namespace lookout::gpu::spirv

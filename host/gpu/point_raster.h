@@ -20,11 +20,13 @@ struct PointDraw {
   uint32_t segments = 0;
   DrawParams params{};
   uint32_t width = 0, height = 0;  // the target's
+  vec4 background{0, 0, 0, 1};     // linear RGBA, what the target is cleared to
 };
 
 // A rasterizer is a TargetDraw (gpu/camera_view.h) of this frame's PointDraw: work outside the
 // rendering scope in recordBeforeTarget (none for `pipeline`; the cull's writes are already
-// visible to indirect, vertex and copy reads), the points' colour and depth in recordInTarget.
+// visible to indirect, vertex and copy reads; `compute` draws everything there and fills the
+// target), the points' colour and depth in recordInTarget.
 enum class RasterKind {
   Auto,       // compute where the device and the frame allow it, else pipeline
   Pipeline,   // fixed-function points from vkCmdDrawIndirect (gpu/pipeline_raster.h)

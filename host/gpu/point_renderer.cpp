@@ -204,8 +204,8 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
   writeParams(params);
   cull_.setKernel(stable_, params.cullMode, false);
   raster_ = chooseRaster(view);
-  raster_->set(
-      {&survivors_, &drawCmds_, segmentCount(), makeDrawParams(view), view.width, view.height});
+  raster_->set({&survivors_, &drawCmds_, segmentCount(), makeDrawParams(view), view.width,
+                view.height, view.background});
   view_->set(view.background, {raster_, objects ? &objects->renderer.draw() : nullptr});
   readback_.output = nullptr;
   ObjectRenderer* o = objects ? &objects->renderer : nullptr;
@@ -259,7 +259,7 @@ PointRaster* PointRenderer::chooseRaster(const ViewSettings& view) {
     // No points: the pipeline draws nothing for free, the compute rasterizer would still clear
     // and resolve the whole image.
     if (count_ == 0) return pipeline_.get();
-    const bool fits = ComputeRaster::fits(ctx_, view.width, view.height) &&
+    const bool fits = targetFillable(ctx_) && ComputeRaster::fits(ctx_, view.width, view.height) &&
                       survivors_.size <= ctx_.properties.limits.maxStorageBufferRange;
     if (!fits) return pipeline_.get();
     if (!compute_)

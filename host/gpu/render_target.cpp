@@ -1,7 +1,9 @@
 #include "gpu/render_target.h"
 
 #include "gpu/check.h"
+#include "gpu/srgb.h"
 
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +29,11 @@ VkFormat targetDepthFormat(const Context& ctx) {
   throw std::runtime_error("device has no depth attachment format");
 }
 
+bool targetFillable(const Context& ctx) {
+  return supports(ctx, kTargetColorFormat, VK_FORMAT_FEATURE_TRANSFER_DST_BIT) &&
+         supports(ctx, targetDepthFormat(ctx), VK_FORMAT_FEATURE_TRANSFER_DST_BIT);
+}
+
 RenderTarget::RenderTarget(const Context& ctx, uint32_t width, uint32_t height) {
   const uint32_t maxDim = ctx.properties.limits.maxImageDimension2D;
   if (width == 0 || height == 0 || width > maxDim || height > maxDim)
@@ -34,56 +41,112 @@ RenderTarget::RenderTarget(const Context& ctx, uint32_t width, uint32_t height) 
                              " is outside 1.." + std::to_string(maxDim) + " on this device");
   if (!supports(ctx, kTargetColorFormat,
                 VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
-    throw std::runtime_error("device cannot render to R8G8B8A8_SRGB");
+    throw std::runtime_error("device cannot render to R8G8B8A8_UNORM");
   const VkFormat depthFormat = targetDepthFormat(ctx);
+  const VkImageUsageFlags fill = targetFillable(ctx) ? VK_IMAGE_USAGE_TRANSFER_DST_BIT : 0;
   color_ = Image(ctx, width, height, kTargetColorFormat,
-                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | fill,
                  VK_IMAGE_ASPECT_COLOR_BIT);
-  depth_ = Image(ctx, width, height, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                 VK_IMAGE_ASPECT_DEPTH_BIT);
+  depth_ = Image(ctx, width, height, depthFormat,
+                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | fill, VK_IMAGE_ASPECT_DEPTH_BIT);
   readback_ = Buffer(ctx, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                      MemoryUse::Readback);
 }
 
-void RenderTarget::begin(VkCommandBuffer cmd, const vec4& background) const {
-  VkImageMemoryBarrier2 toAttachment[2] = {{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2},
-                                           {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2}};
-  // Previous frame's copy read of the colour image -> this frame's clear/write (WAR); old
-  // contents are discarded (UNDEFINED).
-  toAttachment[0].srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toAttachment[0].srcAccessMask = 0;
-  toAttachment[0].dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  toAttachment[0].dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  toAttachment[0].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  toAttachment[0].newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  toAttachment[0].image = color_.handle;
-  toAttachment[0].subresourceRange = kColorRange;
-  // Previous frame's depth test/writes -> this frame's depth clear (WAW).
-  toAttachment[1].srcStageMask = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  toAttachment[1].srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  toAttachment[1].dstStageMask =
-      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  toAttachment[1].dstAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  toAttachment[1].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  toAttachment[1].newLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  toAttachment[1].image = depth_.handle;
-  toAttachment[1].subresourceRange = kDepthRange;
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 2;
-  dep.pImageMemoryBarriers = toAttachment;
-  vkCmdPipelineBarrier2(cmd, &dep);
+namespace {
 
+VkImageMemoryBarrier2 layoutBarrier(VkImage image, const VkImageSubresourceRange& range,
+                                    VkImageLayout from, VkImageLayout to) {
+  VkImageMemoryBarrier2 b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.image = image;
+  b.subresourceRange = range;
+  return b;
+}
+
+void pipelineBarrier(VkCommandBuffer cmd, std::span<const VkImageMemoryBarrier2> barriers) {
+  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.imageMemoryBarrierCount = uint32_t(barriers.size());
+  dep.pImageMemoryBarriers = barriers.data();
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void copyIn(VkCommandBuffer cmd, const Buffer& from, const Image& to, VkImageAspectFlags aspect) {
+  VkBufferImageCopy region = {};
+  region.imageSubresource = {aspect, 0, 0, 1};
+  region.imageExtent = {to.width, to.height, 1};
+  vkCmdCopyBufferToImage(cmd, from.handle, to.handle, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                         &region);
+}
+
+}  // namespace
+
+void RenderTarget::begin(VkCommandBuffer cmd, const vec4& background,
+                         const TargetFill& fill) const {
+  const bool colorFilled = fill.color != nullptr;
+  const bool depthFilled = colorFilled && fill.depth != nullptr;
+  // Old contents are discarded (UNDEFINED) either way.
+  VkImageMemoryBarrier2 color =
+      layoutBarrier(color_.handle, kColorRange, VK_IMAGE_LAYOUT_UNDEFINED,
+                    colorFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
+                                : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  // Previous frame's copy read of the colour image -> this frame's clear or copy (WAR).
+  color.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  color.dstStageMask =
+      colorFilled ? VK_PIPELINE_STAGE_2_COPY_BIT : VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  color.dstAccessMask =
+      colorFilled ? VK_ACCESS_2_TRANSFER_WRITE_BIT : VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  VkImageMemoryBarrier2 depth =
+      layoutBarrier(depth_.handle, kDepthRange, VK_IMAGE_LAYOUT_UNDEFINED,
+                    depthFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
+                                : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  // Previous frame's depth test/writes -> this frame's depth clear or copy (WAW).
+  depth.srcStageMask = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  depth.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  depth.dstStageMask = depthFilled ? VK_PIPELINE_STAGE_2_COPY_BIT
+                                   : VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                                         VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  depth.dstAccessMask = depthFilled ? VK_ACCESS_2_TRANSFER_WRITE_BIT
+                                    : VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                                          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  const VkImageMemoryBarrier2 before[2] = {color, depth};
+  pipelineBarrier(cmd, before);
+
+  if (colorFilled) {
+    copyIn(cmd, *fill.color, color_, VK_IMAGE_ASPECT_COLOR_BIT);
+    if (depthFilled) copyIn(cmd, *fill.depth, depth_, VK_IMAGE_ASPECT_DEPTH_BIT);
+    // The copies' writes -> the attachments' loads, tests and writes.
+    VkImageMemoryBarrier2 after[2];
+    after[0] = layoutBarrier(color_.handle, kColorRange, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    after[0].srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    after[0].srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    after[0].dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    after[0].dstAccessMask =
+        VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    after[1] = layoutBarrier(depth_.handle, kDepthRange, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                             VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    after[1].srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    after[1].srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    after[1].dstStageMask =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    after[1].dstAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    pipelineBarrier(cmd, std::span(after, depthFilled ? 2 : 1));
+  }
+
+  const vec4 clear = unpackUnorm8(packSrgb(background));
   VkRenderingAttachmentInfo colorAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   colorAttachment.imageView = color_.view;
   colorAttachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  colorAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  colorAttachment.loadOp = colorFilled ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
   colorAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  colorAttachment.clearValue.color = {{background.r, background.g, background.b, background.a}};
+  colorAttachment.clearValue.color = {{clear.r, clear.g, clear.b, clear.a}};
   VkRenderingAttachmentInfo depthAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depthAttachment.imageView = depth_.view;
   depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depthAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depthAttachment.loadOp = depthFilled ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
   depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depthAttachment.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo rendering = {VK_STRUCTURE_TYPE_RENDERING_INFO};

@@ -12,8 +12,22 @@
 namespace lookout::gpu {
 
 // The formats of every target, known before one is made: pipelines are built against them.
-inline constexpr VkFormat kTargetColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
+// UNORM, written sRGB-encoded by every shader (shaders/srgb.glsl), so that both rasterizers'
+// colours come from one encoder and a file's sRGB colours are stored as they are.
+inline constexpr VkFormat kTargetColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 VkFormat targetDepthFormat(const Context& ctx);  // throws if the device has no depth format
+// Whether a TargetFill can be copied into a target: its formats take transfer writes.
+bool targetFillable(const Context& ctx);
+
+// What the frame's first draw may leave for the target before its rendering scope: every
+// pixel's colour (RGBA8 as stored) and, when a later draw tests depth, depth texels of the depth
+// format, in buffers the draw's writes to are already made visible to copies. begin() copies
+// them into the images in place of the clear.
+struct TargetFill {
+  bool depthTestedLater = false;  // set by the camera's view: a draw after the first tests depth
+  const Buffer* color = nullptr;
+  const Buffer* depth = nullptr;  // needed when depthTestedLater
+};
 
 class RenderTarget {
  public:
@@ -21,9 +35,10 @@ class RenderTarget {
   RenderTarget(const Context& ctx, uint32_t width, uint32_t height);
 
   // Records: the layout transitions, vkCmdBeginRendering with the colour cleared to
-  // `background` (linear RGBA; the sRGB image stores it encoded) and depth to 1, and a viewport
-  // and scissor covering the image. Draws recorded after this land in the target.
-  void begin(VkCommandBuffer cmd, const vec4& background) const;
+  // `background` (linear RGBA, stored sRGB-encoded) and depth to 1 — or, with a fill, the copies
+  // of its buffers into the images, loaded instead — and a viewport and scissor covering the
+  // image. Draws recorded after this land in the target.
+  void begin(VkCommandBuffer cmd, const vec4& background, const TargetFill& fill = {}) const;
   // Records: vkCmdEndRendering, the copy of the colour image into the readback buffer, and the
   // barrier that makes it visible to the host after the fence.
   void end(VkCommandBuffer cmd) const;

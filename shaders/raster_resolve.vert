@@ -1,6 +1,0 @@
-#version 460
-// One triangle covering the whole target: the resolve's fragments are the image's pixels.
-void main() {
-  const vec2 p = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);
-  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
-}
