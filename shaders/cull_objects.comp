@@ -17,6 +17,7 @@
 //          tile offset + the invocation's prefix + its rank within the invocation's run.
 // Per-object mode (the fallback draw path) writes one command per object, at its own index, with
 // instanceCount 1 if kept and 0 if not; Count and Scan still run, for the stats.
+#extension GL_EXT_control_flow_attributes : require
 #include "shared.h"
 
 layout(local_size_x = kObjectCullWorkgroupSize) in;
@@ -58,7 +59,7 @@ uint classifyRun(uint first, out uint nonFinite, out uint frustumRemoved) {
   uint mask = 0u;
   nonFinite = 0u;
   frustumRemoved = 0u;
-  for (uint j = 0u; j < kObjectsPerInvocation; ++j) {
+  [[dont_unroll]] for (uint j = 0u; j < kObjectsPerInvocation; ++j) {
     const uint c = classify(first + j);
     if (c == kKept) mask |= 1u << j;
     if (c == kRemovedNonFinite) ++nonFinite;
@@ -68,21 +69,22 @@ uint classifyRun(uint first, out uint nonFinite, out uint frustumRemoved) {
   return mask;
 }
 
-// Inclusive prefix sum of v over the workgroup (Hillis-Steele in shared memory, log2 of the
-// workgroup size steps), and the workgroup's total. Every invocation must call it: it has
-// barriers.
+// Inclusive prefix sum of v over the workgroup, and the workgroup's total. Every invocation
+// reads all kObjectCullWorkgroupSize values and adds those up to its own: more reads than a
+// log-step scan, but two barriers instead of two per step, and a CPU device's compiler turns
+// each barrier into a split of the shader (its compile time grows with them, and the objects
+// cull is compiled on every run with a cold shader cache). Every invocation must call it.
 uint inclusiveScan(uint v, out uint total) {
   const uint lid = gl_LocalInvocationIndex;
   scratch[lid] = v;
-  barrier();
-  for (uint offset = 1u; offset < kObjectCullWorkgroupSize; offset <<= 1u) {
-    const uint add = lid >= offset ? scratch[lid - offset] : 0u;
-    barrier();  // every read of this step before any write of it
-    scratch[lid] += add;
-    barrier();  // every write of this step before the next step's reads
+  barrier();  // every write before any read
+  uint result = 0u;
+  total = 0u;
+  [[dont_unroll]] for (uint k = 0u; k < kObjectCullWorkgroupSize; ++k) {
+    const uint s = scratch[k];
+    total += s;
+    if (k <= lid) result += s;
   }
-  const uint result = scratch[lid];
-  total = scratch[kObjectCullWorkgroupSize - 1u];
   barrier();  // every read before the next call overwrites the scratch
   return result;
 }
@@ -180,14 +182,14 @@ void passWrite() {
     const uint mask = classifyRun(first, nonFinite, frustumRemoved);
     if (params.compaction == kObjectCompactionPerObject) {
       // Input order by construction: command i draws object i, zero or one instance.
-      for (uint j = 0u; j < kObjectsPerInvocation && first + j < params.count; ++j)
+      [[dont_unroll]] for (uint j = 0u; j < kObjectsPerInvocation && first + j < params.count; ++j)
         cmds[first + j] = command(first + j, (mask >> j) & 1u);
     } else {
       // params.compaction is uniform, so this branch (and the scan's barriers) is too.
       const uint kept = uint(bitCount(mask));
       uint total;
       uint slot = tiles[tile].offset + inclusiveScan(kept, total) - kept;
-      for (uint j = 0u; j < kObjectsPerInvocation; ++j)
+      [[dont_unroll]] for (uint j = 0u; j < kObjectsPerInvocation; ++j)
         if ((mask & (1u << j)) != 0u) cmds[slot++] = command(first + j, 1u);
     }
   }
