@@ -11,6 +11,18 @@
 layout(push_constant) uniform Params { RasterParams params; };
 layout(std430, binding = kBindingRasterSurvivors) readonly buffer Survivors { vec4 survivors[]; };
 layout(std430, binding = kBindingRasterDrawCmds) readonly buffer DrawCmds { DrawCmd drawCmds[]; };
+layout(std430, binding = kBindingSurvivorInputIndex) readonly buffer InputIndex {
+  uint inputIndex[];
+};
+layout(std430, binding = kBindingPointColors) readonly buffer Colors { uint pointColors[]; };
+
+// What a won pixel keeps besides its depth: the point's own colour (opaque RGBA8 sRGB), found by
+// its input index (this chunk's bindings start at its first point), or the bits of its view z,
+// which the resolve computes the depth ramp's colour from.
+uint payloadOf(uint slot, vec4 v) {
+  if (params.pointColors == 0u) return floatBitsToUint(v.z);
+  return pointColors[inputIndex[slot - params.firstPoint] - params.firstPoint] | 0xFF000000u;
+}
 
 struct Splat {
   ivec2 lo, hi;  // inclusive pixel range, clamped to the image; empty when lo > hi

@@ -10,13 +10,15 @@ layout(std430, binding = kBindingRasterPixels) buffer Pixels { uvec2 pixels[]; }
 void main() {
   FOR_EACH_SURVIVOR(slot, v)
     const Splat s = splatOf(v);
+    if (s.lo.x > s.hi.x || s.lo.y > s.hi.y) continue;
+    const uint payload = params.pass == kRasterPassDepth ? 0u : payloadOf(slot, v);
     for (int y = s.lo.y; y <= s.hi.y; ++y)
       for (int x = s.lo.x; x <= s.hi.x; ++x) {
         const uint p = uint(y) * params.width + uint(x);
         if (params.pass == kRasterPassDepth)
           atomicMin(pixels[p].y, s.depthBits);
         else if (pixels[p].y == s.depthBits)
-          atomicMin(pixels[p].x, floatBitsToUint(v.z));
+          atomicMin(pixels[p].x, payload);
       }
   END_FOR_EACH_SURVIVOR
 }

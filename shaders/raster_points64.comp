@@ -11,7 +11,8 @@ layout(std430, binding = kBindingRasterPixels) buffer Pixels { uint64_t pixels[]
 void main() {
   FOR_EACH_SURVIVOR(slot, v)
     const Splat s = splatOf(v);
-    const uint64_t word = (uint64_t(s.depthBits) << 32) | uint64_t(floatBitsToUint(v.z));
+    if (s.lo.x > s.hi.x || s.lo.y > s.hi.y) continue;
+    const uint64_t word = (uint64_t(s.depthBits) << 32) | uint64_t(payloadOf(slot, v));
     for (int y = s.lo.y; y <= s.hi.y; ++y)
       for (int x = s.lo.x; x <= s.hi.x; ++x)
         atomicMin(pixels[uint(y) * params.width + uint(x)], word);

@@ -1,7 +1,7 @@
 #version 460
 // The compute rasterizer's words into the camera's colour and depth, one pixel per invocation:
-// where a point won the pixel, its colour, computed from its view z (the word's payload) as
-// points.vert and points.frag compute it, and its depth (so meshes drawn after are tested against
+// where a point won the pixel, its colour — its own, the word's payload, or the depth ramp's,
+// computed from its view z (then the payload) as points.vert and points.frag compute it — and its depth (so meshes drawn after are tested against
 // it, as against the pipeline's points); elsewhere the background and the depth clear value.
 // Both are copied into the target's images in place of its clear (RenderTarget::begin).
 #include "shared.h"
@@ -26,9 +26,13 @@ void main() {
     // The pipeline's points pass a LESS test against the cleared 1.0: so must these.
     const bool won = word.y != kRasterEmpty && uintBitsToFloat(word.y) < 1.0;
     const float depth = won ? uintBitsToFloat(word.y) : 1.0;
-    colors[i] = won ? packUnorm4x8(encodeSrgb(pointColor(
-                          depth01Of(uintBitsToFloat(word.x), params.depthRange))))
-                    : params.background;
+    if (!won)
+      colors[i] = params.background;
+    else if (params.pointColors != 0u)
+      colors[i] = word.x;
+    else
+      colors[i] = packUnorm4x8(
+          encodeSrgb(pointColor(depth01Of(uintBitsToFloat(word.x), params.depthRange))));
     if (params.resolveDepth == 0u) continue;
     if (kDepthTexel == kRasterDepthFloat)
       depths[i] = floatBitsToUint(depth);

@@ -103,8 +103,8 @@ struct DrawParams {
   mat4 projection;  // perspective, left-handed, depth 0..1 (view space -> clip space)
   vec4 depthRange;  // x: nearest view z of the scene, y: farthest; for the depth colour ramp
   float pointSize;
-  float pad0;
-  float pad1;
+  uint pointColors;  // 1: each point's own colour (kBindingPointColors), 0: the depth ramp
+  uint firstPoint;   // the bound chunk's first point (its bindings start there)
   float pad2;
 };
 
@@ -125,6 +125,9 @@ LOOKOUT_CONST uint kBindingRasterDrawCmds = 1;   // DrawCmd[]: one per segment (
 LOOKOUT_CONST uint kBindingRasterPixels = 2;     // uvec2[]: one per pixel (the whole image)
 LOOKOUT_CONST uint kBindingRasterColors = 3;     // uint[]: the resolve's RGBA8 texels
 LOOKOUT_CONST uint kBindingRasterDepths = 4;     // uint[]: the resolve's depth texels
+// Both rasterizers, when the points have their own colours (DrawParams.pointColors), per chunk:
+LOOKOUT_CONST uint kBindingSurvivorInputIndex = 5;  // uint[]: the cull's survivor index stream
+LOOKOUT_CONST uint kBindingPointColors = 6;         // uint[]: RGBA8 sRGB per input point
 // The resolve's depth texels (its constant_id 0), by the target's depth format.
 LOOKOUT_CONST uint kRasterDepthFloat = 1;    // VK_FORMAT_D32_SFLOAT: the float's bits
 LOOKOUT_CONST uint kRasterDepthUnorm24 = 2;  // VK_FORMAT_X8_D24_UNORM_PACK32: round(z * (2^24-1))
@@ -148,7 +151,7 @@ struct RasterParams {
                       // (pointClippingBehavior ALL_CLIP_PLANES); 0: it is drawn where it covers
   uint background;    // the resolve's empty pixels: RGBA8, sRGB-encoded (gpu/srgb.h)
   uint resolveDepth;  // 1: the resolve writes depth texels (a later draw tests depth)
-  uint pad2;
+  uint pointColors;   // as DrawParams.pointColors: the payload is the point's RGBA8 colour
 };
 
 // ---- Observer view (observer_points.vert, observer_lines.vert, host/gpu/observer_pass) -------

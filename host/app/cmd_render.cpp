@@ -167,6 +167,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
 
   t = Clock::now();
   renderer.setPoints(source.scene.points);  // once, also for a sequence: the scene is static
+  renderer.setColors(source.scene.colors);  // none: the depth ramp
   if (objects) objects->setObjects(source.objects.spheres, source.objects.meshIds);
   stages.emplace_back("upload", msSince(t));
 

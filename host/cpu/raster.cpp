@@ -48,7 +48,9 @@ std::vector<glm::uvec2> rasterize(const RasterInput& in) {
     for (uint32_t k = 0; k < cmd.vertexCount; ++k, ++next) {
       PixelRange r;
       if (!splatOf(in.survivors[next], in, r)) continue;
-      const uint32_t payload = bitsOf(in.survivors[next].z);
+      const uint32_t payload = in.colors.empty()
+                                   ? bitsOf(in.survivors[next].z)
+                                   : in.colors[in.survivorIndices[next]] | 0xFF000000u;
       for (int y = r.y0; y <= r.y1; ++y)
         for (int x = r.x0; x <= r.x1; ++x) {
           glm::uvec2& w = words[size_t(y) * in.width + size_t(x)];

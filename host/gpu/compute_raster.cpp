@@ -48,10 +48,12 @@ ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
         "depth format of '" +
         ctx.info().name + "'");
   maxPointSize_ = ctx.features.largePoints ? ctx.properties.limits.pointSizeRange[1] : 1.0f;
-  const VkDescriptorSetLayoutBinding splat[3] = {
+  const VkDescriptorSetLayoutBinding splat[5] = {
       storageBinding(kBindingRasterSurvivors, VK_SHADER_STAGE_COMPUTE_BIT),
       storageBinding(kBindingRasterDrawCmds, VK_SHADER_STAGE_COMPUTE_BIT),
-      storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_COMPUTE_BIT)};
+      storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_COMPUTE_BIT),
+      storageBinding(kBindingSurvivorInputIndex, VK_SHADER_STAGE_COMPUTE_BIT),
+      storageBinding(kBindingPointColors, VK_SHADER_STAGE_COMPUTE_BIT)};
   splatLayout_ = makeSetLayout(ctx.device, splat);
   const VkDescriptorSetLayoutBinding resolve[3] = {
       storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_COMPUTE_BIT),
@@ -82,35 +84,34 @@ ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
   resolveSet_ = allocateSet(ctx.device, resolvePool_, resolveLayout_);
 }
 
-void ComputeRaster::bindCull(const Buffer& survivors, const Buffer& drawCmds,
-                             const std::vector<Chunk>& chunks, uint32_t maxGroups) {
-  // The resolve reads any survivor by its slot: the whole buffer in one binding.
-  if (survivors.size > ctx_.properties.limits.maxStorageBufferRange)
-    throw std::runtime_error("the compute rasterizer reads the survivors in one binding: " +
-                             std::to_string(survivors.size / sizeof(vec4)) + " points exceed '" +
-                             ctx_.info().name +
-                             "''s maxStorageBufferRange (use --raster pipeline)");
-  survivors_ = &survivors;
-  drawCmds_ = &drawCmds;
-  chunks_ = chunks;
-  maxGroups_ = std::max(maxGroups, 1u);
+void ComputeRaster::bindCull(const RasterBindings& b) {
+  survivors_ = b.survivors;
+  pointColors_ = b.colors != nullptr;
+  chunks_ = b.chunks;
+  maxGroups_ = std::max(b.maxGroups, 1u);
   chunkSets_.clear();
   chunkPool_.reset();
   width_ = height_ = 0;  // the sets are written with the words' buffer in prepareImage
-  if (chunks.empty()) return;
-  const uint32_t n = uint32_t(chunks.size());
-  chunkPool_ = makeDescriptorPool(ctx_.device, n, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * n}});
+  if (chunks_.empty()) return;
+  const uint32_t n = uint32_t(chunks_.size());
+  chunkPool_ = makeDescriptorPool(ctx_.device, n, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5 * n}});
   for (uint32_t c = 0; c < n; ++c) {
-    const Chunk& k = chunks[c];
-    chunkSets_.push_back(allocateSet(ctx_.device, chunkPool_, splatLayout_));
-    writeBufferDescriptor(ctx_.device, chunkSets_[c], kBindingRasterSurvivors,
-                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, survivors.handle,
-                          VkDeviceSize(k.firstPoint) * sizeof(vec4),
-                          VkDeviceSize(k.count) * sizeof(vec4));
-    writeBufferDescriptor(ctx_.device, chunkSets_[c], kBindingRasterDrawCmds,
-                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, drawCmds.handle,
-                          VkDeviceSize(k.firstSegment) * sizeof(DrawCmd),
-                          VkDeviceSize(k.segments) * sizeof(DrawCmd));
+    const Chunk& k = chunks_[c];
+    const VkDescriptorSet set = allocateSet(ctx_.device, chunkPool_, splatLayout_);
+    chunkSets_.push_back(set);
+    const auto bind = [&](uint32_t binding, const Buffer& buffer, VkDeviceSize offset,
+                          VkDeviceSize size) {
+      writeBufferDescriptor(ctx_.device, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                            buffer.handle, offset, size);
+    };
+    bind(kBindingRasterSurvivors, *b.survivors, VkDeviceSize(k.firstPoint) * sizeof(vec4),
+         VkDeviceSize(k.count) * sizeof(vec4));
+    bind(kBindingRasterDrawCmds, *b.drawCmds, VkDeviceSize(k.firstSegment) * sizeof(DrawCmd),
+         VkDeviceSize(k.segments) * sizeof(DrawCmd));
+    const VkDeviceSize first = VkDeviceSize(k.firstPoint) * 4, bytes = VkDeviceSize(k.count) * 4;
+    bind(kBindingSurvivorInputIndex, *b.survivorIndex, first, bytes);
+    // Without colours the binding is never read; it is bound to something valid all the same.
+    bind(kBindingPointColors, b.colors ? *b.colors : *b.survivorIndex, first, bytes);
   }
 }
 
@@ -165,6 +166,7 @@ RasterParams ComputeRaster::params(uint32_t pass, const Chunk* chunk) const {
   p.subpixels = subpixels(ctx_);
   p.clipXY = ctx_.pointsClippedAtSides ? 1u : 0u;
   p.background = packSrgb(draw_.background);
+  p.pointColors = pointColors_ ? 1u : 0u;
   return p;
 }
 

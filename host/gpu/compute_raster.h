@@ -23,8 +23,7 @@ class ComputeRaster : public PointRaster {
   ComputeRaster(const Context& ctx, bool packed, RasterSplit split = RasterSplit::Device);
   const char* name() const override { return packed_ ? "compute" : "compute32"; }
   // Binds to the cull's buffers when they or the chunks change (a new set of points).
-  void bindCull(const Buffer& survivors, const Buffer& drawCmds, const std::vector<Chunk>& chunks,
-                uint32_t maxGroups);
+  void bindCull(const RasterBindings& bindings) override;
   // Also copy the words back for the host (words(), after the fence): `lookout verify --raster`.
   void keepWords(bool keep) { keepWords_ = keep; }
 
@@ -60,7 +59,7 @@ class ComputeRaster : public PointRaster {
   vk::DescriptorPool resolvePool_;
   VkDescriptorSet resolveSet_ = VK_NULL_HANDLE;
   const Buffer* survivors_ = nullptr;
-  const Buffer* drawCmds_ = nullptr;
+  bool pointColors_ = false;
   std::vector<Chunk> chunks_;
   uint32_t maxGroups_ = 1;
   uint32_t width_ = 0, height_ = 0;

@@ -185,8 +185,8 @@ void CullPass::record(VkCommandBuffer cmd) {
   memoryBarrier(
       cmd,
       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
-          VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
-          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+          VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT |
+          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
       0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
   invocations_.begin(cmd);
   if (!chunks_.empty()) {
@@ -203,13 +203,15 @@ void CullPass::record(VkCommandBuffer cmd) {
     }
   }
   invocations_.end(cmd);
-  // The cull's writes of survivors, DrawCmds and stats -> the indirect draw's command read, the
-  // vertex fetch of the survivors, and the copies back to the host.
+  // The cull's writes of survivors, their input indices, DrawCmds and stats -> the indirect
+  // draw's command read, the vertex fetch of the survivors, the vertex shader's reads of the
+  // indices (points with their own colours), and the copies back to the host.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
-                    VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
+                    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
-                    VK_ACCESS_2_TRANSFER_READ_BIT);
+                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
 }  // namespace lookout::gpu

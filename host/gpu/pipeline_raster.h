@@ -1,9 +1,13 @@
 // The `pipeline` rasterizer: the survivors drawn as fixed-function points with
-// vkCmdDrawIndirect, one DrawCmd per segment, in segment order (so in input order).
+// vkCmdDrawIndirect, one DrawCmd per segment, chunk by chunk in segment order (so in input
+// order). Points with their own colours read them in the vertex shader by the survivors' input
+// index, through one descriptor set per chunk.
 #pragma once
 
 #include "gpu/owned.h"
 #include "gpu/point_raster.h"
+
+#include <vector>
 
 namespace lookout::gpu {
 
@@ -11,6 +15,7 @@ class PipelineRaster : public PointRaster {
  public:
   explicit PipelineRaster(const Context& ctx);
   const char* name() const override { return "pipeline"; }
+  void bindCull(const RasterBindings& bindings) override;
   void recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) override;
   // The point sizes the device can draw ([1, 1] without largePoints).
   float maxPointSize() const { return maxPointSize_; }
@@ -18,8 +23,13 @@ class PipelineRaster : public PointRaster {
  private:
   const Context& ctx_;
   float maxPointSize_ = 1.0f;
+  vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout layout_;
   vk::Pipeline pipeline_;  // for the RenderTarget formats (render_target.h)
+  vk::DescriptorPool pool_;
+  std::vector<VkDescriptorSet> chunkSets_;
+  std::vector<Chunk> chunks_;
+  bool pointColors_ = false;
 };
 
 }  // namespace lookout::gpu

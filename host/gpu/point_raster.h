@@ -6,12 +6,24 @@
 #pragma once
 
 #include "gpu/camera_view.h"
+#include "gpu/chunks.h"
 #include "gpu/resources.h"
 #include "shared.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace lookout::gpu {
+
+// The cull's buffers a rasterizer reads, bound again when the points (so the chunks) change.
+struct RasterBindings {
+  const Buffer* survivors = nullptr;      // vec4 per point, a segment's survivors at its front
+  const Buffer* drawCmds = nullptr;       // DrawCmd per segment
+  const Buffer* survivorIndex = nullptr;  // input index per survivor (written with colours)
+  const Buffer* colors = nullptr;         // RGBA8 per input point; null: the depth ramp
+  std::vector<Chunk> chunks;
+  uint32_t maxGroups = 1;
+};
 
 // What the cull wrote for this frame and how to draw it.
 struct PointDraw {
@@ -42,6 +54,7 @@ enum class RasterSplit { Device, SegmentPerInvocation, SlotPerInvocation };
 class PointRaster : public TargetDraw {
  public:
   virtual const char* name() const = 0;
+  virtual void bindCull(const RasterBindings& bindings) = 0;
   // Before the frame is recorded (a rasterizer may make buffers for the size here).
   virtual void set(const PointDraw& draw) { draw_ = draw; }
 

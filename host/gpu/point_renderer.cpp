@@ -37,9 +37,28 @@ void PointRenderer::setLimits(const CullLimits& limits) {
   limits_ = limits;
   chunks_ = planChunks(count_, limits_);
   cull_.bind(cullBindings(), chunks_, limits_.maxGroups);
-  if (compute_)
-    static_cast<ComputeRaster&>(*compute_).bindCull(survivors_, drawCmds_, chunks_,
-                                                    limits_.maxGroups);
+  pipeline_->bindCull(rasterBindings());
+  if (compute_) compute_->bindCull(rasterBindings());
+}
+
+RasterBindings PointRenderer::rasterBindings() const {
+  return {&survivors_, &drawCmds_,       &survivorIndex_, pointColors_ ? &colors_ : nullptr,
+          chunks_,     limits_.maxGroups};
+}
+
+void PointRenderer::setColors(std::span<const uint32_t> colors) {
+  if (!colors.empty() && colors.size() != count_)
+    throw std::invalid_argument(std::to_string(colors.size()) + " colours for " +
+                                std::to_string(count_) + " points");
+  pointColors_ = !colors.empty();
+  if (pointColors_) {
+    if (colors_.size < colors.size_bytes())
+      colors_ = Buffer(ctx_, colors.size_bytes(),
+                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       MemoryUse::DeviceLocal);
+    upload(ctx_, submitter_, colors_, std::as_bytes(colors));
+  }
+  setLimits(limits_);
 }
 
 CullBindings PointRenderer::cullBindings() const {
@@ -99,6 +118,7 @@ void PointRenderer::setPoints(std::span<const glm::vec4> points) {
   }
   upload(ctx_, submitter_, points_, std::as_bytes(points));
   count_ = uint32_t(n);
+  pointColors_ = false;  // new points: their colours, if any, come with setColors
   setLimits(limits_);
 }
 
@@ -202,7 +222,8 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
     observer_->set(points_, count_, params, o, objects ? &seen : nullptr);
   }
   writeParams(params);
-  cull_.setKernel(stable_, params.cullMode, false);
+  // The rasterizers find a point's colour by the survivor's input index.
+  cull_.setKernel(stable_, params.cullMode, pointColors_);
   raster_ = chooseRaster(view);
   raster_->set({&survivors_, &drawCmds_, segmentCount(), makeDrawParams(view), view.width,
                 view.height, view.background});
@@ -245,7 +266,7 @@ void PointRenderer::setRaster(RasterKind kind, RasterSplit split) {
       compute_.reset();  // the old one first: a throw below leaves no half-made rasterizer
       rasterSplit_ = split;
       auto raster = std::make_unique<ComputeRaster>(ctx_, packed, split);
-      raster->bindCull(survivors_, drawCmds_, chunks_, limits_.maxGroups);
+      raster->bindCull(rasterBindings());
       raster->keepWords(keepWords_);
       compute_ = std::move(raster);
     }
@@ -259,8 +280,7 @@ PointRaster* PointRenderer::chooseRaster(const ViewSettings& view) {
     // No points: the pipeline draws nothing for free, the compute rasterizer would still clear
     // and resolve the whole image.
     if (count_ == 0) return pipeline_.get();
-    const bool fits = targetFillable(ctx_) && ComputeRaster::fits(ctx_, view.width, view.height) &&
-                      survivors_.size <= ctx_.properties.limits.maxStorageBufferRange;
+    const bool fits = targetFillable(ctx_) && ComputeRaster::fits(ctx_, view.width, view.height);
     if (!fits) return pipeline_.get();
     if (!compute_)
       setRaster(ctx_.features.int64Atomics ? RasterKind::Compute : RasterKind::Compute32);

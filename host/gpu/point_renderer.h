@@ -68,6 +68,9 @@ class PointRenderer {
   // device's memory, its largest allocation or buffer, or 2^32 points.
   void setPoints(std::span<const glm::vec4> points);
   uint32_t pointCount() const { return count_; }
+  // The points' own colours (RGBA8 sRGB, R in the low byte; one per point, after setPoints),
+  // drawn instead of the depth ramp by both rasterizers; empty: the depth ramp again.
+  void setColors(std::span<const uint32_t> colors);
   const std::vector<Chunk>& chunks() const { return chunks_; }
   // The cull's buffers and limits, for other kernels of the cull interface (the bench's).
   CullBindings cullBindings() const;
@@ -105,6 +108,7 @@ class PointRenderer {
     void collect() override;
   };
   uint32_t segmentCount() const;
+  RasterBindings rasterBindings() const;
   void writeParams(const CullParams& params);
   FrameResult result(double submitToFenceMs) const;
 
@@ -125,6 +129,8 @@ class PointRenderer {
   Readback readback_;
   Buffer params_;  // CullParams, host-written each frame
   Buffer points_, survivors_, survivorIndex_, drawCmds_, segmentStats_;
+  Buffer colors_;  // RGBA8 per point, when pointColors_
+  bool pointColors_ = false;
   Buffer countsReadback_;  // drawCmds_ then segmentStats_
   Buffer survivorsReadback_, indexReadback_;
   std::vector<Chunk> chunks_;

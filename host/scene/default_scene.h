@@ -16,6 +16,9 @@ namespace lookout::scene {
 struct PointScene {
   std::string name;
   std::vector<glm::vec4> points;  // world space, w = 1
+  // Empty, or one per point: the colour to draw, RGBA8 sRGB with R in bits 0-7 (alpha is not
+  // drawn: points are opaque). Empty draws the depth ramp.
+  std::vector<uint32_t> colors;
   glm::vec3 boundsMin{0}, boundsMax{0};
 };
 
