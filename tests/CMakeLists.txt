@@ -56,6 +56,7 @@ lookout_test(observer_test GPU SOURCES observer_test.cpp gpu_fixture.cpp)
 lookout_test(mixed_test GPU SOURCES mixed_test.cpp gpu_fixture.cpp)
 lookout_test(raster_test GPU SOURCES raster_test.cpp image_compare.cpp gpu_fixture.cpp)
 lookout_test(point_colors_test GPU SOURCES point_colors_test.cpp gpu_fixture.cpp)
+lookout_test(draw_over_last_test GPU SOURCES draw_over_last_test.cpp gpu_fixture.cpp)
 # The CLI tests read the commands' JSON back with the library that wrote it.
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(cli_explain_test PRIVATE nlohmann_json::nlohmann_json)

@@ -5,8 +5,10 @@ namespace lookout::gpu {
 CameraView::CameraView(const Context& ctx, uint32_t width, uint32_t height)
     : target_(ctx, width, height) {}
 
-void CameraView::set(const vec4& background, std::initializer_list<TargetDraw*> draws) {
+void CameraView::set(const vec4& background, std::initializer_list<TargetDraw*> draws,
+                     bool overLast) {
   background_ = background;
+  overLast_ = overLast;
   draws_.clear();
   for (TargetDraw* d : draws)
     if (d) draws_.push_back(d);
@@ -15,6 +17,7 @@ void CameraView::set(const vec4& background, std::initializer_list<TargetDraw*> 
 void CameraView::record(VkCommandBuffer cmd) {
   TargetFill fill;
   fill.depthTestedLater = draws_.size() > 1;
+  fill.keepLast = overLast_;
   for (size_t i = 0; i < draws_.size(); ++i)
     draws_[i]->recordBeforeTarget(cmd, i == 0 ? &fill : nullptr);
   target_.begin(cmd, background_, fill);

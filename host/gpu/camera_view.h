@@ -30,8 +30,10 @@ class CameraView : public Pass {
   // Throws if the size is outside the device's image limits.
   CameraView(const Context& ctx, uint32_t width, uint32_t height);
 
-  // This frame's background (linear RGBA) and draws; a null draw is skipped.
-  void set(const vec4& background, std::initializer_list<TargetDraw*> draws);
+  // This frame's background (linear RGBA) and draws; a null draw is skipped. `overLast`: the
+  // target keeps the last frame's image and depth instead of clearing them (unless the first
+  // draw fills it).
+  void set(const vec4& background, std::initializer_list<TargetDraw*> draws, bool overLast = false);
   void record(VkCommandBuffer cmd) override;
 
   // RGBA8, sRGB-encoded, row 0 at the top, valid after the frame's fence.
@@ -42,6 +44,7 @@ class CameraView : public Pass {
  private:
   RenderTarget target_;
   vec4 background_{0, 0, 0, 1};
+  bool overLast_ = false;
   std::vector<TargetDraw*> draws_;
 };
 

@@ -171,6 +171,14 @@ RasterParams ComputeRaster::params(uint32_t pass, const Chunk* chunk) const {
 }
 
 void ComputeRaster::set(const PointDraw& draw) {
+  // The fallback's second pass keeps the least payload of this frame's points at the depth its
+  // first pass left: a payload left by an earlier frame's farther point would win it.
+  if (draw.overLast && !packed_)
+    throw std::runtime_error(
+        "the 32-bit compute rasterizer cannot draw over the last frame "
+        "(a streamed file): use --raster compute or pipeline");
+  if (draw.overLast && pixels_.size != VkDeviceSize(draw.width) * draw.height * kWordBytes)
+    throw std::logic_error("ComputeRaster: a frame drawn over the last one has its size");
   draw_ = draw;
   prepareImage();
 }
@@ -181,7 +189,7 @@ void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd, TargetFill* fill) {
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  vkCmdFillBuffer(cmd, pixels_.handle, 0, pixels_.size, kRasterEmpty);
+  if (!draw_.overLast) vkCmdFillBuffer(cmd, pixels_.handle, 0, pixels_.size, kRasterEmpty);
   // The clear (transfer write) and the cull's survivors and DrawCmds (compute writes) -> the
   // splat's atomics and reads.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

@@ -33,6 +33,9 @@ struct PointDraw {
   DrawParams params{};
   uint32_t width = 0, height = 0;  // the target's
   vec4 background{0, 0, 0, 1};     // linear RGBA, what the target is cleared to
+  // Draw over the last frame's points instead of clearing them (a file streamed chunk by chunk
+  // into one image): the same size, the same rasterizer.
+  bool overLast = false;
 };
 
 // A rasterizer is a TargetDraw (gpu/camera_view.h) of this frame's PointDraw: work outside the

@@ -224,10 +224,11 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
   writeParams(params);
   // The rasterizers find a point's colour by the survivor's input index.
   cull_.setKernel(stable_, params.cullMode, pointColors_);
-  raster_ = chooseRaster(view);
+  // Over the last frame: the same rasterizer, whatever `auto` would pick for these points.
+  if (!overLast_ || !raster_) raster_ = chooseRaster(view);
   raster_->set({&survivors_, &drawCmds_, segmentCount(), makeDrawParams(view), view.width,
-                view.height, view.background});
-  view_->set(view.background, {raster_, objects ? &objects->renderer.draw() : nullptr});
+                view.height, view.background, overLast_});
+  view_->set(view.background, {raster_, objects ? &objects->renderer.draw() : nullptr}, overLast_);
   readback_.output = nullptr;
   ObjectRenderer* o = objects ? &objects->renderer : nullptr;
   const Frame frame = {

@@ -92,6 +92,10 @@ class PointRenderer {
   // `split` forces the compute rasterizer's work split (tests run both).
   void setRaster(RasterKind kind, RasterSplit split = RasterSplit::Device);
   const char* rasterName() const { return raster_->name(); }  // of the last frame
+  // The next frames draw over the last one's image instead of clearing it (a file streamed
+  // chunk by chunk, each chunk a setPoints and a render): same size, same rasterizer. The
+  // 32-bit compute fallback cannot (its second pass would keep stale payloads): it throws.
+  void drawOverLast(bool over) { overLast_ = over; }
   // The compute rasterizer's words of the last frame (ComputeRaster::words) when keepWords is
   // set; empty with the pipeline rasterizer.
   void keepRasterWords(bool keep);
@@ -122,6 +126,7 @@ class PointRenderer {
   RasterKind rasterKind_ = RasterKind::Pipeline;
   RasterSplit rasterSplit_ = RasterSplit::Device;
   bool keepWords_ = false;
+  bool overLast_ = false;
   std::unique_ptr<PointRaster> pipeline_, compute_;  // made on first use
   PointRaster* raster_ = nullptr;
   std::unique_ptr<CameraView> view_;

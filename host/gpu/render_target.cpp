@@ -86,21 +86,27 @@ void RenderTarget::begin(VkCommandBuffer cmd, const vec4& background,
                          const TargetFill& fill) const {
   const bool colorFilled = fill.color != nullptr;
   const bool depthFilled = colorFilled && fill.depth != nullptr;
-  // Old contents are discarded (UNDEFINED) either way.
-  VkImageMemoryBarrier2 color =
-      layoutBarrier(color_.handle, kColorRange, VK_IMAGE_LAYOUT_UNDEFINED,
-                    colorFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
-                                : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-  // Previous frame's copy read of the colour image -> this frame's clear or copy (WAR).
+  // The last frame's images are kept only when asked and there is a last frame; else old
+  // contents are discarded (UNDEFINED).
+  const bool keep = fill.keepLast && drawn_;
+  drawn_ = true;
+  VkImageMemoryBarrier2 color = layoutBarrier(
+      color_.handle, kColorRange,
+      keep && !colorFilled ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
+      colorFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
+                  : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+  // Previous frame's copy read of the colour image -> this frame's clear, load or copy (WAR).
   color.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
   color.dstStageMask =
       colorFilled ? VK_PIPELINE_STAGE_2_COPY_BIT : VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   color.dstAccessMask =
-      colorFilled ? VK_ACCESS_2_TRANSFER_WRITE_BIT : VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  VkImageMemoryBarrier2 depth =
-      layoutBarrier(depth_.handle, kDepthRange, VK_IMAGE_LAYOUT_UNDEFINED,
-                    depthFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
-                                : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+      colorFilled ? VK_ACCESS_2_TRANSFER_WRITE_BIT
+                  : VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  VkImageMemoryBarrier2 depth = layoutBarrier(
+      depth_.handle, kDepthRange,
+      keep && !depthFilled ? VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
+      depthFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
+                  : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   // Previous frame's depth test/writes -> this frame's depth clear or copy (WAW).
   depth.srcStageMask = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   depth.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
@@ -140,14 +146,17 @@ void RenderTarget::begin(VkCommandBuffer cmd, const vec4& background,
   VkRenderingAttachmentInfo colorAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   colorAttachment.imageView = color_.view;
   colorAttachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  colorAttachment.loadOp = colorFilled ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+  colorAttachment.loadOp =
+      colorFilled || keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
   colorAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   colorAttachment.clearValue.color = {{clear.r, clear.g, clear.b, clear.a}};
   VkRenderingAttachmentInfo depthAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depthAttachment.imageView = depth_.view;
   depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depthAttachment.loadOp = depthFilled ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depthAttachment.loadOp =
+      depthFilled || keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+  // Stored: the next frame may draw over this one (a streamed file).
+  depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   depthAttachment.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo rendering = {VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, {color_.width, color_.height}};

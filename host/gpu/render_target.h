@@ -25,6 +25,7 @@ bool targetFillable(const Context& ctx);
 // them into the images in place of the clear.
 struct TargetFill {
   bool depthTestedLater = false;  // set by the camera's view: a draw after the first tests depth
+  bool keepLast = false;          // set by the camera's view: load the last frame's images
   const Buffer* color = nullptr;
   const Buffer* depth = nullptr;  // needed when depthTestedLater
 };
@@ -53,6 +54,7 @@ class RenderTarget {
  private:
   Image color_, depth_;
   Buffer readback_;
+  mutable bool drawn_ = false;  // a frame was recorded: there is a last image to keep
 };
 
 }  // namespace lookout::gpu

@@ -1,0 +1,110 @@
+// A file streamed chunk by chunk into one image: each chunk a setPoints and a render drawn over
+// the last frame. The image equals the one of all the points at once, for both rasterizers (the
+// compute words exactly: their tie rule does not depend on the order points come in).
+#include "gpu/point_renderer.h"
+#include "gpu_fixture.h"
+
+#include <random>
+
+namespace lookout::test {
+namespace {
+
+using DrawOverLast = GpuTest;
+
+Camera articleCamera() {
+  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
+  pitch(cam, kPi / 4);
+  return cam;
+}
+
+struct Cloud {
+  std::vector<glm::vec4> points;
+  std::vector<uint32_t> colors;
+};
+
+Cloud cloud(size_t n, uint32_t seed) {
+  const Camera cam = articleCamera();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Cloud c;
+  for (size_t i = 0; i < n; ++i) {
+    const glm::dvec3 q = cam.eye + 4.0 * out(cam.R) + 1.2 * glm::dvec3(u(rng), u(rng), u(rng));
+    c.points.push_back(glm::vec4(glm::vec3(q), 1.0f));
+    c.colors.push_back(uint32_t(rng()));
+  }
+  for (size_t i = 0; i + 1 < n; i += 9) c.points[i + 1] = c.points[i];  // ties across chunks too
+  return c;
+}
+
+gpu::ViewSettings view() {
+  gpu::ViewSettings v;
+  v.width = 90;
+  v.height = 60;
+  v.pointSize = 3.0f;
+  v.depthNear = 0;
+  v.depthFar = 8;
+  return v;
+}
+
+std::vector<uint8_t> whole(gpu::Context& ctx, gpu::RasterKind kind, const Cloud& c, bool colors) {
+  gpu::PointRenderer r(ctx);
+  r.setPoints(c.points);
+  if (colors) r.setColors(c.colors);
+  r.setRaster(kind);
+  r.render(gpu::makeCullParams(articleCamera(), 0.0f), view());
+  return {r.pixels().begin(), r.pixels().end()};
+}
+
+std::vector<uint8_t> streamed(gpu::Context& ctx, gpu::RasterKind kind, const Cloud& c, bool colors,
+                              size_t parts) {
+  gpu::PointRenderer r(ctx);
+  r.setRaster(kind);
+  const size_t step = (c.points.size() + parts - 1) / parts;
+  for (size_t first = 0; first < c.points.size(); first += step) {
+    const size_t n = std::min(step, c.points.size() - first);
+    r.setPoints(std::span(c.points).subspan(first, n));
+    if (colors) r.setColors(std::span(c.colors).subspan(first, n));
+    r.drawOverLast(first > 0);
+    r.render(gpu::makeCullParams(articleCamera(), 0.0f), view());
+  }
+  return {r.pixels().begin(), r.pixels().end()};
+}
+
+size_t differing(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  size_t n = 0;
+  for (size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
+  return n;
+}
+
+TEST_F(DrawOverLast, ChunksDrawnOverEachOtherMakeTheWholeImage) {
+  const Cloud c = cloud(7000, 21);
+  std::vector<gpu::RasterKind> kinds = {gpu::RasterKind::Pipeline};
+  if (ctx().features.int64Atomics) kinds.push_back(gpu::RasterKind::Compute);
+  for (const gpu::RasterKind kind : kinds)
+    for (const bool colors : {false, true}) {
+      const std::vector<uint8_t> all = whole(ctx(), kind, c, colors);
+      const std::vector<uint8_t> parts = streamed(ctx(), kind, c, colors, 3);
+      ASSERT_EQ(all.size(), parts.size());
+      EXPECT_EQ(differing(all, parts), 0u)
+          << gpu::rasterKindName(kind) << (colors ? " with colours" : "");
+      // Something was drawn, and more than the last chunk alone would draw.
+      EXPECT_GT(differing(all, streamed(ctx(), kind,
+                                        Cloud{{c.points.end() - 2333, c.points.end()},
+                                              {c.colors.end() - 2333, c.colors.end()}},
+                                        colors, 1)),
+                100u);
+    }
+}
+
+TEST_F(DrawOverLast, TheThirtyTwoBitFallbackRefusesToDrawOverTheLastFrame) {
+  const Cloud c = cloud(500, 22);
+  gpu::PointRenderer r(ctx());
+  r.setRaster(gpu::RasterKind::Compute32);
+  r.setPoints(c.points);
+  r.render(gpu::makeCullParams(articleCamera(), 0.0f), view());
+  r.drawOverLast(true);
+  EXPECT_THROW(r.render(gpu::makeCullParams(articleCamera(), 0.0f), view()), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace lookout::test
