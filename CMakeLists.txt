@@ -89,7 +89,13 @@ add_library(lookout_core STATIC
   host/scene/default_scene.cpp
   host/scene/procedural.cpp
   host/scene/point_file.cpp
+  host/scene/byte_source.cpp
+  host/scene/point_reader.cpp
+  host/scene/text_points.cpp
+  host/scene/ply_header.cpp
   host/scene/ply_file.cpp
+  host/scene/las_file.cpp
+  host/scene/point_cloud.cpp
   host/scene/meshes.cpp
   host/scene/obj_mesh.cpp
   host/scene/object_scenes.cpp

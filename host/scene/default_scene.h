@@ -15,8 +15,18 @@ namespace lookout::scene {
 
 struct PointScene {
   std::string name;
-  std::vector<glm::vec4> points;  // world space, w = 1
-  glm::vec3 boundsMin{0}, boundsMax{0};
+  std::vector<glm::vec4> points;  // world space relative to `origin`, w = 1
+  glm::vec3 boundsMin{0}, boundsMax{0};  // of `points` (relative to `origin`)
+  // Where a file's coordinates are large (docs/conventions.md, "Large coordinates"), points are
+  // file coordinates minus this, chosen from the file's bounds; 0 otherwise.
+  glm::dvec3 origin{0.0};
+  // The colour each point is drawn in, RGBA8 sRGB with R in bits 0-7 and A in bits 24-31, after
+  // --color (scene/color_mode.h); empty: the GPU's depth ramp.
+  std::vector<uint32_t> colors;
+  // The attributes as read from the file, each empty or one per point.
+  std::vector<uint32_t> fileColors;  // same packing as colors
+  std::vector<float> intensity;
+  std::vector<uint8_t> classification;
 };
 
 struct LatticeSceneOptions {

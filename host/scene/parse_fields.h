@@ -70,9 +70,75 @@ inline Number parseFloat(std::string_view s, float& out) {
   return Number::OutOfRange;
 }
 
+// The same for double, the precision text coordinates are read in (scene/text_points.cpp).
+inline Number parseDouble(std::string_view s, double& out) {
+  const char* first = s.data();
+  const char* last = first + s.size();
+  if (first != last && *first == '+') ++first;
+  if (first == last || *first == '+' || (first != s.data() && *first == '-'))
+    return Number::NotANumber;
+  const auto [end, ec] = std::from_chars(first, last, out);
+  if (end != last) return Number::NotANumber;
+  if (ec == std::errc()) return Number::Ok;
+  if (ec != std::errc::result_out_of_range) return Number::NotANumber;
+  // from_chars leaves `out` alone on a range error: tell underflow (a tiny value, 0) from
+  // overflow by the exponent's sign.
+  const std::string_view text(first, size_t(last - first));
+  const size_t e = text.find_first_of("eE");
+  if (e != std::string_view::npos && e + 1 < text.size() && text[e + 1] == '-') {
+    out = 0.0;
+    return Number::Ok;
+  }
+  return Number::OutOfRange;
+}
+
 inline std::string badNumber(Number status, std::string_view field) {
   return quoteValue(field) +
          (status == Number::OutOfRange ? " is out of range for float" : " is not a number");
+}
+
+// Fields of one text line: separated by whitespace and/or a single comma. Two commas in a row,
+// or one at the start or end of the line, leave an empty field, which is an error rather than a
+// silently shifted column.
+struct FieldSplitter {
+  enum Result { Field, End, Empty };
+  std::string_view line;
+  size_t i = 0;
+  bool started = false;
+
+  Result next(std::string_view& field) {
+    bool comma = false;
+    for (;;) {
+      while (i < line.size() && isBlank(line[i])) ++i;
+      if (i == line.size()) return comma ? Empty : End;
+      if (line[i] != ',') break;
+      if (comma || !started) return Empty;
+      comma = true;
+      ++i;
+    }
+    const size_t start = i;
+    while (i < line.size() && !isBlank(line[i]) && line[i] != ',') ++i;
+    field = line.substr(start, i - start);
+    started = true;
+    return Field;
+  }
+};
+
+// A header is recognised only as the first data line and only if every field is a word (starts
+// with a letter, '_' or a quote and is not a number like "nan"): "x,y,z", "index,x,y,z",
+// "\"x\",\"y\",\"z\"". Anything else non-numeric is an error, not a guess.
+inline bool isHeaderLine(std::string_view line) {
+  FieldSplitter fields{line};
+  std::string_view field;
+  int count = 0;
+  for (FieldSplitter::Result r; (r = fields.next(field)) != FieldSplitter::End; ++count) {
+    if (r == FieldSplitter::Empty) return false;
+    const char c = field[0];
+    float ignored;
+    if (!(isLetter(c) || c == '_' || c == '"') || parseFloat(field, ignored) == Number::Ok)
+      return false;
+  }
+  return count > 0;
 }
 
 // One line at a time; '\n' ends a line, a '\r' before it is dropped (CRLF files).

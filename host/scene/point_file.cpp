@@ -1,6 +1,7 @@
 #include "scene/point_file.h"
 
 #include "scene/parse_fields.h"
+#include "scene/point_reader.h"
 
 #include <sys/stat.h>
 
@@ -45,50 +46,6 @@ using Error = PointFileError;
 using namespace parse;
 
 // --- text ----------------------------------------------------------------------------------
-
-// Fields of one text line: separated by whitespace and/or a single comma. Two commas in a row,
-// or one at the start or end of the line, leave an empty field, which is an error rather than a
-// silently shifted column.
-struct FieldSplitter {
-  enum Result { Field, End, Empty };
-  std::string_view line;
-  size_t i = 0;
-  bool started = false;
-
-  Result next(std::string_view& field) {
-    bool comma = false;
-    for (;;) {
-      while (i < line.size() && isBlank(line[i])) ++i;
-      if (i == line.size()) return comma ? Empty : End;
-      if (line[i] != ',') break;
-      if (comma || !started) return Empty;
-      comma = true;
-      ++i;
-    }
-    const size_t start = i;
-    while (i < line.size() && !isBlank(line[i]) && line[i] != ',') ++i;
-    field = line.substr(start, i - start);
-    started = true;
-    return Field;
-  }
-};
-
-// A header is recognised only as the first data line and only if every field is a word (starts
-// with a letter, '_' or a quote and is not a number like "nan"): "x,y,z", "index,x,y,z",
-// "\"x\",\"y\",\"z\"". Anything else non-numeric is an error, not a guess.
-bool isHeaderLine(std::string_view line) {
-  FieldSplitter fields{line};
-  std::string_view field;
-  int count = 0;
-  for (FieldSplitter::Result r; (r = fields.next(field)) != FieldSplitter::End; ++count) {
-    if (r == FieldSplitter::Empty) return false;
-    const char c = field[0];
-    float ignored;
-    if (!(isLetter(c) || c == '_' || c == '"') || parseFloat(field, ignored) == Number::Ok)
-      return false;
-  }
-  return count > 0;
-}
 
 // Rows of `wanted` numbers (3: points, w = 1; 4: spheres, w = r).
 std::vector<glm::vec4> parseRows(std::string_view text, const std::string& name, int wanted) {
@@ -191,55 +148,48 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
+std::span<const std::byte> bytesOfText(std::string_view text) {
+  return {reinterpret_cast<const std::byte*>(text.data()), text.size()};
+}
+
 bool hasPlyMagic(std::string_view text) {
   return text.starts_with("ply\n") || text.starts_with("ply\r\n");
 }
 
 }  // namespace
 
+namespace {
+
+std::vector<glm::vec4> readAll(PointReader reader) {
+  std::vector<glm::vec4> points;
+  points.reserve(size_t(reader.info().checkedCount));
+  for (PointChunk c; reader.next(c, size_t(1) << 20);)
+    points.insert(points.end(), c.points.begin(), c.points.end());
+  return points;
+}
+
+}  // namespace
+
 std::vector<glm::vec4> parsePointText(std::string_view text, const std::string& nameForErrors) {
-  return parseRows(text, nameForErrors, 3);
+  return readAll(PointReader::fromMemory(bytesOfText(text), nameForErrors, PointFileFormat::Text));
 }
 
 std::vector<glm::vec4> parseSphereText(std::string_view text, const std::string& nameForErrors) {
   return parseRows(text, nameForErrors, 4);
 }
 
+std::vector<glm::vec4> parsePly(std::span<const std::byte> bytes,
+                                const std::string& nameForErrors) {
+  return readAll(PointReader::fromMemory(bytes, nameForErrors, PointFileFormat::Ply));
+}
+
 std::vector<glm::vec4> parseF32(std::span<const std::byte> bytes,
                                 const std::string& nameForErrors) {
-  constexpr size_t kTriple = 3 * sizeof(float);
-  if (const size_t trailing = bytes.size() % kTriple; trailing != 0)
-    throw Error::atByte(nameForErrors, bytes.size() - trailing,
-                        "size " + std::to_string(bytes.size()) +
-                            " bytes is not a multiple of 12 (float32 x y z): " +
-                            std::to_string(trailing) + " trailing bytes");
-  std::vector<glm::vec4> points(bytes.size() / kTriple);
-  const std::byte* p = bytes.data();
-  for (glm::vec4& point : points) {
-    for (int a = 0; a < 3; ++a, p += sizeof(float))
-      point[a] = std::bit_cast<float>(loadLE<uint32_t>(p));
-    point.w = 1.0f;
-  }
-  return points;
+  return readAll(PointReader::fromMemory(bytes, nameForErrors, PointFileFormat::F32));
 }
 
 std::vector<glm::vec4> loadPoints(const std::string& path, PointFileFormat format) {
-  const FileBytes file = readFile(path);
-  if (format == PointFileFormat::Auto) {
-    const std::string ext = lowerExtension(path);
-    format = ext == ".ply"              ? PointFileFormat::Ply
-             : ext == ".f32"            ? PointFileFormat::F32
-             : hasPlyMagic(file.text()) ? PointFileFormat::Ply
-                                        : PointFileFormat::Text;
-  }
-  switch (format) {
-    case PointFileFormat::Ply:
-      return parsePly(file.bytes(), path);
-    case PointFileFormat::F32:
-      return parseF32(file.bytes(), path);
-    default:
-      return parsePointText(file.text(), path);
-  }
+  return readAll(PointReader::open(path, format));
 }
 
 std::vector<glm::vec4> loadSpheres(const std::string& path) {

@@ -1,15 +1,18 @@
 // Point and sphere file loaders for `lookout cull` and `lookout render`.
 //
-// Formats:
-//   text  `x y z` or `x,y,z` per line (.xyz .csv .txt ...). Fields are separated by commas and/or
-//         whitespace; blank lines and `#` comments (whole-line or trailing) are skipped; CRLF and
-//         a UTF-8 BOM are accepted. A first data line made only of words ("x,y,z", "index,x,y,z")
-//         is a header and skipped; any other non-number is an error. "nan" and "inf" are legal
-//         (the cull counts and culls them); a value that overflows float (1e40) is an error; one
-//         too small for float (1e-50) becomes 0 or a denormal.
-//   PLY   ascii or binary_little_endian 1.0; vertex x, y, z of type float or double (other
-//         vertex properties and other elements, lists included, are skipped).
+// Formats (the rules in full: docs/conventions.md, "Point files"):
+//   text  one point a line, fields separated by commas and/or whitespace (.xyz .csv .txt .pts
+//         ...): x y z, optionally intensity and/or r g b (0-255 integers or 0-1 floats), or the
+//         columns a header line names. Blank lines and `#` comments (whole-line or trailing) are
+//         skipped; CRLF and a UTF-8 BOM are accepted. A first data line made only of words is a
+//         header; any other non-number is an error. Numbers are read in double; "nan" and "inf"
+//         are legal (the cull counts and culls them); a value that overflows float (1e40) is an
+//         error; one too small for float (1e-50) becomes 0 or a denormal.
+//   PLY   ascii, binary_little_endian or binary_big_endian 1.0; vertex x, y, z of any scalar
+//         type, colours, intensity and classification (scene/ply_file.cpp); other properties
+//         and elements, lists included, are skipped. Unknown header lines are warnings.
 //   .f32  raw little-endian float32 x y z triples.
+//   LAS   1.0-1.4, uncompressed, point formats 0-10 (scene/las_file.cpp); .laz is an error.
 //
 // Every error is a PointFileError whose what() is one line:
 //   "<path>:<line>: <reason>"         text and the PLY header / ascii body (lines count from 1)
@@ -33,11 +36,12 @@
 namespace lookout::scene {
 
 enum class PointFileFormat {
-  Auto,  // by extension: .ply -> Ply, .f32 -> F32; otherwise Ply if it starts with "ply\n", else
-         // Text
+  Auto,  // by extension: .ply -> Ply, .f32 -> F32, .las -> Las; otherwise by magic ("ply\n",
+         // "LASF"), else Text
   Text,
   Ply,
   F32,
+  Las,
 };
 
 struct PointFileError : std::runtime_error {
@@ -55,8 +59,9 @@ struct PointFileError : std::runtime_error {
       : std::runtime_error(message), path(std::move(path_)), reason(std::move(reason_)) {}
 };
 
-// Reads the whole file and parses it in `format`. Points have w = 1. An empty text or .f32 file
-// gives zero points; a PLY file needs at least a header.
+// The positions of the whole file as they are in it (no origin; scene/point_cloud.h loads a
+// scene with its origin and attributes). Points have w = 1. An empty text or .f32 file gives
+// zero points; a PLY file needs at least a header.
 std::vector<glm::vec4> loadPoints(const std::string& path,
                                   PointFileFormat format = PointFileFormat::Auto);
 

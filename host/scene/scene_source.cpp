@@ -1,6 +1,6 @@
 #include "scene/scene_source.h"
 
-#include "scene/point_file.h"
+#include "scene/point_cloud.h"
 #include "scene/procedural.h"
 
 #include <algorithm>
@@ -54,19 +54,12 @@ SceneSource meshFile(const std::string& name, const std::string& mesh) {
 }
 
 SceneSource pointFile(const std::string& name) {
+  LoadedPoints loaded = loadPointScene(name);
   SceneSource s;
   s.fromFile = true;
-  s.scene.name = name;
-  s.scene.points = loadPoints(name);
-  // Bounds of the finite points: a NaN or Inf point is culled, and must not stretch the ramp.
-  bool any = false;
-  for (const glm::vec4& p : s.scene.points) {
-    const glm::vec3 v(p);
-    if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) continue;
-    s.scene.boundsMin = any ? glm::min(s.scene.boundsMin, v) : v;
-    s.scene.boundsMax = any ? glm::max(s.scene.boundsMax, v) : v;
-    any = true;
-  }
+  s.scene = std::move(loaded.scene);
+  s.fileFormat = loaded.info.description;
+  s.warnings = std::move(loaded.warnings);
   return s;
 }
 
@@ -85,7 +78,7 @@ SceneSource loadScene(const std::string& name, const std::string& mesh) {
   if (!std::filesystem::is_regular_file(name, ec))
     throw std::invalid_argument("--scene: '" + name + "' is neither a scene name (" + sceneNames() +
                                 ", " + objectSceneNames() +
-                                ") nor a point file (.ply .xyz .csv .txt .f32) or mesh (.obj)");
+                                ") nor a point file (.ply .las .xyz .csv .txt .f32) or mesh (.obj)");
   if (isObjFile(name)) return meshFile(name, mesh);
   if (!mesh.empty()) throw noObjects(name);
   return pointFile(name);

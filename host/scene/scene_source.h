@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace lookout::scene {
 
@@ -20,6 +21,8 @@ struct SceneSource {
   ObjectField objects;
   std::optional<ObjMesh> objMesh;  // the mesh loaded from --mesh or --scene FILE.obj
   std::string objPath;
+  std::string fileFormat;             // a point file's format, "LAS 1.2, point format 3", ...
+  std::vector<std::string> warnings;  // what reading the file tolerated, one line each
 };
 
 // An embedded scene by name (scene/procedural.h, scene/object_scenes.h), else an OBJ mesh
