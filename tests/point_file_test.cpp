@@ -123,9 +123,15 @@ TEST(PointText, FirstLineOfWordsIsHeader) {
   EXPECT_EQ(parsePointText("# comment first\n\"X\" \"Y\" \"Z\"\n1 2 3\n", "t.csv").size(), 1u);
 }
 
-TEST(PointText, HeaderWithIndexColumnIsSkippedButRowsMustStillBeXyz) {
-  EXPECT_EQ(errorOf([] { parsePointText("index,x,y,z\n0,1,2,3\n", "t.csv"); }),
-            "t.csv:2: expected 3 numbers (x y z), found 4");
+TEST(PointText, HeaderNamesTheColumnsAndOthersAreSkipped) {
+  // lookout cull's own CSV reads back: index is skipped, x y z are taken by name.
+  const auto p = parsePointText("index,x,y,z\n0,1,2,3\n7,4,5,6\n", "t.csv");
+  ASSERT_EQ(p.size(), 2u);
+  expectPoint(p[0], 1, 2, 3);
+  expectPoint(p[1], 4, 5, 6);
+  const auto q = parsePointText("Z Y X\n1 2 3\n", "t.xyz");
+  ASSERT_EQ(q.size(), 1u);
+  expectPoint(q[0], 3, 2, 1);
 }
 
 TEST(PointText, WordsAfterFirstDataLineAreAnError) {
@@ -182,8 +188,10 @@ TEST(PointText, EmptyInputGivesZeroPoints) {
 TEST(PointText, WrongFieldCountNamesLineAndCount) {
   EXPECT_EQ(errorOf([] { parsePointText("# c\n1 2 3\n1 2\n", "t.xyz"); }),
             "t.xyz:3: expected 3 numbers (x y z), found 2");
-  EXPECT_EQ(errorOf([] { parsePointText("1,2,3,4\n", "t.csv"); }),
-            "t.csv:1: expected 3 numbers (x y z), found 4");
+  EXPECT_EQ(errorOf([] { parsePointText("1,2,3,4,5\n", "t.csv"); }),
+            "t.csv:1: expected 3, 4, 6 or 7 numbers (x y z [intensity] [r g b]), found 5");
+  EXPECT_EQ(errorOf([] { parsePointText("1 2 3 4 5 6\n1 2 3\n", "t.xyz"); }),
+            "t.xyz:2: expected 6 numbers (x y z r g b), found 3");
 }
 
 TEST(PointText, BadNumberNamesValue) {
@@ -439,12 +447,6 @@ TEST(Ply, BinaryDoubleOverflowIsAnError) {
                 "for float");
 }
 
-TEST(Ply, BigEndianRejected) {
-  const std::string ply = "ply\nformat binary_big_endian 1.0\nelement vertex 0\nend_header\n";
-  EXPECT_EQ(errorOf([&] { parsePly(bytesOf(ply), "be.ply"); }),
-            "be.ply:2: big-endian PLY is not supported");
-}
-
 TEST(Ply, MissingCoordinateRejected) {
   const std::string ply =
       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float z\n"
@@ -453,12 +455,15 @@ TEST(Ply, MissingCoordinateRejected) {
             "m.ply:3: vertex element has no property y");
 }
 
-TEST(Ply, IntegerCoordinateRejected) {
-  const std::string ply =
+TEST(Ply, IntegerCoordinateAccepted) {
+  Bytes b;
+  b.text(
       "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty int x\n"
-      "property float y\nproperty float z\nend_header\n";
-  EXPECT_EQ(errorOf([&] { parsePly(bytesOf(ply), "i.ply"); }),
-            "i.ply:4: vertex property x is int; need float or double");
+      "property float y\nproperty short z\nend_header\n");
+  b.le(int32_t(-70000)).le(0.5f).le(int16_t(-3));
+  const auto p = parsePly(b.span(), "i.ply");
+  ASSERT_EQ(p.size(), 1u);
+  expectPoint(p[0], -70000.0f, 0.5f, -3.0f);
 }
 
 TEST(Ply, ListCoordinateRejected) {
@@ -466,7 +471,7 @@ TEST(Ply, ListCoordinateRejected) {
       "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
       "property list uchar float z\nend_header\n";
   EXPECT_EQ(errorOf([&] { parsePly(bytesOf(ply), "l.ply"); }),
-            "l.ply:6: vertex property z is a list; need float or double");
+            "l.ply:6: vertex property z is a list; need a scalar type");
 }
 
 TEST(Ply, BinaryNegativeListCountIsAnError) {

@@ -18,6 +18,7 @@
 #include "app/render_frame.h"
 #include "app/render_path.h"
 #include "app/render_report.h"
+#include "app/scene_view.h"
 #include "app/report.h"
 #include "app/stopwatch.h"
 #include "app/view_options.h"
@@ -51,6 +52,7 @@ struct RenderArgs {
   gpu::RasterKind raster = gpu::RasterKind::Auto;
   DeviceArgs device;
   CameraArgs camera;
+  SceneViewArgs sceneView;
 };
 
 // The points' and the objects' cull of a frame share mode, planes and tolerance; frustum mode's
@@ -60,8 +62,8 @@ CullSettings cullSettings(const RenderArgs& args, const gpu::ViewSettings& view)
   s.mode = args.mode;
   s.tolerance = float(args.tolerance);
   if (s.mode == CullMode::Frustum) {
-    s.tolerance = float(std::max(args.tolerance, args.view.nearPlane));
-    s.far = float(args.view.farPlane);
+    s.tolerance = float(std::max(args.tolerance, double(view.nearPlane)));
+    s.far = view.farPlane;
     s.fovY = view.fovYRadians;
     s.aspect = double(view.width) / view.height;
   }
@@ -99,7 +101,11 @@ int renderOne(const RenderArgs& args, const Camera& camera, const gpu::ViewSetti
   stages.emplace_back("png", msSince(t));
 
   printCamera("camera", camera);
-  if (in.observer) printCamera("observer", in.observer->camera);
+  if (in.observer) {
+    Camera observer = in.observer->camera;  // placed relative to the scene's origin
+    observer.eye += source.scene.origin;
+    printCamera("observer", observer);
+  }
   printDevice(g.ctx);
   printSceneNote(source);
   printFrameStats(source, frame);
@@ -134,11 +140,10 @@ gpu::DrawPath drawPathFor(const std::string& drawPath, const gpu::ObjectRenderer
 
 int render(const RenderArgs& args, const CameraSetup& cam) {
   const auto start = Clock::now();
-  const gpu::ViewSettings view = viewSettings(args.view);
+  gpu::ViewSettings view = viewSettings(args.view);
   std::vector<scene::PathStep> steps;
   if (!args.path.empty()) {
     steps = scene::loadCameraPath(args.path);  // a parse error names file:line
-    checkPath(args.path, steps, cam.final);
   }
   // Fail on an unwritable output before any GPU work. The frames of a sequence share one
   // directory: checking the first name checks them all.
@@ -150,7 +155,9 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
     throw std::invalid_argument("--draw-path: expected auto, count or per-object, got '" +
                                 args.drawPath + "'");
   auto t = Clock::now();
-  const scene::SceneSource source = scene::loadScene(args.scene, args.mesh);
+  scene::SceneSource source = scene::loadScene(args.scene, args.mesh);
+  const Camera camera = prepareSceneView(source, args.sceneView, cam, view);
+  if (!steps.empty()) checkPath(args.path, steps, camera);  // from the camera chosen
   stages.emplace_back("scene", msSince(t));
 
   t = Clock::now();
@@ -171,10 +178,10 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   stages.emplace_back("upload", msSince(t));
 
   const Gpu g{ctx, renderer, objects ? &*objects : nullptr, path};
-  if (steps.empty()) return renderOne(args, cam.final, view, source, g, stages, start);
+  if (steps.empty()) return renderOne(args, camera, view, source, g, stages, start);
   const PathRun run{args.path, args.out, args.stats, cullSettings(args, view),
                     observerMode(args.observer)};
-  return renderPath(run, steps, cam.final, view, source, g, stages, start);
+  return renderPath(run, steps, camera, view, source, g, stages, start);
 }
 
 const char* const kPathFooter =
@@ -288,6 +295,7 @@ void addOutputOptions(CLI::App* cmd, RenderArgs& a) {
 void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   addSceneOptions(cmd, a);
   addImageAndCullOptions(cmd, a);
+  addSceneViewOptions(*cmd, a.sceneView);
   addOutputOptions(cmd, a);
   addDeviceOptions(*cmd, a.device);
   addCameraOptions(*cmd, a.camera);

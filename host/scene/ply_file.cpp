@@ -244,7 +244,7 @@ struct PlyPoints : PointReader::Format {
           store(v, roles[i], props[i].type, ply::loadValue(props[i].type, r + offset[i], bigEndian));
       append(c, v, [&] {
         size_t i = 0;
-        while (!(roles[i] <= kZ && std::fabs(v.p[roles[i]] - origin[roles[i]]) > double(FLT_MAX))) ++i;
+        while (!(roles[i] >= kX && roles[i] <= kZ && std::fabs(v.p[roles[i]] - origin[roles[i]]) > double(FLT_MAX))) ++i;
         return floatRange(start + k * record + offset[i], done, v);
       });
     }
@@ -291,7 +291,7 @@ struct PlyPoints : PointReader::Format {
         double v;
         if (const Number status = parseDouble(words[t], v); status != Number::Ok)
           throw atLine(at, badNumber(status, words[t]));
-        if (roles[i] <= kZ && std::isfinite(v) && std::fabs(v - origin[roles[i]]) > double(FLT_MAX))
+        if (roles[i] >= kX && roles[i] <= kZ && std::isfinite(v) && std::fabs(v - origin[roles[i]]) > double(FLT_MAX))
           throw atLine(at, badNumber(Number::OutOfRange, words[t]));
         store(*out, roles[i], prop.type, v);
       }

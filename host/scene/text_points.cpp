@@ -108,7 +108,7 @@ struct TextPoints : PointReader::Format {
       int found = 0;
       for (size_t i = 0; i < n; ++i) {
         named[i] = columnNamed(fields[i]);
-        if (named[i] <= kZ) found |= 1 << named[i];
+        if (named[i] != kSkip && named[i] <= kZ) found |= 1 << named[i];
       }
       if (found == 7) {
         columns = std::move(named);

@@ -1,0 +1,37 @@
+// `lookout render --fit` (and the camera of a file scene given no camera option): the camera
+// that looks at the data's centre from a given direction, at the distance where the data's
+// bounding sphere fills the field of view. The bounds are robust to a few stray points: per
+// axis, the 1st to the 99th percentile of the finite points (from at most 2^20 of them, evenly
+// spaced in file order), united with the objects' bounding spheres whole (docs/conventions.md,
+// "The fitted camera").
+#pragma once
+
+#include "math/camera.h"
+#include "scene/point_reader.h"
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace lookout::scene {
+
+inline constexpr double kFitPercentile = 0.01;  // the low one; the high one is 1 - this
+
+// The percentile box of the finite points' positions, united with each sphere's box (xyz the
+// centre, w the radius). nullopt if there is neither a finite point nor a sphere.
+std::optional<Bounds> robustBounds(const std::vector<glm::vec4>& points,
+                                   const std::vector<glm::vec4>& spheres);
+
+struct Fit {
+  Camera camera;        // `direction`'s R and World Up, the eye moved back along Out
+  glm::dvec3 target;    // the centre of the bounds
+  double radius = 0.0;  // of the bounding sphere, half the box's diagonal
+  double distance = 0.0;
+};
+
+// The eye at target - distance * Out, distance = radius / sin(half the smaller of the vertical
+// and horizontal fov). A box of one point (radius 0) is fitted as a sphere of radius 1.
+Fit fitCamera(const Bounds& bounds, const Camera& direction, double fovYRadians, double aspect);
+
+}  // namespace lookout::scene
