@@ -98,6 +98,7 @@ add_library(lookout_core STATIC
   host/scene/point_cloud.cpp
   host/scene/color_mode.cpp
   host/scene/fit.cpp
+  host/scene/point_writer.cpp
   host/scene/meshes.cpp
   host/scene/obj_mesh.cpp
   host/scene/object_scenes.cpp
@@ -136,6 +137,7 @@ add_executable(lookout
   host/app/render_path.cpp
   host/app/render_report.cpp
   host/app/scene_view.cpp
+  host/app/cmd_gen_points.cpp
   host/app/progress.cpp
   host/app/view_options.cpp
   host/app/cmd_explain.cpp

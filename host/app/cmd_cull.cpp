@@ -12,6 +12,7 @@
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
+#include "scene/point_cloud.h"
 #include "scene/point_file.h"
 
 #include <algorithm>
@@ -28,30 +29,65 @@ struct CullCmdArgs {
   std::string out;
   std::string stats;
   bool objects = false;
+  bool attributes = false;
   CameraArgs camera;
   CullArgs cull;
   DeviceArgs device;
 };
 
+// `attributes` (--attributes) adds the columns of what the file has, for each kept point:
+// r,g,b (0-255, sRGB as stored), intensity, classification.
 void writeCsv(const std::string& path, const std::vector<uint32_t>& indices,
-              const std::vector<glm::vec4>& view) {
+              const std::vector<glm::vec4>& view, const scene::PointScene* attributes = nullptr) {
+  const bool rgb = attributes && !attributes->fileColors.empty();
+  const bool intensity = attributes && !attributes->intensity.empty();
+  const bool cls = attributes && !attributes->classification.empty();
   io::writeAtomically(path, [&](std::FILE* f) {
-    std::fprintf(f, "index,x,y,z\n");
-    for (size_t i = 0; i < indices.size(); ++i)
-      std::fprintf(f, "%u,%.9g,%.9g,%.9g\n", indices[i], view[i].x, view[i].y, view[i].z);
+    std::fprintf(f, "index,x,y,z%s%s%s\n", rgb ? ",r,g,b" : "", intensity ? ",intensity" : "",
+                 cls ? ",classification" : "");
+    for (size_t i = 0; i < indices.size(); ++i) {
+      const uint32_t k = indices[i];
+      std::fprintf(f, "%u,%.9g,%.9g,%.9g", k, view[i].x, view[i].y, view[i].z);
+      if (rgb) {
+        const uint32_t c = attributes->fileColors[k];
+        std::fprintf(f, ",%u,%u,%u", c & 255, c >> 8 & 255, c >> 16 & 255);
+      }
+      if (intensity) std::fprintf(f, ",%.9g", attributes->intensity[k]);
+      if (cls) std::fprintf(f, ",%u", unsigned(attributes->classification[k]));
+      std::fputc('\n', f);
+    }
   });
+}
+
+std::string csvColumns(const scene::PointScene& s, bool attributes) {
+  std::string c = "index,x,y,z";
+  if (!attributes) return c;
+  if (!s.fileColors.empty()) c += ",r,g,b";
+  if (!s.intensity.empty()) c += ",intensity";
+  if (!s.classification.empty()) c += ",classification";
+  return c;
 }
 
 int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
     throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
-  const gpu::CullParams params = makeParams(cam.final, args.cull);
+  makeParams(cam.final, args.cull);  // a bad camera or cull option fails before the load
   if (!args.out.empty()) io::checkWritable(args.out);
   if (!args.stats.empty()) io::checkWritable(args.stats);
 
   auto t = Clock::now();
-  const std::vector<glm::vec4> points = scene::loadPoints(args.points);
+  const scene::LoadedPoints loaded = scene::loadPointScene(args.points);
+  const std::vector<glm::vec4>& points = loaded.scene.points;
   const double loadMs = msSince(t);
+  for (const std::string& w : loaded.warnings)
+    std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
+  // The camera options are in the file's coordinates; the points relative to its origin.
+  Camera camera = cam.final;
+  camera.eye -= loaded.scene.origin;
+  const gpu::CullParams params = makeParams(camera, args.cull);
+  if (loaded.scene.origin != glm::dvec3(0.0))
+    std::printf("origin  (%.17g, %.17g, %.17g): the file's large coordinates are kept relative to it\n",
+                loaded.scene.origin.x, loaded.scene.origin.y, loaded.scene.origin.z);
 
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> view;
@@ -103,9 +139,9 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   const double cullMs = msSince(t);
   std::printf("time    load %.1f ms  cull %.1f ms\n", loadMs, cullMs);
   if (!args.out.empty()) {
-    writeCsv(args.out, indices, view);
-    std::printf("wrote   %s (%zu rows: index,x,y,z in view space, input order)\n", args.out.c_str(),
-                indices.size());
+    writeCsv(args.out, indices, view, args.attributes ? &loaded.scene : nullptr);
+    std::printf("wrote   %s (%zu rows: %s; x,y,z in view space; input order)\n", args.out.c_str(),
+                indices.size(), csvColumns(loaded.scene, args.attributes).c_str());
   }
   return code;
 }
@@ -181,8 +217,9 @@ void addCullCommand(CLI::App& app, int& exitCode) {
       "Cull a point file from the camera: keep p iff (p - eye).Out > t (the article's \"An\n"
       "Optimization\"), transform the survivors by Tr, and write them as CSV\n"
       "(index,x,y,z: input index, view-space position, input order, %.9g).\n"
-      "Files: text 'x y z' or 'x,y,z' per line (# comments), PLY (ascii or\n"
-      "binary_little_endian; vertex x/y/z float or double), .f32 (raw little-endian xyz).\n"
+      "Files: text 'x y z' or 'x,y,z' per line (# comments; optional intensity and r g b\n"
+      "columns), PLY (ascii or binary, either byte order), .f32 (raw little-endian xyz),\n"
+      "LAS 1.0-1.4 (uncompressed). Camera options are in the file's coordinates.\n"
       "--backend cpu runs the CPU reference; both write the same rows.");
   cmd->add_option("--points", args.points, "Point file to cull")->required();
   cmd->add_option("--backend", args.backend, "gpu or cpu")->capture_default_str();
@@ -193,6 +230,9 @@ void addCullCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--objects", args.objects,
                 "Rows are bounding spheres 'x y z r' or 'x,y,z,r': keep an object unless its "
                 "centre is more than r behind the plane, (c - eye).Out > t - r");
+  cmd->add_flag("--attributes", args.attributes,
+                "Add the columns of the attributes the file has to the CSV: r,g,b (0-255, sRGB as "
+                "stored), intensity, classification");
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);

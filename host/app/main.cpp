@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   lookout::app::addVerifyCommand(app, exitCode);
   lookout::app::addExplainCommand(app, exitCode);
   lookout::app::addBenchCommand(app, exitCode);
+  lookout::app::addGenPointsCommand(app, exitCode);
   lookout::app::addDevicesCommand(app, exitCode);
   try {
     app.parse(argc, argv);

@@ -9,7 +9,7 @@ namespace lookout::app {
 void printCamera(const char* label, const Camera& c) {
   const glm::dvec3 o = lookout::out(c.R), u = lookout::up(c.R), r = lookout::right(c.R);
   std::printf(
-      "%s  eye (%.4g, %.4g, %.4g)  Out (%.4f, %.4f, %.4f)  Up (%.4f, %.4f, %.4f)  "
+      "%s  eye (%.9g, %.9g, %.9g)  Out (%.4f, %.4f, %.4f)  Up (%.4f, %.4f, %.4f)  "
       "Right (%.4f, %.4f, %.4f)\n",
       label, c.eye.x, c.eye.y, c.eye.z, o.x, o.y, o.z, u.x, u.y, u.z, r.x, r.y, r.z);
   if (c.fallbackAxis)
