@@ -40,6 +40,8 @@ class ByteSource {
   size_t lineNo() const { return lineNo_; }  // the line last returned, from 1
 
   static constexpr size_t kMaxLine = 1 << 24;
+  // The bytes the source holds (its buffer; 0 for memory): what reading costs in memory.
+  size_t bufferBytes() const { return buf_.capacity(); }
 
  private:
   ByteSource() = default;

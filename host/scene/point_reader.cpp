@@ -128,6 +128,9 @@ void PointReader::keepFilePositions(bool keep) {
 uint64_t PointReader::pointsRead() const {
   return f_->read;
 }
+size_t PointReader::bufferBytes() const {
+  return f_->src.bufferBytes();
+}
 
 bool PointReader::next(PointChunk& chunk, size_t maxPoints) {
   chunk.clear();

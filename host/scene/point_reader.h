@@ -86,6 +86,8 @@ class PointReader {
   // The attribute vectors keep their emptiness for the whole file.
   bool next(PointChunk& chunk, size_t maxPoints);
   uint64_t pointsRead() const;
+  // The memory the reader itself holds for the file (its read buffer), apart from the chunk.
+  size_t bufferBytes() const;
 
   struct Format;  // one per file format (point_reader.cpp, text_points.cpp, ply_file.cpp, ...)
 
