@@ -66,7 +66,8 @@ TEST(TextPoints, FourAndSevenColumnsCarryIntensity) {
 }
 
 TEST(TextPoints, HeaderNamesColumnsInAnyOrder) {
-  const PointChunk c = readText("//Intensity,B,G,R,Z,Y,X,Classification,extra\n5,3,2,1,9,8,7,6,0\n");
+  const PointChunk c =
+      readText("//Intensity,B,G,R,Z,Y,X,Classification,extra\n5,3,2,1,9,8,7,6,0\n");
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c.points[0], glm::vec4(7, 8, 9, 1));
   EXPECT_EQ(c.colors, (std::vector<uint32_t>{0xFF030201u}));
@@ -194,9 +195,13 @@ TEST(ColorMode, AutoIsFileColoursWhereThereAreSomeElseDepth) {
 TEST(ColorMode, MissingAttributeNamesWhatTheSceneHas) {
   PointScene s = sceneWith(1);
   s.classification = {2};
-  EXPECT_EQ(errorOf([&] { applyColorMode(s, parseColorMode("intensity"), {0, 1, 0}); }),
+  EXPECT_EQ(errorOf([&] {
+              applyColorMode(s, parseColorMode("intensity"), {0, 1, 0});
+            }),
             "--color intensity: s has no intensity (it has classification)");
-  EXPECT_EQ(errorOf([&] { applyColorMode(s, parseColorMode("file"), {0, 1, 0}); }),
+  EXPECT_EQ(errorOf([&] {
+              applyColorMode(s, parseColorMode("file"), {0, 1, 0});
+            }),
             "--color file: s has no colours (it has classification)");
 }
 

@@ -81,10 +81,10 @@ void putRecord(Bytes& b, const LasSpec& s, const Rec& r) {
   for (int32_t v : r.xyz) b.le(v);
   b.le(r.intensity);
   if (s.format < 6) {
-    b.le(uint8_t(0x09));                              // return 1 of 1
-    b.le(uint8_t(r.classification | 0xE0));           // synthetic, key-point, withheld flags set
+    b.le(uint8_t(0x09));                               // return 1 of 1
+    b.le(uint8_t(r.classification | 0xE0));            // synthetic, key-point, withheld flags set
     b.le(int8_t(-12)).le(uint8_t(7)).le(uint16_t(3));  // scan angle, user data, source ID
-    if (s.format == 1 || s.format >= 3) b.le(123.5);  // GPS time
+    if (s.format == 1 || s.format >= 3) b.le(123.5);   // GPS time
     if (hasRgb(s.format)) b.le(r.rgb[0]).le(r.rgb[1]).le(r.rgb[2]);
   } else {
     b.le(uint8_t(0x11)).le(uint8_t(0xFF));  // returns; flags, channel, scan direction, edge

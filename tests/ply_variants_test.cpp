@@ -125,8 +125,9 @@ INSTANTIATE_TEST_SUITE_P(Ply, ByteOrder, ::testing::Bool(),
 
 TEST(Ply, BigEndianListsBeforeVerticesAreWalked) {
   Bytes b;
-  b.text("ply\nformat binary_big_endian 1.0\nelement face 2\nproperty list ushort int idx\n"
-         "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n");
+  b.text(
+      "ply\nformat binary_big_endian 1.0\nelement face 2\nproperty list ushort int idx\n"
+      "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n");
   // A count of 0x0102 read little-endian would be 513 entries; big-endian it is 258.
   b.be(uint16_t(0x0102));
   for (int i = 0; i < 0x0102; ++i) b.be(int32_t(i));
@@ -171,8 +172,9 @@ TEST(Ply, IncompleteColourIsNoColour) {
 
 TEST(Ply, BigEndianTruncatedNamesTheByte) {
   Bytes b;
-  b.text("ply\nformat binary_big_endian 1.0\nelement vertex 2\nproperty double x\n"
-         "property double y\nproperty double z\nend_header\n");
+  b.text(
+      "ply\nformat binary_big_endian 1.0\nelement vertex 2\nproperty double x\n"
+      "property double y\nproperty double z\nend_header\n");
   const size_t header = b.size();
   b.be(1.0).be(2.0).be(3.0).be(4.0);
   EXPECT_EQ(errorOf([&] { readAll(b.span()); }),

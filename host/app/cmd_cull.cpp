@@ -86,8 +86,9 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   camera.eye -= loaded.scene.origin;
   const gpu::CullParams params = makeParams(camera, args.cull);
   if (loaded.scene.origin != glm::dvec3(0.0))
-    std::printf("origin  (%.17g, %.17g, %.17g): the file's large coordinates are kept relative to it\n",
-                loaded.scene.origin.x, loaded.scene.origin.y, loaded.scene.origin.z);
+    std::printf(
+        "origin  (%.17g, %.17g, %.17g): the file's large coordinates are kept relative to it\n",
+        loaded.scene.origin.x, loaded.scene.origin.y, loaded.scene.origin.z);
 
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> view;

@@ -63,7 +63,8 @@ scene::WrittenPoint torusPoint(Pcg32& rng, const glm::dvec3& centre) {
 
 int genPoints(const GenArgs& args) {
   const scene::WriteFormat format = scene::writeFormatFor(args.out);
-  const glm::dvec3 centre = args.offset.empty() ? glm::dvec3(0.0) : parseVec3("--offset", args.offset);
+  const glm::dvec3 centre =
+      args.offset.empty() ? glm::dvec3(0.0) : parseVec3("--offset", args.offset);
   const bool large = glm::any(glm::greaterThan(glm::abs(centre), glm::dvec3(65536.0)));
   if (format == scene::WriteFormat::F32 && large)
     std::fprintf(stderr,
@@ -75,8 +76,9 @@ int genPoints(const GenArgs& args) {
   auto lastReport = start;
   constexpr size_t kChunk = size_t(1) << 20;
   io::writeAtomically(args.out, [&](std::FILE* f) {
-    scene::PointWriter writer(f, format, args.count, args.colors, large,
-                              format == scene::WriteFormat::Las ? glm::round(centre) : glm::dvec3(0.0));
+    scene::PointWriter writer(
+        f, format, args.count, args.colors, large,
+        format == scene::WriteFormat::Las ? glm::round(centre) : glm::dvec3(0.0));
     Pcg32 rng(args.seed);
     std::vector<scene::WrittenPoint> chunk;
     chunk.reserve(kChunk);

@@ -4,9 +4,8 @@
 
 namespace lookout::app {
 
-FrameInputs frameInputs(const Camera& fileCamera, const CullSettings& cull,
-                        gpu::ViewSettings view, ObserverMode observer,
-                        const scene::SceneSource& source) {
+FrameInputs frameInputs(const Camera& fileCamera, const CullSettings& cull, gpu::ViewSettings view,
+                        ObserverMode observer, const scene::SceneSource& source) {
   // The camera is in the file's coordinates; the points are relative to its origin.
   Camera camera = fileCamera;
   camera.eye -= source.scene.origin;

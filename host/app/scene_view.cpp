@@ -61,16 +61,16 @@ void widenPlanes(const SceneViewArgs& args, const scene::Fit& fit, gpu::ViewSett
     view.nearPlane = float(view.farPlane * 1e-6);
 }
 
-Camera fitted(const scene::SceneSource& source, const CameraSetup& cam,
-              gpu::ViewSettings& view, const SceneViewArgs& args) {
+Camera fitted(const scene::SceneSource& source, const CameraSetup& cam, gpu::ViewSettings& view,
+              const SceneViewArgs& args) {
   const std::optional<scene::Bounds> b =
       scene::robustBounds(source.scene.points, source.objects.spheres);
   if (!b) {
     std::printf("fit     nothing finite to fit; the camera options' camera is kept\n");
     return cam.final;
   }
-  scene::Fit fit = scene::fitCamera(*b, cam.final, view.fovYRadians,
-                                    double(view.width) / double(view.height));
+  scene::Fit fit =
+      scene::fitCamera(*b, cam.final, view.fovYRadians, double(view.width) / double(view.height));
   const glm::dvec3 origin = source.scene.origin;
   fit.camera.eye += origin;
   fit.target += origin;
@@ -114,7 +114,8 @@ void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args) {
 
 Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
                         const CameraSetup& cam, gpu::ViewSettings& view) {
-  for (const std::string& w : source.warnings) std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
+  for (const std::string& w : source.warnings)
+    std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
   if (source.fromFile && !source.objMesh) printPointFile(source);
   if (!source.scene.points.empty()) {
     const scene::ColorMode mode =
@@ -122,7 +123,8 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
     const scene::ColorKind kind = scene::applyColorMode(source.scene, mode, cam.worldUp);
     scene::ColorMode shown = mode;
     shown.kind = kind;
-    std::printf("color   %s%s\n", scene::colorModeName(shown).c_str(), colorNote(kind, source.scene));
+    std::printf("color   %s%s\n", scene::colorModeName(shown).c_str(),
+                colorNote(kind, source.scene));
   }
   if (args.fit || (source.fromFile && cam.articleDefault)) return fitted(source, cam, view, args);
   return cam.final;

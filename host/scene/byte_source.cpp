@@ -22,7 +22,8 @@ ByteSource ByteSource::file(const std::string& path) {
   s.f_.reset(std::fopen(path.c_str(), "rb"));
   if (!s.f_) throw PointFileError::whole(path, std::string("cannot open: ") + std::strerror(errno));
   struct stat st;
-  if (::fstat(::fileno(s.f_.get()), &st) == 0 && S_ISREG(st.st_mode)) s.size_ = uint64_t(st.st_size);
+  if (::fstat(::fileno(s.f_.get()), &st) == 0 && S_ISREG(st.st_mode))
+    s.size_ = uint64_t(st.st_size);
   return s;
 }
 

@@ -14,8 +14,8 @@ namespace {
 const char* const kKinds = "file, depth, height, intensity, class or solid:r,g,b";
 
 std::invalid_argument badMode(const std::string& text, const std::string& why = "") {
-  return std::invalid_argument("--color: expected " + std::string(kKinds) + ", got '" + text +
-                               "'" + why);
+  return std::invalid_argument("--color: expected " + std::string(kKinds) + ", got '" + text + "'" +
+                               why);
 }
 
 // "r,g,b", each a number in 0..1.
@@ -137,10 +137,11 @@ uint32_t classColor(uint8_t classification) {
 }
 
 ColorMode parseColorMode(const std::string& text) {
-  static const std::pair<const char*, ColorKind> kNames[] = {
-      {"file", ColorKind::File},           {"depth", ColorKind::Depth},
-      {"height", ColorKind::Height},       {"intensity", ColorKind::Intensity},
-      {"class", ColorKind::Class}};
+  static const std::pair<const char*, ColorKind> kNames[] = {{"file", ColorKind::File},
+                                                             {"depth", ColorKind::Depth},
+                                                             {"height", ColorKind::Height},
+                                                             {"intensity", ColorKind::Intensity},
+                                                             {"class", ColorKind::Class}};
   for (const auto& [name, kind] : kNames)
     if (text == name) return {kind, 0};
   if (text.starts_with("solid:")) return {ColorKind::Solid, parseSolid(text.substr(6), text)};

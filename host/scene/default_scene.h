@@ -15,7 +15,7 @@ namespace lookout::scene {
 
 struct PointScene {
   std::string name;
-  std::vector<glm::vec4> points;  // world space relative to `origin`, w = 1
+  std::vector<glm::vec4> points;         // world space relative to `origin`, w = 1
   glm::vec3 boundsMin{0}, boundsMax{0};  // of `points` (relative to `origin`)
   // Where a file's coordinates are large (docs/conventions.md, "Large coordinates"), points are
   // file coordinates minus this, chosen from the file's bounds; 0 otherwise.

@@ -84,7 +84,8 @@ struct LasPoints : PointReader::Format {
       }
     }
     if (src.skip(pointsAt - src.offset()) < pointsAt - src.offset())
-      throw at(src.offset(), "the file ends before its point data, at byte " + std::to_string(pointsAt));
+      throw at(src.offset(),
+               "the file ends before its point data, at byte " + std::to_string(pointsAt));
     checkSize(pointsAt, countAt);
     info.count = count;
     info.description = "LAS " + std::to_string(major) + "." + std::to_string(minor) +
@@ -145,7 +146,8 @@ struct LasPoints : PointReader::Format {
       glm::dvec3 p;
       for (int a = 0; a < 3; ++a)
         p[a] = double(std::bit_cast<int32_t>(loadLE<uint32_t>(r + 4 * a))) * scale[a] + offset[a];
-      if (!addPosition(c, p)) throw at(recordAt, "position minus the origin is out of range for float");
+      if (!addPosition(c, p))
+        throw at(recordAt, "position minus the origin is out of range for float");
       c.intensity.push_back(float(loadLE<uint16_t>(r + 12)));
       c.classification.push_back(uint8_t(std::to_integer<uint8_t>(r[classAt]) & classMask));
       if (rgbAt)

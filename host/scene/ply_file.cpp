@@ -24,22 +24,21 @@ using ply::Type;
 enum Role : int8_t { kSkip = -1, kX, kY, kZ, kRed, kGreen, kBlue, kAlpha, kIntensity, kClass };
 
 Role roleNamed(const std::string& n) {
-  static const std::pair<const char*, Role> kNames[] = {
-      {"x", kX},
-      {"y", kY},
-      {"z", kZ},
-      {"red", kRed},
-      {"green", kGreen},
-      {"blue", kBlue},
-      {"alpha", kAlpha},
-      {"diffuse_red", kRed},
-      {"diffuse_green", kGreen},
-      {"diffuse_blue", kBlue},
-      {"diffuse_alpha", kAlpha},
-      {"intensity", kIntensity},
-      {"scalar_intensity", kIntensity},
-      {"classification", kClass},
-      {"scalar_classification", kClass}};
+  static const std::pair<const char*, Role> kNames[] = {{"x", kX},
+                                                        {"y", kY},
+                                                        {"z", kZ},
+                                                        {"red", kRed},
+                                                        {"green", kGreen},
+                                                        {"blue", kBlue},
+                                                        {"alpha", kAlpha},
+                                                        {"diffuse_red", kRed},
+                                                        {"diffuse_green", kGreen},
+                                                        {"diffuse_blue", kBlue},
+                                                        {"diffuse_alpha", kAlpha},
+                                                        {"intensity", kIntensity},
+                                                        {"scalar_intensity", kIntensity},
+                                                        {"classification", kClass},
+                                                        {"scalar_classification", kClass}};
   for (const auto& [name, role] : kNames)
     if (n == name) return role;
   return kSkip;
@@ -48,8 +47,10 @@ Role roleNamed(const std::string& n) {
 // A colour channel of any type as 0-255: 8-bit and 32-bit integers as they are, 16-bit ones
 // scaled from 0-65535, floats from 0-1; out-of-range values clamp.
 uint32_t channel(Type t, double v) {
-  if (ply::isFloat(t)) v *= 255.0;
-  else if (t == Type::U16 || t == Type::I16) v /= 257.0;
+  if (ply::isFloat(t))
+    v *= 255.0;
+  else if (t == Type::U16 || t == Type::I16)
+    v /= 257.0;
   if (!(v > 0.0)) return 0;  // also NaN
   return v >= 255.0 ? 255u : uint32_t(v + 0.5);
 }
@@ -77,7 +78,8 @@ struct PlyPoints : PointReader::Format {
     const auto it = std::find_if(h.elements.begin(), h.elements.end(),
                                  [](const Element& e) { return e.name == "vertex"; });
     if (it == h.elements.end())
-      throw PointFileError::atLine(src.name(), h.lines, "the PLY header declares no vertex element");
+      throw PointFileError::atLine(src.name(), h.lines,
+                                   "the PLY header declares no vertex element");
     vertex = &*it;
     assignRoles();
     info.count = vertex->count;
@@ -101,16 +103,15 @@ struct PlyPoints : PointReader::Format {
       if (r == kSkip || (seen & (1 << r))) continue;  // a repeated name: the first one counts
       if (props[i].list) {
         if (r > kZ) continue;
-        throw atLine(props[i].line, "vertex property " + props[i].name +
-                                        " is a list; need a scalar type");
+        throw atLine(props[i].line,
+                     "vertex property " + props[i].name + " is a list; need a scalar type");
       }
       roles[i] = r;
       seen |= 1 << r;
     }
     for (int a = 0; a < 3; ++a)
       if (!(seen & (1 << a)))
-        throw atLine(vertex->line,
-                     std::string("vertex element has no property ") + "xyz"[a]);
+        throw atLine(vertex->line, std::string("vertex element has no property ") + "xyz"[a]);
     info.hasColors = (seen & 0x38) == 0x38;  // red, green and blue
     info.hasIntensity = (seen & (1 << kIntensity)) != 0;
     info.hasClassification = (seen & (1 << kClass)) != 0;
@@ -147,7 +148,8 @@ struct PlyPoints : PointReader::Format {
       } else if (!e.hasList()) {
         const uint64_t want = e.count * e.minRecord();
         const uint64_t got = src.skip(want);
-        if (got < want) throw PointFileError::atByte(src.name(), src.offset(), dataEnds(e, got / e.minRecord()));
+        if (got < want)
+          throw PointFileError::atByte(src.name(), src.offset(), dataEnds(e, got / e.minRecord()));
       } else {
         for (uint64_t r = 0; r < e.count; ++r) walkRecord(e, r, nullptr);
       }
@@ -164,10 +166,14 @@ struct PlyPoints : PointReader::Format {
   };
 
   void store(Values& v, Role r, Type t, double value) {
-    if (r <= kZ) v.p[r] = value;
-    else if (r <= kAlpha) v.rgba[r - kRed] = channel(t, value);
-    else if (r == kIntensity) v.intensity = float(value);
-    else v.classification = uint8_t(std::clamp(value, 0.0, 255.0));
+    if (r <= kZ)
+      v.p[r] = value;
+    else if (r <= kAlpha)
+      v.rgba[r - kRed] = channel(t, value);
+    else if (r == kIntensity)
+      v.intensity = float(value);
+    else
+      v.classification = uint8_t(std::clamp(value, 0.0, 255.0));
   }
 
   void append(PointChunk& c, const Values& v, const std::function<PointFileError()>& outOfRange) {
@@ -185,9 +191,9 @@ struct PlyPoints : PointReader::Format {
         const auto r = std::to_chars(text, text + sizeof text, v.p[a]);
         which = std::string(1, "xyz"[a]) + " = " + std::string(text, r.ptr);
       }
-    return PointFileError::atByte(src.name(), byte,
-                                  "vertex " + std::to_string(index) + " " + which +
-                                      " is out of range for float");
+    return PointFileError::atByte(
+        src.name(), byte,
+        "vertex " + std::to_string(index) + " " + which + " is out of range for float");
   }
 
   // --- binary ---------------------------------------------------------------------------------
@@ -215,7 +221,8 @@ struct PlyPoints : PointReader::Format {
       const auto b = src.take(ply::sizeOf(p.type));
       if (b.size() < ply::sizeOf(p.type))
         throw PointFileError::atByte(src.name(), src.offset(), dataEnds(e, index));
-      if (out && roles[i] != kSkip) store(*out, roles[i], p.type, ply::loadValue(p.type, b.data(), bigEndian));
+      if (out && roles[i] != kSkip)
+        store(*out, roles[i], p.type, ply::loadValue(p.type, b.data(), bigEndian));
     }
   }
 
@@ -241,10 +248,13 @@ struct PlyPoints : PointReader::Format {
       const std::byte* r = b.data() + k * record;
       for (size_t i = 0; i < props.size(); ++i)
         if (roles[i] != kSkip)
-          store(v, roles[i], props[i].type, ply::loadValue(props[i].type, r + offset[i], bigEndian));
+          store(v, roles[i], props[i].type,
+                ply::loadValue(props[i].type, r + offset[i], bigEndian));
       append(c, v, [&] {
         size_t i = 0;
-        while (!(roles[i] >= kX && roles[i] <= kZ && std::fabs(v.p[roles[i]] - origin[roles[i]]) > double(FLT_MAX))) ++i;
+        while (!(roles[i] >= kX && roles[i] <= kZ &&
+                 std::fabs(v.p[roles[i]] - origin[roles[i]]) > double(FLT_MAX)))
+          ++i;
         return floatRange(start + k * record + offset[i], done, v);
       });
     }
@@ -291,7 +301,8 @@ struct PlyPoints : PointReader::Format {
         double v;
         if (const Number status = parseDouble(words[t], v); status != Number::Ok)
           throw atLine(at, badNumber(status, words[t]));
-        if (roles[i] >= kX && roles[i] <= kZ && std::isfinite(v) && std::fabs(v - origin[roles[i]]) > double(FLT_MAX))
+        if (roles[i] >= kX && roles[i] <= kZ && std::isfinite(v) &&
+            std::fabs(v - origin[roles[i]]) > double(FLT_MAX))
           throw atLine(at, badNumber(Number::OutOfRange, words[t]));
         store(*out, roles[i], prop.type, v);
       }

@@ -65,7 +65,7 @@ inline double loadValue(Type t, const std::byte* p, bool bigEndian) {
 
 struct Property {
   std::string name;
-  std::string typeName;  // as written in the file, for messages
+  std::string typeName;   // as written in the file, for messages
   Type type = Type::F32;  // the item type of a list
   bool list = false;
   Type countType = Type::U8;

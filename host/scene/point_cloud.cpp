@@ -97,8 +97,8 @@ LoadedPoints loadPointScene(const std::string& path, PointFileFormat format) {
   try {
     load(r, out.scene);
   } catch (const std::bad_alloc&) {
-    throw PointFileError::whole(path, "not enough memory to hold its " +
-                                          std::to_string(r.pointsRead()) + "+ points");
+    throw PointFileError::whole(
+        path, "not enough memory to hold its " + std::to_string(r.pointsRead()) + "+ points");
   }
   finiteBounds(out.scene.points, out.scene.boundsMin, out.scene.boundsMax);
   out.info = r.info();

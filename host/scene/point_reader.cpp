@@ -52,7 +52,8 @@ struct F32Points : PointReader::Format {
                          std::bit_cast<float>(parse::loadLE<uint32_t>(&b[i + 4])),
                          std::bit_cast<float>(parse::loadLE<uint32_t>(&b[i + 8])));
       if (!addPosition(c, p))
-        throw PointFileError::atByte(src.name(), start + i, "position minus the origin is out of range for float");
+        throw PointFileError::atByte(src.name(), start + i,
+                                     "position minus the origin is out of range for float");
     }
   }
 };
@@ -72,12 +73,12 @@ std::unique_ptr<PointReader::Format> openSource(ByteSource src, PointFileFormat 
                                                 const std::string& ext) {
   if (format == PointFileFormat::Auto) {
     const std::span<const std::byte> head = src.peek(5);
-    format = ext == ".ply"                 ? PointFileFormat::Ply
-             : ext == ".f32"               ? PointFileFormat::F32
-             : ext == ".las"               ? PointFileFormat::Las
+    format = ext == ".ply"                                              ? PointFileFormat::Ply
+             : ext == ".f32"                                            ? PointFileFormat::F32
+             : ext == ".las"                                            ? PointFileFormat::Las
              : startsWith(head, "ply\n") || startsWith(head, "ply\r\n") ? PointFileFormat::Ply
-             : startsWith(head, "LASF")    ? PointFileFormat::Las
-                                           : PointFileFormat::Text;
+             : startsWith(head, "LASF")                                 ? PointFileFormat::Las
+                                                                        : PointFileFormat::Text;
   }
   switch (format) {
     case PointFileFormat::Ply:

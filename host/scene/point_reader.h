@@ -54,7 +54,7 @@ struct Bounds {
 
 struct PointFileInfo {
   PointFileFormat format = PointFileFormat::Text;
-  std::string description;       // "PLY binary_big_endian", "LAS 1.4, point format 7", ...
+  std::string description;        // "PLY binary_big_endian", "LAS 1.4, point format 7", ...
   std::optional<uint64_t> count;  // from the header (PLY, LAS) or the size (.f32)
   std::optional<Bounds> bounds;   // from the header (LAS)
   // A count checked against the file's size, safe to allocate for up front; 0 if unknown.

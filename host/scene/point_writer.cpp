@@ -17,10 +17,10 @@ constexpr uint16_t kLasHeader = 227;
 
 template <class T>
 void putLE(std::vector<uint8_t>& out, T value) {
-  using U = std::conditional_t<sizeof(T) == 1, uint8_t,
-                               std::conditional_t<sizeof(T) == 2, uint16_t,
-                                                  std::conditional_t<sizeof(T) == 4, uint32_t,
-                                                                     uint64_t>>>;
+  using U = std::conditional_t<
+      sizeof(T) == 1, uint8_t,
+      std::conditional_t<sizeof(T) == 2, uint16_t,
+                         std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>>;
   const U u = std::bit_cast<U>(value);
   for (size_t i = 0; i < sizeof(T); ++i) out.push_back(uint8_t(u >> (8 * i)));
 }
@@ -78,17 +78,23 @@ WriteFormat writeFormatFor(const std::string& path) {
 
 PointWriter::PointWriter(std::FILE* f, WriteFormat format, uint64_t count, bool colors,
                          bool doublePositions, const glm::dvec3& lasOffset)
-    : f_(f), format_(format), count_(count), colors_(colors && format != WriteFormat::F32),
-      double_(doublePositions), offset_(lasOffset) {
+    : f_(f),
+      format_(format),
+      count_(count),
+      colors_(colors && format != WriteFormat::F32),
+      double_(doublePositions),
+      offset_(lasOffset) {
   if (format_ == WriteFormat::Las) {
     if (count > UINT32_MAX)
       throw std::invalid_argument("--count: LAS 1.2 holds at most 4294967295 points; use .f32");
     put(f_, lasHeader(count, colors_, offset_, min_, max_));
   } else if (format_ == WriteFormat::Ply) {
     const char* type = double_ ? "double" : "float";
-    std::string h = "ply\nformat binary_little_endian 1.0\ncomment lookout gen-points\nelement vertex " +
-                    std::to_string(count) + "\n";
-    for (const char* axis : {"x", "y", "z"}) h += std::string("property ") + type + " " + axis + "\n";
+    std::string h =
+        "ply\nformat binary_little_endian 1.0\ncomment lookout gen-points\nelement vertex " +
+        std::to_string(count) + "\n";
+    for (const char* axis : {"x", "y", "z"})
+      h += std::string("property ") + type + " " + axis + "\n";
     if (colors_) h += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
     h += "end_header\n";
     put(f_, std::vector<uint8_t>(h.begin(), h.end()));
@@ -108,7 +114,8 @@ void PointWriter::write(std::span<const WrittenPoint> points) {
         for (int a = 0; a < 3; ++a) putLE<float>(out, float(v[a]));
         break;
       case WriteFormat::Ply:
-        for (int a = 0; a < 3; ++a) double_ ? putLE<double>(out, v[a]) : putLE<float>(out, float(v[a]));
+        for (int a = 0; a < 3; ++a)
+          double_ ? putLE<double>(out, v[a]) : putLE<float>(out, float(v[a]));
         if (colors_)
           for (int c = 0; c < 3; ++c) out.push_back(uint8_t(p.color >> (8 * c)));
         break;
@@ -118,11 +125,12 @@ void PointWriter::write(std::span<const WrittenPoint> points) {
         putLE<uint16_t>(out, p.intensity);
         out.push_back(0x09);  // return 1 of 1
         out.push_back(p.classification & 0x1F);
-        out.push_back(0);  // scan angle rank
-        out.push_back(0);  // user data
+        out.push_back(0);         // scan angle rank
+        out.push_back(0);         // user data
         putLE<uint16_t>(out, 0);  // point source ID
         if (colors_)
-          for (int c = 0; c < 3; ++c) putLE<uint16_t>(out, uint16_t(((p.color >> (8 * c)) & 255) * 257));
+          for (int c = 0; c < 3; ++c)
+            putLE<uint16_t>(out, uint16_t(((p.color >> (8 * c)) & 255) * 257));
         break;
     }
   }

@@ -76,9 +76,9 @@ SceneSource loadScene(const std::string& name, const std::string& mesh) {
     return objectScene(std::move(*objects), mesh);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(name, ec))
-    throw std::invalid_argument("--scene: '" + name + "' is neither a scene name (" + sceneNames() +
-                                ", " + objectSceneNames() +
-                                ") nor a point file (.ply .las .xyz .csv .txt .f32) or mesh (.obj)");
+    throw std::invalid_argument(
+        "--scene: '" + name + "' is neither a scene name (" + sceneNames() + ", " +
+        objectSceneNames() + ") nor a point file (.ply .las .xyz .csv .txt .f32) or mesh (.obj)");
   if (isObjFile(name)) return meshFile(name, mesh);
   if (!mesh.empty()) throw noObjects(name);
   return pointFile(name);

@@ -65,7 +65,8 @@ const char* kColumnNames[] = {"x", "y", "z", "r", "g", "b", "intensity", "classi
 
 std::string describe(const std::vector<Column>& columns) {
   std::string s;
-  for (Column c : columns) s += (s.empty() ? "" : " ") + std::string(c == kSkip ? "_" : kColumnNames[c]);
+  for (Column c : columns)
+    s += (s.empty() ? "" : " ") + std::string(c == kSkip ? "_" : kColumnNames[c]);
   return s;
 }
 
@@ -117,8 +118,9 @@ struct TextPoints : PointReader::Format {
       return false;
     }
     uint64_t ptsCount;
-    if (n == 1 && std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), ptsCount).ptr ==
-                      fields[0].data() + fields[0].size())
+    if (n == 1 &&
+        std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), ptsCount).ptr ==
+            fields[0].data() + fields[0].size())
       return false;
     return true;
   }
