@@ -205,8 +205,9 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
                   "ball, 1M by default), objects or objects:N (an object field of instanced "
                   "meshes culled by their bounding spheres, 10000 by default), mix (the grid, a "
                   "point cloud and 1500 objects in one image and one depth buffer; try --pitch "
-                  "-10), a point file read as `lookout cull --points` reads it (.ply .xyz .csv "
-                  ".txt .f32), or an OBJ mesh (.obj) drawn once where the file puts it")
+                  "-10), a point file read as `lookout cull --points` reads it (.ply .las .xyz "
+                  ".csv .txt .f32), or an OBJ mesh (.obj) drawn once where the file puts it. A "
+                  "file given no camera option is framed as --fit frames it")
       ->type_name("NAME|FILE")
       ->capture_default_str();
   cmd->add_option("--mesh", a.mesh,

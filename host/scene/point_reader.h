@@ -59,6 +59,8 @@ struct PointFileInfo {
   std::optional<Bounds> bounds;   // from the header (LAS)
   // A count checked against the file's size, safe to allocate for up front; 0 if unknown.
   uint64_t checkedCount = 0;
+  // From the header (PLY, LAS); for text, known once the first chunk is read (the header line
+  // or the first row decides).
   bool hasColors = false, hasIntensity = false, hasClassification = false;
   // The positions are float32 in the file (.f32, PLY float x/y/z): subtracting an origin chosen
   // after reading them, in double, gives what subtracting it while reading would.
