@@ -179,6 +179,16 @@ TEST(Las, EveryVersionHeaderWithVlrAndExtraBytes) {
   }
 }
 
+TEST(Las, EightBitColoursStoredIn16BitFieldsAreTakenAsTheyAre) {
+  // No channel of the first chunk exceeds 255: the writer stored 8-bit values (as some do).
+  LasSpec s;
+  s.format = 2;
+  const Bytes b = lasFile(s, {{{0, 0, 0}, 0, 0, {200, 100, 50}}, {{0, 0, 0}, 0, 0, {255, 0, 1}}});
+  const auto chunks = readAll(b.span(), "8.las");
+  ASSERT_EQ(chunks.size(), 1u);
+  EXPECT_EQ(chunks[0].colors, (std::vector<uint32_t>{0xFF3264C8u, 0xFF0100FFu}));
+}
+
 TEST(Las, HeaderBoundsAreReported) {
   LasSpec s;
   s.min[0] = -1.5, s.min[1] = 2, s.min[2] = 3;
@@ -209,6 +219,18 @@ TEST(Las, GeoreferencedCoordinatesKeepTheirCentimetres) {
     for (int a = 0; a < 3; ++a)
       EXPECT_NEAR(l.scene.origin[a] + double(l.scene.points[i][a]), expected[i][a], 1e-5)
           << "point " << i << " axis " << a;
+}
+
+TEST(Las, ZeroHeaderBoundsAreNoBoundsAndTheOriginComesFromThePoints) {
+  LasSpec s;  // bounds left 0 as some writers leave them
+  s.offset[1] = 4200000;
+  const Bytes b = lasFile(s, {{{0, 1, 0}, 0, 0}, {{200, 201, 0}, 0, 0}});
+  EXPECT_FALSE(PointReader::fromMemory(b.span(), "z.las").info().bounds);
+  const auto path = test::scratchFile("las", "zero_bounds.las");
+  test::writeBytes(path, b.span());
+  const LoadedPoints l = loadPointScene(path.string());
+  EXPECT_EQ(l.scene.origin, glm::dvec3(1, 4200001, 0));  // centre (1, 4200001.01, 0), rounded
+  EXPECT_NEAR(l.scene.origin.y + double(l.scene.points[0].y), 4200000.01, 1e-6);
 }
 
 TEST(Las, TruncatedRecordNamesItsByte) {

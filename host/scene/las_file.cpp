@@ -3,12 +3,15 @@
 // double; bounds come from the header. Of each record: intensity, classification (the low 5
 // bits of byte 15 in formats 0-5, byte 16 in 6-10) and, in formats 2, 3, 5, 7, 8 and 10, RGB.
 // LAS colours are 16-bit: the top 8 bits are the colour (exact whether a writer scaled 8-bit
-// values by 256 or by 257). Variable length records, GPS time, waveforms and extra bytes are
+// values by 256 or by 257), unless the first chunk's are all <= 255 (8-bit values stored as
+// they are, as some writers do). Variable length records, GPS time, waveforms and extra bytes are
 // skipped.
 #include "scene/parse_fields.h"
 #include "scene/point_format.h"
 
+#include <algorithm>
 #include <bit>
+#include <optional>
 
 namespace lookout::scene {
 
@@ -36,6 +39,8 @@ struct LasPoints : PointReader::Format {
   uint64_t count = 0;
   uint64_t done = 0;
   glm::dvec3 scale{1.0}, offset{0.0};
+  std::vector<uint16_t> rgb16;   // one chunk's colours as stored
+  std::optional<bool> eightBit;  // decided by the first chunk with colours
 
   PointFileError at(uint64_t byte, const std::string& reason) const {
     return PointFileError::atByte(src.name(), byte, reason);
@@ -71,7 +76,10 @@ struct LasPoints : PointReader::Format {
     }
     const Bounds b{{f64(&head[187]), f64(&head[203]), f64(&head[219])},
                    {f64(&head[179]), f64(&head[195]), f64(&head[211])}};
-    if (glm::all(glm::lessThanEqual(b.min, b.max))) info.bounds = b;  // false for NaN too
+    // All zeros is a writer that never filled them in; NaN fails the comparison.
+    if (glm::all(glm::lessThanEqual(b.min, b.max)) &&
+        (b.min != glm::dvec3(0.0) || b.max != glm::dvec3(0.0)))
+      info.bounds = b;
     if (minor == 4) {
       const auto more = src.take(kHeaderSize[4] - kHeaderSize[0]);
       if (more.size() < kHeaderSize[4] - kHeaderSize[0])
@@ -151,10 +159,20 @@ struct LasPoints : PointReader::Format {
       c.intensity.push_back(float(loadLE<uint16_t>(r + 12)));
       c.classification.push_back(uint8_t(std::to_integer<uint8_t>(r[classAt]) & classMask));
       if (rgbAt)
-        c.colors.push_back(packRgba(loadLE<uint16_t>(r + rgbAt) >> 8,
-                                    loadLE<uint16_t>(r + rgbAt + 2) >> 8,
-                                    loadLE<uint16_t>(r + rgbAt + 4) >> 8));
+        for (int ch = 0; ch < 3; ++ch) rgb16.push_back(loadLE<uint16_t>(r + rgbAt + 2 * ch));
     }
+    if (rgbAt) toColors(c.colors);
+  }
+
+  // The chunk's 16-bit channels to 8 bits: the top byte of each, unless the file's first chunk
+  // never exceeds 255, as where a writer stored 8-bit colours in the 16-bit fields.
+  void toColors(std::vector<uint32_t>& colors) {
+    if (!eightBit)
+      eightBit = std::all_of(rgb16.begin(), rgb16.end(), [](uint16_t v) { return v <= 255; });
+    const int shift = *eightBit ? 0 : 8;
+    for (size_t i = 0; i + 2 < rgb16.size(); i += 3)
+      colors.push_back(packRgba(rgb16[i] >> shift, rgb16[i + 1] >> shift, rgb16[i + 2] >> shift));
+    rgb16.clear();
   }
 };
 
