@@ -13,7 +13,9 @@
 #include "scene/point_writer.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 namespace lookout::app {
@@ -71,6 +73,8 @@ int genPoints(const GenArgs& args) {
                  "lookout: warning: --offset: float32 keeps about %g units of detail there; "
                  ".las or .ply keep more\n",
                  std::ldexp(1.0, std::ilogb(glm::length(centre)) - 23));
+  if (format == scene::WriteFormat::Las && args.count > UINT32_MAX)
+    throw std::invalid_argument("--count: LAS 1.2 holds at most 4294967295 points; use .f32");
   io::checkWritable(args.out);
   const auto start = Clock::now();
   auto lastReport = start;
