@@ -121,7 +121,7 @@ TEST_P(ByteOrder, IntensityAndClassification) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Ply, ByteOrder, ::testing::Bool(),
-                         [](const auto& info) { return info.param ? "Big" : "Little"; });
+                         [](const auto& p) { return p.param ? "Big" : "Little"; });
 
 TEST(Ply, BigEndianListsBeforeVerticesAreWalked) {
   Bytes b;
