@@ -89,7 +89,16 @@ add_library(lookout_core STATIC
   host/scene/default_scene.cpp
   host/scene/procedural.cpp
   host/scene/point_file.cpp
+  host/scene/byte_source.cpp
+  host/scene/point_reader.cpp
+  host/scene/text_points.cpp
+  host/scene/ply_header.cpp
   host/scene/ply_file.cpp
+  host/scene/las_file.cpp
+  host/scene/point_cloud.cpp
+  host/scene/color_mode.cpp
+  host/scene/fit.cpp
+  host/scene/point_writer.cpp
   host/scene/meshes.cpp
   host/scene/obj_mesh.cpp
   host/scene/object_scenes.cpp
@@ -127,6 +136,8 @@ add_executable(lookout
   host/app/render_frame.cpp
   host/app/render_path.cpp
   host/app/render_report.cpp
+  host/app/scene_view.cpp
+  host/app/cmd_gen_points.cpp
   host/app/progress.cpp
   host/app/view_options.cpp
   host/app/cmd_explain.cpp
