@@ -60,3 +60,16 @@ target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(cli_explain_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test lookout)
 add_dependencies(cli_explain_test lookout)
+
+# Docs that run (docs/conventions.md, "Commands in the docs"): the extractor, its rules' tests,
+# the tool scripts/figures runs, and the test that runs every documented command.
+add_library(lookout_doc_commands STATIC doc_commands.cpp)
+target_link_libraries(lookout_doc_commands PRIVATE lookout_warnings)
+add_executable(doc_commands doc_commands_main.cpp)
+target_link_libraries(doc_commands PRIVATE lookout_doc_commands lookout_warnings)
+lookout_test(doc_commands_test SOURCES doc_commands_test.cpp)
+target_link_libraries(doc_commands_test PRIVATE lookout_doc_commands)
+lookout_test(docs_test GPU SOURCES docs_test.cpp image_compare.cpp)
+target_link_libraries(docs_test PRIVATE lookout_doc_commands)
+target_compile_definitions(docs_test PRIVATE LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(docs_test lookout)
