@@ -130,6 +130,10 @@ add_executable(lookout
   host/app/progress.cpp
   host/app/view_options.cpp
   host/app/cmd_explain.cpp
+  host/app/explain_print.cpp
+  host/app/explain_errata.cpp
+  host/app/explain_sphere.cpp
+  host/app/explain_right_handed.cpp
   host/app/cmd_devices.cpp
   host/app/report.cpp
   host/app/cull_options.cpp

@@ -1,7 +1,9 @@
-// `lookout explain [camera] [--point x,y,z] [--json]`: the article's "An Example" worked step by
-// step for any camera: the look-at ("Building a Rotation Matrix"), R, T, Tr, each relative move
-// with its matrix ("Relative Rotation", "Relative Motion"), the check that R' is still a rotation
-// matrix, the final Tr, and a point through Tr and the behind-camera test ("An Optimization").
+// `lookout explain [camera] [--point x,y,z] [--sphere x,y,z,r] [--tolerance t] [--json]`: the
+// article's "An Example" worked step by step for any camera: the look-at ("Building a Rotation
+// Matrix"), R, T, Tr, each relative move with its matrix and the camera after it ("Relative
+// Rotation", "Relative Motion"), the check that R' is still a rotation matrix, the final Tr, and a
+// point (and a sphere) through the behind-camera test ("An Optimization"). --right-handed and
+// --errata are in explain_right_handed.cpp and explain_errata.cpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +14,10 @@
 
 #include "app/camera_options.h"
 #include "app/commands.h"
+#include "app/explain_errata.h"
+#include "app/explain_print.h"
+#include "app/explain_right_handed.h"
+#include "app/explain_sphere.h"
 #include "io/json_out.h"
 
 namespace lookout::app {
@@ -20,28 +26,14 @@ namespace {
 // The point the article verifies in "An Example" (it prints (2, √2, 2); its arithmetic, and the
 // geometry, use (-2, √2, 2)).
 const glm::dvec3 kArticlePoint{-2, std::sqrt(2.0), 2};
-const double kCheckTolerance = 1e-9;
-
 struct ExplainArgs {
   CameraArgs camera;
-  std::string point;
-  bool json = false;
+  std::string point, sphere;
+  double tolerance = 0;
+  bool json = false, rightHanded = false, errata = false;
   CLI::Option* pointOption = nullptr;
+  CLI::Option* sphereOption = nullptr;
 };
-
-// Row i of M as e_i^T M (GLM's row-vector product), so nothing here reads GLM's column-major
-// storage by hand.
-glm::dvec4 rowOf(const glm::dmat4& M, int i) {
-  glm::dvec4 e(0.0);
-  e[i] = 1.0;
-  return e * M;
-}
-
-// |v| without overflow or underflow in the sum of squares.
-double norm(const glm::dvec3& v) {
-  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  return m == 0 ? 0.0 : m * glm::length(v / m);
-}
 
 glm::dvec3 requireFinite(const glm::dvec3& v, const char* what) {
   if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)))
@@ -50,45 +42,6 @@ glm::dvec3 requireFinite(const glm::dvec3& v, const char* what) {
 }
 
 // ---- text ------------------------------------------------------------------------------------
-
-// %.6f, enough to recognise 1/√2 = 0.707107; a negative that rounds to zero prints as 0. Very
-// large values switch to %.9g rather than print hundreds of digits.
-std::string fixed(double v) {
-  char buf[64];
-  if (std::abs(v) < 1e9)
-    std::snprintf(buf, sizeof buf, "%.6f", v);
-  else
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-  std::string s = buf;
-  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
-}
-
-std::string vec(const glm::dvec3& v) {
-  return "(" + fixed(v.x) + ", " + fixed(v.y) + ", " + fixed(v.z) + ")";
-}
-
-// Inputs as the user typed them: (-1, 0, 1).
-std::string brief(const glm::dvec3& v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.9g, %.9g, %.9g)", v.x, v.y, v.z);
-  return buf;
-}
-
-std::string small(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
-void printMatrix(const std::string& name, const glm::dmat4& M, int indent = 3) {
-  std::printf("%*s%s =\n", indent, "", name.c_str());
-  for (int i = 0; i < 4; ++i) {
-    const glm::dvec4 r = rowOf(M, i);
-    std::printf("%*s[ %10s %10s %10s %10s ]\n", indent + 2, "", fixed(r.x).c_str(),
-                fixed(r.y).c_str(), fixed(r.z).c_str(), fixed(r.w).c_str());
-  }
-}
 
 void explainLookAt(const CameraSetup& s) {
   const Camera& c = s.initial;
@@ -167,6 +120,7 @@ void explainMoves(const CameraSetup& s) {
       std::printf("   %d. %s: eye += %s %s = %s (R unchanged; only T changes)\n", step,
                   what.c_str(), fixed(m.amount).c_str(), row, vec(c.eye).c_str());
     }
+    printCameraState(c.R, c.eye, 6);
   }
 }
 
@@ -187,7 +141,7 @@ void explainCheck(const CameraSetup& s) {
   printMatrix("Tr = R' T", transformOf(s.final));
 }
 
-void explainPoint(const CameraSetup& s, const glm::dvec3& p, bool articlePoint) {
+void explainPoint(const CameraSetup& s, const glm::dvec3& p, bool articlePoint, double t) {
   const Camera& c = s.final;
   const glm::dvec3 pView =
       requireFinite(glm::dvec3(transformOf(c) * glm::dvec4(p, 1.0)), "p_view = Tr p");
@@ -197,8 +151,10 @@ void explainPoint(const CameraSetup& s, const glm::dvec3& p, bool articlePoint) 
   std::printf("   p      = %s\n", vec(p).c_str());
   std::printf("   p_view = Tr p = %s\n", vec(pView).c_str());
   std::printf("   d      = (p - eye) . Out = %s\n", fixed(d).c_str());
-  std::printf("   => %s (kept iff d > 0)\n",
-              pointInFront(p, c.eye, out(c.R)) ? "in front: kept" : "behind: culled");
+  const char* verdict = pointInFront(p, c.eye, out(c.R), t) ? "in front: kept"
+                        : d > 0                             ? "in front, but not beyond t: culled"
+                                                            : "behind: culled";
+  std::printf("   => %s (kept iff d > %s)\n", verdict, t == 0 ? "0" : fixed(t).c_str());
   if (articlePoint)
     std::printf(
         "   note: the article prints this point as (2, √2, 2); its arithmetic uses "
@@ -209,7 +165,15 @@ void explainPoint(const CameraSetup& s, const glm::dvec3& p, bool articlePoint) 
       vec(c.eye).c_str());
 }
 
-void explainText(const CameraSetup& s, const std::optional<glm::dvec3>& point, bool articlePoint) {
+// What explain was asked for beyond the camera.
+struct ExplainInputs {
+  std::optional<glm::dvec3> point;
+  bool articlePoint = false;  // the article's verified point, by default
+  std::optional<glm::dvec4> sphere;
+  double tolerance = 0;
+};
+
+void explainText(const CameraSetup& s, const ExplainInputs& in) {
   std::printf("lookout explain: the article's \"An Example\", step by step\n");
   std::printf("(D. Gruber, \"The Mathematics of the 3D Rotation Matrix\", 2000)\n\n");
   std::printf("camera: eye %s, target %s, World Up %s\n", brief(s.eye).c_str(),
@@ -221,7 +185,9 @@ void explainText(const CameraSetup& s, const std::optional<glm::dvec3>& point, b
   explainLookAt(s);
   explainMoves(s);
   explainCheck(s);
-  if (point) explainPoint(s, *point, articlePoint);
+  if (in.point) explainPoint(s, *in.point, in.articlePoint, in.tolerance);
+  if (in.sphere) explainSphere(s.final, *in.sphere, in.tolerance, in.point ? 6 : 5);
+  std::printf("\nEvery place lookout reads the article otherwise: lookout explain --errata\n");
 }
 
 // ---- JSON ------------------------------------------------------------------------------------
@@ -249,7 +215,33 @@ io::Json jrows4(const glm::dmat4& M) {
   return rows;
 }
 
-void explainJson(const CameraSetup& s, const std::optional<glm::dvec3>& point) {
+io::Json jcheck(const glm::dmat4& R) {
+  const RotationCheck check = checkRotation(R, kCheckTolerance);
+  return {{"max_norm_error", jnum(check.maxNormError)},
+          {"max_dot", jnum(check.maxDot)},
+          {"det", jnum(check.det)},
+          {"ok", check.ok},
+          {"tolerance", jnum(kCheckTolerance)}};
+}
+
+// The camera after each move, as the text prints it.
+io::Json jsteps(const CameraSetup& s) {
+  io::Json steps = io::Json::array();
+  Camera c = s.initial;
+  for (const Move& m : s.moves) {
+    applyMove(c, m);
+    steps.push_back({{"move", describe(m)},
+                     {"eye", jvec(c.eye)},
+                     {"R", jrows3(c.R)},
+                     {"T", jrows4(translation(-c.eye))},
+                     {"Tr", jrows4(transformOf(c))},
+                     {"check", jcheck(c.R)}});
+  }
+  return steps;
+}
+
+void explainJson(const CameraSetup& s, const ExplainInputs& in) {
+  const std::optional<glm::dvec3>& point = in.point;
   const Camera& c0 = s.initial;
   const Camera& c = s.final;
   const glm::dvec3 los = s.target - s.eye;
@@ -274,6 +266,7 @@ void explainJson(const CameraSetup& s, const std::optional<glm::dvec3>& point) {
   io::Json moves = io::Json::array();
   for (const Move& m : s.moves) moves.push_back(describe(m));
   j["moves"] = moves;
+  j["steps"] = jsteps(s);
   j["eye_final"] = jvec(c.eye);
   j["out"] = jvec(out(c.R));
   j["up"] = jvec(up(c.R));
@@ -281,20 +274,58 @@ void explainJson(const CameraSetup& s, const std::optional<glm::dvec3>& point) {
   j["R"] = jrows3(c.R);
   j["T"] = jrows4(translation(-c.eye));
   j["Tr"] = jrows4(transformOf(c));
-  const RotationCheck check = checkRotation(c.R, kCheckTolerance);
-  j["check"] = {{"max_norm_error", jnum(check.maxNormError)},
-                {"max_dot", jnum(check.maxDot)},
-                {"det", jnum(check.det)},
-                {"ok", check.ok},
-                {"tolerance", jnum(kCheckTolerance)}};
+  j["check"] = jcheck(c.R);
+  j["tolerance"] = jnum(in.tolerance);
   if (point) {
     j["point"] = jvec(*point);
     j["point_view"] = jvec(glm::dvec3(transformOf(c) * glm::dvec4(*point, 1.0)));
     j["d"] = jnum(signedDistance(*point, c.eye, out(c.R)));
     j["behind"] = !pointInFront(*point, c.eye, out(c.R));
+    j["kept"] = pointInFront(*point, c.eye, out(c.R), in.tolerance);
+  }
+  if (in.sphere) {
+    const glm::dvec3 centre(*in.sphere);
+    j["sphere"] =
+        io::Json::array({jnum(centre.x), jnum(centre.y), jnum(centre.z), jnum(in.sphere->w)});
+    j["sphere_d"] = jnum(signedDistance(centre, c.eye, out(c.R)));
+    j["sphere_limit"] = jnum(in.tolerance - in.sphere->w);
+    j["sphere_kept"] = sphereInFront(centre, in.sphere->w, c.eye, out(c.R), in.tolerance);
+    j["sphere_centre_kept"] = pointInFront(centre, c.eye, out(c.R), in.tolerance);
   }
   // Built whole first: an error prints nothing half.
   std::printf("%s\n", io::jsonText(j, io::JsonLayout::Compact, io::JsonDigits::All17).c_str());
+}
+
+// "x,y,z,r": four finite numbers, r >= 0. Throws CLI::ValidationError (a usage error).
+glm::dvec4 parseSphere(const std::string& text) {
+  const auto bad = [&](const std::string& why) {
+    return CLI::ValidationError("--sphere", "'" + text + "' " + why);
+  };
+  if (std::count(text.begin(), text.end(), ',') != 3) throw bad("is not x,y,z,r");
+  const size_t last = text.rfind(',');
+  const glm::dvec3 c = parseVec3("--sphere", text.substr(0, last));
+  double r = 0;
+  try {
+    size_t used = 0;
+    r = std::stod(text.substr(last + 1), &used);
+    if (used != text.size() - last - 1) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    throw bad("has no number r after the centre");
+  }
+  if (!std::isfinite(r) || r < 0) throw bad("needs a finite radius r >= 0");
+  return glm::dvec4(c, r);
+}
+
+CLI::Validator finiteCheck() {
+  return CLI::Validator(
+      [](std::string& text) {
+        try {
+          if (std::isfinite(std::stod(text))) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "'" + text + "' is not a finite number";
+      },
+      "finite");
 }
 
 }  // namespace
@@ -313,22 +344,49 @@ void addExplainCommand(CLI::App& app, int& exitCode) {
                                       "its verified point -2,sqrt(2),2)")
                           ->type_name("x,y,z")
                           ->check(vec3Check());
+  args->sphereOption =
+      cmd->add_option("--sphere", args->sphere,
+                      "an object's bounding sphere (centre and radius r >= 0), tested as the "
+                      "article tests objects: kept iff (c - eye).Out > t - r, with the point "
+                      "test on its centre beside it")
+          ->type_name("x,y,z,r");
+  cmd->add_option("--tolerance", args->tolerance,
+                  "t in the tests: a point is kept iff d > t, a sphere iff d > t - r (default 0, "
+                  "the article's plane through the eye)")
+      ->type_name("T")
+      ->check(finiteCheck());
+  cmd->add_flag("--right-handed", args->rightHanded,
+                "the same camera and moves with right-handed matrices: Right = Out x Up, rows "
+                "Right, Up, Back = -Out, the sines negated (docs/conventions.md)");
+  auto* errata = cmd->add_flag("--errata", args->errata,
+                               "list every place where lookout reads the article otherwise than "
+                               "it is printed (typos, the motion's sign, the letters) and stop");
   cmd->add_flag(
-      "--json", args->json,
-      "print one JSON object instead of the walkthrough: out, up, right, R (3 rows of 3), "
-      "T, Tr (4 rows of 4) are the camera after every move; lookat_* the same before "
-      "the moves; fallback_axis, check, and with a point: point, point_view, d, behind");
+         "--json", args->json,
+         "print one JSON object instead of the walkthrough: out, up, right, R (3 rows of 3), "
+         "T, Tr (4 rows of 4) are the camera after every move; lookat_* the same before "
+         "the moves; steps (the camera after each move); fallback_axis, check, tolerance; with a "
+         "point: point, point_view, d, behind, kept; with a sphere: sphere, sphere_d, "
+         "sphere_limit, sphere_kept, sphere_centre_kept")
+      ->excludes("--right-handed");
+  errata->excludes("--json")->excludes("--right-handed")->excludes(args->pointOption);
+  errata->excludes(args->sphereOption);
   cmd->callback([cmd, args, &exitCode] {
-    const CameraSetup s = buildCamera(*cmd, args->camera);
-    std::optional<glm::dvec3> point;
-    const bool articlePoint = args->pointOption->count() == 0 && s.articleDefault;
-    if (args->pointOption->count() > 0) point = parseVec3("--point", args->point);
-    if (articlePoint) point = kArticlePoint;
-    if (args->json)
-      explainJson(s, point);
-    else
-      explainText(s, point, articlePoint);
     exitCode = 0;
+    if (args->errata) return printErrata();
+    const CameraSetup s = buildCamera(*cmd, args->camera);
+    ExplainInputs in;
+    in.articlePoint = args->pointOption->count() == 0 && s.articleDefault;
+    if (args->pointOption->count() > 0) in.point = parseVec3("--point", args->point);
+    if (in.articlePoint) in.point = kArticlePoint;
+    if (args->sphereOption->count() > 0) in.sphere = parseSphere(args->sphere);
+    in.tolerance = args->tolerance;
+    if (args->rightHanded)
+      explainRightHanded(s, in.point);
+    else if (args->json)
+      explainJson(s, in);
+    else
+      explainText(s, in);
   });
 }
 
