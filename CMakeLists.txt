@@ -134,6 +134,9 @@ add_executable(lookout
   host/app/explain_errata.cpp
   host/app/explain_sphere.cpp
   host/app/explain_right_handed.cpp
+  host/app/trace.cpp
+  host/app/trace_buffers.cpp
+  host/app/trace_render.cpp
   host/app/cmd_devices.cpp
   host/app/report.cpp
   host/app/cull_options.cpp

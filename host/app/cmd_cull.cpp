@@ -6,6 +6,8 @@
 #include "app/gpu_session.h"
 #include "app/report.h"
 #include "app/stopwatch.h"
+#include "app/trace.h"
+#include "app/trace.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
 #include "gpu/object_renderer.h"
@@ -27,6 +29,7 @@ struct CullCmdArgs {
   std::string backend = "gpu";
   std::string out;
   std::string stats;
+  std::string trace;  // --trace DIR (app/trace.h)
   bool objects = false;
   CameraArgs camera;
   CullArgs cull;
@@ -42,9 +45,17 @@ void writeCsv(const std::string& path, const std::vector<uint32_t>& indices,
   });
 }
 
+// The trace is of the GPU's buffers; the CPU reference has no DrawCmds or tiles.
+void requireGpuForTrace(const CullCmdArgs& args) {
+  if (!args.trace.empty() && args.backend != "gpu")
+    throw std::invalid_argument("--trace: traces the GPU's buffers; it needs --backend gpu, got '" +
+                                args.backend + "'");
+}
+
 int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
     throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
+  requireGpuForTrace(args);
   const gpu::CullParams params = makeParams(cam.final, args.cull);
   if (!args.out.empty()) io::checkWritable(args.out);
   if (!args.stats.empty()) io::checkWritable(args.stats);
@@ -73,6 +84,11 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     renderer.setPoints(points);
     gpu::CullOutput out;
     const gpu::FrameResult f = renderer.cull(params, &out);
+    if (!args.trace.empty()) {
+      prepareTraceDir(args.trace);
+      writeTraceCamera(args.trace, cam, cam.final, params);
+      writeTracePoints(args.trace, points, out);
+    }
     indices = std::move(out.indices);
     view = std::move(out.survivors);
     stats = f.stats;
@@ -114,6 +130,7 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
 int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
     throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
+  requireGpuForTrace(args);
   if (!args.out.empty()) io::checkWritable(args.out);
   auto t = Clock::now();
   const std::vector<glm::vec4> spheres = scene::loadSpheres(args.points);
@@ -139,6 +156,11 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
                                    : gpu::DrawPath::PerObjectFallback;
     std::vector<gpu::DrawIndexedCmd> commands;
     const gpu::ObjectFrame f = renderer.cull(params, path, &commands);
+    if (!args.trace.empty()) {
+      prepareTraceDir(args.trace);
+      writeTraceCamera(args.trace, cam, cam.final, makeParams(cam.final, args.cull));
+      writeTraceObjects(args.trace, spheres, meshIds, params, path, commands);
+    }
     for (uint32_t i = 0; i < commands.size(); ++i)
       if (commands[i].instanceCount == 1)
         kept.push_back(path == gpu::DrawPath::IndirectCount ? commands[i].firstInstance : i);
@@ -193,6 +215,11 @@ void addCullCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--objects", args.objects,
                 "Rows are bounding spheres 'x y z r' or 'x,y,z,r': keep an object unless its "
                 "centre is more than r behind the plane, (c - eye).Out > t - r");
+  cmd->add_option("--trace", args.trace,
+                  "Also write the cull's inputs and outputs into DIR: camera.json, the input "
+                  "points, every DrawCmd and SegmentStats, the survivors with their holes (with "
+                  "--objects: each object's verdict, the tiles, the commands; docs/trace.md)")
+      ->type_name("DIR");
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);

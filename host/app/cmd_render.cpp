@@ -20,6 +20,7 @@
 #include "app/render_report.h"
 #include "app/report.h"
 #include "app/stopwatch.h"
+#include "app/trace_render.h"
 #include "app/view_options.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
@@ -45,6 +46,7 @@ struct RenderArgs {
   std::string out = "lookout.png";
   std::string path;
   std::string stats;
+  std::string trace;     // --trace DIR: every stage of the frame as files (app/trace.h)
   std::string observer;  // "" = none, "only" or "side-by-side"
   std::string mesh;      // --mesh FILE.obj: the mesh of every object of an object scene
   std::string drawPath = "auto";
@@ -83,9 +85,10 @@ void writeStatsJson(const std::string& path, const Camera& camera, const Frame& 
   io::writeJsonFile(path, j);
 }
 
-int renderOne(const RenderArgs& args, const Camera& camera, const gpu::ViewSettings& view,
+int renderOne(const RenderArgs& args, const CameraSetup& setup, const gpu::ViewSettings& view,
               const scene::SceneSource& source, const Gpu& g, Stages& stages,
               Clock::time_point start) {
+  const Camera& camera = setup.final;
   const ObserverMode mode = observerMode(args.observer);
   const FrameInputs in = frameInputs(camera, cullSettings(args, view), view, mode, source);
   auto t = Clock::now();
@@ -97,6 +100,11 @@ int renderOne(const RenderArgs& args, const Camera& camera, const gpu::ViewSetti
   const OutImage image = outImage(mode, g.renderer, in.view, scratch);
   io::writePng(args.out, image.pixels, image.width, image.height);
   stages.emplace_back("png", msSince(t));
+  if (!args.trace.empty()) {
+    t = Clock::now();
+    traceRenderFrame(args.trace, setup, in, source, g);
+    stages.emplace_back("trace", msSince(t));
+  }
 
   printCamera("camera", camera);
   if (in.observer) printCamera("observer", in.observer->camera);
@@ -112,6 +120,9 @@ int renderOne(const RenderArgs& args, const Camera& camera, const gpu::ViewSetti
               : mode == ObserverMode::Only ? ", the observer's view"
                                            : ", the camera's view | the observer's",
               msSince(start));
+  if (!args.trace.empty())
+    std::printf("trace   %s/: camera.json, points, segments, survivors, %simages (docs/trace.md)\n",
+                args.trace.c_str(), source.hasObjects ? "objects, " : "");
   return validationExitCode(g.ctx, 0);
 }
 
@@ -171,7 +182,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   stages.emplace_back("upload", msSince(t));
 
   const Gpu g{ctx, renderer, objects ? &*objects : nullptr, path};
-  if (steps.empty()) return renderOne(args, cam.final, view, source, g, stages, start);
+  if (steps.empty()) return renderOne(args, cam, view, source, g, stages, start);
   const PathRun run{args.path, args.out, args.stats, cullSettings(args, view),
                     observerMode(args.observer)};
   return renderPath(run, steps, cam.final, view, source, g, stages, start);
@@ -282,6 +293,12 @@ void addOutputOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--stats", a.stats,
                   "Also write counts and per-stage times as JSON (with --path: per frame)")
       ->type_name("F.json");
+  cmd->add_option("--trace", a.trace,
+                  "Also write every stage of the frame into DIR: camera.json, the input points, "
+                  "every segment's DrawCmd and SegmentStats, the survivors with their holes, the "
+                  "objects' stages, the image after each pass (docs/trace.md)")
+      ->type_name("DIR")
+      ->excludes("--path");
 }
 
 // In the order --help lists them.

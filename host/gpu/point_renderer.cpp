@@ -148,6 +148,7 @@ void PointRenderer::Readback::collect() {
   const auto* view4 = static_cast<const glm::vec4*>(r->survivorsReadback_.mapped);
   const auto* index = static_cast<const uint32_t*>(r->indexReadback_.mapped);
   output->drawCmds.assign(cmds, cmds + segments);
+  output->segmentStats.assign(why, why + segments);
   output->survivors.clear();
   output->indices.clear();
   output->survivors.reserve(s.kept);

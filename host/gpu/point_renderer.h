@@ -38,9 +38,10 @@ struct FrameResult {
 
 // The cull's output brought back to the host and gathered from the segments, in input order.
 struct CullOutput {
-  std::vector<glm::vec4> survivors;  // view space
-  std::vector<uint32_t> indices;     // input index of each survivor
-  std::vector<DrawCmd> drawCmds;     // as the GPU wrote them, one per segment
+  std::vector<glm::vec4> survivors;        // view space
+  std::vector<uint32_t> indices;           // input index of each survivor
+  std::vector<DrawCmd> drawCmds;           // as the GPU wrote them, one per segment
+  std::vector<SegmentStats> segmentStats;  // likewise: each segment's removals by reason
 };
 
 // The objects of a mixed frame: culled on `params` in the same submission and drawn into the

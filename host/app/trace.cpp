@@ -1,0 +1,104 @@
+// The trace's directory, camera and images; the buffers are in trace_buffers.cpp.
+#include "app/trace.h"
+
+#include "io/json_out.h"
+#include "io/png_write.h"
+
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+namespace lookout::app {
+namespace {
+
+io::Json vec3(const glm::dvec3& v) {
+  return io::Json::array({v.x, v.y, v.z});
+}
+
+io::Json vec4f(const glm::vec4& v) {
+  return io::Json::array({v.x, v.y, v.z, v.w});
+}
+
+// Rows, as the article writes matrices (GLM stores columns).
+io::Json rows(const glm::dmat4& M) {
+  io::Json r = io::Json::array();
+  const auto z = [](double v) { return v == 0 ? 0.0 : v; };  // no -0 in the file
+  for (int i = 0; i < 4; ++i)
+    r.push_back(io::Json::array({z(M[0][i]), z(M[1][i]), z(M[2][i]), z(M[3][i])}));
+  return r;
+}
+
+io::Json cameraJson(const Camera& c) {
+  return {{"eye", vec3(c.eye)},
+          {"R", rows(c.R)},
+          {"T", rows(translation(-c.eye))},
+          {"Tr", rows(transformOf(c))}};
+}
+
+// The matrix a move applies: the article's axis rotation, or for a motion the translation of
+// the eye (T changes by its inverse).
+io::Json moveMatrix(const Move& m) {
+  switch (m.kind) {
+    case Move::Yaw:
+      return rows(rotY(m.amount));
+    case Move::Pitch:
+      return rows(rotX(m.amount));
+    case Move::Roll:
+      return rows(rotZ(m.amount));
+    default:
+      return nullptr;
+  }
+}
+
+}  // namespace
+
+void prepareTraceDir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir))
+    throw std::runtime_error("--trace: cannot make the directory '" + dir + "'" +
+                             (ec ? ": " + ec.message() : std::string(" (not a directory)")));
+}
+
+void writeTraceCamera(const std::string& dir, const CameraSetup& setup, const Camera& camera,
+                      const gpu::CullParams& params) {
+  io::Json j = io::Json::object();
+  j["eye"] = vec3(setup.eye);
+  j["target"] = vec3(setup.target);
+  j["world_up"] = vec3(setup.worldUp);
+  j["fallback_axis"] =
+      setup.initial.fallbackAxis ? vec3(*setup.initial.fallbackAxis) : io::Json(nullptr);
+  j["lookat"] = cameraJson(setup.initial);
+  io::Json moves = io::Json::array();
+  Camera c = setup.initial;
+  for (const Move& m : setup.moves) {
+    applyMove(c, m);
+    io::Json step = cameraJson(c);
+    step["move"] = describe(m);
+    step["matrix"] = moveMatrix(m);
+    moves.push_back(step);
+  }
+  j["moves"] = moves;
+  // The frame's camera: after the moves (a path's frame has its own).
+  j["frame"] = cameraJson(camera);
+  io::Json sides = io::Json::array();
+  for (const glm::vec4& s : params.sides) sides.push_back(vec4f(s));
+  io::Json tr = io::Json::array();
+  for (int i = 0; i < 4; ++i)
+    tr.push_back(
+        io::Json::array({params.Tr[0][i], params.Tr[1][i], params.Tr[2][i], params.Tr[3][i]}));
+  j["gpu"] = {{"Tr", tr},
+              {"eye", vec4f(params.eye)},
+              {"Out_and_t", vec4f(params.Out)},
+              {"mode", params.cullMode == gpu::kCullModeFrustum ? "frustum" : "behind"},
+              {"far", params.farPlane.x},
+              {"sides", sides}};
+  io::writeJsonFile(dir + "/camera.json", j);
+}
+
+void writeTraceImage(const std::string& dir, const std::string& name, std::span<const uint8_t> rgba,
+                     uint32_t width, uint32_t height) {
+  io::writePng(dir + "/" + name, rgba, width, height);
+}
+
+}  // namespace lookout::app
