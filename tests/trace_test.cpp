@@ -143,6 +143,13 @@ TEST(Trace, IsRefusedWhereItHasNothingToTrace) {
       runCommand("cull --points " + shellQuote(pts) + " --backend cpu --trace t", dir.string());
   EXPECT_EQ(cpu.exitCode, 2);
   EXPECT_NE(cpu.err.find("--trace"), std::string::npos) << cpu.err;
+  // A DIR that cannot be made fails before any work: nothing is written.
+  std::ofstream(dir / "file") << "x";
+  const CommandResult bad =
+      runCommand("render --size 8x8 --trace file/t --out a.png", dir.string());
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("file/t"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include "app/report.h"
 #include "app/stopwatch.h"
 #include "app/trace.h"
-#include "app/trace.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
 #include "gpu/object_renderer.h"
@@ -45,11 +44,14 @@ void writeCsv(const std::string& path, const std::vector<uint32_t>& indices,
   });
 }
 
-// The trace is of the GPU's buffers; the CPU reference has no DrawCmds or tiles.
+// The trace is of the GPU's buffers (the CPU reference has no DrawCmds or tiles). Its directory
+// is made before any work, so a bad DIR fails first.
 void requireGpuForTrace(const CullCmdArgs& args) {
-  if (!args.trace.empty() && args.backend != "gpu")
+  if (args.trace.empty()) return;
+  if (args.backend != "gpu")
     throw std::invalid_argument("--trace: traces the GPU's buffers; it needs --backend gpu, got '" +
                                 args.backend + "'");
+  prepareTraceDir(args.trace);
 }
 
 int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {

@@ -20,6 +20,7 @@
 #include "app/render_report.h"
 #include "app/report.h"
 #include "app/stopwatch.h"
+#include "app/trace.h"
 #include "app/trace_render.h"
 #include "app/view_options.h"
 #include "io/atomic_file.h"
@@ -155,6 +156,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   // directory: checking the first name checks them all.
   io::checkWritable(steps.empty() ? args.out : frameName(args.out, 1, 4));
   if (!args.stats.empty()) io::checkWritable(args.stats);
+  if (!args.trace.empty()) prepareTraceDir(args.trace);
 
   Stages stages;
   if (args.drawPath != "auto" && args.drawPath != "count" && args.drawPath != "per-object")
