@@ -266,7 +266,6 @@ void explainJson(const CameraSetup& s, const ExplainInputs& in) {
   io::Json moves = io::Json::array();
   for (const Move& m : s.moves) moves.push_back(describe(m));
   j["moves"] = moves;
-  j["steps"] = jsteps(s);
   j["eye_final"] = jvec(c.eye);
   j["out"] = jvec(out(c.R));
   j["up"] = jvec(up(c.R));
@@ -275,7 +274,7 @@ void explainJson(const CameraSetup& s, const ExplainInputs& in) {
   j["T"] = jrows4(translation(-c.eye));
   j["Tr"] = jrows4(transformOf(c));
   j["check"] = jcheck(c.R);
-  j["tolerance"] = jnum(in.tolerance);
+  j["t"] = jnum(in.tolerance);
   if (point) {
     j["point"] = jvec(*point);
     j["point_view"] = jvec(glm::dvec3(transformOf(c) * glm::dvec4(*point, 1.0)));
@@ -292,6 +291,8 @@ void explainJson(const CameraSetup& s, const ExplainInputs& in) {
     j["sphere_kept"] = sphereInFront(centre, in.sphere->w, c.eye, out(c.R), in.tolerance);
     j["sphere_centre_kept"] = pointInFront(centre, c.eye, out(c.R), in.tolerance);
   }
+  // Last, so the final camera's keys come first in the document.
+  j["steps"] = jsteps(s);
   // Built whole first: an error prints nothing half.
   std::printf("%s\n", io::jsonText(j, io::JsonLayout::Compact, io::JsonDigits::All17).c_str());
 }
@@ -365,9 +366,9 @@ void addExplainCommand(CLI::App& app, int& exitCode) {
          "--json", args->json,
          "print one JSON object instead of the walkthrough: out, up, right, R (3 rows of 3), "
          "T, Tr (4 rows of 4) are the camera after every move; lookat_* the same before "
-         "the moves; steps (the camera after each move); fallback_axis, check, tolerance; with a "
+         "the moves; fallback_axis, check, t (--tolerance); with a "
          "point: point, point_view, d, behind, kept; with a sphere: sphere, sphere_d, "
-         "sphere_limit, sphere_kept, sphere_centre_kept")
+         "sphere_limit, sphere_kept, sphere_centre_kept; last, steps: the camera after each move")
       ->excludes("--right-handed");
   errata->excludes("--json")->excludes("--right-handed")->excludes(args->pointOption);
   errata->excludes(args->sphereOption);
