@@ -6,6 +6,7 @@
 #include "app/gpu_session.h"
 #include "app/report.h"
 #include "app/stopwatch.h"
+#include "app/trace.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
 #include "gpu/object_renderer.h"
@@ -28,6 +29,7 @@ struct CullCmdArgs {
   std::string backend = "gpu";
   std::string out;
   std::string stats;
+  std::string trace;  // --trace DIR (app/trace.h)
   bool objects = false;
   bool attributes = false;
   CameraArgs camera;
@@ -68,9 +70,20 @@ std::string csvColumns(const scene::PointScene& s, bool attributes) {
   return c;
 }
 
+// The trace is of the GPU's buffers (the CPU reference has no DrawCmds or tiles). Its directory
+// is made before any work, so a bad DIR fails first.
+void requireGpuForTrace(const CullCmdArgs& args) {
+  if (args.trace.empty()) return;
+  if (args.backend != "gpu")
+    throw std::invalid_argument("--trace: traces the GPU's buffers; it needs --backend gpu, got '" +
+                                args.backend + "'");
+  prepareTraceDir(args.trace);
+}
+
 int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
     throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
+  requireGpuForTrace(args);
   makeParams(cam.final, args.cull);  // a bad camera or cull option fails before the load
   if (!args.out.empty()) io::checkWritable(args.out);
   if (!args.stats.empty()) io::checkWritable(args.stats);
@@ -110,6 +123,11 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     renderer.setPoints(points);
     gpu::CullOutput out;
     const gpu::FrameResult f = renderer.cull(params, &out);
+    if (!args.trace.empty()) {
+      prepareTraceDir(args.trace);
+      writeTraceCamera(args.trace, cam, cam.final, params);
+      writeTracePoints(args.trace, points, out);
+    }
     indices = std::move(out.indices);
     view = std::move(out.survivors);
     stats = f.stats;
@@ -151,6 +169,7 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
 int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
     throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
+  requireGpuForTrace(args);
   if (!args.out.empty()) io::checkWritable(args.out);
   auto t = Clock::now();
   const std::vector<glm::vec4> spheres = scene::loadSpheres(args.points);
@@ -176,6 +195,11 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
                                    : gpu::DrawPath::PerObjectFallback;
     std::vector<gpu::DrawIndexedCmd> commands;
     const gpu::ObjectFrame f = renderer.cull(params, path, &commands);
+    if (!args.trace.empty()) {
+      prepareTraceDir(args.trace);
+      writeTraceCamera(args.trace, cam, cam.final, makeParams(cam.final, args.cull));
+      writeTraceObjects(args.trace, spheres, meshIds, params, path, commands);
+    }
     for (uint32_t i = 0; i < commands.size(); ++i)
       if (commands[i].instanceCount == 1)
         kept.push_back(path == gpu::DrawPath::IndirectCount ? commands[i].firstInstance : i);
@@ -234,6 +258,11 @@ void addCullCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--attributes", args.attributes,
                 "Add the columns of the attributes the file has to the CSV: r,g,b (0-255, sRGB as "
                 "stored), intensity, classification");
+  cmd->add_option("--trace", args.trace,
+                  "Also write the cull's inputs and outputs into DIR: camera.json, the input "
+                  "points, every DrawCmd and SegmentStats, the survivors with their holes (with "
+                  "--objects: each object's verdict, the tiles, the commands; docs/trace.md)")
+      ->type_name("DIR");
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);

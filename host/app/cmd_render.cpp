@@ -21,6 +21,8 @@
 #include "app/report.h"
 #include "app/scene_view.h"
 #include "app/stopwatch.h"
+#include "app/trace.h"
+#include "app/trace_render.h"
 #include "app/view_options.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
@@ -46,6 +48,7 @@ struct RenderArgs {
   std::string out = "lookout.png";
   std::string path;
   std::string stats;
+  std::string trace;     // --trace DIR: every stage of the frame as files (app/trace.h)
   std::string observer;  // "" = none, "only" or "side-by-side"
   std::string mesh;      // --mesh FILE.obj: the mesh of every object of an object scene
   std::string drawPath = "auto";
@@ -85,9 +88,10 @@ void writeStatsJson(const std::string& path, const Camera& camera, const Frame& 
   io::writeJsonFile(path, j);
 }
 
-int renderOne(const RenderArgs& args, const Camera& camera, const gpu::ViewSettings& view,
-              const scene::SceneSource& source, const Gpu& g, Stages& stages,
-              Clock::time_point start) {
+// `camera`: setup.final, or the camera --fit chose.
+int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& camera,
+              const gpu::ViewSettings& view, const scene::SceneSource& source, const Gpu& g,
+              Stages& stages, Clock::time_point start) {
   const ObserverMode mode = observerMode(args.observer);
   const FrameInputs in = frameInputs(camera, cullSettings(args, view), view, mode, source);
   auto t = Clock::now();
@@ -99,6 +103,11 @@ int renderOne(const RenderArgs& args, const Camera& camera, const gpu::ViewSetti
   const OutImage image = outImage(mode, g.renderer, in.view, scratch);
   io::writePng(args.out, image.pixels, image.width, image.height);
   stages.emplace_back("png", msSince(t));
+  if (!args.trace.empty()) {
+    t = Clock::now();
+    traceRenderFrame(args.trace, setup, in, source, g);
+    stages.emplace_back("trace", msSince(t));
+  }
 
   printCamera("camera", camera);
   if (in.observer) {
@@ -118,6 +127,9 @@ int renderOne(const RenderArgs& args, const Camera& camera, const gpu::ViewSetti
               : mode == ObserverMode::Only ? ", the observer's view"
                                            : ", the camera's view | the observer's",
               msSince(start));
+  if (!args.trace.empty())
+    std::printf("trace   %s/: camera.json, points, segments, survivors, %simages (docs/trace.md)\n",
+                args.trace.c_str(), source.hasObjects ? "objects, " : "");
   return validationExitCode(g.ctx, 0);
 }
 
@@ -149,6 +161,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   // directory: checking the first name checks them all.
   io::checkWritable(steps.empty() ? args.out : frameName(args.out, 1, 4));
   if (!args.stats.empty()) io::checkWritable(args.stats);
+  if (!args.trace.empty()) prepareTraceDir(args.trace);
 
   Stages stages;
   if (args.drawPath != "auto" && args.drawPath != "count" && args.drawPath != "per-object")
@@ -179,7 +192,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   stages.emplace_back("upload", msSince(t));
 
   const Gpu g{ctx, renderer, objects ? &*objects : nullptr, path};
-  if (steps.empty()) return renderOne(args, camera, view, source, g, stages, start);
+  if (steps.empty()) return renderOne(args, cam, camera, view, source, g, stages, start);
   const PathRun run{args.path, args.out, args.stats, cullSettings(args, view),
                     observerMode(args.observer)};
   return renderPath(run, steps, camera, view, source, g, stages, start);
@@ -291,6 +304,12 @@ void addOutputOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--stats", a.stats,
                   "Also write counts and per-stage times as JSON (with --path: per frame)")
       ->type_name("F.json");
+  cmd->add_option("--trace", a.trace,
+                  "Also write every stage of the frame into DIR: camera.json, the input points, "
+                  "every segment's DrawCmd and SegmentStats, the survivors with their holes, the "
+                  "objects' stages, the image after each pass (docs/trace.md)")
+      ->type_name("DIR")
+      ->excludes("--path");
 }
 
 // In the order --help lists them.
