@@ -266,6 +266,23 @@ TEST(Fit, StrayPointsDoNotStretchTheBounds) {
   EXPECT_EQ(b->max, glm::dvec3(9, 6, 4));
 }
 
+TEST(Fit, ScanBoundsOfAFileMatchTheLoadedScene) {
+  // A file read once in small chunks: the whole box, and the percentile box of all its points
+  // (fewer than the sample's size, so exact), in the file's coordinates.
+  std::string text;
+  for (int i = 0; i < 1000; ++i)
+    text += std::to_string(500000 + i % 10) + " " + std::to_string(i % 7) + " 1\n";
+  text += "9e6 0 0\n";  // a stray point
+  const Bytes bytes = Bytes().text(text);
+  PointReader r = PointReader::fromMemory(bytes.span(), "s.xyz");
+  const FileBounds b = scanBounds(r, 64);
+  EXPECT_EQ(b.points, 1001u);
+  EXPECT_EQ(b.all.min, glm::dvec3(500000, 0, 0));
+  EXPECT_EQ(b.all.max, glm::dvec3(9e6, 6, 1));
+  EXPECT_EQ(b.robust.min, glm::dvec3(500000, 0, 1));
+  EXPECT_EQ(b.robust.max, glm::dvec3(500009, 6, 1));
+}
+
 TEST(Fit, ObjectSpheresCountWhole) {
   const auto b = robustBounds({}, {glm::vec4(10, 0, 0, 2), glm::vec4(-1, 1, 1, 0.5f)});
   ASSERT_TRUE(b);

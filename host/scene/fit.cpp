@@ -35,6 +35,59 @@ std::optional<Bounds> robustBounds(const std::vector<glm::vec4>& points,
   return b;
 }
 
+namespace {
+
+// Keeps an evenly spread sample of at most kPercentileSample positions.
+struct Sample {
+  std::vector<glm::dvec3> kept;
+  uint64_t seen = 0, stride = 0;  // stride 0: a reservoir (count unknown)
+  uint64_t rng = 0x9E3779B97F4A7C15ull;
+
+  void add(const glm::dvec3& p) {
+    const uint64_t i = seen++;
+    if (stride) {
+      if (i % stride == 0 && kept.size() < kPercentileSample) kept.push_back(p);
+      return;
+    }
+    if (kept.size() < kPercentileSample) {
+      kept.push_back(p);
+      return;
+    }
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;  // Knuth's MMIX LCG
+    const uint64_t j = (rng >> 11) % (i + 1);
+    if (j < kept.size()) kept[size_t(j)] = p;
+  }
+};
+
+}  // namespace
+
+FileBounds scanBounds(PointReader& reader, size_t chunkPoints) {
+  FileBounds out;
+  Sample sample;
+  if (const auto n = reader.info().count)
+    sample.stride = std::max<uint64_t>(1, *n / kPercentileSample + (*n % kPercentileSample != 0));
+  reader.keepFilePositions(true);
+  for (PointChunk c; reader.next(c, chunkPoints);) {
+    for (const glm::dvec3& p : c.filePositions) {
+      ++out.points;
+      if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) continue;
+      out.all.min = out.finite ? glm::min(out.all.min, p) : p;
+      out.all.max = out.finite ? glm::max(out.all.max, p) : p;
+      ++out.finite;
+      sample.add(p);
+    }
+  }
+  std::vector<float> axis[3];
+  const glm::dvec3 centre = 0.5 * (out.all.min + out.all.max);  // float keeps the detail near it
+  for (const glm::dvec3& p : sample.kept)
+    for (int a = 0; a < 3; ++a) axis[a].push_back(float(p[a] - centre[a]));
+  for (int a = 0; a < 3; ++a) {
+    out.robust.min[a] = centre[a] + percentile(axis[a], kFitPercentile);
+    out.robust.max[a] = centre[a] + percentile(axis[a], 1.0 - kFitPercentile);
+  }
+  return out;
+}
+
 Fit fitCamera(const Bounds& bounds, const Camera& direction, double fovYRadians, double aspect) {
   Fit f;
   f.target = 0.5 * (bounds.min + bounds.max);

@@ -23,6 +23,17 @@ inline constexpr double kFitPercentile = 0.01;  // the low one; the high one is 
 std::optional<Bounds> robustBounds(const std::vector<glm::vec4>& points,
                                    const std::vector<glm::vec4>& spheres);
 
+// A first pass over a file too large to hold (for a streaming path): every chunk's positions
+// read once, in the file's coordinates. `all` is the finite points' whole box (what
+// chooseOrigin() takes), `robust` the percentile box of robustBounds() from an evenly spaced
+// sample of at most 2^20 points (a stride where the header gives the count, else a
+// deterministic reservoir). Call on a reader no chunk has been read from.
+struct FileBounds {
+  Bounds all, robust;
+  uint64_t points = 0, finite = 0;
+};
+FileBounds scanBounds(PointReader& reader, size_t chunkPoints = size_t(1) << 20);
+
 struct Fit {
   Camera camera;        // `direction`'s R and World Up, the eye moved back along Out
   glm::dvec3 target;    // the centre of the bounds
