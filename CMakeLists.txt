@@ -135,6 +135,8 @@ add_executable(lookout
   host/app/cmd_render.cpp
   host/app/render_frame.cpp
   host/app/render_path.cpp
+  host/app/render_stream.cpp
+  host/app/point_stream.cpp
   host/app/render_report.cpp
   host/app/scene_view.cpp
   host/app/cmd_gen_points.cpp

@@ -18,6 +18,7 @@
 #include "app/render_frame.h"
 #include "app/render_path.h"
 #include "app/render_report.h"
+#include "app/render_stream.h"
 #include "app/report.h"
 #include "app/scene_view.h"
 #include "app/stopwatch.h"
@@ -53,6 +54,7 @@ struct RenderArgs {
   std::string mesh;      // --mesh FILE.obj: the mesh of every object of an object scene
   std::string drawPath = "auto";
   gpu::RasterKind raster = gpu::RasterKind::Auto;
+  StreamChoice stream = StreamChoice::Auto;
   DeviceArgs device;
   CameraArgs camera;
   SceneViewArgs sceneView;
@@ -167,6 +169,18 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   if (args.drawPath != "auto" && args.drawPath != "count" && args.drawPath != "per-object")
     throw std::invalid_argument("--draw-path: expected auto, count or per-object, got '" +
                                 args.drawPath + "'");
+  // A large point file, one frame of it: streamed, chunk by chunk, in bounded memory.
+  if (steps.empty() && args.observer.empty() && args.mesh.empty() && args.trace.empty() &&
+      shouldStream(args.scene, args.stream)) {
+    StreamRender s{args.scene, args.out, args.stats, cullSettings(args, view), view, cam,
+                   args.sceneView.fit || cam.articleDefault, args.sceneView.color,
+                   args.sceneView.farOption, args.raster, args.device};
+    return renderStreamed(s);
+  }
+  if (args.stream == StreamChoice::Always)
+    throw std::invalid_argument(
+        "--stream always: only a point file drawn as one frame (no --path, --observer, --mesh "
+        "or --trace) can be streamed, got --scene '" + args.scene + "'");
   auto t = Clock::now();
   scene::SceneSource source = scene::loadScene(args.scene, args.mesh);
   const Camera camera = prepareSceneView(source, args.sceneView, cam, view);
@@ -240,6 +254,15 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
       {"pipeline", gpu::RasterKind::Pipeline},
       {"compute", gpu::RasterKind::Compute},
       {"compute32", gpu::RasterKind::Compute32}};
+  const std::map<std::string, StreamChoice> streams = {
+      {"auto", StreamChoice::Auto}, {"always", StreamChoice::Always}, {"never", StreamChoice::Never}};
+  cmd->add_option("--stream", a.stream,
+                  "How a point file is read: auto (streamed in chunks of 4M points, in memory "
+                  "bounded by a few chunks, when its header gives more than 8M points and one "
+                  "frame is drawn), always, or never (loaded whole)")
+      ->transform(CLI::CheckedTransformer(streams, CLI::ignore_case))
+      ->type_name("auto|always|never")
+      ->default_str("auto");
   cmd->add_option("--raster", a.raster,
                   "How points are drawn: compute (a compute pass keeps the nearest point of each "
                   "pixel with one 64-bit atomicMin, then one draw resolves it; faster on a CPU "

@@ -1,0 +1,199 @@
+#include "app/render_stream.h"
+
+#include "app/point_stream.h"
+#include "app/progress.h"
+#include "app/render_frame.h"
+#include "app/render_report.h"
+#include "app/report.h"
+#include "app/stopwatch.h"
+#include "io/json_out.h"
+#include "io/png_write.h"
+#include "scene/color_mode.h"
+#include "scene/fit.h"
+#include "scene/point_cloud.h"
+#include "scene/procedural.h"
+#include "scene/object_scenes.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace lookout::app {
+
+namespace {
+
+bool isEmbeddedName(const std::string& s) {
+  for (const char* name : {"default", "lattice", "grid", "cloud", "objects", "mix"})
+    if (s == name || s.rfind(std::string(name) + ":", 0) == 0) return true;
+  return false;
+}
+
+// The colour a streamed chunk is drawn in: the file's, a solid one, or the depth ramp (none).
+// The ramps over the whole file (height, intensity) would need the whole file first.
+scene::ColorMode streamColorMode(const std::string& color, bool fileHasColors) {
+  scene::ColorMode mode = color.empty() ? scene::ColorMode{} : scene::parseColorMode(color);
+  if (mode.kind == scene::ColorKind::Auto)
+    mode.kind = fileHasColors ? scene::ColorKind::File : scene::ColorKind::Depth;
+  if (mode.kind == scene::ColorKind::File && !fileHasColors)
+    throw std::invalid_argument("--color file: the file has no colours (try --color depth)");
+  if (mode.kind != scene::ColorKind::File && mode.kind != scene::ColorKind::Depth &&
+      mode.kind != scene::ColorKind::Solid)
+    throw std::invalid_argument("--color " + color +
+                                ": a streamed file is drawn with file, depth or solid colours "
+                                "(--stream never loads it whole, if it fits in memory)");
+  return mode;
+}
+
+void addStats(gpu::FrameResult& sum, const gpu::FrameResult& f) {
+  CullStats& s = sum.stats;
+  s.pointsIn += f.stats.pointsIn;
+  s.kept += f.stats.kept;
+  s.culled += f.stats.culled;
+  s.nonFinite += f.stats.nonFinite;
+  s.behind += f.stats.behind;
+  s.beyondFar += f.stats.beyondFar;
+  s.outsideSides += f.stats.outsideSides;
+  sum.segments += f.segments;
+  sum.chunks += f.chunks;
+  sum.computeInvocations += f.computeInvocations;
+  sum.gpu.valid = f.gpu.valid;
+  sum.gpu.cullMs += f.gpu.cullMs;
+  sum.gpu.drawMs += f.gpu.drawMs;
+  sum.gpu.copyMs += f.gpu.copyMs;
+  sum.submitToFenceMs += f.submitToFenceMs;
+  sum.raster = f.raster;
+}
+
+}  // namespace
+
+double peakRssMib() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kib = 0;
+      status >> kib;
+      return kib / 1024.0;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return 0;
+}
+
+bool shouldStream(const std::string& scene, StreamChoice choice) {
+  if (choice == StreamChoice::Never || isEmbeddedName(scene)) return false;
+  if (scene.size() >= 4 && scene.compare(scene.size() - 4, 4, ".obj") == 0) return false;
+  try {
+    const scene::PointReader reader = scene::PointReader::open(scene);
+    if (choice == StreamChoice::Always) return true;
+    return reader.info().checkedCount > kStreamAbovePoints;
+  } catch (const std::exception&) {
+    return false;  // the whole-file path reports it
+  }
+}
+
+int renderStreamed(const StreamRender& r) {
+  const auto start = Clock::now();
+  Stages stages;
+  auto t = Clock::now();
+  // The first pass: positions only, for the origin and the fitted camera's bounds.
+  scene::PointReader first = scene::PointReader::open(r.file);
+  for (const std::string& w : first.warnings())
+    std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
+  const scene::PointFileInfo info = first.info();
+  const scene::ColorMode mode = streamColorMode(r.color, info.hasColors);
+  const scene::FileBounds bounds = scene::scanBounds(first);
+  stages.emplace_back("bounds_pass", msSince(t));
+
+  scene::SceneSource source;  // what the frame needs of the scene: no points, its bounds
+  source.fromFile = true;
+  source.fileFormat = info.description;
+  source.scene.name = r.file;
+  source.scene.origin = scene::chooseOrigin(bounds.all);
+  source.scene.boundsMin = glm::vec3(bounds.all.min - source.scene.origin);
+  source.scene.boundsMax = glm::vec3(bounds.all.max - source.scene.origin);
+  std::printf("points  %s: %s, %llu points, streamed in chunks of %zu\n", r.file.c_str(),
+              info.description.c_str(), (unsigned long long)bounds.points, r.chunkPoints);
+  std::printf("color   %s\n", scene::colorModeName(mode).c_str());
+
+  gpu::ViewSettings view = r.view;
+  Camera camera = r.cam.final;
+  if (r.fit && bounds.finite > 0) {
+    scene::Fit fit = scene::fitCamera(bounds.robust, r.cam.final, view.fovYRadians,
+                                      double(view.width) / double(view.height));
+    const double reach = 1.05 * (fit.distance + fit.radius);
+    if ((!r.farOption || r.farOption->count() == 0) && reach > view.farPlane)
+      view.farPlane = float(reach);
+    camera = fit.camera;
+    std::printf("fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): the bounding sphere "
+                "(radius %.4g) of the 1st-99th percentile box fills the fov; far %.4g\n",
+                camera.eye.x, camera.eye.y, camera.eye.z, fit.target.x, fit.target.y,
+                fit.target.z, fit.radius, double(view.farPlane));
+  }
+
+  t = Clock::now();
+  gpu::Context ctx(contextOptions(r.device));
+  gpu::PointRenderer renderer(ctx);
+  // The 32-bit compute fallback cannot draw over the last frame: auto takes the pipeline there.
+  renderer.setRaster(r.raster == gpu::RasterKind::Auto && !ctx.features.int64Atomics
+                         ? gpu::RasterKind::Pipeline
+                         : r.raster);
+  stages.emplace_back("vulkan_init", msSince(t));
+
+  const Gpu g{ctx, renderer, nullptr, gpu::DrawPath::PerObjectFallback};
+  const FrameInputs in = frameInputs(camera, r.cull, view, ObserverMode::None, source);
+  scene::PointReader reader = scene::PointReader::open(r.file);
+  reader.setOrigin(source.scene.origin);
+  PointStream stream(std::move(reader), r.chunkPoints);
+  const uint64_t chunks = (bounds.points + r.chunkPoints - 1) / r.chunkPoints;
+  Progress progress(std::max<uint64_t>(chunks, 1), "chunk");
+  Frame total;
+  std::vector<uint32_t> solid;
+  t = Clock::now();
+  uint64_t k = 0;
+  for (const scene::PointChunk* c; (c = stream.next()) != nullptr;) {
+    const auto chunkStart = Clock::now();
+    renderer.setPoints(c->points);
+    if (mode.kind == scene::ColorKind::File) {
+      renderer.setColors(c->colors);
+    } else if (mode.kind == scene::ColorKind::Solid) {
+      solid.assign(c->size(), mode.solid);
+      renderer.setColors(solid);
+    }
+    renderer.drawOverLast(k > 0);
+    addStats(total.points, renderFrame(g, in).points);
+    ++k;
+    progress.item(k, std::to_string(total.points.stats.pointsIn) + " points",
+                  msSince(chunkStart));
+  }
+  progress.end();
+  const double streamMs = msSince(t);
+  stages.emplace_back("stream", streamMs);
+  if (k == 0) renderFrame(g, in);  // an empty file: the background
+
+  t = Clock::now();
+  io::writePng(r.out, renderer.pixels(), view.width, view.height);
+  stages.emplace_back("png", msSince(t));
+
+  printCamera("camera", camera);
+  printDevice(ctx);
+  printFrameStats(source, total);
+  printStages(stages);
+  printGpuTimes(stdout, total.points, true);
+  std::printf("stream  %llu chunks, %.3g M points/s, peak RSS %.0f MiB\n",
+              (unsigned long long)k, double(total.points.stats.pointsIn) / (streamMs * 1e3),
+              peakRssMib());
+  stages.emplace_back("total", msSince(start));
+  if (!r.stats.empty()) {
+    io::Json j = io::Json::object();
+    addFrameJson(j, camera, total);
+    j["stages_ms"] = stagesJson(stages);
+    j["stream"] = {{"chunks", k}, {"chunk_points", r.chunkPoints}, {"peak_rss_mib", peakRssMib()}};
+    io::writeJsonFile(r.stats, j);
+  }
+  std::printf("wrote   %s (%ux%u) in %.0f ms\n", r.out.c_str(), view.width, view.height,
+              msSince(start));
+  return validationExitCode(ctx, 0);
+}
+
+}  // namespace lookout::app
