@@ -66,6 +66,8 @@ lookout_test(las_test SOURCES las_test.cpp)
 lookout_test(ply_variants_test SOURCES ply_variants_test.cpp)
 lookout_test(cloud_test SOURCES cloud_test.cpp)
 lookout_test(cli_clouds_test GPU SOURCES cli_clouds_test.cpp)
+lookout_test(cli_stream_test GPU SOURCES cli_stream_test.cpp)
+add_dependencies(cli_stream_test lookout)
 add_dependencies(cli_clouds_test lookout)
 
 # Docs that run (docs/conventions.md, "Commands in the docs"): the extractor, its rules' tests,

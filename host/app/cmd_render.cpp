@@ -33,6 +33,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -172,15 +173,27 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   // A large point file, one frame of it: streamed, chunk by chunk, in bounded memory.
   if (steps.empty() && args.observer.empty() && args.mesh.empty() && args.trace.empty() &&
       shouldStream(args.scene, args.stream)) {
-    StreamRender s{args.scene, args.out, args.stats, cullSettings(args, view), view, cam,
-                   args.sceneView.fit || cam.articleDefault, args.sceneView.color,
-                   args.sceneView.farOption, args.raster, args.device};
+    StreamRender s{args.scene,
+                   args.out,
+                   args.stats,
+                   cullSettings(args, view),
+                   view,
+                   cam,
+                   args.sceneView.fit || cam.articleDefault,
+                   args.sceneView.color,
+                   args.sceneView.farOption,
+                   args.raster,
+                   args.device};
+    // Tests put chunk seams in small files (docs/conventions.md, "Streamed files").
+    if (const char* c = std::getenv("LOOKOUT_STREAM_CHUNK_POINTS"))
+      s.chunkPoints = std::max<size_t>(std::strtoull(c, nullptr, 10), 1);
     return renderStreamed(s);
   }
   if (args.stream == StreamChoice::Always)
     throw std::invalid_argument(
         "--stream always: only a point file drawn as one frame (no --path, --observer, --mesh "
-        "or --trace) can be streamed, got --scene '" + args.scene + "'");
+        "or --trace) can be streamed, got --scene '" +
+        args.scene + "'");
   auto t = Clock::now();
   scene::SceneSource source = scene::loadScene(args.scene, args.mesh);
   const Camera camera = prepareSceneView(source, args.sceneView, cam, view);
@@ -254,8 +267,9 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
       {"pipeline", gpu::RasterKind::Pipeline},
       {"compute", gpu::RasterKind::Compute},
       {"compute32", gpu::RasterKind::Compute32}};
-  const std::map<std::string, StreamChoice> streams = {
-      {"auto", StreamChoice::Auto}, {"always", StreamChoice::Always}, {"never", StreamChoice::Never}};
+  const std::map<std::string, StreamChoice> streams = {{"auto", StreamChoice::Auto},
+                                                       {"always", StreamChoice::Always},
+                                                       {"never", StreamChoice::Never}};
   cmd->add_option("--stream", a.stream,
                   "How a point file is read: auto (streamed in chunks of 4M points, in memory "
                   "bounded by a few chunks, when its header gives more than 8M points and one "

@@ -10,9 +10,9 @@
 #include "io/png_write.h"
 #include "scene/color_mode.h"
 #include "scene/fit.h"
+#include "scene/object_scenes.h"
 #include "scene/point_cloud.h"
 #include "scene/procedural.h"
-#include "scene/object_scenes.h"
 
 #include <cstdio>
 #include <fstream>
@@ -125,10 +125,11 @@ int renderStreamed(const StreamRender& r) {
     if ((!r.farOption || r.farOption->count() == 0) && reach > view.farPlane)
       view.farPlane = float(reach);
     camera = fit.camera;
-    std::printf("fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): the bounding sphere "
-                "(radius %.4g) of the 1st-99th percentile box fills the fov; far %.4g\n",
-                camera.eye.x, camera.eye.y, camera.eye.z, fit.target.x, fit.target.y,
-                fit.target.z, fit.radius, double(view.farPlane));
+    std::printf(
+        "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): the bounding sphere "
+        "(radius %.4g) of the 1st-99th percentile box fills the fov; far %.4g\n",
+        camera.eye.x, camera.eye.y, camera.eye.z, fit.target.x, fit.target.y, fit.target.z,
+        fit.radius, double(view.farPlane));
   }
 
   t = Clock::now();
@@ -163,8 +164,7 @@ int renderStreamed(const StreamRender& r) {
     renderer.drawOverLast(k > 0);
     addStats(total.points, renderFrame(g, in).points);
     ++k;
-    progress.item(k, std::to_string(total.points.stats.pointsIn) + " points",
-                  msSince(chunkStart));
+    progress.item(k, std::to_string(total.points.stats.pointsIn) + " points", msSince(chunkStart));
   }
   progress.end();
   const double streamMs = msSince(t);
@@ -180,9 +180,8 @@ int renderStreamed(const StreamRender& r) {
   printFrameStats(source, total);
   printStages(stages);
   printGpuTimes(stdout, total.points, true);
-  std::printf("stream  %llu chunks, %.3g M points/s, peak RSS %.0f MiB\n",
-              (unsigned long long)k, double(total.points.stats.pointsIn) / (streamMs * 1e3),
-              peakRssMib());
+  std::printf("stream  %llu chunks, %.3g M points/s, peak RSS %.0f MiB\n", (unsigned long long)k,
+              double(total.points.stats.pointsIn) / (streamMs * 1e3), peakRssMib());
   stages.emplace_back("total", msSince(start));
   if (!r.stats.empty()) {
     io::Json j = io::Json::object();

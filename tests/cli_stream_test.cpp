@@ -1,0 +1,73 @@
+// render --stream: a point file streamed chunk by chunk gives the PNG of the file loaded whole
+// (with its colours, with the depth ramp, across chunk seams), and what cannot be streamed is
+// refused with a line naming the option.
+#include "run_command.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace lookout::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratchDir(const std::string& name) {
+  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli_stream" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string readBytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char* kCamera = "--eye 37,-52,-37 --target 0,0,0 --size 160x90 --validate";
+
+TEST(CliStream, AStreamedFileGivesThePngOfTheWholeFile) {
+  const fs::path dir = scratchDir("same");
+  for (const char* file : {"c.ply --colors", "d.f32"}) {
+    const std::string name = std::string(file).substr(0, 5);
+    ASSERT_EQ(
+        runCommand("gen-points --count 33333 --out " + std::string(file), dir.string()).exitCode,
+        0);
+    const CommandResult whole = runCommand(
+        "render --scene " + name + " " + kCamera + " --stream never --out whole.png", dir.string());
+    ASSERT_EQ(whole.exitCode, 0) << whole.err;
+    // 7 chunks of 5000 points (the last one short): six seams.
+    setenv("LOOKOUT_STREAM_CHUNK_POINTS", "5000", 1);
+    const CommandResult streamed =
+        runCommand("render --scene " + name + " " + kCamera + " --stream always --out streamed.png",
+                   dir.string());
+    unsetenv("LOOKOUT_STREAM_CHUNK_POINTS");
+    ASSERT_EQ(streamed.exitCode, 0) << streamed.err;
+    EXPECT_NE(streamed.out.find("stream  7 chunks"), std::string::npos) << streamed.out;
+    EXPECT_NE(streamed.out.find("33333 in, 33333 kept"), std::string::npos) << streamed.out;
+    EXPECT_EQ(readBytes(dir / "whole.png"), readBytes(dir / "streamed.png")) << name;
+  }
+}
+
+TEST(CliStream, WhatCannotBeStreamedIsRefusedNamingTheOption) {
+  const fs::path dir = scratchDir("refused");
+  ASSERT_EQ(runCommand("gen-points --count 1000 --out p.ply --colors", dir.string()).exitCode, 0);
+  std::ofstream(dir / "walk.path") << "forward 1\n";
+  CommandResult r =
+      runCommand("render --scene p.ply --stream always --path walk.path --out f.png", dir.string());
+  EXPECT_EQ(r.exitCode, 64) << r.err;
+  EXPECT_NE(r.err.find("--stream always"), std::string::npos) << r.err;
+  r = runCommand("render --scene p.ply --stream always --color height --out f.png", dir.string());
+  EXPECT_EQ(r.exitCode, 64) << r.err;
+  EXPECT_NE(r.err.find("--color height"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "f.png"));
+  r = runCommand("render --scene p.ply --stream sometimes --out f.png", dir.string());
+  EXPECT_EQ(r.exitCode, 64);
+}
+
+}  // namespace
+}  // namespace lookout::test
