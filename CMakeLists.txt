@@ -157,6 +157,7 @@ add_executable(lookout
   host/app/cmd_bench.cpp
   host/app/bench_render.cpp
   host/app/bench_scene.cpp
+  host/app/bench_stream.cpp
   host/app/bench_startup.cpp
   host/app/bench_kernels.cpp
   host/app/bench_png.cpp

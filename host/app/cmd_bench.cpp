@@ -7,6 +7,7 @@
 #include "app/bench_png.h"
 #include "app/bench_render.h"
 #include "app/bench_startup.h"
+#include "app/bench_stream.h"
 #include "app/commands.h"
 #include "app/gpu_session.h"
 #include "app/report.h"
@@ -35,6 +36,8 @@ struct BenchArgs {
   std::string json;
   DeviceArgs device;
   RenderBenchArgs render;
+  StreamBenchArgs stream;
+  bool skipStream = false;
   int defaultRuns = 3;
   int pngRepeat = 5;
   bool skipCull = false, skipRender = false, skipSequence = false, skipStartup = false,
@@ -292,6 +295,13 @@ int bench(BenchArgs args) {
     addStartupJson(j["render"], s);
     j["default_run_cold_cache_ms"] = measuredOrNull(s.defaultRunColdMs);
   }
+  j["stream_over_memory"] = nullptr;
+  j["stream_peak_rss_mb"] = nullptr;
+  if (!args.skipStream) {
+    const StreamBench s = benchStream(args.stream);
+    printStreamBench(s);
+    addStreamJson(j, s);
+  }
   if (!args.skipPng) {
     std::fprintf(stderr, "bench: PNG encoders...\n");
     const std::vector<PngBenchRow> rows =
@@ -332,8 +342,12 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
       "  startup   context + pipelines + first frame with empty and warm caches; the default\n"
       "            `lookout` run (a subprocess) with caches warm and disabled\n"
       "            (MESA_SHADER_CACHE_DISABLE=true, LOOKOUT_PIPELINE_CACHE=0), alternating.\n"
+      "  stream    a --stream-points .f32 (gen-points) rendered at 1920x1080 by a subprocess,\n"
+      "            loaded whole against streamed, alternating: points/s, their ratio, peak\n"
+      "            RSS; then a --stream-big-points file streamed (0 skips it), its peak RSS.\n"
       "  png       the PNG encoders on generated frames against libpng level 1 (bytes, time).\n"
-      "About 2-3 minutes at the defaults on a 2-core lavapipe machine.");
+      "About 2-3 minutes at the defaults on a 2-core lavapipe machine, plus about 2 for the\n"
+      "200M-point stream (a 2.4 GB scratch file in the temp directory).");
   cmd->add_option("--count", args.count, "Points to cull (default 16M)")->capture_default_str();
   cmd->add_option("--repeat", args.repeat, "Timed rounds of the cull (the median is reported)")
       ->capture_default_str();
@@ -355,6 +369,13 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--no-sequence", args.skipSequence, "Skip the sequences");
   cmd->add_flag("--no-startup", args.skipStartup, "Skip start-up and the default runs");
   cmd->add_flag("--no-png", args.skipPng, "Skip the PNG encoders");
+  cmd->add_option("--stream-points", args.stream.points,
+                  "Points of the file rendered loaded whole and streamed")
+      ->capture_default_str();
+  cmd->add_option("--stream-big-points", args.stream.bigPoints,
+                  "Points of the file only streamed, for its peak memory (0: skip)")
+      ->capture_default_str();
+  cmd->add_flag("--no-stream", args.skipStream, "Skip the stream rows");
   addDeviceOptions(*cmd, args.device);
   cmd->callback([&exitCode] { exitCode = bench(args); });
 }
