@@ -101,6 +101,7 @@ add_library(lookout_core STATIC
   host/io/png_write.cpp
   host/io/png_encode.cpp
   host/io/atomic_file.cpp
+  host/io/read_input.cpp
   host/io/png_queue.cpp
   host/io/compose.cpp
   host/io/json_out.cpp
@@ -128,6 +129,7 @@ add_executable(lookout
   host/app/render_path.cpp
   host/app/render_report.cpp
   host/app/progress.cpp
+  host/app/interrupt.cpp
   host/app/view_options.cpp
   host/app/cmd_explain.cpp
   host/app/cmd_devices.cpp

@@ -117,6 +117,18 @@ TEST(CameraPath, FramesOutOfRangeOrNotWholeIsAnError) {
   EXPECT_EQ(scene::frameCount(parseCameraPath("yaw 1\nframes 100000\n", "p")), 100001u);
 }
 
+// The total is capped so the user hears of it before any frame is drawn (and a --stats run
+// cannot ask for a table of 10^8 frames).
+TEST(CameraPath, MoreFramesInAllThanOneRunRendersIsAnError) {
+  std::string text = "yaw 1\n";
+  for (int i = 0; i < 9; ++i) text += "frames 100000\n";
+  text += "frames 99999\n";  // 1 + 999999: exactly the cap
+  EXPECT_EQ(scene::frameCount(parseCameraPath(text, "walk.path")), scene::kMaxPathFrames);
+  EXPECT_EQ(errorOf(text + "# the next command is one too many\nroll 1\n"),
+            "walk.path:13: the path reaches 1000001 frames here; one run renders at most 1000000 "
+            "(split the path)");
+}
+
 TEST(CameraPath, LookAtWithEyeOnTargetIsAnError) {
   EXPECT_NE(errorOf("lookat 1,2,3 1,2,3\n").find("walk.path:1: lookat: eye equals target"),
             std::string::npos);

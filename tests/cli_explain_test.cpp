@@ -1,6 +1,6 @@
 // `lookout explain`, run as a user would: the article's numbers in --json, the walkthrough in
 // text, the camera options' order and defaults, and the exit codes (0 ok, 2 runtime error with one
-// line on stderr, 64 usage error).
+// line on stderr, 64 usage error, the camera's math refusing the options included).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -183,9 +183,9 @@ TEST(ExplainText, ReportsTheFallback) {
 
 // ---- errors and exit codes -------------------------------------------------------------------
 
-TEST(ExplainErrors, EyeEqualsTargetExits2WithOneLine) {
+TEST(ExplainErrors, EyeEqualsTargetIsAUsageErrorInOneLine) {
   const CommandResult r = runCommand("explain --eye 0,0,0 --target 0,0,0");
-  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.exitCode, 64);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(countLines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("eye (0, 0, 0)"), std::string::npos) << r.err;
@@ -210,16 +210,16 @@ TEST(ExplainErrors, NonFiniteAngleIsAUsageError) {
   EXPECT_NE(r.err.find("--pitch"), std::string::npos) << r.err;
 }
 
-TEST(ExplainErrors, ZeroWorldUpExits2) {
+TEST(ExplainErrors, ZeroWorldUpIsAUsageError) {
   const CommandResult r = runCommand("explain --world-up 0,0,0");
-  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.exitCode, 64);
   EXPECT_EQ(countLines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("world up"), std::string::npos) << r.err;
 }
 
-TEST(ExplainErrors, OverflowingMoveExits2WithOneLine) {
+TEST(ExplainErrors, OverflowingMoveIsAUsageErrorInOneLine) {
   const CommandResult r = runCommand("explain --forward 1e308 --forward 1e308");
-  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.exitCode, 64);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(countLines(r.err), 1) << r.err;
 }

@@ -168,7 +168,7 @@ TEST(Cli, VerifyKernelPicksOneWorkSplitAndRejectsOthers) {
   EXPECT_NE(one.out.find("gpu     stable_subgroups"), std::string::npos) << one.out;
   EXPECT_EQ(one.out.find("stable_lanes"), std::string::npos) << one.out;
   const CommandResult bad = runCommand("verify --kernel warp", dir.string());
-  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_EQ(bad.exitCode, 64);
   EXPECT_NE(bad.err.find("'warp'"), std::string::npos) << bad.err;
 }
 
@@ -180,11 +180,11 @@ TEST(Cli, VerifyRefusesCountsThatCompareNothingOrCannotEnd) {
     const char* args;
     int exitCode;
     const char* says;
-  } cases[] = {{"verify --objects --chunk 0", 2, "--chunk: expected 1024..67108864 points, got 0"},
-               {"verify --chunk 0", 2, "--chunk: expected"},
-               {"verify --count 0", 2, "--count: expected 1..4294967296, got 0"},
-               {"verify --objects --count 0", 2, "--count: expected 1..4294967296, got 0"},
-               {"verify --count 1099511627776", 2, "got 1099511627776"},
+  } cases[] = {{"verify --objects --chunk 0", 64, "--chunk: expected 1024..67108864 points, got 0"},
+               {"verify --chunk 0", 64, "--chunk: expected"},
+               {"verify --count 0", 64, "--count: expected 1..4294967296, got 0"},
+               {"verify --objects --count 0", 64, "--count: expected 1..4294967296, got 0"},
+               {"verify --count 1099511627776", 64, "got 1099511627776"},
                {"verify --count -1", 64, "--count: expected a whole number, got '-1'"},
                {"verify --objects --chunk -5", 64, "--chunk: expected a whole number, got '-5'"}};
   for (const auto& c : cases) {
@@ -311,7 +311,7 @@ TEST(Cli, RenderSceneFileDrawsAndCountsItsPoints) {
 
 TEST(Cli, RenderUnknownSceneNamesTheOptionAndTheValue) {
   const CommandResult r = runCommand("render --scene nowhere.ply", scratchDir("noscene").string());
-  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.exitCode, 64);
   EXPECT_NE(r.err.find("--scene"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nowhere.ply"), std::string::npos) << r.err;
 }
@@ -517,7 +517,7 @@ TEST(Cli, ObjectScenesRefuseWhatTheyCannotDo) {
   const fs::path dir = scratchDir("objrefuse");
   const CommandResult mesh = runCommand(
       "render --scene grid --mesh " + std::string(LOOKOUT_TEST_DATA) + "/tetra.obj", dir.string());
-  EXPECT_EQ(mesh.exitCode, 2);
+  EXPECT_EQ(mesh.exitCode, 64);
   EXPECT_TRUE(has(mesh.err, "--mesh")) << mesh.err;
 }
 

@@ -551,7 +551,7 @@ TEST(PointFile, MissingFileNamesPathAndReason) {
 }
 
 TEST(PointFile, DirectoryIsAnErrorNotACrash) {
-  EXPECT_EQ(errorOf([&] { loadPoints(kData); }), kData + ": cannot read: Is a directory");
+  EXPECT_EQ(errorOf([&] { loadPoints(kData); }), kData + ": is a directory, not a file");
 }
 
 TEST(PointFile, ExplicitFormatOverridesExtension) {

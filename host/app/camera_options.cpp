@@ -2,6 +2,8 @@
 // building the camera the article's way (look-at, then relative rotation and motion).
 #include "app/camera_options.h"
 
+#include "app/usage_error.h"
+
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -186,12 +188,15 @@ CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args) {
         "--reorthonormalize-every",
         "expected K >= 0, got " + std::to_string(args.reorthonormalizeEvery));
 
-  s.initial = makeCamera(s.eye, s.target, s.worldUp);  // MathError: no line of sight, etc.
+  // A camera the math refuses came from these options: a usage error naming them.
+  s.initial =
+      asUsage("--eye/--target/--world-up", [&] { return makeCamera(s.eye, s.target, s.worldUp); });
   s.initial.reorthonormalizeEvery = args.reorthonormalizeEvery;
   s.moves = s.articleDefault ? std::vector<Move>{moveFrom(Move::Pitch, kArticlePitchDegrees)}
                              : movesInOrder(cmd, args);
   s.final = s.initial;
-  for (const Move& m : s.moves) applyMove(s.final, m);
+  for (const Move& m : s.moves)
+    asUsage(std::string("--") + moveName(m.kind), [&] { applyMove(s.final, m); });
   // A finite eye far enough out (|eye| ~ 1e308) still overflows R T: refuse it here rather than
   // hand a non-finite Tr to the renderer.
   for (const Camera* c : {&s.initial, &s.final}) {
@@ -200,7 +205,7 @@ CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "camera: eye (%.9g, %.9g, %.9g) is too far out: Tr overflows",
                     c->eye.x, c->eye.y, c->eye.z);
-      throw MathError(buf);
+      throw UsageError(std::string("--eye/--forward/--strafe/--rise: ") + buf);
     }
   }
   return s;

@@ -46,7 +46,8 @@ struct CameraSetup {
 };
 
 // Call after parsing (e.g. in the subcommand's callback). Throws CLI::ValidationError for a bad
-// vector value (a usage error) and MathError for a camera with no rotation matrix (eye == target).
+// vector value and UsageError for a camera the math refuses (eye == target, an overflowing move):
+// both usage errors (exit 64).
 CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args);
 
 // "x,y,z" as three finite numbers. Throws CLI::ValidationError naming `option` and the text.

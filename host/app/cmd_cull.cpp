@@ -6,6 +6,7 @@
 #include "app/gpu_session.h"
 #include "app/report.h"
 #include "app/stopwatch.h"
+#include "app/usage_error.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
 #include "gpu/object_renderer.h"
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
+#include <optional>
 
 namespace lookout::app {
 
@@ -33,21 +35,46 @@ struct CullCmdArgs {
   DeviceArgs device;
 };
 
-void writeCsv(const std::string& path, const std::vector<uint32_t>& indices,
-              const std::vector<glm::vec4>& view) {
-  io::writeAtomically(path, [&](std::FILE* f) {
-    std::fprintf(f, "index,x,y,z\n");
-    for (size_t i = 0; i < indices.size(); ++i)
-      std::fprintf(f, "%u,%.9g,%.9g,%.9g\n", indices[i], view[i].x, view[i].y, view[i].z);
-  });
+void writeCsvRows(std::FILE* f, const std::vector<uint32_t>& indices,
+                  const std::vector<glm::vec4>& view) {
+  std::fprintf(f, "index,x,y,z\n");
+  for (size_t i = 0; i < indices.size(); ++i)
+    std::fprintf(f, "%u,%.9g,%.9g,%.9g\n", indices[i], view[i].x, view[i].y, view[i].z);
+}
+
+// --out and --stats succeed or fail together, and only after the cull did: both are written to
+// their temp files (or streams) and closed before either is renamed into place.
+void writeOutputs(const CullCmdArgs& args, const std::vector<uint32_t>& indices,
+                  const std::vector<glm::vec4>& view, const io::Json& stats) {
+  std::optional<io::OutputFile> csv, json;
+  if (!args.out.empty()) {
+    csv.emplace(args.out);
+    writeCsvRows(csv->file(), indices, view);
+  }
+  if (!args.stats.empty()) {
+    json.emplace(args.stats);
+    const std::string text = io::jsonText(stats, io::JsonLayout::Pretty, io::JsonDigits::Shortest);
+    std::fprintf(json->file(), "%s\n", text.c_str());
+  }
+  if (csv) csv->close();
+  if (json) json->close();
+  if (csv) csv->commit();
+  if (json) json->commit();
+}
+
+void checkOutputs(const CullCmdArgs& args) {
+  for (const std::string* out : {&args.out, &args.stats}) {
+    if (out->empty()) continue;
+    io::checkWritable(*out);
+    io::removeStaleTemps(*out);
+  }
 }
 
 int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
-    throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
+    throw UsageError("--backend: expected gpu or cpu, got '" + args.backend + "'");
   const gpu::CullParams params = makeParams(cam.final, args.cull);
-  if (!args.out.empty()) io::checkWritable(args.out);
-  if (!args.stats.empty()) io::checkWritable(args.stats);
+  checkOutputs(args);
 
   auto t = Clock::now();
   const std::vector<glm::vec4> points = scene::loadPoints(args.points);
@@ -56,6 +83,7 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> view;
   CullStats stats;
+  io::Json statsJson;
   int code = 0;
   t = Clock::now();
   if (args.backend == "cpu") {
@@ -65,8 +93,7 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     stats = r.stats;
     std::printf("backend cpu (the reference: the shader's decision, term by term)\n");
     printCullStats(stdout, stats);
-    if (!args.stats.empty())
-      io::writeJsonFile(args.stats, {{"backend", "cpu"}, {"stats", cullStatsJson(stats)}});
+    statsJson = {{"backend", "cpu"}, {"stats", cullStatsJson(stats)}};
   } else {
     gpu::Context ctx(contextOptions(args.device));
     gpu::PointRenderer renderer(ctx);
@@ -91,41 +118,42 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     }
     if (out.drawCmds.size() > 4) std::printf("        ...\n");
     printGpuTimes(stdout, f, false);
-    if (!args.stats.empty())
-      io::writeJsonFile(args.stats, {{"backend", "gpu"},
-                                     {"stats", cullStatsJson(stats)},
-                                     {"segments", f.segments},
-                                     {"dispatches", f.chunks},
-                                     {"compute_invocations", f.computeInvocations},
-                                     {"gpu_ms", {{"cull", f.gpu.cullMs}, {"copy", f.gpu.copyMs}}}});
+    statsJson = {{"backend", "gpu"},
+                 {"stats", cullStatsJson(stats)},
+                 {"segments", f.segments},
+                 {"dispatches", f.chunks},
+                 {"compute_invocations", f.computeInvocations},
+                 {"gpu_ms", {{"cull", f.gpu.cullMs}, {"copy", f.gpu.copyMs}}}};
     code = validationExitCode(ctx, 0);
   }
   const double cullMs = msSince(t);
   std::printf("time    load %.1f ms  cull %.1f ms\n", loadMs, cullMs);
-  if (!args.out.empty()) {
-    writeCsv(args.out, indices, view);
+  writeOutputs(args, indices, view, statsJson);
+  if (!args.out.empty())
     std::printf("wrote   %s (%zu rows: index,x,y,z in view space, input order)\n", args.out.c_str(),
                 indices.size());
-  }
+  if (!args.stats.empty()) std::printf("wrote   %s\n", args.stats.c_str());
   return code;
 }
 
 // --objects: rows are bounding spheres; the objects cull keeps (c - eye).Out > t - r.
 int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
-    throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
-  if (!args.out.empty()) io::checkWritable(args.out);
+    throw UsageError("--backend: expected gpu or cpu, got '" + args.backend + "'");
+  checkOutputs(args);
   auto t = Clock::now();
   const std::vector<glm::vec4> spheres = scene::loadSpheres(args.points);
   const double loadMs = msSince(t);
   const gpu::ObjectFrameParams params = makeObjectParams(cam.final, args.cull);
 
   std::vector<uint32_t> kept;
+  io::Json statsJson;
   int code = 0;
   t = Clock::now();
   if (args.backend == "cpu") {
     const cpu::ObjectCullResult r = cpu::cullObjects(spheres, gpu::objectCullParams(params));
     kept = r.keptIndices;
+    statsJson = {{"backend", "cpu"}, {"stats", objectCountsJson(r.stats)}};
     std::printf("backend cpu (the reference)\n");
     printObjectCounts(stdout, r.stats);
     std::printf("\n");
@@ -146,6 +174,9 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
                 gpu::drawPathName(path));
     printObjectCounts(stdout, f.stats);
     std::printf("\n");
+    statsJson = {{"backend", "gpu"},
+                 {"stats", objectCountsJson(f.stats)},
+                 {"draw_path", gpu::drawPathName(path)}};
     std::printf("draw    %s: %u VkDrawIndexedIndirectCommands, draw count %u\n",
                 path == gpu::DrawPath::IndirectCount ? "vkCmdDrawIndexedIndirectCount"
                                                      : "vkCmdDrawIndexedIndirect",
@@ -161,14 +192,14 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     code = validationExitCode(ctx, 0);
   }
   std::printf("time    load %.1f ms  cull %.1f ms\n", loadMs, msSince(t));
-  if (!args.out.empty()) {
-    // View-space centres from the same float Tr on both backends, so their rows are identical.
-    std::vector<glm::vec4> view;
-    for (uint32_t i : kept) view.push_back(params.Tr * glm::vec4(glm::vec3(spheres[i]), 1.0f));
-    writeCsv(args.out, kept, view);
+  // View-space centres from the same float Tr on both backends, so their rows are identical.
+  std::vector<glm::vec4> view;
+  for (uint32_t i : kept) view.push_back(params.Tr * glm::vec4(glm::vec3(spheres[i]), 1.0f));
+  writeOutputs(args, kept, view, statsJson);
+  if (!args.out.empty())
     std::printf("wrote   %s (%zu rows: index,x,y,z of the kept spheres' centres in view space)\n",
                 args.out.c_str(), kept.size());
-  }
+  if (!args.stats.empty()) std::printf("wrote   %s\n", args.stats.c_str());
   return code;
 }
 

@@ -15,11 +15,13 @@
 #include "app/commands.h"
 #include "app/cull_options.h"
 #include "app/gpu_session.h"
+#include "app/interrupt.h"
 #include "app/render_frame.h"
 #include "app/render_path.h"
 #include "app/render_report.h"
 #include "app/report.h"
 #include "app/stopwatch.h"
+#include "app/usage_error.h"
 #include "app/view_options.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
@@ -28,6 +30,7 @@
 #include "scene/scene_source.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -56,6 +59,9 @@ struct RenderArgs {
 // The points' and the objects' cull of a frame share mode, planes and tolerance; frustum mode's
 // tolerance is at least --near.
 CullSettings cullSettings(const RenderArgs& args, const gpu::ViewSettings& view) {
+  if (!std::isfinite(args.tolerance))  // a NaN t keeps nothing: an empty image, silently
+    throw UsageError("--tolerance: expected a finite number, got " +
+                     std::to_string(args.tolerance));
   CullSettings s;
   s.mode = args.mode;
   s.tolerance = float(args.tolerance);
@@ -75,27 +81,29 @@ ObserverMode observerMode(const std::string& observer) {
 
 // --- one frame ---------------------------------------------------------------------------------
 
-void writeStatsJson(const std::string& path, const Camera& camera, const Frame& f,
-                    const Stages& stages) {
-  io::Json j = io::Json::object();
-  addFrameJson(j, camera, f);
-  j["stages_ms"] = stagesJson(stages);
-  io::writeJsonFile(path, j);
-}
-
+// The PNG and --stats succeed or fail together: both are written and closed before either is
+// renamed into place. A stop signal during the frame drops it: nothing is written.
 int renderOne(const RenderArgs& args, const Camera& camera, const gpu::ViewSettings& view,
               const scene::SceneSource& source, const Gpu& g, Stages& stages,
               Clock::time_point start) {
+  const StopOnSignal stopOnSignal;
   const ObserverMode mode = observerMode(args.observer);
   const FrameInputs in = frameInputs(camera, cullSettings(args, view), view, mode, source);
   auto t = Clock::now();
   const Frame frame = renderFrame(g, in);
   stages.emplace_back("gpu_frame", msSince(t));
+  if (const int signal = StopOnSignal::received()) {
+    std::fprintf(stderr, "lookout: stopped by %s; wrote nothing\n", signalName(signal));
+    return 128 + signal;
+  }
 
   t = Clock::now();
   std::vector<uint8_t> scratch;
   const OutImage image = outImage(mode, g.renderer, in.view, scratch);
-  io::writePng(args.out, image.pixels, image.width, image.height);
+  const std::vector<uint8_t> png = io::encodePng(image.pixels, image.width, image.height);
+  io::OutputFile pngFile(args.out);
+  std::fwrite(png.data(), 1, png.size(), pngFile.file());
+  pngFile.close();
   stages.emplace_back("png", msSince(t));
 
   printCamera("camera", camera);
@@ -106,7 +114,18 @@ int renderOne(const RenderArgs& args, const Camera& camera, const gpu::ViewSetti
   printStages(stages);
   printGpuTimes(stdout, frame.points, true);
   stages.emplace_back("total", msSince(start));
-  if (!args.stats.empty()) writeStatsJson(args.stats, camera, frame, stages);
+  std::optional<io::OutputFile> statsFile;
+  if (!args.stats.empty()) {
+    io::Json j = io::Json::object();
+    addFrameJson(j, camera, frame);
+    j["stages_ms"] = stagesJson(stages);
+    statsFile.emplace(args.stats);
+    const std::string text = io::jsonText(j, io::JsonLayout::Pretty, io::JsonDigits::Shortest);
+    std::fprintf(statsFile->file(), "%s\n", text.c_str());
+    statsFile->close();
+  }
+  pngFile.commit();
+  if (statsFile) statsFile->commit();
   std::printf("wrote   %s (%ux%u%s) in %.0f ms\n", args.out.c_str(), image.width, image.height,
               mode == ObserverMode::None   ? ""
               : mode == ObserverMode::Only ? ", the observer's view"
@@ -144,13 +163,18 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   // directory: checking the first name checks them all.
   io::checkWritable(steps.empty() ? args.out : frameName(args.out, 1, 4));
   if (!args.stats.empty()) io::checkWritable(args.stats);
+  for (const std::string* out : {&args.out, &args.stats})
+    if (!out->empty() && (steps.empty() || out == &args.stats)) io::removeStaleTemps(*out);
 
   Stages stages;
+  cullSettings(args, view);  // its refusals before any work
   if (args.drawPath != "auto" && args.drawPath != "count" && args.drawPath != "per-object")
-    throw std::invalid_argument("--draw-path: expected auto, count or per-object, got '" +
-                                args.drawPath + "'");
+    throw UsageError("--draw-path: expected auto, count or per-object, got '" + args.drawPath +
+                     "'");
   auto t = Clock::now();
-  const scene::SceneSource source = scene::loadScene(args.scene, args.mesh);
+  // The scene's "no such name" and "--mesh with a point scene" are the command line's mistakes.
+  const scene::SceneSource source =
+      asUsage("", [&] { return scene::loadScene(args.scene, args.mesh); });
   stages.emplace_back("scene", msSince(t));
 
   t = Clock::now();
@@ -182,7 +206,8 @@ const char* const kPathFooter =
     "  lookat ex,ey,ez tx,ty,tz       a new camera at e looking at t (World Up as given)\n"
     "  yaw D | pitch D | roll D       rotate by D degrees, as --yaw/--pitch/--roll\n"
     "  forward N | strafe N | rise N  move by N units, as --forward/--strafe/--rise\n"
-    "  frames N                       the previous command N more times (1..100000)\n"
+    "  frames N                       the previous command N more times (1..100000;\n"
+    "                                 at most 1000000 frames in all)\n"
     "The camera starts as the camera options above make it (with none: the article's\n"
     "camera, pitched 45). Every command except frames applies once and renders one frame;\n"
     "frames N renders N more (after a lookat: the same view held). The starting camera\n"

@@ -7,6 +7,7 @@
 #include "app/cull_options.h"
 #include "app/gpu_session.h"
 #include "app/report.h"
+#include "app/usage_error.h"
 #include "app/verify_raster.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
@@ -184,7 +185,7 @@ std::vector<gpu::CullKernel> kernelsToVerify(const std::string& name) {
   if (name == "both") return {gpu::CullKernel::StableLanes, gpu::CullKernel::StableSubgroups};
   if (name == "lanes") return {gpu::CullKernel::StableLanes};
   if (name == "subgroups") return {gpu::CullKernel::StableSubgroups};
-  throw std::invalid_argument("--kernel: expected both, lanes or subgroups, got '" + name + "'");
+  throw UsageError("--kernel: expected both, lanes or subgroups, got '" + name + "'");
 }
 
 // One stable kernel's comparison with the CPU, over all chunks.
@@ -217,11 +218,9 @@ void compare(KernelTally& t, const gpu::CullOutput& gpu, const cpu::CullResult& 
 // print MATCH, a chunk of 0 would divide by zero.
 void checkCounts(const VerifyArgs& args) {
   if (args.count < 1 || args.count > uint64_t(1) << 32)
-    throw std::invalid_argument("--count: expected 1..4294967296, got " +
-                                std::to_string(args.count));
+    throw UsageError("--count: expected 1..4294967296, got " + std::to_string(args.count));
   if (args.chunk < 1024 || args.chunk > (uint64_t(1) << 26))
-    throw std::invalid_argument("--chunk: expected 1024..67108864 points, got " +
-                                std::to_string(args.chunk));
+    throw UsageError("--chunk: expected 1024..67108864 points, got " + std::to_string(args.chunk));
 }
 
 int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
@@ -283,17 +282,6 @@ int verify(const VerifyArgs& args, const CameraSetup& cam) {
   spheres.count = std::min<uint64_t>(args.count, uint64_t(1) << 20);
   const int objects = verifyObjects(spheres, cam);
   return std::max({points, objects, verifyRaster(args.seed, cam.final, args.device)});
-}
-
-// Digits only: else CLI11 reads "-1" into an unsigned count as 2^64 - 1.
-CLI::Validator wholeNumber() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-          return "expected a whole number, got '" + text + "'";
-        return "";
-      },
-      "", "");
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "app/cull_options.h"
+#include "app/usage_error.h"
 
 #include "app/report.h"
 #include "gpu/point_renderer.h"
@@ -42,21 +43,18 @@ void addCullOptions(CLI::App& cmd, CullArgs& a) {
 
 CullSettings cullSettings(const CullArgs& a) {
   if (!std::isfinite(a.tolerance))
-    throw std::invalid_argument("--tolerance: expected a finite number, got " +
-                                std::to_string(a.tolerance));
+    throw UsageError("--tolerance: expected a finite number, got " + std::to_string(a.tolerance));
   CullSettings s;
   s.mode = a.mode;
   s.tolerance = float(a.tolerance);
   if (s.mode == CullMode::Behind) return s;
   if (!(a.fovDegrees > 0 && a.fovDegrees < 180))
-    throw std::invalid_argument("--fov: expected degrees in (0, 180), got " +
-                                std::to_string(a.fovDegrees));
+    throw UsageError("--fov: expected degrees in (0, 180), got " + std::to_string(a.fovDegrees));
   if (!(a.aspect > 0 && std::isfinite(a.aspect)))
-    throw std::invalid_argument("--aspect: expected a positive number, got " +
-                                std::to_string(a.aspect));
+    throw UsageError("--aspect: expected a positive number, got " + std::to_string(a.aspect));
   if (!(a.far > a.tolerance && std::isfinite(a.far)))
-    throw std::invalid_argument("--far: expected a finite distance beyond --tolerance, got " +
-                                std::to_string(a.far));
+    throw UsageError("--far: expected a finite distance beyond --tolerance, got " +
+                     std::to_string(a.far));
   s.far = float(a.far);
   s.fovY = radians(a.fovDegrees);
   s.aspect = a.aspect;

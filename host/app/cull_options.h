@@ -24,9 +24,9 @@ struct CullArgs {
 };
 
 void addCullOptions(CLI::App& cmd, CullArgs& args);
-// The settings these options give; throws std::invalid_argument naming a bad option.
+// The settings these options give; throws UsageError naming a bad option.
 CullSettings cullSettings(const CullArgs& args);
-// The CullParams for this camera; throws std::invalid_argument naming a bad option.
+// The CullParams for this camera; throws UsageError naming a bad option.
 gpu::CullParams makeParams(const Camera& camera, const CullArgs& args);
 // The same for the objects cull (the radius is the tolerance on every plane).
 gpu::ObjectFrameParams makeObjectParams(const Camera& camera, const CullArgs& args);

@@ -1,7 +1,9 @@
 #include "app/commands.h"
+#include "app/usage_error.h"
 
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -35,8 +37,18 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) return lookout::app::runDefaultRender();
   } catch (const CLI::ParseError& e) {
-    // --help exits 0; every usage error exits 64 (EX_USAGE) after CLI11's one-line message.
-    return app.exit(e) == 0 ? 0 : 64;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // CLI11's own errors follow the same rule as lookout's: one line, exit 64 (EX_USAGE).
+    std::fprintf(stderr, "lookout: %s\n", lookout::app::oneLine(e.what()).c_str());
+    return 64;
+  } catch (const lookout::app::UsageError& e) {
+    std::fprintf(stderr, "lookout: %s\n", e.what());
+    return 64;
+  } catch (const std::bad_alloc&) {
+    // The inputs that can ask for much memory say so, naming the option and the size; this is
+    // the backstop for the rest.
+    std::fprintf(stderr, "lookout: out of memory\n");
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lookout: %s\n", e.what());
     return 2;

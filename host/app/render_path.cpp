@@ -1,13 +1,18 @@
 #include "app/render_path.h"
 
 #include "app/gpu_session.h"
+#include "app/interrupt.h"
 #include "app/progress.h"
+#include "io/atomic_file.h"
 #include "io/png_queue.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <new>
+#include <stdexcept>
 
 namespace lookout::app {
 
@@ -80,23 +85,30 @@ std::string progressLine(const FrameRecord& f) {
   return line + buf;
 }
 
-// Every frame of the path in order, each pushed to the writer; stops early if the writer failed
-// (writer.finish() then throws its error).
-Frames drawFrames(const PathRun& run, const std::vector<scene::PathStep>& steps, Camera camera,
-                  const gpu::ViewSettings& view, const scene::SceneSource& source, const Gpu& g,
-                  io::PngQueue& writer, Clock::time_point loopStart) {
+// Every frame of the path in order, each pushed to the writer, into `frames`; stops early if
+// the writer failed (writer.finish() then throws its error) or a stop signal came.
+void drawFrames(const PathRun& run, const std::vector<scene::PathStep>& steps, Camera camera,
+                const gpu::ViewSettings& view, const scene::SceneSource& source, const Gpu& g,
+                io::PngQueue& writer, Clock::time_point loopStart, Frames& frames) {
   const uint64_t total = scene::frameCount(steps);
   const int digits = digitsFor(total);
-  Frames frames;
-  if (!run.stats.empty()) frames.kept.reserve(size_t(total));
+  if (!run.stats.empty()) {
+    try {
+      frames.kept.reserve(size_t(total));
+    } catch (const std::bad_alloc&) {
+      throw std::runtime_error("--stats: cannot hold the stats of " + std::to_string(total) +
+                               " frames in memory (" + std::to_string(total * sizeof(FrameRecord)) +
+                               " bytes); render the path in parts");
+    }
+  }
   Progress progress(total);
-  bool writerFailed = false;
+  bool stop = false;
   std::vector<uint8_t> scratch;  // --observer side-by-side: the composed frame
   for (const scene::PathStep& step : steps) {
-    for (uint32_t i = 0; i < step.frames && !writerFailed; ++i) {
+    for (uint32_t i = 0; i < step.frames && !stop; ++i) {
       scene::applyStep(camera, step);  // checked by checkPath: cannot throw here
       FrameRecord f;
-      f.file = frameName(run.out, ++frames.done, digits);
+      f.file = frameName(run.out, frames.done + 1, digits);
       f.line = step.line;
       f.camera = camera;
       const FrameInputs in = frameInputs(camera, run.cull, view, run.observer, source);
@@ -105,16 +117,47 @@ Frames drawFrames(const PathRun& run, const std::vector<scene::PathStep>& steps,
       f.renderMs = msSince(t);
       // pixels() is overwritten by the next render: the queue takes a copy.
       const OutImage image = outImage(run.observer, g.renderer, in.view, scratch);
-      writerFailed = !writer.push(f.file, image.pixels, image.width, image.height, &f.pngWaitMs);
+      stop = !writer.push(f.file, image.pixels, image.width, image.height, &f.pngWaitMs);
+      if (stop) break;
+      ++frames.done;
       frames.renderSum += f.renderMs;
       frames.waitSum += f.pngWaitMs;
       progress.item(frames.done, progressLine(f), msSince(loopStart) / double(frames.done));
       if (!run.stats.empty()) frames.kept.push_back(f);
       frames.last = std::move(f);
+      stop = StopOnSignal::received() != 0;  // the frame in flight is queued: it is finished
     }
+    if (stop) break;
   }
   progress.end();
-  return frames;
+}
+
+// "wrote 29 frames, walk_0001.png .. walk_0029.png" or "wrote no frame".
+std::string writtenFrames(const std::string& out, size_t written, int digits) {
+  if (written == 0) return "wrote no frame";
+  return "wrote " + std::to_string(written) + (written == 1 ? " frame, " : " frames, ") +
+         frameName(out, 1, digits) +
+         (written == 1 ? std::string() : " .. " + frameName(out, written, digits));
+}
+
+// The frames of a path are each a whole file; a run that stops early keeps them, and says which.
+std::string stoppedLine(const std::string& why, size_t frame, uint64_t total, const PathRun& run,
+                        size_t written, int digits) {
+  return why + " (at frame " + std::to_string(frame) + " of " + std::to_string(total) + "); " +
+         writtenFrames(run.out, written, digits);
+}
+
+// Temp files of an earlier lookout killed while writing this path's frames: "<stem>_<digits>.png"
+// followed by ".tmp.<pid>" of a process that is gone.
+void removeStaleFrameTemps(const std::string& out) {
+  const std::filesystem::path first(frameName(out, 1, 4));
+  const std::string stem =
+      first.filename().string().substr(0, first.filename().string().size() - 9);
+  io::removeStaleTemps(first.parent_path().string(), [&](std::string_view name) {
+    if (!name.starts_with(stem + "_") || !name.ends_with(".png")) return false;
+    const std::string_view number = name.substr(stem.size() + 1, name.size() - stem.size() - 5);
+    return !number.empty() && number.find_first_not_of("0123456789") == std::string_view::npos;
+  });
 }
 
 io::Json pathStatsJson(const PathRun& run, const Frames& frames, const std::vector<double>& pngMs,
@@ -148,13 +191,36 @@ int renderPath(const PathRun& run, const std::vector<scene::PathStep>& steps, co
               steps.size(), (unsigned long long)total, frameName(run.out, 1, digits).c_str(),
               frameName(run.out, total, digits).c_str());
 
+  removeStaleFrameTemps(run.out);
+  const StopOnSignal stopOnSignal;
   io::PngQueue writer(2);  // two frames in flight: one being encoded, one waiting
   const auto loopStart = Clock::now();
-  const Frames frames = drawFrames(run, steps, start, view, source, g, writer, loopStart);
+  Frames frames;
+  try {
+    drawFrames(run, steps, start, view, source, g, writer, loopStart, frames);
+  } catch (const std::exception& e) {
+    try {
+      writer.finish();  // the frames already queued are whole: keep them
+    } catch (const std::exception&) {
+    }
+    throw std::runtime_error(
+        stoppedLine(e.what(), frames.done + 1, total, run, writer.written(), digits));
+  }
   const double loopMs = msSince(loopStart);
   auto t = Clock::now();
-  writer.finish();  // throws the writer's first error: one line, exit 2 (main)
+  try {
+    writer.finish();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(
+        stoppedLine(e.what(), writer.written() + 1, total, run, writer.written(), digits));
+  }
   const double drainMs = msSince(t);
+  if (const int signal = StopOnSignal::received()) {
+    std::fprintf(stderr, "lookout: stopped by %s after frame %llu of %llu; %s\n",
+                 signalName(signal), (unsigned long long)frames.done, (unsigned long long)total,
+                 writtenFrames(run.out, writer.written(), digits).c_str());
+    return 128 + signal;
+  }
   stages.emplace_back("frames", loopMs);
   stages.emplace_back("png_drain", drainMs);
   stages.emplace_back("total", msSince(begin));

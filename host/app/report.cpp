@@ -1,4 +1,5 @@
 #include "app/report.h"
+#include "app/usage_error.h"
 
 #include "shared.h"
 
@@ -69,7 +70,7 @@ void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew) {
 CullMode parseCullMode(const std::string& text) {
   if (text == "behind") return CullMode::Behind;
   if (text == "frustum") return CullMode::Frustum;
-  throw std::invalid_argument("--mode: expected behind or frustum, got '" + text + "'");
+  throw UsageError("--mode: expected behind or frustum, got '" + text + "'");
 }
 
 }  // namespace lookout::app

@@ -25,7 +25,7 @@ bool sameObjectCounts(const gpu::ObjectStats& a, const gpu::ObjectStats& b);
 // "gpu     cull 1.23 ms  draw ...  (timestamps), N compute invocations"
 void printGpuTimes(std::FILE* out, const gpu::FrameResult& f, bool drew);
 
-// Parses "behind" or "frustum"; throws std::invalid_argument naming --mode and the value.
+// Parses "behind" or "frustum"; throws UsageError naming --mode and the value.
 CullMode parseCullMode(const std::string& text);
 
 }  // namespace lookout::app

@@ -1,4 +1,5 @@
 #include "app/view_options.h"
+#include "app/usage_error.h"
 
 #include "app/camera_options.h"
 #include "math/angles.h"
@@ -16,8 +17,7 @@ void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%lu%c%lu%c", &pw, &x, &ph, &extra) != 3 ||
       (x != 'x' && x != 'X') || pw == 0 || ph == 0 || pw > 16384 || ph > 16384)
-    throw std::invalid_argument("--size: expected WxH with 1..16384 each (e.g. 1280x720), got '" +
-                                text + "'");
+    throw UsageError("--size: expected WxH with 1..16384 each (e.g. 1280x720), got '" + text + "'");
   w = uint32_t(pw);
   h = uint32_t(ph);
 }
@@ -51,15 +51,12 @@ gpu::ViewSettings viewSettings(const ViewArgs& args) {
   gpu::ViewSettings view;
   parseSize(args.size, view.width, view.height);
   if (!(args.fovDegrees > 0.0 && args.fovDegrees < 180.0))
-    throw std::invalid_argument("--fov: expected degrees in (0, 180), got " +
-                                std::to_string(args.fovDegrees));
+    throw UsageError("--fov: expected degrees in (0, 180), got " + std::to_string(args.fovDegrees));
   if (!(args.nearPlane > 0.0 && args.farPlane > args.nearPlane))
-    throw std::invalid_argument("--near/--far: expected 0 < near < far, got near " +
-                                std::to_string(args.nearPlane) + ", far " +
-                                std::to_string(args.farPlane));
+    throw UsageError("--near/--far: expected 0 < near < far, got near " +
+                     std::to_string(args.nearPlane) + ", far " + std::to_string(args.farPlane));
   if (!(args.pointSize >= 1.0f && args.pointSize <= 64.0f))
-    throw std::invalid_argument("--point-size: expected 1..64 pixels, got " +
-                                std::to_string(args.pointSize));
+    throw UsageError("--point-size: expected 1..64 pixels, got " + std::to_string(args.pointSize));
   view.fovYRadians = radians(args.fovDegrees);
   view.nearPlane = float(args.nearPlane);
   view.farPlane = float(args.farPlane);

@@ -22,7 +22,7 @@ struct ViewArgs {
 // --background's check: r,g,b each in 0..1 (CLI11 prefixes the option's name to the message).
 CLI::Validator backgroundCheck();
 
-// Throws std::invalid_argument naming the option for a size that is not WxH in 1..16384, a FOV
+// Throws UsageError naming the option for a size that is not WxH in 1..16384, a FOV
 // outside (0, 180), near/far not 0 < near < far, a point size outside 1..64.
 gpu::ViewSettings viewSettings(const ViewArgs& args);
 

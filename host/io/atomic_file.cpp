@@ -1,59 +1,227 @@
 #include "io/atomic_file.h"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 namespace lookout::io {
 
+namespace fs = std::filesystem;
+
 namespace {
-std::string tempPathFor(const std::string& path) {
-  return path + ".tmp." + std::to_string(::getpid());
+
+std::runtime_error cannotWrite(const std::string& path, const std::string& reason) {
+  return std::runtime_error("cannot write '" + path + "': " + reason);
 }
+
+std::string errnoText(int err) {
+  return std::strerror(err);
+}
+
+// /dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N: the descriptor, else -1.
+int descriptorOf(const std::string& path) {
+  const std::string p = fs::path(path).lexically_normal().string();
+  if (p == "/dev/stdout") return 1;
+  if (p == "/dev/stderr") return 2;
+  for (const std::string_view prefix : {"/dev/fd/", "/proc/self/fd/"}) {
+    if (!p.starts_with(prefix) || p.size() == prefix.size()) continue;
+    int fd = -1;
+    const char* first = p.data() + prefix.size();
+    const auto [end, ec] = std::from_chars(first, p.data() + p.size(), fd);
+    if (ec == std::errc() && end == p.data() + p.size()) return fd;
+  }
+  return -1;
+}
+
+// The output's bytes must not mix with what the command prints on stdout: the first time stdout
+// is an output, lookout keeps a copy of the descriptor for it and points fd 1 at stderr.
+int claimStdout() {
+  static int kept = -1;
+  if (kept >= 0) return kept;
+  std::fflush(stdout);
+  kept = ::fcntl(1, F_DUPFD_CLOEXEC, 3);
+  if (kept >= 0) ::dup2(2, 1);
+  return kept;
+}
+
+// Follows symbolic links until a path that is not one; relative links are read from their own
+// directory.
+std::string followLinks(const std::string& path) {
+  std::string current = path;
+  for (int hops = 0; hops < 40; ++hops) {
+    struct stat st;
+    if (::lstat(current.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return current;
+    std::error_code ec;
+    const fs::path link = fs::read_symlink(current, ec);
+    if (ec) throw cannotWrite(path, "cannot read the link '" + current + "': " + ec.message());
+    current =
+        link.is_absolute() ? link.string() : (fs::path(current).parent_path() / link).string();
+  }
+  throw cannotWrite(path, "too many levels of symbolic links");
+}
+
 }  // namespace
 
-void writeAtomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
-  const std::string temp = tempPathFor(path);
-  std::FILE* f = std::fopen(temp.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
-  try {
-    write(f);
-    if (std::fflush(f) != 0 || std::ferror(f))
-      throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
-  } catch (...) {
-    std::fclose(f);
-    std::remove(temp.c_str());
-    throw;
+std::string tempPathFor(const std::string& target, long pid) {
+  return target + ".tmp." + std::to_string(pid);
+}
+
+OutputTarget resolveOutput(const std::string& path) {
+  if (path.empty()) throw std::runtime_error("output path is empty");
+  OutputTarget t{path, path};
+  if (const int fd = descriptorOf(path); fd >= 0) {
+    t.kind = OutputKind::Descriptor;
+    const int flags = ::fcntl(fd, F_GETFL);
+    if (flags < 0 || (flags & O_ACCMODE) == O_RDONLY)
+      throw cannotWrite(path, "descriptor " + std::to_string(fd) + " is not open for writing");
+    t.fd = fd == 1 ? claimStdout() : fd;
+    if (t.fd < 0) throw cannotWrite(path, errnoText(errno));
+    return t;
   }
-  if (std::fclose(f) != 0) {
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+  t.target = followLinks(path);
+  struct stat st;
+  if (::stat(t.target.c_str(), &st) != 0) {
+    if (errno == ENOENT) return t;  // a new file (or a dangling link's target)
+    throw cannotWrite(path, errnoText(errno));
   }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+  if (S_ISREG(st.st_mode)) return t;
+  if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) {
+    t.kind = OutputKind::Stream;
+    return t;
+  }
+  const char* what = S_ISDIR(st.st_mode)    ? "it is a directory"
+                     : S_ISBLK(st.st_mode)  ? "it is a block device"
+                     : S_ISSOCK(st.st_mode) ? "it is a socket"
+                                            : "it is not a file";
+  throw cannotWrite(
+      path, std::string(what) + " (lookout writes regular files, FIFOs and character devices)");
+}
+
+OutputFile::OutputFile(const std::string& path) : target_(resolveOutput(path)) {
+  int fd = -1;
+  switch (target_.kind) {
+    case OutputKind::Descriptor:
+      fd = ::fcntl(target_.fd, F_DUPFD_CLOEXEC, 3);
+      break;
+    case OutputKind::Stream:
+      // A FIFO waits here for its reader, as any writer of a FIFO does.
+      fd = ::open(target_.target.c_str(), O_WRONLY | O_CLOEXEC);
+      break;
+    case OutputKind::Replace: {
+      temp_ = tempPathFor(target_.target, long(::getpid()));
+      ::unlink(temp_.c_str());  // a dead process with this pid may have left one
+      struct stat old;
+      const bool exists = ::stat(target_.target.c_str(), &old) == 0;
+      fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+      if (fd >= 0 && exists) ::fchmod(fd, old.st_mode & 07777);
+      break;
+    }
+  }
+  if (fd < 0) throw cannotWrite(path, errnoText(errno));
+  file_ = ::fdopen(fd, "wb");
+  if (!file_) {
     const int err = errno;
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot rename '" + temp + "' to '" + path +
-                             "': " + std::strerror(err));
+    ::close(fd);
+    discard();
+    throw cannotWrite(path, errnoText(err));
   }
+}
+
+OutputFile::~OutputFile() {
+  if (!committed_) discard();
+}
+
+void OutputFile::discard() noexcept {
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+  if (!temp_.empty()) ::unlink(temp_.c_str());
+}
+
+void OutputFile::close() {
+  if (!file_) return;
+  const bool failed = std::fflush(file_) != 0 || std::ferror(file_);
+  const int err = errno;
+  const bool closeFailed = std::fclose(file_) != 0;
+  file_ = nullptr;
+  if (failed || closeFailed) {
+    discard();
+    throw cannotWrite(target_.path, errnoText(failed ? err : errno));
+  }
+}
+
+void OutputFile::commit() {
+  close();
+  if (target_.kind == OutputKind::Replace &&
+      std::rename(temp_.c_str(), target_.target.c_str()) != 0) {
+    const int err = errno;
+    discard();
+    throw std::runtime_error("cannot rename '" + temp_ + "' to '" + target_.target +
+                             "': " + errnoText(err));
+  }
+  committed_ = true;
+}
+
+void writeAtomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
+  OutputFile out(path);
+  write(out.file());
+  out.commit();
 }
 
 void checkWritable(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (path.empty()) throw std::runtime_error("output path is empty");
-  std::error_code ec;
-  if (fs::is_directory(path, ec))
-    throw std::runtime_error("cannot write '" + path + "': it is a directory");
-  fs::path dir = fs::path(path).parent_path();
+  const OutputTarget t = resolveOutput(path);
+  if (t.kind == OutputKind::Descriptor) return;  // resolveOutput checked its access mode
+  if (t.kind == OutputKind::Stream) {
+    if (::access(t.target.c_str(), W_OK) != 0) throw cannotWrite(path, errnoText(errno));
+    return;
+  }
+  fs::path dir = fs::path(t.target).parent_path();
   if (dir.empty()) dir = ".";
+  std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw std::runtime_error("cannot write '" + path + "': directory '" + dir.string() +
-                             "' does not exist");
+    throw cannotWrite(path, "directory '" + dir.string() + "' does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
-    throw std::runtime_error("cannot write '" + path + "': directory '" + dir.string() +
-                             "' is not writable");
+    throw cannotWrite(path, "directory '" + dir.string() + "' is not writable");
+}
+
+size_t removeStaleTemps(const std::string& directory,
+                        const std::function<bool(std::string_view name)>& belongs) {
+  size_t removed = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(directory.empty() ? "." : directory, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string file = it->path().filename().string();
+    const size_t at = file.rfind(".tmp.");
+    if (at == std::string::npos || at == 0) continue;
+    long pid = 0;
+    const char* first = file.data() + at + 5;
+    const auto [last, err] = std::from_chars(first, file.data() + file.size(), pid);
+    if (err != std::errc() || last != file.data() + file.size() || first == last || pid <= 0)
+      continue;
+    // A process that still runs (this one, or another lookout writing the same name) keeps its
+    // temp file; only one whose process is gone is debris.
+    if (pid == long(::getpid()) || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
+    if (!belongs(std::string_view(file).substr(0, at))) continue;
+    struct stat st;
+    if (::lstat(it->path().c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
+    removed += ::unlink(it->path().c_str()) == 0;
+  }
+  return removed;
+}
+
+size_t removeStaleTemps(const std::string& path) {
+  const OutputTarget t = resolveOutput(path);
+  if (t.kind != OutputKind::Replace) return 0;
+  const fs::path target(t.target);
+  const std::string name = target.filename().string();
+  return removeStaleTemps(target.parent_path().string(),
+                          [&](std::string_view n) { return n == name; });
 }
 
 }  // namespace lookout::io

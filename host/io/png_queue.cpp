@@ -61,6 +61,11 @@ std::vector<double> PngQueue::writeMs() const {
   return writeMs_;
 }
 
+size_t PngQueue::written() const {
+  std::lock_guard lock(mutex_);
+  return written_;
+}
+
 void PngQueue::run() {
   std::unique_lock lock(mutex_);
   for (;;) {
@@ -84,6 +89,7 @@ void PngQueue::run() {
     lock.lock();
     writeMs_[job.index] = ms;
     if (!failure.empty() && error_.empty()) error_ = failure;
+    written_ += !skip && failure.empty();
     free_.push_back(std::move(job.rgba));
     --busy_;
     changed_.notify_all();

@@ -37,6 +37,8 @@ class PngQueue {
   void finish();
   // Encode-and-write time of each image, in push order (complete after finish()).
   std::vector<double> writeMs() const;
+  // The images written whole so far: the first written() pushed (they are written in order).
+  size_t written() const;
 
  private:
   struct Job {
@@ -53,7 +55,7 @@ class PngQueue {
   std::deque<Job> pending_;                 // queued, oldest first
   std::vector<std::vector<uint8_t>> free_;  // buffers ready for the next push
   std::vector<double> writeMs_;
-  size_t pushed_ = 0, busy_ = 0;  // busy_: jobs taken by the thread and not yet done
+  size_t pushed_ = 0, busy_ = 0, written_ = 0;  // busy_: jobs taken by the thread and not yet done
   std::string error_;
   bool stopping_ = false;
   std::thread thread_;  // last: starts after everything it uses is constructed

@@ -2,12 +2,12 @@
 // previous command, and the step applied to a camera with the command-line moves' applyMove.
 #include "scene/camera_path.h"
 
-#include <cerrno>
+#include "io/read_input.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -62,6 +62,7 @@ std::optional<double> number(const std::string& word) {
 
 std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& nameForErrors) {
   std::vector<PathStep> steps;
+  uint64_t total = 0;  // frames so far
   size_t lineNo = 0;
   size_t start = 0;
   while (start <= text.size()) {
@@ -119,6 +120,12 @@ std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& 
       repeat.frames = uint32_t(*n);
       repeat.line = lineNo;
       steps.push_back(repeat);
+      total += repeat.frames;
+      if (total > kMaxPathFrames)
+        throw fail("the path reaches " + std::to_string(total) +
+                   " frames here; one run renders at "
+                   "most " +
+                   std::to_string(kMaxPathFrames) + " (split the path)");
       continue;
     }
     const std::optional<Move::Kind> kind = moveKindOf(command);
@@ -139,18 +146,22 @@ std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& 
       step.move = moveFrom(*kind, finite(words[1], rotation ? "angle" : "distance"));
     }
     steps.push_back(step);
+    if (++total > kMaxPathFrames)
+      throw fail("the path reaches " + std::to_string(total) +
+                 " frames here; one run renders at "
+                 "most " +
+                 std::to_string(kMaxPathFrames) + " (split the path)");
   }
   if (steps.empty()) throw CameraPathError(nameForErrors + ": no commands (nothing to render)");
   return steps;
 }
 
 std::vector<PathStep> loadCameraPath(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CameraPathError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw CameraPathError(path + ": cannot read");
-  return parseCameraPath(text.str(), path);
+  try {
+    return parseCameraPath(io::readInput(path).text(), path);
+  } catch (const io::InputError& e) {
+    throw CameraPathError(e.what());
+  }
 }
 
 uint64_t frameCount(const std::vector<PathStep>& steps) {

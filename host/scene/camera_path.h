@@ -37,11 +37,15 @@ struct CameraPathError : std::runtime_error {
 };
 
 inline constexpr uint32_t kMaxPathRepeat = 100000;
+// The frames one path may render in all: a million frames is over nine hours of video at 30
+// frames/s, and the number the user is told before anything is drawn.
+inline constexpr uint64_t kMaxPathFrames = 1000000;
 
 // Parses a whole path. Errors (CameraPathError, naming `nameForErrors` and the line): an unknown
 // command, a wrong number of arguments, a word that is not a number, a non-finite number,
 // `frames` before any command, N not a whole number in 1..kMaxPathRepeat, a lookat whose eye
-// equals its target. A path with no command is an error too (it would render nothing).
+// equals its target, more than kMaxPathFrames frames in all. A path with no command is an error too
+// (it would render nothing).
 std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& nameForErrors);
 // Reads the file and parses it; the file's path names the errors.
 std::vector<PathStep> loadCameraPath(const std::string& path);

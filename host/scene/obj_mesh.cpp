@@ -1,9 +1,12 @@
 #include "scene/obj_mesh.h"
 
+#include "io/read_input.h"
+
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -19,7 +22,58 @@ std::string oneLine(std::string text) {
   return text;
 }
 
+bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
+
+// The next blank-separated word of `line` from `at`, or "" at the end.
+std::string_view nextWord(std::string_view line, size_t& at) {
+  while (at < line.size() && isBlank(line[at])) ++at;
+  const size_t start = at;
+  while (at < line.size() && !isBlank(line[at])) ++at;
+  return line.substr(start, at - start);
+}
+
+std::string vertexProblem(std::string_view line) {
+  size_t at = 0;
+  nextWord(line, at);  // "v"
+  int count = 0;
+  for (std::string_view word; !(word = nextWord(line, at)).empty(); ++count) {
+    double v = 0;
+    const std::string_view digits = word.size() > 1 && word[0] == '+' ? word.substr(1) : word;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+    if (ec != std::errc() || end != digits.data() + digits.size() || !std::isfinite(v)) {
+      std::string problem = "'";  // appended, not '+': GCC 12's -Wrestrict misfires on that
+      problem.append(word).append("' is not a finite number");
+      return problem;
+    }
+  }
+  // x y z, then an optional w, or a colour r g b (tinyobjloader's extension).
+  if (count < 3 || count == 5 || count > 7)
+    return "expected x y z [w] or x y z r g b, found " + std::to_string(count) + " numbers";
+  return "";
+}
+
 }  // namespace
+
+void checkObjVertices(std::string_view text, const std::string& path) {
+  size_t lineNo = 0;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    ++lineNo;
+    size_t at = 0;
+    if (nextWord(line, at) != "v") continue;
+    if (const std::string problem = vertexProblem(line); !problem.empty()) {
+      std::string shown(line.substr(0, 60));
+      while (!shown.empty() && isBlank(shown.back())) shown.pop_back();
+      throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": vertex '" + shown +
+                               "': " + problem);
+    }
+  }
+}
 
 bool isObjFile(const std::string& path) {
   if (path.size() < 4) return false;
@@ -30,12 +84,18 @@ bool isObjFile(const std::string& path) {
 }
 
 ObjMesh addObjMesh(MeshLibrary& library, const std::string& path) {
+  return addObjMeshText(library, std::string(io::readInput(path).text()), path);
+}
+
+ObjMesh addObjMeshText(MeshLibrary& library, const std::string& text, const std::string& path) {
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
   config.mtl_search_path = "";  // materials are not used; a missing .mtl is only a warning
+  // tinyobjloader reads "nan", "inf", a word or a missing coordinate as 0: refused first.
+  checkObjVertices(text, path);
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config))
+  if (!reader.ParseFromString(text, "", config))
     throw std::runtime_error(
         path + ": " +
         (reader.Error().empty() ? std::string("cannot be read as OBJ") : oneLine(reader.Error())));

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace lookout::scene {
 
@@ -24,10 +25,16 @@ struct ObjMesh {
 // ball (centre -> origin, radius -> 1), as scene/meshes.h asks of every mesh, so the sphere
 // (c, r) of an object using it bounds the mesh scaled by r at c. The file's faces are taken as
 // OBJ winds them (counter-clockwise seen from outside, so cross(b - a, c - a) points out).
-// Throws std::runtime_error "PATH: reason" for an unreadable or malformed file (tinyobjloader's
-// message), a face index outside the file's vertices, non-finite positions, no triangles, or all
-// vertices in one point.
+// Throws std::runtime_error "PATH: reason" for an unreadable or malformed file (io/read_input.h's
+// and checkObjVertices' reasons, tinyobjloader's message), a face index outside the file's
+// vertices, non-finite positions, no triangles, or all vertices in one point.
 ObjMesh addObjMesh(MeshLibrary& library, const std::string& path);
+// The same from the file's text; `path` names it in the errors.
+ObjMesh addObjMeshText(MeshLibrary& library, const std::string& text, const std::string& path);
+
+// lookout's own check of the 'v' lines, which tinyobjloader would read leniently: each holds 3, 4
+// or 6-7 finite numbers. Throws std::runtime_error "PATH:LINE: vertex '...': reason".
+void checkObjVertices(std::string_view text, const std::string& path);
 
 // True when the name ends in ".obj" (any case): `--scene FILE.obj` is a mesh, not a point file.
 bool isObjFile(const std::string& path);

@@ -1,8 +1,7 @@
 #include "scene/point_file.h"
 
+#include "io/read_input.h"
 #include "scene/parse_fields.h"
-
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <bit>
@@ -140,47 +139,13 @@ std::vector<glm::vec4> parseRows(std::string_view text, const std::string& name,
 
 // --- files ---------------------------------------------------------------------------------
 
-// The whole file, in a buffer that is not zero-filled first (that memset cost 15% of a load).
-struct FileBytes {
-  std::unique_ptr<std::byte[]> data;
-  size_t size = 0;
-  std::span<const std::byte> bytes() const { return {data.get(), size}; }
-  std::string_view text() const { return {reinterpret_cast<const char*>(data.get()), size}; }
-};
-
-// A corrupt or enormous file must end in a PointFileError, not std::bad_alloc.
-std::unique_ptr<std::byte[]> allocate(const std::string& path, size_t size) {
-  try {
-    return std::make_unique_for_overwrite<std::byte[]>(size);
-  } catch (const std::bad_alloc&) {
-    throw Error::whole(path, "cannot allocate " + std::to_string(size) + " bytes to read it");
-  }
-}
+using FileBytes = io::InputBytes;
 
 FileBytes readFile(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw Error::whole(path, std::string("cannot open: ") + std::strerror(errno));
-  // The size is only a hint (the file may change, or be a pipe): read until EOF regardless. One
-  // byte more than the size lets a regular file be read without growing the buffer.
-  struct stat st;
-  size_t capacity = 1 << 16;
-  if (::fstat(::fileno(f.get()), &st) == 0 && S_ISREG(st.st_mode))
-    capacity = size_t(st.st_size) + 1;
-  FileBytes file{allocate(path, capacity)};
-  for (;;) {
-    if (file.size == capacity) {
-      capacity *= 2;
-      auto bigger = allocate(path, capacity);
-      std::memcpy(bigger.get(), file.data.get(), file.size);
-      file.data = std::move(bigger);
-    }
-    const size_t n = std::fread(file.data.get() + file.size, 1, capacity - file.size, f.get());
-    file.size += n;
-    if (n == 0) {
-      if (std::ferror(f.get()))
-        throw Error::whole(path, std::string("cannot read: ") + std::strerror(errno));
-      return file;
-    }
+  try {
+    return io::readInput(path);
+  } catch (const io::InputError& e) {
+    throw Error::whole(path, e.reason);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <new>
 #include <random>
 #include <stdexcept>
 
@@ -67,7 +68,13 @@ std::optional<PointScene> makeNamedScene(const std::string& name) {
       throw std::invalid_argument("--scene: cloud:N needs N in 1..4294967296, got '" + n + "'");
     PointCloudOptions o;
     o.count = count;
-    return makePointCloud(o);
+    try {
+      return makePointCloud(o);
+    } catch (const std::bad_alloc&) {
+      throw std::runtime_error("--scene cloud:" + n + ": cannot allocate " +
+                               std::to_string(count * sizeof(glm::vec4)) + " bytes for " + n +
+                               " points");
+    }
   }
   return std::nullopt;
 }

@@ -82,7 +82,9 @@ SceneSource loadScene(const std::string& name, const std::string& mesh) {
   if (std::optional<ObjectScene> objects = makeNamedObjectScene(name))
     return objectScene(std::move(*objects), mesh);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(name, ec))
+  if (std::filesystem::is_directory(name, ec))
+    throw std::runtime_error("--scene: '" + name + "' is a directory, not a scene or a file");
+  if (!std::filesystem::exists(name, ec))
     throw std::invalid_argument("--scene: '" + name + "' is neither a scene name (" + sceneNames() +
                                 ", " + objectSceneNames() +
                                 ") nor a point file (.ply .xyz .csv .txt .f32) or mesh (.obj)");
