@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <string_view>
 
 namespace lookout::gpu {
 
@@ -59,6 +60,20 @@ bool layerPresent(const char* name) {
   });
 }
 
+// VK_INSTANCE_LAYERS is a ':'-separated list of layer names.
+bool layerInEnvironment(const char* name) {
+  const char* env = std::getenv("VK_INSTANCE_LAYERS");
+  if (!env) return false;
+  const std::string_view list(env);
+  for (size_t start = 0; start <= list.size();) {
+    size_t end = list.find(':', start);
+    if (end == std::string_view::npos) end = list.size();
+    if (list.substr(start, end - start) == name) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
 // With validation, `log` receives messages from instance creation on (the messenger is chained
 // into VkInstanceCreateInfo) and the caller creates the lasting messenger.
 VkInstance createInstance(bool validation, ValidationLog* log) {
@@ -77,7 +92,9 @@ VkInstance createInstance(bool validation, ValidationLog* log) {
     if (!layerPresent(kValidationLayer))
       throw std::runtime_error(std::string("validation was asked for but ") + kValidationLayer +
                                " is not installed (Debian package vulkan-validationlayers)");
-    layers.push_back(kValidationLayer);
+    // The loader adds the layers named in VK_INSTANCE_LAYERS itself, and warns of one named
+    // twice (a message that would fail every validated run): ask for it only if it is not there.
+    if (!layerInEnvironment(kValidationLayer)) layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     features.enabledValidationFeatureCount = 1;
     features.pEnabledValidationFeatures = enables;

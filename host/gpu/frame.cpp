@@ -27,7 +27,9 @@ FrameClock::FrameClock(const Context& ctx) : ctx_(ctx) {
   if (ctx.timestampValidBits > 0) pool_ = makeQueryPool(ctx.device, VK_QUERY_TYPE_TIMESTAMP, 4);
   const VkPipelineStageFlags2 stages[4] = {
       VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-      VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, VK_PIPELINE_STAGE_2_COPY_BIT};
+      // The view's last work is a draw (the meshes, or the compute raster's resolve) writing the
+      // colour target; ALL_GRAPHICS would be a coarser mark (best practices).
+      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_2_COPY_BIT};
   for (uint32_t i = 0; i < 4; ++i) {
     marks_[i].clock = this;
     marks_[i].index = i;

@@ -59,7 +59,9 @@ void ObserverPass::record(VkCommandBuffer cmd) {
   std::memcpy(params_.mapped, &camera, sizeof(camera));
   const uint32_t lineVertices =
       uint32_t(std::min<size_t>(observer.lines.size(), kMaxLineVertices)) & ~1u;
-  std::memcpy(lines_.mapped, observer.lines.data(), lineVertices * sizeof(vec4));
+  // No lines means no source at all (data() may be null, which memcpy may not take even for 0).
+  if (lineVertices > 0)
+    std::memcpy(lines_.mapped, observer.lines.data(), lineVertices * sizeof(vec4));
 
   ObserverDrawParams p{};
   p.viewProjection = projection(observer.view) * glm::mat4(transformOf(observer.camera));

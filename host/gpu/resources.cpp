@@ -100,8 +100,9 @@ Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUs
 }
 
 Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
+  // The pool holds this one command buffer and is reset whole before each recording, so it
+  // needs no per-buffer reset flag (best practices: resetting a pool is the cheaper way).
   VkCommandPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   poolInfo.queueFamilyIndex = ctx.queueFamily;
   VkCommandPool pool = VK_NULL_HANDLE;
   VK_CHECK(vkCreateCommandPool(ctx.device, &poolInfo, nullptr, &pool));
@@ -118,7 +119,7 @@ Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
 }
 
 VkCommandBuffer Submitter::begin() {
-  VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+  VK_CHECK(vkResetCommandPool(ctx_.device, pool_, 0));
   VkCommandBufferBeginInfo info = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   VK_CHECK(vkBeginCommandBuffer(cmd_, &info));
