@@ -140,6 +140,7 @@ add_executable(lookout
   host/app/bench_render.cpp
   host/app/bench_scene.cpp
   host/app/bench_startup.cpp
+  host/app/bench_soak.cpp
   host/app/bench_kernels.cpp
   host/app/bench_png.cpp
   host/app/cmd_cull.cpp

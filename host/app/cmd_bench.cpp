@@ -6,14 +6,17 @@
 #include "app/bench_kernels.h"
 #include "app/bench_png.h"
 #include "app/bench_render.h"
+#include "app/bench_soak.h"
 #include "app/bench_startup.h"
 #include "app/commands.h"
 #include "app/gpu_session.h"
 #include "app/report.h"
+#include "app/usage_error.h"
 #include "cpu/cull.h"
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
+#include "scene/camera_path.h"
 
 #include <algorithm>
 #include <cinttypes>
@@ -39,6 +42,8 @@ struct BenchArgs {
   int pngRepeat = 5;
   bool skipCull = false, skipRender = false, skipSequence = false, skipStartup = false,
        skipPng = false;
+  uint64_t soak = 0;  // --soak N: only the soak, N frames
+  std::string soakSize = "320x240";
 };
 
 struct Row {
@@ -239,15 +244,14 @@ io::Json measuredOrNull(double v) {
 
 void checkArgs(const BenchArgs& args) {
   if (args.count == 0 || args.count > UINT32_MAX)
-    throw std::invalid_argument("--count: expected 1..4294967295 points, got " +
-                                std::to_string(args.count));
+    throw UsageError("--count: expected 1..4294967295 points, got " + std::to_string(args.count));
   if (args.repeat < 1 || args.repeat > 1000)
-    throw std::invalid_argument("--repeat: expected 1..1000, got " + std::to_string(args.repeat));
+    throw UsageError("--repeat: expected 1..1000, got " + std::to_string(args.repeat));
   if (!args.json.empty()) io::checkWritable(args.json);
   const auto range = [](const char* name, int v, int hi) {
     if (v < 1 || v > hi)
-      throw std::invalid_argument(std::string(name) + ": expected 1.." + std::to_string(hi) +
-                                  ", got " + std::to_string(v));
+      throw UsageError(std::string(name) + ": expected 1.." + std::to_string(hi) + ", got " +
+                       std::to_string(v));
   };
   range("--render-frames", args.render.frames, 1000);
   range("--sequence-frames", args.render.sequenceFrames, 10000);
@@ -255,11 +259,31 @@ void checkArgs(const BenchArgs& args) {
   range("--default-runs", args.defaultRuns, 100);
   range("--png-repeat", args.pngRepeat, 1000);
   if (args.render.points == 0 || args.render.points > UINT32_MAX)
-    throw std::invalid_argument("--render-points: expected 1..4294967295, got " +
-                                std::to_string(args.render.points));
+    throw UsageError("--render-points: expected 1..4294967295, got " +
+                     std::to_string(args.render.points));
+}
+
+int soak(const BenchArgs& args) {
+  if (args.soak > scene::kMaxPathFrames)
+    throw UsageError("--soak: expected 1.." + std::to_string(scene::kMaxPathFrames) +
+                     " frames, got " + std::to_string(args.soak));
+  unsigned long w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(args.soakSize.c_str(), "%lu%c%lu%c", &w, &x, &h, &extra) != 3 || x != 'x' ||
+      w == 0 || h == 0 || w > 16384 || h > 16384)
+    throw UsageError("--soak-size: expected WxH with 1..16384 each, got '" + args.soakSize + "'");
+  if (!args.json.empty()) io::checkWritable(args.json);
+  const SoakResult r = benchSoak(args.device, args.soak, uint32_t(w), uint32_t(h));
+  printSoak(r);
+  if (!args.json.empty()) {
+    io::writeJsonFile(args.json, {{"soak", soakJson(r)}});
+    std::printf("wrote   %s\n", args.json.c_str());
+  }
+  return 0;
 }
 
 int bench(BenchArgs args) {
+  if (args.soak > 0) return soak(args);
   checkArgs(args);
   args.render.rows = !args.skipRender;
   args.render.sequences = !args.skipRender && !args.skipSequence;
@@ -355,6 +379,13 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--no-sequence", args.skipSequence, "Skip the sequences");
   cmd->add_flag("--no-startup", args.skipStartup, "Skip start-up and the default runs");
   cmd->add_flag("--no-png", args.skipPng, "Skip the PNG encoders");
+  cmd->add_option("--soak", args.soak,
+                  "Instead of the sections: render N frames of the default scene along a path "
+                  "(yaw 0.12 a frame, no PNGs) and report the resident memory and the Vulkan "
+                  "objects alive after the first frame, every tenth of the run and at the end")
+      ->check(wholeNumber())
+      ->type_name("N");
+  cmd->add_option("--soak-size", args.soakSize, "The soak's image size")->capture_default_str();
   addDeviceOptions(*cmd, args.device);
   cmd->callback([&exitCode] { exitCode = bench(args); });
 }

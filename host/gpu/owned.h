@@ -7,16 +7,27 @@
 
 #include <vulkan/vulkan.h>
 
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 
 namespace lookout::gpu {
+
+// Vulkan objects alive in this process that lookout made and owns: what `bench --soak` watches
+// stay constant along a path.
+inline std::atomic<int64_t> g_liveVulkanObjects{0};
+inline int64_t liveVulkanObjects() {
+  return g_liveVulkanObjects.load(std::memory_order_relaxed);
+}
 
 template <typename H, typename Parent, void (*Destroy)(Parent, H, const VkAllocationCallbacks*)>
 class Owned {
  public:
   Owned() = default;
-  Owned(Parent parent, H handle) : parent_(parent), handle_(handle) {}
+  Owned(Parent parent, H handle) : parent_(parent), handle_(handle) {
+    if (handle_ != VK_NULL_HANDLE) g_liveVulkanObjects.fetch_add(1, std::memory_order_relaxed);
+  }
   ~Owned() { reset(); }
   Owned(const Owned&) = delete;
   Owned& operator=(const Owned&) = delete;
@@ -36,8 +47,10 @@ class Owned {
   const H* ptr() const { return &handle_; }  // for the calls that take an array of one
   explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
   void reset() {
-    if (handle_ != VK_NULL_HANDLE) Destroy(parent_, handle_, nullptr);
+    if (handle_ == VK_NULL_HANDLE) return;
+    Destroy(parent_, handle_, nullptr);
     handle_ = VK_NULL_HANDLE;
+    g_liveVulkanObjects.fetch_sub(1, std::memory_order_relaxed);
   }
 
  private:
