@@ -10,6 +10,8 @@ endif()
 
 option(LOOKOUT_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(LOOKOUT_TESTS "Build the tests" ON)
+option(LOOKOUT_FUZZ "Build the libFuzzer harnesses (clang; scripts/fuzz)" OFF)
+option(LOOKOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_package(Vulkan REQUIRED COMPONENTS glslc)
 find_package(glm REQUIRED)
@@ -22,6 +24,14 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Threads REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(nlohmann_json REQUIRED)
+
+# scripts/test's second build: the whole suite under ASan and UBSan, any report fatal.
+if(LOOKOUT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_definitions(LOOKOUT_SANITIZE)
+endif()
 
 # One place for the warning set; no fast-math anywhere (the cull relies on NaN comparisons).
 # -Wno-missing-field-initializers: the Vulkan idiom `VkXxxCreateInfo info = {VK_STRUCTURE_TYPE_..};`
@@ -69,6 +79,7 @@ add_library(lookout_core STATIC
   host/gpu/cull_params.cpp
   host/gpu/check.cpp
   host/gpu/context.cpp
+  host/gpu/keep_libraries.cpp
   host/gpu/resources.cpp
   host/gpu/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp
@@ -149,6 +160,11 @@ add_executable(lookout
   host/app/verify_raster_scenes.cpp
 )
 target_link_libraries(lookout PRIVATE lookout_core CLI11::CLI11 lookout_warnings)
+
+# --- fuzz harnesses ----------------------------------------------------------------------------
+if(LOOKOUT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # --- tests -----------------------------------------------------------------------------------
 if(LOOKOUT_TESTS)

@@ -1,6 +1,7 @@
 #include "gpu/context.h"
 
 #include "gpu/check.h"
+#include "gpu/keep_libraries.h"
 #include "gpu/pipeline_cache.h"
 
 #include <algorithm>
@@ -112,6 +113,7 @@ VkInstance createInstance(bool validation, ValidationLog* log) {
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
     throw VulkanError(std::string("vkCreateInstance: ") + kNoDriverHint, r);
   VK_CHECK(r);
+  keepLoadedLibraries();  // the driver and layers, for LeakSanitizer (a no-op unless sanitized)
   return instance;
 }
 

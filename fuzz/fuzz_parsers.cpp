@@ -1,0 +1,117 @@
+// libFuzzer harnesses for every parser of user input, one binary each (FUZZ_TARGET picks the
+// body, fuzz/CMakeLists.txt builds each): the text point and sphere files, PLY, .f32, OBJ
+// (through lookout's own vertex check, then tinyobjloader and the mesh's checks), camera paths
+// (parsed, then each step applied to a camera) and the command line's value parsers. An input
+// may be refused only with the error type the parser documents; anything else escaping, a
+// crash, a sanitizer report or a leak is a finding.
+#include "app/camera_options.h"
+#include "app/usage_error.h"
+#include "app/view_options.h"
+#include "math/rotation.h"
+#include "scene/camera_path.h"
+#include "scene/meshes.h"
+#include "scene/obj_mesh.h"
+#include "scene/point_file.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace lookout;
+
+[[maybe_unused]] void points(std::string_view text, std::span<const std::byte> bytes) {
+  try {
+    (void)scene::parsePointText(text, "fuzz");
+  } catch (const scene::PointFileError&) {
+  }
+  try {
+    (void)scene::parseSphereText(text, "fuzz");
+  } catch (const scene::PointFileError&) {
+  }
+  (void)bytes;
+}
+
+[[maybe_unused]] void ply(std::string_view, std::span<const std::byte> bytes) {
+  try {
+    (void)scene::parsePly(bytes, "fuzz");
+  } catch (const scene::PointFileError&) {
+  }
+}
+
+[[maybe_unused]] void f32(std::string_view, std::span<const std::byte> bytes) {
+  try {
+    (void)scene::parseF32(bytes, "fuzz");
+  } catch (const scene::PointFileError&) {
+  }
+}
+
+[[maybe_unused]] void obj(std::string_view text, std::span<const std::byte>) {
+  scene::MeshLibrary library;
+  try {
+    (void)scene::addObjMeshText(library, std::string(text), "fuzz.obj");
+  } catch (const std::runtime_error&) {  // addObjMesh's documented refusal
+  }
+}
+
+[[maybe_unused]] void cameraPath(std::string_view text, std::span<const std::byte>) {
+  std::vector<scene::PathStep> steps;
+  try {
+    steps = scene::parseCameraPath(text, "fuzz");
+  } catch (const scene::CameraPathError&) {
+    return;
+  }
+  Camera c = makeCamera({-1, 0, 1}, {-2, 0, 2}, {0, 1, 0});
+  for (const scene::PathStep& step : steps) {  // each once: frames N would only repeat it
+    try {
+      scene::applyStep(c, step);
+    } catch (const MathError&) {
+    }
+  }
+}
+
+// The text as command-line words (split on spaces), given to a subcommand with the camera and
+// image options, then the camera built and the image settings checked, as `render` does.
+[[maybe_unused]] void cliValues(std::string_view text, std::span<const std::byte>) {
+  std::vector<std::string> words;
+  for (size_t start = 0; start <= text.size() && words.size() < 24;) {
+    size_t end = text.find(' ', start);
+    if (end == std::string_view::npos) end = text.size();
+    if (end > start) words.emplace_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  std::reverse(words.begin(), words.end());  // CLI::App::parse takes them last first
+  CLI::App app;
+  app::CameraArgs camera;
+  app::ViewArgs view;
+  app::addCameraOptions(app, camera);
+  app.add_option("--size", view.size);
+  app.add_option("--fov", view.fovDegrees);
+  app.add_option("--background", view.background)->check(app::backgroundCheck());
+  try {
+    app.parse(words);
+    (void)app::buildCamera(app, camera);
+    (void)app::viewSettings(view);
+  } catch (const CLI::ParseError&) {
+  } catch (const app::UsageError&) {
+  }
+  try {
+    (void)app::parseVec3("--eye", std::string(text));
+  } catch (const CLI::ValidationError&) {
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(data), size);
+  FUZZ_TARGET(text, bytes);
+  return 0;
+}
