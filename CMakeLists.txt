@@ -81,6 +81,7 @@ add_library(lookout_core STATIC
   host/gpu/context.cpp
   host/gpu/keep_libraries.cpp
   host/gpu/resources.cpp
+  host/gpu/memory_blocks.cpp
   host/gpu/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp
   host/gpu/chunks.cpp

@@ -2,6 +2,7 @@
 
 #include "gpu/check.h"
 #include "gpu/keep_libraries.h"
+#include "gpu/memory_blocks.h"
 #include "gpu/pipeline_cache.h"
 
 #include <algorithm>
@@ -272,6 +273,7 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
   readProperties();
   createDevice();
   createPipelineCache();
+  memoryBlocks = std::make_unique<MemoryBlocks>(device);
 }
 
 void Context::readProperties() {

@@ -15,6 +15,8 @@
 
 namespace lookout::gpu {
 
+class MemoryBlocks;
+
 struct ContextOptions {
   // Khronos validation (core + synchronization) with a messenger that counts every warning and
   // error. Default: on when LOOKOUT_VALIDATION=1.
@@ -109,6 +111,8 @@ class Context {
   vk::PipelineCache pipelineCache;
   std::string pipelineCacheFile;        // "" when not persisted
   size_t pipelineCacheBytesLoaded = 0;  // 0: started cold
+  // Where buffers and images get their memory (gpu/memory_blocks.h); last, so it goes first.
+  std::unique_ptr<MemoryBlocks> memoryBlocks;
 
   const DeviceInfo& info() const { return devices[chosen]; }
   bool validationEnabled() const;

@@ -38,13 +38,12 @@ uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, MemoryUse use) {
   return uint32_t(fallback);
 }
 
-vk::DeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, MemoryUse use) {
-  VkMemoryAllocateInfo info = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  info.allocationSize = req.size;
-  info.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, use);
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(ctx.device, &info, nullptr, &memory));
-  return vk::DeviceMemory(ctx.device, memory);
+DeviceAllocation allocate(const Context& ctx, const VkMemoryRequirements& req, MemoryUse use,
+                          bool image) {
+  const uint32_t type = findMemoryType(ctx, req.memoryTypeBits, use);
+  const bool hostVisible =
+      ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+  return ctx.memoryBlocks->allocate(req, type, hostVisible, image);
 }
 
 }  // namespace
@@ -60,12 +59,9 @@ Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage,
   handle = vk::Buffer(ctx.device, buffer);
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(ctx.device, handle, &req);
-  memory = allocate(ctx, req, use);
-  VK_CHECK(vkBindBufferMemory(ctx.device, handle, memory, 0));
-  const uint32_t type = findMemoryType(ctx, req.memoryTypeBits, use);
-  // Unmapped implicitly when the memory is freed.
-  if (ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
-    VK_CHECK(vkMapMemory(ctx.device, memory, 0, VK_WHOLE_SIZE, 0, &mapped));
+  memory = allocate(ctx, req, use, false);
+  VK_CHECK(vkBindBufferMemory(ctx.device, handle, memory.memory(), memory.offset()));
+  mapped = memory.mapped();
 }
 
 Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUsageFlags usage,
@@ -87,8 +83,8 @@ Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUs
   handle = vk::Image(ctx.device, image);
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(ctx.device, handle, &req);
-  memory = allocate(ctx, req, MemoryUse::DeviceLocal);
-  VK_CHECK(vkBindImageMemory(ctx.device, handle, memory, 0));
+  memory = allocate(ctx, req, MemoryUse::DeviceLocal, true);
+  VK_CHECK(vkBindImageMemory(ctx.device, handle, memory.memory(), memory.offset()));
   VkImageViewCreateInfo viewInfo = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = handle;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;

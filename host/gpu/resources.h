@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gpu/context.h"
+#include "gpu/memory_blocks.h"
 #include "gpu/owned.h"
 
 #include <cstdint>
@@ -18,12 +19,13 @@ enum class MemoryUse {
   Readback,     // host-visible and coherent, preferably cached, read by the CPU
 };
 
-// A buffer and its own memory, persistently mapped when host-visible. Default: empty.
+// A buffer and its memory (gpu/memory_blocks.h), persistently mapped when host-visible.
+// Default: empty.
 struct Buffer {
   Buffer() = default;
   Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
 
-  vk::DeviceMemory memory;  // declared first: destroyed after the buffer bound to it
+  DeviceAllocation memory;  // declared first: given back after the buffer bound to it
   vk::Buffer handle;
   VkDeviceSize size = 0;
   void* mapped = nullptr;  // set when the memory is host-visible
@@ -35,7 +37,7 @@ struct Image {
   Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat format,
         VkImageUsageFlags usage, VkImageAspectFlags aspect);
 
-  vk::DeviceMemory memory;
+  DeviceAllocation memory;
   vk::Image handle;
   vk::ImageView view;
   VkFormat format = VK_FORMAT_UNDEFINED;
