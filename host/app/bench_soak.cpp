@@ -61,6 +61,12 @@ SoakResult benchSoak(const DeviceArgs& device, uint64_t frames, uint32_t width, 
   return r;
 }
 
+const SoakSample* SoakResult::afterTurn() const {
+  for (const SoakSample& s : samples)
+    if (s.frame >= kSoakTurnFrames && &s != &samples.back()) return &s;
+  return nullptr;
+}
+
 void printSoak(const SoakResult& r) {
   const SoakSample& a = r.samples.front();
   const SoakSample& b = r.samples.back();
@@ -70,8 +76,15 @@ void printSoak(const SoakResult& r) {
     std::printf("        frame %7" PRIu64 ": RSS %8.1f MiB, %" PRId64 " Vulkan objects\n", s.frame,
                 s.rssMb, s.vkObjects);
   const double perFrame = b.frame > a.frame ? r.growthMb() * 1024.0 / double(b.frame - a.frame) : 0;
-  std::printf("        growth %.1f MiB (%.2f KiB a frame), Vulkan objects %+" PRId64 "\n",
+  std::printf("        growth %.1f MiB from frame 1 (%.2f KiB a frame), Vulkan objects %+" PRId64
+              "\n",
               r.growthMb(), perFrame, b.vkObjects - a.vkObjects);
+  if (const SoakSample* t = r.afterTurn())
+    std::printf("        after the first whole turn (frame %" PRIu64 "): %.2f MiB in %" PRIu64
+                " frames (%.3f KiB a frame), Vulkan objects %+" PRId64 "\n",
+                t->frame, b.rssMb - t->rssMb, b.frame - t->frame,
+                (b.rssMb - t->rssMb) * 1024.0 / double(b.frame - t->frame),
+                b.vkObjects - t->vkObjects);
 }
 
 io::Json soakJson(const SoakResult& r) {
@@ -82,7 +95,9 @@ io::Json soakJson(const SoakResult& r) {
           {"height", r.height},
           {"samples", samples},
           {"rss_growth_mb", r.growthMb()},
-          {"vulkan_objects_change", r.samples.back().vkObjects - r.samples.front().vkObjects}};
+          {"vulkan_objects_change", r.samples.back().vkObjects - r.samples.front().vkObjects},
+          {"rss_growth_after_first_turn_mb",
+           r.afterTurn() ? io::Json(r.samples.back().rssMb - r.afterTurn()->rssMb) : io::Json()}};
 }
 
 }  // namespace lookout::app

@@ -23,7 +23,13 @@ struct SoakResult {
   uint32_t width = 0, height = 0;
   std::vector<SoakSample> samples;  // after frame 1, every tenth of the run, after the last
   double growthMb() const { return samples.back().rssMb - samples.front().rssMb; }
+  // From the first sample after one whole turn (3000 frames of 0.12 degrees) to the last: the
+  // first turn raises high-water marks (memory the driver and malloc keep for the busiest view
+  // seen so far), what comes after is growth per frame. Null when the run is shorter.
+  const SoakSample* afterTurn() const;
 };
+
+inline constexpr uint64_t kSoakTurnFrames = 3000;  // 360 / 0.12
 
 SoakResult benchSoak(const DeviceArgs& device, uint64_t frames, uint32_t width, uint32_t height);
 void printSoak(const SoakResult& r);
