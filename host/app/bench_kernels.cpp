@@ -31,8 +31,11 @@ gpu::CullKernelCode BaselineCull::code(Baseline baseline) const {
 
 void BaselineCull::ResetCounters::record(VkCommandBuffer cmd) {
   const gpu::Buffer& drawCmds = *b->renderer_.cullBindings().drawCmds;
-  // The previous frame's reads and writes of the counters -> these writes.
-  gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+  // The previous frame's atomics and readback copy of the counters -> these writes (named
+  // stages, not ALL_COMMANDS: best practices).
+  gpu::memoryBarrier(cmd,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   for (const gpu::Chunk& c : b->renderer_.chunks()) {
     const gpu::DrawCmd zero = {0, 1, 0, 0};

@@ -156,9 +156,14 @@ void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
   VkBufferCopy region = {0, 0, bytes.size()};
   vkCmdCopyBuffer(cmd, staging.handle, dst.handle, 1, &region);
   // Copy write -> any later read: the barrier's second scope covers every command submitted
-  // after it, so the frames that read this buffer need no barrier of their own for it.
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
+  // after it, so the frames that read this buffer need no barrier of their own for it. Every
+  // stage that reads an uploaded buffer, named (best practices: not ALL_COMMANDS).
+  constexpr VkPipelineStageFlags2 kReaders =
+      VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kReaders,
+                VK_ACCESS_2_MEMORY_READ_BIT);
   submitter.submitAndWait();
 }
 
