@@ -7,6 +7,7 @@
 #include "app/report.h"
 #include "app/stopwatch.h"
 #include "app/trace.h"
+#include "app/usage_error.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
 #include "gpu/object_renderer.h"
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
+#include <optional>
 
 namespace lookout::app {
 
@@ -39,26 +41,53 @@ struct CullCmdArgs {
 
 // `attributes` (--attributes) adds the columns of what the file has, for each kept point:
 // r,g,b (0-255, sRGB as stored), intensity, classification.
-void writeCsv(const std::string& path, const std::vector<uint32_t>& indices,
-              const std::vector<glm::vec4>& view, const scene::PointScene* attributes = nullptr) {
+void writeCsvRows(std::FILE* f, const std::vector<uint32_t>& indices,
+                  const std::vector<glm::vec4>& view, const scene::PointScene* attributes) {
   const bool rgb = attributes && !attributes->fileColors.empty();
   const bool intensity = attributes && !attributes->intensity.empty();
   const bool cls = attributes && !attributes->classification.empty();
-  io::writeAtomically(path, [&](std::FILE* f) {
-    std::fprintf(f, "index,x,y,z%s%s%s\n", rgb ? ",r,g,b" : "", intensity ? ",intensity" : "",
-                 cls ? ",classification" : "");
-    for (size_t i = 0; i < indices.size(); ++i) {
-      const uint32_t k = indices[i];
-      std::fprintf(f, "%u,%.9g,%.9g,%.9g", k, view[i].x, view[i].y, view[i].z);
-      if (rgb) {
-        const uint32_t c = attributes->fileColors[k];
-        std::fprintf(f, ",%u,%u,%u", c & 255, c >> 8 & 255, c >> 16 & 255);
-      }
-      if (intensity) std::fprintf(f, ",%.9g", attributes->intensity[k]);
-      if (cls) std::fprintf(f, ",%u", unsigned(attributes->classification[k]));
-      std::fputc('\n', f);
+  std::fprintf(f, "index,x,y,z%s%s%s\n", rgb ? ",r,g,b" : "", intensity ? ",intensity" : "",
+               cls ? ",classification" : "");
+  for (size_t i = 0; i < indices.size(); ++i) {
+    const uint32_t k = indices[i];
+    std::fprintf(f, "%u,%.9g,%.9g,%.9g", k, view[i].x, view[i].y, view[i].z);
+    if (rgb) {
+      const uint32_t c = attributes->fileColors[k];
+      std::fprintf(f, ",%u,%u,%u", c & 255, c >> 8 & 255, c >> 16 & 255);
     }
-  });
+    if (intensity) std::fprintf(f, ",%.9g", attributes->intensity[k]);
+    if (cls) std::fprintf(f, ",%u", unsigned(attributes->classification[k]));
+    std::fputc('\n', f);
+  }
+}
+
+// --out and --stats succeed or fail together, and only after the cull did: both are written to
+// their temp files (or streams) and closed before either is renamed into place.
+void writeOutputs(const CullCmdArgs& args, const std::vector<uint32_t>& indices,
+                  const std::vector<glm::vec4>& view, const io::Json& stats,
+                  const scene::PointScene* attributes = nullptr) {
+  std::optional<io::OutputFile> csv, json;
+  if (!args.out.empty()) {
+    csv.emplace(args.out);
+    writeCsvRows(csv->file(), indices, view, attributes);
+  }
+  if (!args.stats.empty()) {
+    json.emplace(args.stats);
+    const std::string text = io::jsonText(stats, io::JsonLayout::Pretty, io::JsonDigits::Shortest);
+    std::fprintf(json->file(), "%s\n", text.c_str());
+  }
+  if (csv) csv->close();
+  if (json) json->close();
+  if (csv) csv->commit();
+  if (json) json->commit();
+}
+
+void checkOutputs(const CullCmdArgs& args) {
+  for (const std::string* out : {&args.out, &args.stats}) {
+    if (out->empty()) continue;
+    io::checkWritable(*out);
+    io::removeStaleTemps(*out);
+  }
 }
 
 std::string csvColumns(const scene::PointScene& s, bool attributes) {
@@ -75,18 +104,17 @@ std::string csvColumns(const scene::PointScene& s, bool attributes) {
 void requireGpuForTrace(const CullCmdArgs& args) {
   if (args.trace.empty()) return;
   if (args.backend != "gpu")
-    throw std::invalid_argument("--trace: traces the GPU's buffers; it needs --backend gpu, got '" +
-                                args.backend + "'");
+    throw UsageError("--trace: traces the GPU's buffers; it needs --backend gpu, got '" +
+                     args.backend + "'");
   prepareTraceDir(args.trace);
 }
 
 int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
-    throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
+    throw UsageError("--backend: expected gpu or cpu, got '" + args.backend + "'");
   requireGpuForTrace(args);
   makeParams(cam.final, args.cull);  // a bad camera or cull option fails before the load
-  if (!args.out.empty()) io::checkWritable(args.out);
-  if (!args.stats.empty()) io::checkWritable(args.stats);
+  checkOutputs(args);
 
   auto t = Clock::now();
   const scene::LoadedPoints loaded = scene::loadPointScene(args.points);
@@ -106,6 +134,7 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> view;
   CullStats stats;
+  io::Json statsJson;
   int code = 0;
   t = Clock::now();
   if (args.backend == "cpu") {
@@ -115,8 +144,7 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     stats = r.stats;
     std::printf("backend cpu (the reference: the shader's decision, term by term)\n");
     printCullStats(stdout, stats);
-    if (!args.stats.empty())
-      io::writeJsonFile(args.stats, {{"backend", "cpu"}, {"stats", cullStatsJson(stats)}});
+    statsJson = {{"backend", "cpu"}, {"stats", cullStatsJson(stats)}};
   } else {
     gpu::Context ctx(contextOptions(args.device));
     gpu::PointRenderer renderer(ctx);
@@ -146,42 +174,43 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     }
     if (out.drawCmds.size() > 4) std::printf("        ...\n");
     printGpuTimes(stdout, f, false);
-    if (!args.stats.empty())
-      io::writeJsonFile(args.stats, {{"backend", "gpu"},
-                                     {"stats", cullStatsJson(stats)},
-                                     {"segments", f.segments},
-                                     {"dispatches", f.chunks},
-                                     {"compute_invocations", f.computeInvocations},
-                                     {"gpu_ms", {{"cull", f.gpu.cullMs}, {"copy", f.gpu.copyMs}}}});
+    statsJson = {{"backend", "gpu"},
+                 {"stats", cullStatsJson(stats)},
+                 {"segments", f.segments},
+                 {"dispatches", f.chunks},
+                 {"compute_invocations", f.computeInvocations},
+                 {"gpu_ms", {{"cull", f.gpu.cullMs}, {"copy", f.gpu.copyMs}}}};
     code = validationExitCode(ctx, 0);
   }
   const double cullMs = msSince(t);
   std::printf("time    load %.1f ms  cull %.1f ms\n", loadMs, cullMs);
-  if (!args.out.empty()) {
-    writeCsv(args.out, indices, view, args.attributes ? &loaded.scene : nullptr);
+  writeOutputs(args, indices, view, statsJson, args.attributes ? &loaded.scene : nullptr);
+  if (!args.out.empty())
     std::printf("wrote   %s (%zu rows: %s; x,y,z in view space; input order)\n", args.out.c_str(),
                 indices.size(), csvColumns(loaded.scene, args.attributes).c_str());
-  }
+  if (!args.stats.empty()) std::printf("wrote   %s\n", args.stats.c_str());
   return code;
 }
 
 // --objects: rows are bounding spheres; the objects cull keeps (c - eye).Out > t - r.
 int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
-    throw std::invalid_argument("--backend: expected gpu or cpu, got '" + args.backend + "'");
+    throw UsageError("--backend: expected gpu or cpu, got '" + args.backend + "'");
   requireGpuForTrace(args);
-  if (!args.out.empty()) io::checkWritable(args.out);
+  checkOutputs(args);
   auto t = Clock::now();
   const std::vector<glm::vec4> spheres = scene::loadSpheres(args.points);
   const double loadMs = msSince(t);
   const gpu::ObjectFrameParams params = makeObjectParams(cam.final, args.cull);
 
   std::vector<uint32_t> kept;
+  io::Json statsJson;
   int code = 0;
   t = Clock::now();
   if (args.backend == "cpu") {
     const cpu::ObjectCullResult r = cpu::cullObjects(spheres, gpu::objectCullParams(params));
     kept = r.keptIndices;
+    statsJson = {{"backend", "cpu"}, {"stats", objectCountsJson(r.stats)}};
     std::printf("backend cpu (the reference)\n");
     printObjectCounts(stdout, r.stats);
     std::printf("\n");
@@ -207,6 +236,9 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
                 gpu::drawPathName(path));
     printObjectCounts(stdout, f.stats);
     std::printf("\n");
+    statsJson = {{"backend", "gpu"},
+                 {"stats", objectCountsJson(f.stats)},
+                 {"draw_path", gpu::drawPathName(path)}};
     std::printf("draw    %s: %u VkDrawIndexedIndirectCommands, draw count %u\n",
                 path == gpu::DrawPath::IndirectCount ? "vkCmdDrawIndexedIndirectCount"
                                                      : "vkCmdDrawIndexedIndirect",
@@ -222,14 +254,14 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     code = validationExitCode(ctx, 0);
   }
   std::printf("time    load %.1f ms  cull %.1f ms\n", loadMs, msSince(t));
-  if (!args.out.empty()) {
-    // View-space centres from the same float Tr on both backends, so their rows are identical.
-    std::vector<glm::vec4> view;
-    for (uint32_t i : kept) view.push_back(params.Tr * glm::vec4(glm::vec3(spheres[i]), 1.0f));
-    writeCsv(args.out, kept, view);
+  // View-space centres from the same float Tr on both backends, so their rows are identical.
+  std::vector<glm::vec4> view;
+  for (uint32_t i : kept) view.push_back(params.Tr * glm::vec4(glm::vec3(spheres[i]), 1.0f));
+  writeOutputs(args, kept, view, statsJson);
+  if (!args.out.empty())
     std::printf("wrote   %s (%zu rows: index,x,y,z of the kept spheres' centres in view space)\n",
                 args.out.c_str(), kept.size());
-  }
+  if (!args.stats.empty()) std::printf("wrote   %s\n", args.stats.c_str());
   return code;
 }
 

@@ -15,6 +15,7 @@
 #include "app/commands.h"
 #include "app/cull_options.h"
 #include "app/gpu_session.h"
+#include "app/interrupt.h"
 #include "app/render_frame.h"
 #include "app/render_path.h"
 #include "app/render_report.h"
@@ -24,6 +25,7 @@
 #include "app/stopwatch.h"
 #include "app/trace.h"
 #include "app/trace_render.h"
+#include "app/usage_error.h"
 #include "app/view_options.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
@@ -32,6 +34,7 @@
 #include "scene/scene_source.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -64,6 +67,9 @@ struct RenderArgs {
 // The points' and the objects' cull of a frame share mode, planes and tolerance; frustum mode's
 // tolerance is at least --near.
 CullSettings cullSettings(const RenderArgs& args, const gpu::ViewSettings& view) {
+  if (!std::isfinite(args.tolerance))  // a NaN t keeps nothing: an empty image, silently
+    throw UsageError("--tolerance: expected a finite number, got " +
+                     std::to_string(args.tolerance));
   CullSettings s;
   s.mode = args.mode;
   s.tolerance = float(args.tolerance);
@@ -83,28 +89,30 @@ ObserverMode observerMode(const std::string& observer) {
 
 // --- one frame ---------------------------------------------------------------------------------
 
-void writeStatsJson(const std::string& path, const Camera& camera, const Frame& f,
-                    const Stages& stages) {
-  io::Json j = io::Json::object();
-  addFrameJson(j, camera, f);
-  j["stages_ms"] = stagesJson(stages);
-  io::writeJsonFile(path, j);
-}
-
-// `camera`: setup.final, or the camera --fit chose.
+// The PNG and --stats succeed or fail together: both are written and closed before either is
+// renamed into place. A stop signal during the frame drops it: nothing is written. `camera`:
+// setup.final, or the camera --fit chose.
 int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& camera,
               const gpu::ViewSettings& view, const scene::SceneSource& source, const Gpu& g,
               Stages& stages, Clock::time_point start) {
+  const StopOnSignal stopOnSignal;
   const ObserverMode mode = observerMode(args.observer);
   const FrameInputs in = frameInputs(camera, cullSettings(args, view), view, mode, source);
   auto t = Clock::now();
   const Frame frame = renderFrame(g, in);
   stages.emplace_back("gpu_frame", msSince(t));
+  if (const int signal = StopOnSignal::received()) {
+    std::fprintf(stderr, "lookout: stopped by %s; wrote nothing\n", signalName(signal));
+    return 128 + signal;
+  }
 
   t = Clock::now();
   std::vector<uint8_t> scratch;
   const OutImage image = outImage(mode, g.renderer, in.view, scratch);
-  io::writePng(args.out, image.pixels, image.width, image.height);
+  const std::vector<uint8_t> png = io::encodePng(image.pixels, image.width, image.height);
+  io::OutputFile pngFile(args.out);
+  std::fwrite(png.data(), 1, png.size(), pngFile.file());
+  pngFile.close();
   stages.emplace_back("png", msSince(t));
   if (!args.trace.empty()) {
     t = Clock::now();
@@ -124,7 +132,18 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
   printStages(stages);
   printGpuTimes(stdout, frame.points, true);
   stages.emplace_back("total", msSince(start));
-  if (!args.stats.empty()) writeStatsJson(args.stats, camera, frame, stages);
+  std::optional<io::OutputFile> statsFile;
+  if (!args.stats.empty()) {
+    io::Json j = io::Json::object();
+    addFrameJson(j, camera, frame);
+    j["stages_ms"] = stagesJson(stages);
+    statsFile.emplace(args.stats);
+    const std::string text = io::jsonText(j, io::JsonLayout::Pretty, io::JsonDigits::Shortest);
+    std::fprintf(statsFile->file(), "%s\n", text.c_str());
+    statsFile->close();
+  }
+  pngFile.commit();
+  if (statsFile) statsFile->commit();
   std::printf("wrote   %s (%ux%u%s) in %.0f ms\n", args.out.c_str(), image.width, image.height,
               mode == ObserverMode::None   ? ""
               : mode == ObserverMode::Only ? ", the observer's view"
@@ -165,11 +184,14 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   io::checkWritable(steps.empty() ? args.out : frameName(args.out, 1, 4));
   if (!args.stats.empty()) io::checkWritable(args.stats);
   if (!args.trace.empty()) prepareTraceDir(args.trace);
+  for (const std::string* out : {&args.out, &args.stats})
+    if (!out->empty() && (steps.empty() || out == &args.stats)) io::removeStaleTemps(*out);
 
   Stages stages;
+  cullSettings(args, view);  // its refusals before any work
   if (args.drawPath != "auto" && args.drawPath != "count" && args.drawPath != "per-object")
-    throw std::invalid_argument("--draw-path: expected auto, count or per-object, got '" +
-                                args.drawPath + "'");
+    throw UsageError("--draw-path: expected auto, count or per-object, got '" + args.drawPath +
+                     "'");
   // A large point file, one frame of it: streamed, chunk by chunk, in bounded memory.
   if (steps.empty() && args.observer.empty() && args.mesh.empty() && args.trace.empty() &&
       shouldStream(args.scene, args.stream)) {
@@ -190,12 +212,13 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
     return renderStreamed(s);
   }
   if (args.stream == StreamChoice::Always)
-    throw std::invalid_argument(
+    throw UsageError(
         "--stream always: only a point file drawn as one frame (no --path, --observer, --mesh "
         "or --trace) can be streamed, got --scene '" +
         args.scene + "'");
   auto t = Clock::now();
-  scene::SceneSource source = scene::loadScene(args.scene, args.mesh);
+  // The scene's "no such name" and "--mesh with a point scene" are the command line's mistakes.
+  scene::SceneSource source = asUsage("", [&] { return scene::loadScene(args.scene, args.mesh); });
   const Camera camera = prepareSceneView(source, args.sceneView, cam, view);
   if (!steps.empty()) checkPath(args.path, steps, camera);  // from the camera chosen
   stages.emplace_back("scene", msSince(t));
@@ -230,7 +253,8 @@ const char* const kPathFooter =
     "  lookat ex,ey,ez tx,ty,tz       a new camera at e looking at t (World Up as given)\n"
     "  yaw D | pitch D | roll D       rotate by D degrees, as --yaw/--pitch/--roll\n"
     "  forward N | strafe N | rise N  move by N units, as --forward/--strafe/--rise\n"
-    "  frames N                       the previous command N more times (1..100000)\n"
+    "  frames N                       the previous command N more times (1..100000;\n"
+    "                                 at most 1000000 frames in all)\n"
     "The camera starts as the camera options above make it (with none: the article's\n"
     "camera, pitched 45). Every command except frames applies once and renders one frame;\n"
     "frames N renders N more (after a lookat: the same view held). The starting camera\n"

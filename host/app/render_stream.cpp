@@ -6,6 +6,7 @@
 #include "app/render_report.h"
 #include "app/report.h"
 #include "app/stopwatch.h"
+#include "app/usage_error.h"
 #include "io/json_out.h"
 #include "io/png_write.h"
 #include "scene/color_mode.h"
@@ -31,16 +32,17 @@ bool isEmbeddedName(const std::string& s) {
 // The colour a streamed chunk is drawn in: the file's, a solid one, or the depth ramp (none).
 // The ramps over the whole file (height, intensity) would need the whole file first.
 scene::ColorMode streamColorMode(const std::string& color, bool fileHasColors) {
-  scene::ColorMode mode = color.empty() ? scene::ColorMode{} : scene::parseColorMode(color);
+  scene::ColorMode mode = color.empty() ? scene::ColorMode{}
+                                        : asUsage("", [&] { return scene::parseColorMode(color); });
   if (mode.kind == scene::ColorKind::Auto)
     mode.kind = fileHasColors ? scene::ColorKind::File : scene::ColorKind::Depth;
   if (mode.kind == scene::ColorKind::File && !fileHasColors)
-    throw std::invalid_argument("--color file: the file has no colours (try --color depth)");
+    throw UsageError("--color file: the file has no colours (try --color depth)");
   if (mode.kind != scene::ColorKind::File && mode.kind != scene::ColorKind::Depth &&
       mode.kind != scene::ColorKind::Solid)
-    throw std::invalid_argument("--color " + color +
-                                ": a streamed file is drawn with file, depth or solid colours "
-                                "(--stream never loads it whole, if it fits in memory)");
+    throw UsageError("--color " + color +
+                     ": a streamed file is drawn with file, depth or solid colours "
+                     "(--stream never loads it whole, if it fits in memory)");
   return mode;
 }
 

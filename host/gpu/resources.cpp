@@ -38,13 +38,12 @@ uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, MemoryUse use) {
   return uint32_t(fallback);
 }
 
-vk::DeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, MemoryUse use) {
-  VkMemoryAllocateInfo info = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  info.allocationSize = req.size;
-  info.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, use);
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(ctx.device, &info, nullptr, &memory));
-  return vk::DeviceMemory(ctx.device, memory);
+DeviceAllocation allocate(const Context& ctx, const VkMemoryRequirements& req, MemoryUse use,
+                          bool image) {
+  const uint32_t type = findMemoryType(ctx, req.memoryTypeBits, use);
+  const bool hostVisible =
+      ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+  return ctx.memoryBlocks->allocate(req, type, hostVisible, image);
 }
 
 }  // namespace
@@ -60,12 +59,9 @@ Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage,
   handle = vk::Buffer(ctx.device, buffer);
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(ctx.device, handle, &req);
-  memory = allocate(ctx, req, use);
-  VK_CHECK(vkBindBufferMemory(ctx.device, handle, memory, 0));
-  const uint32_t type = findMemoryType(ctx, req.memoryTypeBits, use);
-  // Unmapped implicitly when the memory is freed.
-  if (ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
-    VK_CHECK(vkMapMemory(ctx.device, memory, 0, VK_WHOLE_SIZE, 0, &mapped));
+  memory = allocate(ctx, req, use, false);
+  VK_CHECK(vkBindBufferMemory(ctx.device, handle, memory.memory(), memory.offset()));
+  mapped = memory.mapped();
 }
 
 Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUsageFlags usage,
@@ -87,8 +83,8 @@ Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUs
   handle = vk::Image(ctx.device, image);
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(ctx.device, handle, &req);
-  memory = allocate(ctx, req, MemoryUse::DeviceLocal);
-  VK_CHECK(vkBindImageMemory(ctx.device, handle, memory, 0));
+  memory = allocate(ctx, req, MemoryUse::DeviceLocal, true);
+  VK_CHECK(vkBindImageMemory(ctx.device, handle, memory.memory(), memory.offset()));
   VkImageViewCreateInfo viewInfo = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = handle;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
@@ -100,8 +96,9 @@ Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUs
 }
 
 Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
+  // The pool holds this one command buffer and is reset whole before each recording, so it
+  // needs no per-buffer reset flag (best practices: resetting a pool is the cheaper way).
   VkCommandPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   poolInfo.queueFamilyIndex = ctx.queueFamily;
   VkCommandPool pool = VK_NULL_HANDLE;
   VK_CHECK(vkCreateCommandPool(ctx.device, &poolInfo, nullptr, &pool));
@@ -118,7 +115,7 @@ Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
 }
 
 VkCommandBuffer Submitter::begin() {
-  VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+  VK_CHECK(vkResetCommandPool(ctx_.device, pool_, 0));
   VkCommandBufferBeginInfo info = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   VK_CHECK(vkBeginCommandBuffer(cmd_, &info));
@@ -159,9 +156,14 @@ void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
   VkBufferCopy region = {0, 0, bytes.size()};
   vkCmdCopyBuffer(cmd, staging.handle, dst.handle, 1, &region);
   // Copy write -> any later read: the barrier's second scope covers every command submitted
-  // after it, so the frames that read this buffer need no barrier of their own for it.
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
+  // after it, so the frames that read this buffer need no barrier of their own for it. Every
+  // stage that reads an uploaded buffer, named (best practices: not ALL_COMMANDS).
+  constexpr VkPipelineStageFlags2 kReaders =
+      VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kReaders,
+                VK_ACCESS_2_MEMORY_READ_BIT);
   submitter.submitAndWait();
 }
 
