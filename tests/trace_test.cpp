@@ -141,7 +141,7 @@ TEST(Trace, IsRefusedWhereItHasNothingToTrace) {
   const std::string pts = writePoints(dir);
   const CommandResult cpu =
       runCommand("cull --points " + shellQuote(pts) + " --backend cpu --trace t", dir.string());
-  EXPECT_EQ(cpu.exitCode, 2);
+  EXPECT_EQ(cpu.exitCode, 64);  // an option combination that cannot work: a usage error
   EXPECT_NE(cpu.err.find("--trace"), std::string::npos) << cpu.err;
   // A DIR that cannot be made fails before any work: nothing is written.
   std::ofstream(dir / "file") << "x";

@@ -117,7 +117,8 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
   for (const std::string& w : source.warnings)
     std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
   if (source.fromFile && !source.objMesh) printPointFile(source);
-  if (!source.scene.points.empty()) {
+  // The colour line for a file's points, or when asked: an embedded scene's is the depth ramp.
+  if (!source.scene.points.empty() && (source.fromFile || !args.color.empty())) {
     const scene::ColorMode mode =
         args.color.empty() ? scene::ColorMode{} : scene::parseColorMode(args.color);
     const scene::ColorKind kind = scene::applyColorMode(source.scene, mode, cam.worldUp);

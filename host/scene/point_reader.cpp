@@ -106,6 +106,9 @@ PointReader PointReader::open(const std::string& path, PointFileFormat format) {
     throw PointFileError::whole(path,
                                 "LAZ is compressed LAS, which lookout cannot read; decompress it "
                                 "to .las first (e.g. pdal translate in.laz out.las)");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw PointFileError::whole(path, "is a directory, not a file");
   return PointReader(openSource(ByteSource::file(path), format, ext));
 }
 
