@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -51,6 +52,25 @@ TEST(CliStream, AStreamedFileGivesThePngOfTheWholeFile) {
     EXPECT_NE(streamed.out.find("33333 in, 33333 kept"), std::string::npos) << streamed.out;
     EXPECT_EQ(readBytes(dir / "whole.png"), readBytes(dir / "streamed.png")) << name;
   }
+}
+
+TEST(CliStream, AStreamedCullWritesTheRowsOfTheWholeFile) {
+  const fs::path dir = scratchDir("cull");
+  ASSERT_EQ(runCommand("gen-points --count 33333 --colors --out c.las", dir.string()).exitCode, 0);
+  const std::string cull = "cull --points c.las --attributes --validate --pitch -30 ";
+  const CommandResult whole = runCommand(cull + "--stream never --out whole.csv", dir.string());
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  setenv("LOOKOUT_STREAM_CHUNK_POINTS", "5000", 1);
+  const CommandResult streamed =
+      runCommand(cull + "--stream always --out streamed.csv --stats s.json", dir.string());
+  unsetenv("LOOKOUT_STREAM_CHUNK_POINTS");
+  ASSERT_EQ(streamed.exitCode, 0) << streamed.err;
+  EXPECT_NE(streamed.out.find("streamed in 7 chunks"), std::string::npos) << streamed.out;
+  const std::string rows = readBytes(dir / "whole.csv");
+  EXPECT_GT(std::count(rows.begin(), rows.end(), '\n'), 1000);
+  EXPECT_EQ(rows.substr(0, rows.find('\n')), "index,x,y,z,r,g,b,intensity,classification");
+  EXPECT_EQ(rows, readBytes(dir / "streamed.csv"));
+  EXPECT_TRUE(fs::exists(dir / "s.json"));
 }
 
 TEST(CliStream, WhatCannotBeStreamedIsRefusedNamingTheOption) {

@@ -4,6 +4,8 @@
 #include "app/commands.h"
 #include "app/cull_options.h"
 #include "app/gpu_session.h"
+#include "app/point_stream.h"
+#include "app/render_stream.h"
 #include "app/report.h"
 #include "app/stopwatch.h"
 #include "app/trace.h"
@@ -14,13 +16,16 @@
 #include "gpu/point_renderer.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
+#include "scene/fit.h"
 #include "scene/point_cloud.h"
 #include "scene/point_file.h"
 
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
+#include <map>
 #include <optional>
+#include <span>
 
 namespace lookout::app {
 
@@ -34,29 +39,43 @@ struct CullCmdArgs {
   std::string trace;  // --trace DIR (app/trace.h)
   bool objects = false;
   bool attributes = false;
+  StreamChoice stream = StreamChoice::Auto;
   CameraArgs camera;
   CullArgs cull;
   DeviceArgs device;
 };
 
-// `attributes` (--attributes) adds the columns of what the file has, for each kept point:
-// r,g,b (0-255, sRGB as stored), intensity, classification.
+// The attribute columns of --attributes, each empty when the file has no such attribute (or
+// --attributes is not given), else indexed by the rows' input indices (minus `base`).
+struct CsvAttributes {
+  std::span<const uint32_t> colors;  // r,g,b (0-255, sRGB as stored)
+  std::span<const float> intensity;
+  std::span<const uint8_t> classification;
+};
+
+CsvAttributes csvAttributes(const scene::PointScene* s) {
+  if (!s) return {};
+  return {s->fileColors, s->intensity, s->classification};
+}
+
+void writeCsvHeader(std::FILE* f, const CsvAttributes& a) {
+  std::fprintf(f, "index,x,y,z%s%s%s\n", a.colors.empty() ? "" : ",r,g,b",
+               a.intensity.empty() ? "" : ",intensity",
+               a.classification.empty() ? "" : ",classification");
+}
+
+// Rows of the kept points: input index (local index + base), view-space x, y, z, attributes.
 void writeCsvRows(std::FILE* f, const std::vector<uint32_t>& indices,
-                  const std::vector<glm::vec4>& view, const scene::PointScene* attributes) {
-  const bool rgb = attributes && !attributes->fileColors.empty();
-  const bool intensity = attributes && !attributes->intensity.empty();
-  const bool cls = attributes && !attributes->classification.empty();
-  std::fprintf(f, "index,x,y,z%s%s%s\n", rgb ? ",r,g,b" : "", intensity ? ",intensity" : "",
-               cls ? ",classification" : "");
+                  const std::vector<glm::vec4>& view, const CsvAttributes& a, uint64_t base = 0) {
   for (size_t i = 0; i < indices.size(); ++i) {
     const uint32_t k = indices[i];
-    std::fprintf(f, "%u,%.9g,%.9g,%.9g", k, view[i].x, view[i].y, view[i].z);
-    if (rgb) {
-      const uint32_t c = attributes->fileColors[k];
+    std::fprintf(f, "%" PRIu64 ",%.9g,%.9g,%.9g", base + k, view[i].x, view[i].y, view[i].z);
+    if (!a.colors.empty()) {
+      const uint32_t c = a.colors[k];
       std::fprintf(f, ",%u,%u,%u", c & 255, c >> 8 & 255, c >> 16 & 255);
     }
-    if (intensity) std::fprintf(f, ",%.9g", attributes->intensity[k]);
-    if (cls) std::fprintf(f, ",%u", unsigned(attributes->classification[k]));
+    if (!a.intensity.empty()) std::fprintf(f, ",%.9g", a.intensity[k]);
+    if (!a.classification.empty()) std::fprintf(f, ",%u", unsigned(a.classification[k]));
     std::fputc('\n', f);
   }
 }
@@ -69,7 +88,8 @@ void writeOutputs(const CullCmdArgs& args, const std::vector<uint32_t>& indices,
   std::optional<io::OutputFile> csv, json;
   if (!args.out.empty()) {
     csv.emplace(args.out);
-    writeCsvRows(csv->file(), indices, view, attributes);
+    writeCsvHeader(csv->file(), csvAttributes(attributes));
+    writeCsvRows(csv->file(), indices, view, csvAttributes(attributes));
   }
   if (!args.stats.empty()) {
     json.emplace(args.stats);
@@ -109,12 +129,80 @@ void requireGpuForTrace(const CullCmdArgs& args) {
   prepareTraceDir(args.trace);
 }
 
+// A point file too large to load whole (render_stream.h's rule): a first pass for the origin,
+// then chunks on a reader thread, each culled on the GPU and its rows appended to the CSV, so
+// memory is the ring's, not the file's. The rows are those of the file loaded whole.
+int cullPointsStreamed(const CullCmdArgs& args, const CameraSetup& cam) {
+  const auto start = Clock::now();
+  scene::PointReader first = scene::PointReader::open(args.points);
+  for (const std::string& w : first.warnings())
+    std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
+  const scene::PointFileInfo info = first.info();
+  const glm::dvec3 origin = scene::chooseOrigin(scene::scanBounds(first).all);
+  Camera camera = cam.final;
+  camera.eye -= origin;
+  const gpu::CullParams params = makeParams(camera, args.cull);
+  gpu::Context ctx(contextOptions(args.device));
+  gpu::PointRenderer renderer(ctx);
+  scene::PointReader reader = scene::PointReader::open(args.points);
+  reader.setOrigin(origin);
+  PointStream stream(std::move(reader), streamChunkPoints());
+  std::optional<io::OutputFile> csv;
+  if (!args.out.empty()) csv.emplace(args.out);
+  CullStats stats;
+  uint64_t base = 0, chunks = 0;
+  bool header = false;
+  for (const scene::PointChunk* c; (c = stream.next()) != nullptr; ++chunks) {
+    renderer.setPoints(c->points);
+    gpu::CullOutput out;
+    const CullStats s = renderer.cull(params, &out).stats;
+    stats.pointsIn += s.pointsIn;
+    stats.kept += s.kept;
+    stats.culled += s.culled;
+    stats.nonFinite += s.nonFinite;
+    stats.behind += s.behind;
+    stats.beyondFar += s.beyondFar;
+    stats.outsideSides += s.outsideSides;
+    if (csv) {
+      const CsvAttributes a = args.attributes
+                                  ? CsvAttributes{c->colors, c->intensity, c->classification}
+                                  : CsvAttributes{};
+      if (!header) writeCsvHeader(csv->file(), a);
+      header = true;
+      writeCsvRows(csv->file(), out.indices, out.survivors, a, base);
+    }
+    base += c->size();
+  }
+  if (csv && !header) writeCsvHeader(csv->file(), {});
+  std::printf("backend gpu, device %s; %s streamed in %llu chunks\n", ctx.info().name.c_str(),
+              info.description.c_str(), (unsigned long long)chunks);
+  printCullStats(stdout, stats);
+  std::printf("time    %.1f ms, peak RSS %.0f MiB\n", msSince(start), peakRssMib());
+  std::optional<io::OutputFile> json;
+  if (!args.stats.empty()) {
+    json.emplace(args.stats);
+    const io::Json j = {{"backend", "gpu"}, {"stats", cullStatsJson(stats)}, {"chunks", chunks}};
+    std::fprintf(json->file(), "%s\n",
+                 io::jsonText(j, io::JsonLayout::Pretty, io::JsonDigits::Shortest).c_str());
+  }
+  if (csv) csv->close();
+  if (json) json->close();
+  if (csv) csv->commit();
+  if (json) json->commit();
+  if (csv)
+    std::printf("wrote   %s (%" PRIu64 " rows; input order)\n", args.out.c_str(), stats.kept);
+  if (json) std::printf("wrote   %s\n", args.stats.c_str());
+  return validationExitCode(ctx, 0);
+}
+
 int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
     throw UsageError("--backend: expected gpu or cpu, got '" + args.backend + "'");
   requireGpuForTrace(args);
   makeParams(cam.final, args.cull);  // a bad camera or cull option fails before the load
   checkOutputs(args);
+  if (args.backend == "gpu" && args.trace.empty() && shouldStream(args.points, args.stream))
+    return cullPointsStreamed(args, cam);
 
   auto t = Clock::now();
   const scene::LoadedPoints loaded = scene::loadPointScene(args.points);
@@ -290,6 +378,16 @@ void addCullCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--attributes", args.attributes,
                 "Add the columns of the attributes the file has to the CSV: r,g,b (0-255, sRGB as "
                 "stored), intensity, classification");
+  const std::map<std::string, StreamChoice> streams = {{"auto", StreamChoice::Auto},
+                                                       {"always", StreamChoice::Always},
+                                                       {"never", StreamChoice::Never}};
+  cmd->add_option("--stream", args.stream,
+                  "How the file is read (GPU backend): auto (streamed in chunks of 4M points, "
+                  "the CSV appended chunk by chunk, in memory bounded by a few chunks, when its "
+                  "header gives more than 8M points), always, or never (loaded whole)")
+      ->transform(CLI::CheckedTransformer(streams, CLI::ignore_case))
+      ->type_name("auto|always|never")
+      ->default_str("auto");
   cmd->add_option("--trace", args.trace,
                   "Also write the cull's inputs and outputs into DIR: camera.json, the input "
                   "points, every DrawCmd and SegmentStats, the survivors with their holes (with "

@@ -206,9 +206,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
                    args.sceneView.farOption,
                    args.raster,
                    args.device};
-    // Tests put chunk seams in small files (docs/conventions.md, "Streamed files").
-    if (const char* c = std::getenv("LOOKOUT_STREAM_CHUNK_POINTS"))
-      s.chunkPoints = std::max<size_t>(std::strtoull(c, nullptr, 10), 1);
+    s.chunkPoints = streamChunkPoints();
     return renderStreamed(s);
   }
   if (args.stream == StreamChoice::Always)

@@ -16,6 +16,7 @@
 #include "scene/procedural.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 
@@ -67,6 +68,11 @@ void addStats(gpu::FrameResult& sum, const gpu::FrameResult& f) {
 }
 
 }  // namespace
+
+size_t streamChunkPoints() {
+  const char* c = std::getenv("LOOKOUT_STREAM_CHUNK_POINTS");
+  return c ? std::max<size_t>(std::strtoull(c, nullptr, 10), 1) : kStreamChunkPoints;
+}
 
 double peakRssMib() {
   std::ifstream status("/proc/self/status");

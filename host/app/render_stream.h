@@ -23,6 +23,9 @@ inline constexpr size_t kStreamChunkPoints = size_t(1) << 22;      // 4,194,304 
 
 enum class StreamChoice { Auto, Always, Never };
 
+// kStreamChunkPoints, or LOOKOUT_STREAM_CHUNK_POINTS where set (tests put seams in small files).
+size_t streamChunkPoints();
+
 // Whether `scene` (the --scene value) is a point file to stream: a point file (not an embedded
 // scene's name, not .obj) whose header or size gives its count, over kStreamAbovePoints for
 // Auto. False for anything else (the whole-file path then reports its errors).
