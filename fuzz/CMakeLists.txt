@@ -7,6 +7,11 @@ set(_sanitize -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-f
 add_library(lookout_parsers STATIC
   ${PROJECT_SOURCE_DIR}/host/scene/point_file.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/ply_file.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/byte_source.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/point_reader.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/text_points.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/ply_header.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/las_file.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/camera_path.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/obj_mesh.cpp
   ${PROJECT_SOURCE_DIR}/host/io/read_input.cpp
@@ -23,10 +28,11 @@ target_compile_options(lookout_parsers PUBLIC ${_sanitize} -fsanitize=fuzzer-no-
 target_link_libraries(lookout_parsers PUBLIC glm::glm CLI11::CLI11 Vulkan::Headers
                       tinyobjloader::tinyobjloader lookout_warnings)
 
-set(LOOKOUT_FUZZ_TARGETS points ply f32 obj camera_path cli_values)
+set(LOOKOUT_FUZZ_TARGETS points ply f32 las obj camera_path cli_values)
 set(_fn_points points)
 set(_fn_ply ply)
 set(_fn_f32 f32)
+set(_fn_las las)
 set(_fn_obj obj)
 set(_fn_camera_path cameraPath)
 set(_fn_cli_values cliValues)

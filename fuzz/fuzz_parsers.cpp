@@ -12,6 +12,7 @@
 #include "scene/meshes.h"
 #include "scene/obj_mesh.h"
 #include "scene/point_file.h"
+#include "scene/point_reader.h"
 
 #include <CLI/CLI.hpp>
 
@@ -48,6 +49,17 @@ using namespace lookout;
 [[maybe_unused]] void f32(std::string_view, std::span<const std::byte> bytes) {
   try {
     (void)scene::parseF32(bytes, "fuzz");
+  } catch (const scene::PointFileError&) {
+  }
+}
+
+// LAS through the chunked reader, every chunk read (small chunks: the chunk seams too).
+[[maybe_unused]] void las(std::string_view, std::span<const std::byte> bytes) {
+  try {
+    scene::PointReader r =
+        scene::PointReader::fromMemory(bytes, "fuzz.las", scene::PointFileFormat::Las);
+    for (scene::PointChunk c; r.next(c, 7);) {
+    }
   } catch (const scene::PointFileError&) {
   }
 }
