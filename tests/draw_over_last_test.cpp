@@ -3,6 +3,7 @@
 // compute words exactly: their tie rule does not depend on the order points come in).
 #include "gpu/point_renderer.h"
 #include "gpu_fixture.h"
+#include "test_views.h"
 
 #include <random>
 
@@ -10,12 +11,6 @@ namespace lookout::test {
 namespace {
 
 using DrawOverLast = GpuTest;
-
-Camera articleCamera() {
-  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, kPi / 4);
-  return cam;
-}
 
 struct Cloud {
   std::vector<glm::vec4> points;
@@ -37,13 +32,7 @@ Cloud cloud(size_t n, uint32_t seed) {
 }
 
 gpu::ViewSettings view() {
-  gpu::ViewSettings v;
-  v.width = 90;
-  v.height = 60;
-  v.pointSize = 3.0f;
-  v.depthNear = 0;
-  v.depthFar = 8;
-  return v;
+  return rasterView(90, 60, 3.0f, 8.0f);
 }
 
 std::vector<uint8_t> whole(gpu::Context& ctx, gpu::RasterKind kind, const Cloud& c, bool colors) {

@@ -6,6 +6,7 @@
 #include "gpu/point_renderer.h"
 #include "gpu/srgb.h"
 #include "gpu_fixture.h"
+#include "test_views.h"
 
 #include <cstring>
 #include <random>
@@ -15,22 +16,6 @@ namespace lookout::test {
 namespace {
 
 using PointColors = GpuTest;
-
-Camera articleCamera() {
-  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, kPi / 4);
-  return cam;
-}
-
-gpu::ViewSettings view(uint32_t w, uint32_t h, float pointSize) {
-  gpu::ViewSettings v;
-  v.width = w;
-  v.height = h;
-  v.pointSize = pointSize;
-  v.depthNear = 0;
-  v.depthFar = 12;
-  return v;
-}
 
 struct Cloud {
   std::vector<glm::vec4> points;
@@ -104,7 +89,7 @@ void expectColourWordsMatchReference(gpu::Context& ctx, gpu::RasterKind kind, co
 
 TEST_F(PointColors, ComputeWordsCarryTheColoursTheCpuReferencePicks) {
   const Cloud c = cloudAhead(articleCamera(), 6000, 11, 1.0);
-  const gpu::ViewSettings v = view(120, 80, 3.0f);
+  const gpu::ViewSettings v = rasterView(120, 80, 3.0f);
   if (ctx().features.int64Atomics)
     expectColourWordsMatchReference(ctx(), gpu::RasterKind::Compute, c, v, nullptr);
   expectColourWordsMatchReference(ctx(), gpu::RasterKind::Compute32, c, v, nullptr);
@@ -115,7 +100,7 @@ TEST_F(PointColors, ColoursStayWithTheirPointsAcrossChunkSeams) {
   gpu::CullLimits small = gpu::cullLimitsOf(ctx());
   small.maxBindingBytes = 3 * 128 * sizeof(glm::vec4);  // a seam every 3 segments
   small.maxGroups = 2;
-  const gpu::ViewSettings v = view(100, 70, 2.0f);
+  const gpu::ViewSettings v = rasterView(100, 70, 2.0f);
   expectColourWordsMatchReference(ctx(), gpu::RasterKind::Compute32, c, v, &small);
   if (ctx().features.int64Atomics)
     expectColourWordsMatchReference(ctx(), gpu::RasterKind::Compute, c, v, &small);
@@ -125,7 +110,7 @@ TEST_F(PointColors, ColoursStayWithTheirPointsAcrossChunkSeams) {
 // R, G and B, alpha 255, and the two rasterizers light the same pixels with the same bytes.
 TEST_F(PointColors, BothRasterizersWriteTheFilesBytesUnchanged) {
   const Cloud c = cloudAhead(articleCamera(), 800, 13, 2.5);
-  const gpu::ViewSettings v = view(211, 127, 1.0f);
+  const gpu::ViewSettings v = rasterView(211, 127, 1.0f);
   std::set<uint32_t> opaque;
   for (size_t i = 0; i < c.colors.size(); ++i)
     if (i % 5 != 0) opaque.insert(c.colors[i] | 0xFF000000u);  // the ones in front
@@ -163,7 +148,8 @@ TEST_F(PointColors, ColoursForAnotherCountAreRefusedAndNewPointsDropThem) {
   EXPECT_THROW(renderer.setColors(std::vector<uint32_t>(9, 0xff0000ffu)), std::invalid_argument);
   renderer.setColors(std::vector<uint32_t>(10, 0xff0000ffu));
   renderer.setPoints(std::vector<glm::vec4>(4, glm::vec4(0, 0, 5, 1)));  // colours dropped
-  EXPECT_NO_THROW(renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), view(8, 8, 1.0f)));
+  EXPECT_NO_THROW(
+      renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), rasterView(8, 8, 1.0f)));
 }
 
 }  // namespace

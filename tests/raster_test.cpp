@@ -8,6 +8,7 @@
 #include "image_compare.h"
 #include "scene/default_scene.h"
 #include "scene/meshes.h"
+#include "test_views.h"
 
 #include <cmath>
 #include <random>
@@ -30,22 +31,6 @@ class Raster : public GpuTest, public ::testing::WithParamInterface<Rasterizer> 
     return kind().kind != gpu::RasterKind::Compute || ctx().features.int64Atomics;
   }
 };
-
-Camera articleCamera() {
-  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, kPi / 4);
-  return cam;
-}
-
-gpu::ViewSettings view(uint32_t w, uint32_t h, float pointSize) {
-  gpu::ViewSettings v;
-  v.width = w;
-  v.height = h;
-  v.pointSize = pointSize;
-  v.depthNear = 0;
-  v.depthFar = 12;
-  return v;
-}
 
 // Points in front of the camera: a ball around a point ahead, some on the near plane, some
 // behind, NaN and Inf among them.
@@ -118,8 +103,8 @@ void expectSameImage(std::span<const uint8_t> pipeline, std::span<const uint8_t>
 TEST_P(Raster, SparseCloudMatchesTheCpuReference) {
   if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
   const Camera cam = articleCamera();
-  expectWordsMatchReference(ctx(), kind(), pointsAhead(cam, 3000, 1, 3.0), view(161, 97, 1.0f),
-                            gpu::makeCullParams(cam, 0.0f));
+  expectWordsMatchReference(ctx(), kind(), pointsAhead(cam, 3000, 1, 3.0),
+                            rasterView(161, 97, 1.0f), gpu::makeCullParams(cam, 0.0f));
 }
 
 TEST_P(Raster, DenseCloudWithManyTiesMatchesTheCpuReference) {
@@ -128,13 +113,14 @@ TEST_P(Raster, DenseCloudWithManyTiesMatchesTheCpuReference) {
   // Many points per pixel, and exact duplicates: equal depths that only the payload can order.
   std::vector<glm::vec4> p = pointsAhead(cam, 20000, 2, 0.3);
   for (size_t i = 0; i + 1 < p.size(); i += 7) p[i + 1] = p[i];
-  expectWordsMatchReference(ctx(), kind(), p, view(64, 48, 3.0f), gpu::makeCullParams(cam, 0.0f));
+  expectWordsMatchReference(ctx(), kind(), p, rasterView(64, 48, 3.0f),
+                            gpu::makeCullParams(cam, 0.0f));
 }
 
 TEST_P(Raster, PointsOnPixelEdgesAndLargeSizesMatchTheCpuReference) {
   if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
   const Camera cam = articleCamera();
-  const gpu::ViewSettings v = view(40, 30, 1.0f);
+  const gpu::ViewSettings v = rasterView(40, 30, 1.0f);
   // View-space points projected exactly onto pixel corners and edges, at several depths.
   std::vector<glm::vec4> p;
   const double t = std::tan(v.fovYRadians / 2), aspect = double(v.width) / v.height;
@@ -156,7 +142,7 @@ TEST_P(Raster, PointsOnPixelEdgesAndLargeSizesMatchTheCpuReference) {
 TEST_P(Raster, FrustumModeAndChunkSeamsMatchTheCpuReference) {
   if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
   const Camera cam = articleCamera();
-  const gpu::ViewSettings v = view(96, 54, 2.0f);
+  const gpu::ViewSettings v = rasterView(96, 54, 2.0f);
   const std::vector<glm::vec4> points = pointsAhead(cam, 5000, 3, 4.0);
   const gpu::CullParams params = gpu::makeCullParams(
       cam, CullSettings{CullMode::Frustum, 0.05f, 6.0f, v.fovYRadians, 96.0 / 54.0});
@@ -184,7 +170,7 @@ TEST_P(Raster, FrustumModeAndChunkSeamsMatchTheCpuReference) {
 TEST_P(Raster, OnePixelSparseCloudLightsThePipelinesPixels) {
   if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
   const Camera cam = articleCamera();
-  const gpu::ViewSettings v = view(201, 113, 1.0f);
+  const gpu::ViewSettings v = rasterView(201, 113, 1.0f);
   const std::vector<glm::vec4> points = pointsAhead(cam, 1500, 4, 3.0);
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(points);
@@ -208,7 +194,7 @@ TEST_P(Raster, OnePixelSparseCloudLightsThePipelinesPixels) {
 TEST_P(Raster, TheDefaultSceneLooksLikeThePipelines) {
   if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
   const scene::PointScene scene = scene::makeLatticeScene();
-  gpu::ViewSettings v = view(320, 180, 2.0f);
+  gpu::ViewSettings v = rasterView(320, 180, 2.0f);
   v.depthFar = 30;
   gpu::PointRenderer renderer(ctx());
   renderer.setPoints(scene.points);
@@ -229,7 +215,7 @@ TEST_P(Raster, TiesResolveTheSameOnEveryRun) {
   renderer.setPoints(p);
   renderer.setRaster(kind().kind, kind().split);
   renderer.keepRasterWords(true);
-  const gpu::ViewSettings v = view(48, 32, 4.0f);
+  const gpu::ViewSettings v = rasterView(48, 32, 4.0f);
   renderer.render(gpu::makeCullParams(cam, 0.0f), v);
   const std::vector<glm::uvec2> first(renderer.rasterWords().begin(), renderer.rasterWords().end());
   for (int run = 0; run < 3; ++run) {
@@ -241,7 +227,7 @@ TEST_P(Raster, TiesResolveTheSameOnEveryRun) {
 TEST_P(Raster, MeshesInFrontAndBehindShareTheDepthTest) {
   if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
   const Camera cam = articleCamera();
-  const gpu::ViewSettings v = view(96, 64, 3.0f);
+  const gpu::ViewSettings v = rasterView(96, 64, 3.0f);
   const std::vector<glm::vec4> points = pointsAhead(cam, 4000, 6, 1.5);
   // A cube nearer than the cloud on the left, one farther on the right.
   const glm::dvec3 o = out(cam.R), r = right(cam.R);
@@ -287,7 +273,7 @@ namespace {
 using RasterChoice = GpuTest;
 
 TEST_F(RasterChoice, AutoPicksComputeForPointsAndThePipelineForNone) {
-  const gpu::ViewSettings v = view(64, 48, 2.0f);
+  const gpu::ViewSettings v = rasterView(64, 48, 2.0f);
   gpu::PointRenderer renderer(ctx());
   renderer.setRaster(gpu::RasterKind::Auto);
   renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), v);

@@ -155,14 +155,7 @@ int cullPointsStreamed(const CullCmdArgs& args, const CameraSetup& cam) {
   for (const scene::PointChunk* c; (c = stream.next()) != nullptr; ++chunks) {
     renderer.setPoints(c->points);
     gpu::CullOutput out;
-    const CullStats s = renderer.cull(params, &out).stats;
-    stats.pointsIn += s.pointsIn;
-    stats.kept += s.kept;
-    stats.culled += s.culled;
-    stats.nonFinite += s.nonFinite;
-    stats.behind += s.behind;
-    stats.beyondFar += s.beyondFar;
-    stats.outsideSides += s.outsideSides;
+    stats += renderer.cull(params, &out).stats;
     if (csv) {
       const CsvAttributes a = args.attributes
                                   ? CsvAttributes{c->colors, c->intensity, c->classification}
@@ -378,16 +371,10 @@ void addCullCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--attributes", args.attributes,
                 "Add the columns of the attributes the file has to the CSV: r,g,b (0-255, sRGB as "
                 "stored), intensity, classification");
-  const std::map<std::string, StreamChoice> streams = {{"auto", StreamChoice::Auto},
-                                                       {"always", StreamChoice::Always},
-                                                       {"never", StreamChoice::Never}};
-  cmd->add_option("--stream", args.stream,
+  addStreamOption(*cmd, args.stream,
                   "How the file is read (GPU backend): auto (streamed in chunks of 4M points, "
                   "the CSV appended chunk by chunk, in memory bounded by a few chunks, when its "
-                  "header gives more than 8M points), always, or never (loaded whole)")
-      ->transform(CLI::CheckedTransformer(streams, CLI::ignore_case))
-      ->type_name("auto|always|never")
-      ->default_str("auto");
+                  "header gives more than 8M points), always, or never (loaded whole)");
   cmd->add_option("--trace", args.trace,
                   "Also write the cull's inputs and outputs into DIR: camera.json, the input "
                   "points, every DrawCmd and SegmentStats, the survivors with their holes (with "

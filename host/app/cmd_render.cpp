@@ -289,16 +289,10 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
       {"pipeline", gpu::RasterKind::Pipeline},
       {"compute", gpu::RasterKind::Compute},
       {"compute32", gpu::RasterKind::Compute32}};
-  const std::map<std::string, StreamChoice> streams = {{"auto", StreamChoice::Auto},
-                                                       {"always", StreamChoice::Always},
-                                                       {"never", StreamChoice::Never}};
-  cmd->add_option("--stream", a.stream,
+  addStreamOption(*cmd, a.stream,
                   "How a point file is read: auto (streamed in chunks of 4M points, in memory "
                   "bounded by a few chunks, when its header gives more than 8M points and one "
-                  "frame is drawn), always, or never (loaded whole)")
-      ->transform(CLI::CheckedTransformer(streams, CLI::ignore_case))
-      ->type_name("auto|always|never")
-      ->default_str("auto");
+                  "frame is drawn), always, or never (loaded whole)");
   cmd->add_option("--raster", a.raster,
                   "How points are drawn: compute (a compute pass keeps the nearest point of each "
                   "pixel with one 64-bit atomicMin, then one draw resolves it; faster on a CPU "

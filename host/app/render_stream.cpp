@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
 namespace lookout::app {
@@ -48,14 +49,7 @@ scene::ColorMode streamColorMode(const std::string& color, bool fileHasColors) {
 }
 
 void addStats(gpu::FrameResult& sum, const gpu::FrameResult& f) {
-  CullStats& s = sum.stats;
-  s.pointsIn += f.stats.pointsIn;
-  s.kept += f.stats.kept;
-  s.culled += f.stats.culled;
-  s.nonFinite += f.stats.nonFinite;
-  s.behind += f.stats.behind;
-  s.beyondFar += f.stats.beyondFar;
-  s.outsideSides += f.stats.outsideSides;
+  sum.stats += f.stats;
   sum.segments += f.segments;
   sum.chunks += f.chunks;
   sum.computeInvocations += f.computeInvocations;
@@ -68,6 +62,16 @@ void addStats(gpu::FrameResult& sum, const gpu::FrameResult& f) {
 }
 
 }  // namespace
+
+void addStreamOption(CLI::App& cmd, StreamChoice& choice, const std::string& help) {
+  const std::map<std::string, StreamChoice> choices = {{"auto", StreamChoice::Auto},
+                                                       {"always", StreamChoice::Always},
+                                                       {"never", StreamChoice::Never}};
+  cmd.add_option("--stream", choice, help)
+      ->transform(CLI::CheckedTransformer(choices, CLI::ignore_case))
+      ->type_name("auto|always|never")
+      ->default_str("auto");
+}
 
 size_t streamChunkPoints() {
   const char* c = std::getenv("LOOKOUT_STREAM_CHUNK_POINTS");

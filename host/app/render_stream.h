@@ -11,6 +11,8 @@
 #include "gpu/point_raster.h"
 #include "gpu/view_settings.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -22,6 +24,9 @@ inline constexpr uint64_t kStreamAbovePoints = uint64_t(1) << 23;  // 8,388,608
 inline constexpr size_t kStreamChunkPoints = size_t(1) << 22;      // 4,194,304 (64 MiB of vec4)
 
 enum class StreamChoice { Auto, Always, Never };
+
+// --stream auto|always|never on `cmd`, with its help text.
+void addStreamOption(CLI::App& cmd, StreamChoice& choice, const std::string& help);
 
 // kStreamChunkPoints, or LOOKOUT_STREAM_CHUNK_POINTS where set (tests put seams in small files).
 size_t streamChunkPoints();

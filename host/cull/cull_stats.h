@@ -14,6 +14,17 @@ struct CullStats {
   uint64_t beyondFar = 0;     // frustum mode: d >= far
   uint64_t outsideSides = 0;  // frustum mode: outside a side plane
   bool operator==(const CullStats&) const = default;
+  // The counts of a file culled chunk by chunk add up to the whole file's.
+  CullStats& operator+=(const CullStats& o) {
+    pointsIn += o.pointsIn;
+    kept += o.kept;
+    culled += o.culled;
+    nonFinite += o.nonFinite;
+    behind += o.behind;
+    beyondFar += o.beyondFar;
+    outsideSides += o.outsideSides;
+    return *this;
+  }
 };
 
 }  // namespace lookout
