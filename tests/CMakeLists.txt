@@ -78,6 +78,9 @@ add_dependencies(cli_clouds_test lookout)
 # the tool scripts/figures runs, and the test that runs every documented command.
 add_library(lookout_doc_commands STATIC doc_commands.cpp)
 target_link_libraries(lookout_doc_commands PRIVATE lookout_warnings)
+# GCC 12's <regex> warns of a maybe-uninitialized std::function inside libstdc++ when built with
+# the sanitizers (a false positive in the library's own code, not in lookout's).
+target_compile_options(lookout_doc_commands PRIVATE -Wno-maybe-uninitialized)
 add_executable(doc_commands doc_commands_main.cpp)
 target_link_libraries(doc_commands PRIVATE lookout_doc_commands lookout_warnings)
 lookout_test(doc_commands_test SOURCES doc_commands_test.cpp)
