@@ -94,7 +94,9 @@ bool ByteSource::line(std::string_view& out) {
   size_t scanned = 0;  // bytes already searched for '\n'
   for (;;) {
     const char* p = reinterpret_cast<const char*>(data_ + begin_);
-    const void* nl = std::memchr(p + scanned, '\n', available() - scanned);
+    // memchr is not called on an empty range: the buffer of an empty input may be null (UBSan).
+    const size_t unscanned = available() - scanned;
+    const void* nl = unscanned > 0 ? std::memchr(p + scanned, '\n', unscanned) : nullptr;
     if (nl != nullptr || eof_) {
       const size_t len = nl ? size_t(static_cast<const char*>(nl) - p) : available();
       if (!nl && len == 0) return false;
