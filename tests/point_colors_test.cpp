@@ -59,17 +59,9 @@ void expectColourWordsMatchReference(gpu::Context& ctx, gpu::RasterKind kind, co
                                          renderer.rasterWords().end());
   gpu::CullOutput out;
   renderer.cull(params, &out);
-  cpu::RasterInput in;
-  in.survivors = out.survivors;
-  in.drawCmds = out.drawCmds;
+  cpu::RasterInput in = referenceInput(ctx, out, v);
   in.colors = c.colors;
   in.survivorIndices = out.indices;
-  in.projection = gpu::projection(v);
-  in.pointSize = v.pointSize;
-  in.width = v.width;
-  in.height = v.height;
-  in.subpixels = gpu::ComputeRaster::subpixels(ctx);
-  in.clipXY = ctx.pointsClippedAtSides;
   const std::vector<glm::uvec2> cpuWords = cpu::rasterize(in);
   ASSERT_EQ(gpuWords.size(), cpuWords.size());
   size_t differ = 0, lit = 0;

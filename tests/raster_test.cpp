@@ -65,16 +65,7 @@ void expectWordsMatchReference(gpu::Context& ctx, const Rasterizer& kind,
   ASSERT_EQ(gpuWords.size(), size_t(v.width) * v.height);
   gpu::CullOutput out;
   renderer.cull(params, &out);
-  cpu::RasterInput in;
-  in.survivors = out.survivors;
-  in.drawCmds = out.drawCmds;
-  in.projection = gpu::projection(v);
-  in.pointSize = v.pointSize;
-  in.width = v.width;
-  in.height = v.height;
-  in.subpixels = gpu::ComputeRaster::subpixels(ctx);
-  in.clipXY = ctx.pointsClippedAtSides;
-  const std::vector<glm::uvec2> cpuWords = cpu::rasterize(in);
+  const std::vector<glm::uvec2> cpuWords = cpu::rasterize(referenceInput(ctx, out, v));
   size_t differ = 0, lit = 0, first = SIZE_MAX;
   for (size_t i = 0; i < cpuWords.size(); ++i) {
     if (cpuWords[i] != gpuWords[i]) {
