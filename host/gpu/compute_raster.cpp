@@ -17,6 +17,15 @@ namespace {
 
 constexpr VkDeviceSize kWordBytes = sizeof(glm::uvec2);
 
+// The resolve handles pixels in fours (raster_resolve.comp): the buffers hold whole quads.
+uint64_t quadsOf(uint32_t width, uint32_t height) {
+  return (uint64_t(width) * height + 3) / 4;
+}
+
+// A CPU device runs one workgroup per thread at a time and pays a start-up cost per group; this
+// many groups keep its threads busy and leave each invocation a run of quads (docs/performance.md).
+constexpr uint64_t kResolveGroupsOnCpu = 1024;
+
 VkDescriptorSetLayoutBinding storageBinding(uint32_t binding, VkShaderStageFlags stages) {
   return layoutBinding(binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stages);
 }
@@ -28,7 +37,7 @@ float ComputeRaster::subpixels(const Context& ctx) {
 }
 
 bool ComputeRaster::fits(const Context& ctx, uint32_t width, uint32_t height) {
-  return uint64_t(width) * height * kWordBytes <= ctx.properties.limits.maxStorageBufferRange;
+  return quadsOf(width, height) * 4 * kWordBytes <= ctx.properties.limits.maxStorageBufferRange;
 }
 
 ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
@@ -64,6 +73,7 @@ ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
       ctx.device, {splatLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(RasterParams)}});
   resolvePipelineLayout_ = makePipelineLayout(
       ctx.device, {resolveLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(RasterParams)}});
+  cpuDevice_ = ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   // The work split by the kind of device, as the cull's (stableKernelFor), unless forced.
   segmentPerInvocation_ = split == RasterSplit::Device
                               ? stableKernelFor(ctx) == CullKernel::StableLanes
@@ -124,7 +134,7 @@ void ComputeRaster::prepareImage() {
                              " image's raster words exceed one storage binding on '" +
                              ctx_.info().name + "' (use --raster pipeline)");
   if (w == width_ && h == height_ && (!keepWords_ || pixelsReadback_.size)) return;
-  const VkDeviceSize bytes = VkDeviceSize(w) * h * kWordBytes;
+  const VkDeviceSize quads = quadsOf(w, h), bytes = quads * 4 * kWordBytes;
   if (pixels_.size != bytes) {
     pixels_ = Buffer(ctx_, bytes,
                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
@@ -132,8 +142,8 @@ void ComputeRaster::prepareImage() {
                      MemoryUse::DeviceLocal);
     const VkBufferUsageFlags texels =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-    colors_ = Buffer(ctx_, VkDeviceSize(w) * h * 4, texels, MemoryUse::DeviceLocal);
-    depths_ = Buffer(ctx_, VkDeviceSize(w) * h * 4, texels, MemoryUse::DeviceLocal);
+    colors_ = Buffer(ctx_, quads * 16, texels, MemoryUse::DeviceLocal);
+    depths_ = Buffer(ctx_, quads * 16, texels, MemoryUse::DeviceLocal);
   }
   if (keepWords_ && pixelsReadback_.size != bytes)
     pixelsReadback_ = Buffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
@@ -177,7 +187,7 @@ void ComputeRaster::set(const PointDraw& draw) {
     throw std::runtime_error(
         "the 32-bit compute rasterizer cannot draw over the last frame "
         "(a streamed file): use --raster compute or pipeline");
-  if (draw.overLast && pixels_.size != VkDeviceSize(draw.width) * draw.height * kWordBytes)
+  if (draw.overLast && pixels_.size != quadsOf(draw.width, draw.height) * 4 * kWordBytes)
     throw std::logic_error("ComputeRaster: a frame drawn over the last one has its size");
   draw_ = draw;
   prepareImage();
@@ -229,8 +239,10 @@ void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd, TargetFill* fill) {
   p.resolveDepth = fill->depthTestedLater ? 1u : 0u;
   vkCmdPushConstants(cmd, resolvePipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
   const uint64_t groups =
-      (uint64_t(width_) * height_ + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
-  vkCmdDispatch(cmd, uint32_t(std::min<uint64_t>(groups, maxGroups_)), 1, 1);
+      (quadsOf(width_, height_) + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
+  const uint64_t most =
+      cpuDevice_ ? std::min<uint64_t>(kResolveGroupsOnCpu, maxGroups_) : maxGroups_;
+  vkCmdDispatch(cmd, uint32_t(std::min(groups, most)), 1, 1);
   // The resolve's texels -> the target's copies of them (RenderTarget::begin).
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
@@ -253,8 +265,7 @@ void ComputeRaster::recordInTarget(VkCommandBuffer, const RenderTarget& target) 
 
 std::span<const glm::uvec2> ComputeRaster::words() const {
   if (!pixelsReadback_.mapped) return {};
-  return {static_cast<const glm::uvec2*>(pixelsReadback_.mapped),
-          size_t(pixelsReadback_.size / kWordBytes)};
+  return {static_cast<const glm::uvec2*>(pixelsReadback_.mapped), size_t(width_) * height_};
 }
 
 }  // namespace lookout::gpu

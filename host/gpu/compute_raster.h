@@ -50,6 +50,7 @@ class ComputeRaster : public PointRaster {
   bool packed_;
   bool keepWords_ = false;
   bool segmentPerInvocation_ = false;  // the splat's work split (raster_common.glsl)
+  bool cpuDevice_ = false;             // the resolve's grid (kResolveGroupsOnCpu)
   float maxPointSize_ = 1.0f;
   vk::DescriptorSetLayout splatLayout_, resolveLayout_;
   vk::PipelineLayout splatPipelineLayout_, resolvePipelineLayout_;
