@@ -134,6 +134,29 @@ TEST(Trace, RenderWritesTheObjectsStagesAndAnImageAfterEachPass) {
   EXPECT_NEAR(j["moves"][0]["matrix"][1][2].get<double>(), -std::sin(10 * M_PI / 180), 1e-15);
 }
 
+TEST(Trace, AFittedRenderRecordsTheCameraItDrewWith) {
+  const fs::path dir = scratchDir("fitted");
+  // Points around (10, 0, 10), far from the article's camera: a file given no camera option is
+  // framed by --fit, and the trace's frame is that camera, not the options'.
+  std::ofstream(dir / "far.txt") << "9 0 9\n11 0 9\n9 1 11\n11 1 11\n10 0.5 10\n";
+  const CommandResult r =
+      runCommand("render --scene far.txt --size 32x24 --trace t --out a.png", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream cam(dir / "t" / "camera.json");
+  const nlohmann::json j = nlohmann::json::parse(cam);
+  EXPECT_TRUE(j["fitted"].get<bool>());
+  EXPECT_EQ(j["eye"], (nlohmann::json{-1, 0, 1}));  // the options' look-at, as given
+  const auto eye = j["frame"]["eye"];
+  char printed[160];
+  std::snprintf(printed, sizeof printed, "fit     eye (%.9g, %.9g, %.9g)", eye[0].get<double>(),
+                eye[1].get<double>(), eye[2].get<double>());
+  EXPECT_NE(r.out.find(printed), std::string::npos) << printed << "\n" << r.out;
+  // Out (R's third row) points from the frame's eye toward the data's centre.
+  const auto out = j["frame"]["R"][2];
+  const double dx = 10 - eye[0].get<double>(), dz = 10 - eye[2].get<double>();
+  EXPECT_GT(out[0].get<double>() * dx + out[2].get<double>() * dz, 0.0);
+}
+
 TEST(Trace, IsRefusedWhereItHasNothingToTrace) {
   const fs::path dir = scratchDir("refused");
   std::ofstream(dir / "p.path") << "yaw 1\n";

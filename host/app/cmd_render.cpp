@@ -116,7 +116,7 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
   stages.emplace_back("png", msSince(t));
   if (!args.trace.empty()) {
     t = Clock::now();
-    traceRenderFrame(args.trace, setup, in, source, g);
+    traceRenderFrame(args.trace, setup, camera, in, source, g);
     stages.emplace_back("trace", msSince(t));
   }
 

@@ -79,8 +79,9 @@ void writeTraceCamera(const std::string& dir, const CameraSetup& setup, const Ca
     moves.push_back(step);
   }
   j["moves"] = moves;
-  // The frame's camera: after the moves (a path's frame has its own).
+  // The frame's camera: after the moves (a path's frame has its own), or where --fit put it.
   j["frame"] = cameraJson(camera);
+  j["fitted"] = camera.eye != setup.final.eye || camera.R != setup.final.R;
   io::Json sides = io::Json::array();
   for (const glm::vec4& s : params.sides) sides.push_back(vec4f(s));
   io::Json tr = io::Json::array();
