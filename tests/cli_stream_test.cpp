@@ -5,10 +5,20 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
+#include <vector>
+
+extern char** environ;
 
 namespace lookout::test {
 namespace {
@@ -87,6 +97,46 @@ TEST(CliStream, WhatCannotBeStreamedIsRefusedNamingTheOption) {
   EXPECT_FALSE(fs::exists(dir / "f.png"));
   r = runCommand("render --scene p.ply --stream sometimes --out f.png", dir.string());
   EXPECT_EQ(r.exitCode, 64);
+}
+
+// SIGINT while the chunks stream: the chunk in flight finishes, nothing is written (no PNG, no
+// --stats, no temp file), and the exit code is 130.
+TEST(CliStream, ASignalDuringTheStreamStopsWithNothingWritten) {
+  const fs::path dir = scratchDir("signal");
+  ASSERT_EQ(runCommand("gen-points --count 400000 --out p.f32", dir.string()).exitCode, 0);
+  setenv("LOOKOUT_STREAM_CHUNK_POINTS", "100", 1);  // 4000 chunks: seconds of streaming
+  const std::vector<std::string> args = {LOOKOUT_BINARY, "render", "--scene", "p.f32",
+                                         "--stream",     "always", "--size",  "32x24",
+                                         "--out",        "s.png",  "--stats", "s.json"};
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, 1, "out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, "err.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  ASSERT_EQ(posix_spawn(&pid, LOOKOUT_BINARY, &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  unsetenv("LOOKOUT_STREAM_CHUNK_POINTS");
+  // The progress lines are flushed one by one: the stream is under way at "chunk   3/".
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (readBytes(dir / "out.txt").find("chunk   3/4000") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string err = readBytes(dir / "err.txt");
+  EXPECT_NE(err.find("lookout: stopped by SIGINT after "), std::string::npos) << err;
+  EXPECT_NE(err.find(" of 4000 chunks; wrote nothing"), std::string::npos) << err;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string f = e.path().filename().string();
+    EXPECT_TRUE(f == "p.f32" || f == "out.txt" || f == "err.txt") << "written: " << f;
+  }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ void Progress::item(uint64_t done, const std::string& line, double msPerItem) {
   if (!tty_) {
     std::printf("%-7s %llu/%llu  %s\n", unit_, (unsigned long long)done, (unsigned long long)total_,
                 line.c_str());
+    std::fflush(stdout);  // a log or a pipe sees each item as it is done
     return;
   }
   const int width = 30, filled = int(width * done / std::max<uint64_t>(total_, 1));

@@ -1,5 +1,6 @@
 #include "app/render_stream.h"
 
+#include "app/interrupt.h"
 #include "app/point_stream.h"
 #include "app/progress.h"
 #include "app/render_frame.h"
@@ -7,6 +8,7 @@
 #include "app/report.h"
 #include "app/stopwatch.h"
 #include "app/usage_error.h"
+#include "io/atomic_file.h"
 #include "io/json_out.h"
 #include "io/png_write.h"
 #include "scene/color_mode.h"
@@ -19,6 +21,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace lookout::app {
@@ -164,7 +167,11 @@ int renderStreamed(const StreamRender& r) {
   std::vector<uint32_t> solid;
   t = Clock::now();
   uint64_t k = 0;
+  // Until here a signal ends the process with nothing written; from here the chunk in flight
+  // finishes and the run stops with nothing written either.
+  const StopOnSignal stopOnSignal;
   for (const scene::PointChunk* c; (c = stream.next()) != nullptr;) {
+    if (StopOnSignal::received()) break;
     const auto chunkStart = Clock::now();
     renderer.setPoints(c->points);
     if (mode.kind == scene::ColorKind::File) {
@@ -179,12 +186,21 @@ int renderStreamed(const StreamRender& r) {
     progress.item(k, std::to_string(total.points.stats.pointsIn) + " points", msSince(chunkStart));
   }
   progress.end();
+  if (const int signal = StopOnSignal::received()) {
+    std::fprintf(stderr, "lookout: stopped by %s after %llu of %llu chunks; wrote nothing\n",
+                 signalName(signal), (unsigned long long)k, (unsigned long long)chunks);
+    return 128 + signal;
+  }
   const double streamMs = msSince(t);
   stages.emplace_back("stream", streamMs);
   if (k == 0) renderFrame(g, in);  // an empty file: the background
 
+  // The PNG and --stats succeed or fail together, as a whole-file render's do.
   t = Clock::now();
-  io::writePng(r.out, renderer.pixels(), view.width, view.height);
+  const std::vector<uint8_t> png = io::encodePng(renderer.pixels(), view.width, view.height);
+  io::OutputFile pngFile(r.out);
+  std::fwrite(png.data(), 1, png.size(), pngFile.file());
+  pngFile.close();
   stages.emplace_back("png", msSince(t));
 
   printCamera("camera", camera);
@@ -195,13 +211,19 @@ int renderStreamed(const StreamRender& r) {
   std::printf("stream  %llu chunks, %.3g M points/s, peak RSS %.0f MiB\n", (unsigned long long)k,
               double(total.points.stats.pointsIn) / (streamMs * 1e3), peakRssMib());
   stages.emplace_back("total", msSince(start));
+  std::optional<io::OutputFile> statsFile;
   if (!r.stats.empty()) {
     io::Json j = io::Json::object();
     addFrameJson(j, camera, total);
     j["stages_ms"] = stagesJson(stages);
     j["stream"] = {{"chunks", k}, {"chunk_points", r.chunkPoints}, {"peak_rss_mib", peakRssMib()}};
-    io::writeJsonFile(r.stats, j);
+    statsFile.emplace(r.stats);
+    const std::string text = io::jsonText(j, io::JsonLayout::Pretty, io::JsonDigits::Shortest);
+    std::fprintf(statsFile->file(), "%s\n", text.c_str());
+    statsFile->close();
   }
+  pngFile.commit();
+  if (statsFile) statsFile->commit();
   std::printf("wrote   %s (%ux%u) in %.0f ms\n", r.out.c_str(), view.width, view.height,
               msSince(start));
   return validationExitCode(ctx, 0);
