@@ -4,11 +4,11 @@
 // work leaves only whole outputs and says which.
 #include "io/png_write.h"
 #include "run_command.h"
+#include "spawn_lookout.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -18,8 +18,6 @@
 #include <fstream>
 #include <set>
 #include <thread>
-
-extern char** environ;
 
 namespace lookout::test {
 namespace {
@@ -184,24 +182,6 @@ TEST(CliErrors, StdoutAsTheOutputGetsThePngAndTheReportGoesToStderr) {
 }
 
 // --- signals ---------------------------------------------------------------------------------
-
-pid_t spawnLookout(const std::vector<std::string>& args, const fs::path& dir) {
-  std::vector<std::string> argv = {LOOKOUT_BINARY};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> cargv;
-  for (std::string& a : argv) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  posix_spawn_file_actions_addopen(&actions, 1, "out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, "err.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, LOOKOUT_BINARY, &actions, nullptr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("posix_spawn failed");
-  return pid;
-}
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p);

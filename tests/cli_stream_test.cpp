@@ -2,12 +2,11 @@
 // (with its colours, with the depth ramp, across chunk seams), and what cannot be streamed is
 // refused with a line naming the option.
 #include "run_command.h"
+#include "spawn_lookout.h"
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -16,9 +15,6 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
-#include <vector>
-
-extern char** environ;
 
 namespace lookout::test {
 namespace {
@@ -105,20 +101,9 @@ TEST(CliStream, ASignalDuringTheStreamStopsWithNothingWritten) {
   const fs::path dir = scratchDir("signal");
   ASSERT_EQ(runCommand("gen-points --count 400000 --out p.f32", dir.string()).exitCode, 0);
   setenv("LOOKOUT_STREAM_CHUNK_POINTS", "100", 1);  // 4000 chunks: seconds of streaming
-  const std::vector<std::string> args = {LOOKOUT_BINARY, "render", "--scene", "p.f32",
-                                         "--stream",     "always", "--size",  "32x24",
-                                         "--out",        "s.png",  "--stats", "s.json"};
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  posix_spawn_file_actions_addopen(&actions, 1, "out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, "err.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  ASSERT_EQ(posix_spawn(&pid, LOOKOUT_BINARY, &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = spawnLookout({"render", "--scene", "p.f32", "--stream", "always", "--size",
+                                  "32x24", "--out", "s.png", "--stats", "s.json"},
+                                 dir);
   unsetenv("LOOKOUT_STREAM_CHUNK_POINTS");
   // The progress lines are flushed one by one: the stream is under way at "chunk   3/".
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
