@@ -74,6 +74,7 @@ add_library(lookout_core STATIC
   host/math/rotation.cpp
   host/math/camera.cpp
   host/math/move.cpp
+  host/math/view_matrix.cpp
   host/cull/cull_settings.cpp
   host/cpu/cull.cpp
   host/gpu/cull_params.cpp
@@ -126,6 +127,7 @@ add_library(lookout_core STATIC
   host/io/png_queue.cpp
   host/io/compose.cpp
   host/io/json_out.cpp
+  host/io/camera_json.cpp
   host/scene/camera_path.cpp
 )
 target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
@@ -145,6 +147,7 @@ set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu
 add_executable(lookout
   host/app/main.cpp
   host/app/camera_options.cpp
+  host/app/camera_file.cpp
   host/app/cmd_render.cpp
   host/app/render_frame.cpp
   host/app/render_path.cpp

@@ -18,6 +18,10 @@ add_library(lookout_parsers STATIC
   ${PROJECT_SOURCE_DIR}/host/math/move.cpp
   ${PROJECT_SOURCE_DIR}/host/math/rotation.cpp
   ${PROJECT_SOURCE_DIR}/host/math/camera.cpp
+  ${PROJECT_SOURCE_DIR}/host/math/view_matrix.cpp
+  ${PROJECT_SOURCE_DIR}/host/io/camera_json.cpp
+  ${PROJECT_SOURCE_DIR}/host/io/json_out.cpp
+  ${PROJECT_SOURCE_DIR}/host/io/atomic_file.cpp
   ${PROJECT_SOURCE_DIR}/host/app/camera_options.cpp
   ${PROJECT_SOURCE_DIR}/host/app/view_options.cpp)
 target_include_directories(lookout_parsers PUBLIC ${PROJECT_SOURCE_DIR}/host
@@ -26,15 +30,17 @@ target_compile_definitions(lookout_parsers PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DE
                            GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(lookout_parsers PUBLIC ${_sanitize} -fsanitize=fuzzer-no-link)
 target_link_libraries(lookout_parsers PUBLIC glm::glm CLI11::CLI11 Vulkan::Headers
+                      nlohmann_json::nlohmann_json
                       tinyobjloader::tinyobjloader lookout_warnings)
 
-set(LOOKOUT_FUZZ_TARGETS points ply f32 las obj camera_path cli_values)
+set(LOOKOUT_FUZZ_TARGETS points ply f32 las obj camera_path camera_json cli_values)
 set(_fn_points points)
 set(_fn_ply ply)
 set(_fn_f32 f32)
 set(_fn_las las)
 set(_fn_obj obj)
 set(_fn_camera_path cameraPath)
+set(_fn_camera_json cameraJson)
 set(_fn_cli_values cliValues)
 foreach(t ${LOOKOUT_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_parsers.cpp)

@@ -1,12 +1,14 @@
 // libFuzzer harnesses for every parser of user input, one binary each (FUZZ_TARGET picks the
 // body, fuzz/CMakeLists.txt builds each): the text point and sphere files, PLY, .f32, OBJ
 // (through lookout's own vertex check, then tinyobjloader and the mesh's checks), camera paths
-// (parsed, then each step applied to a camera) and the command line's value parsers. An input
+// (parsed, then each step applied to a camera), camera files (render --camera, with the view
+// matrix reader they share) and the command line's value parsers. An input
 // may be refused only with the error type the parser documents; anything else escaping, a
 // crash, a sanitizer report or a leak is a finding.
 #include "app/camera_options.h"
 #include "app/usage_error.h"
 #include "app/view_options.h"
+#include "io/camera_json.h"
 #include "math/rotation.h"
 #include "scene/camera_path.h"
 #include "scene/meshes.h"
@@ -85,6 +87,15 @@ using namespace lookout;
       scene::applyStep(c, step);
     } catch (const MathError&) {
     }
+  }
+}
+
+// A camera file (--camera), then the text as --view-matrix's 16 numbers read by the same check.
+[[maybe_unused]] void cameraJson(std::string_view text, std::span<const std::byte>) {
+  try {
+    const io::CameraRecord c = io::parseCameraJson(text);
+    (void)io::cameraJson(c);                // what was accepted can be written back
+  } catch (const std::invalid_argument&) {  // parseCameraJson's documented refusal
   }
 }
 

@@ -14,8 +14,9 @@ struct View {
   vec4 Out;  // w: t
   uint cullMode;
   float farPlane;  // frustum mode
-  vec4 sides[4];   // frustum mode: inward normals of the side planes through the eye, not unit
-                   // (tan Out -+ Right/Up): only the sign of (p - eye).n is used
+  vec4 sides[4];   // frustum mode: (n, c), inside iff (p - eye).n >= -c. Perspective: planes
+                   // through the eye (c = 0), n not unit (tan Out -+ Right/Up); orthographic:
+                   // parallel planes, n = -+Right/Up, c = W/2 or H/2
 };
 View loadView() {
   return View(params.Tr, params.eye.xyz, params.Out, params.cullMode, params.farPlane.x,
@@ -42,7 +43,7 @@ uint classifyIn(vec4 p, View v, const bool frustum) {
     if (frustum) {
       if (d >= v.farPlane) return kRemovedBeyondFar;
       for (uint s = 0u; s < 4u; ++s)
-        if (planeDistance(p, v.eye, v.sides[s]) < 0.0) return kRemovedOutsideSides;
+        if (planeDistance(p, v.eye, v.sides[s]) < -v.sides[s].w) return kRemovedOutsideSides;
     }
     return kKept;
   }

@@ -29,9 +29,10 @@ uint classifySphere(vec4 s) {
       precise float farLimit = params.eye.w + s.w;
       if (d >= farLimit) return kRemovedBeyondFar;
       for (uint k = 0u; k < 4u; ++k) {
-        const vec3 n = params.sides[k].xyz;
+        const vec4 n = params.sides[k];  // w: the plane's offset c (orthographic views)
         precise float side = (s.x - eye.x) * n.x + (s.y - eye.y) * n.y + (s.z - eye.z) * n.z;
-        if (side < -s.w) return kRemovedOutsideSides;
+        precise float sideLimit = -s.w - n.w;
+        if (side < sideLimit) return kRemovedOutsideSides;
       }
     }
     return kKept;

@@ -55,7 +55,7 @@ struct CullParams {
   mat4 Tr;        // p_view = Tr * p (the article's transform matrix, R * T)
   vec4 eye;       // xyz: the camera position (T translates by -eye); w unused
   vec4 Out;       // xyz: Out, row 3 of R; w: the tolerance t (keep iff (p - eye).Out > t)
-  vec4 sides[4];  // frustum mode: inward side-plane normals n (keep iff (p - eye).n >= 0)
+  vec4 sides[4];  // frustum mode: inward side planes (n, c): keep iff (p - eye).n >= -c
   vec4 farPlane;  // frustum mode: x = far distance (keep iff (p - eye).Out < far)
   uint cullMode;  // kCullModeBehind or kCullModeFrustum
   uint pad0;
@@ -237,7 +237,7 @@ struct ObjectStats {
 struct ObjectCullParams {
   vec4 eye;                   // xyz: the camera position; w: frustum mode's far distance
   vec4 Out;                   // xyz: Out, row 3 of R; w: the tolerance t
-  vec4 sides[4];              // frustum mode: unit inward side-plane normals
+  vec4 sides[4];              // frustum mode: (unit inward normal n, offset c), as CullParams'
   uint count;                 // objects
   uint pass;                  // kObjectPass*
   uint compaction;            // kObjectCompactionPacked or kObjectCompactionPerObject

@@ -577,5 +577,26 @@ TEST_F(Objects, FrustumKeepsASphereUntilItIsWhollyOutside) {
   EXPECT_EQ(ref.stats.behind, 0u);
 }
 
+TEST_F(Objects, OrthoFrustumKeepsASphereUntilItIsWhollyOutsideTheBox) {
+  // An orthographic view 8 wide and 4 high from the origin down +z: the right side is x = 4 at
+  // every depth (n = -Right, c = 4). A sphere of radius 1 at x = 4.99 still touches the box, at
+  // x = 5.01 it does not; the same at z = 50 (a perspective view's side would have moved).
+  const Fixture f;
+  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
+  CullSettings settings{CullMode::Frustum, 0.0f, 100.0f, kPi / 3, 2.0};
+  settings.orthoWidth = 8.0;
+  const auto params = gpu::makeObjectFrameParams(cam, settings);
+  scene::ObjectField field;
+  field.spheres = {
+      {4.99f, 0, 5, 1}, {5.01f, 0, 5, 1}, {4.99f, 0, 50, 1}, {0, -3.01f, 50, 1}, {0, 2.99f, 3, 1}};
+  field.meshIds = {0, 0, 0, 0, 0};
+  renderer.setObjects(field.spheres, field.meshIds);
+  expectGpuMatchesCpu(renderer, f, field, params, DrawPath::IndirectCount);
+  const auto ref = cpu::cullObjects(field.spheres, gpu::objectCullParams(params));
+  EXPECT_EQ(ref.keptIndices, std::vector<uint32_t>({0, 2, 4}));
+  EXPECT_EQ(ref.stats.outsideSides, 2u);
+}
+
 }  // namespace
 }  // namespace lookout::test

@@ -177,7 +177,7 @@ CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args) {
   CameraSetup s{};
   bool anyGiven = given(args.eyeOption) || given(args.targetOption) || given(args.worldUpOption);
   for (const CLI::Option* opt : args.moveOptions) anyGiven = anyGiven || given(opt);
-  s.articleDefault = !anyGiven;
+  s.articleDefault = !anyGiven && !args.start;
 
   s.eye = given(args.eyeOption) ? parseVec3("--eye", args.eye) : kArticleEye;
   s.target = given(args.targetOption) ? parseVec3("--target", args.target) : kArticleTarget;
@@ -189,8 +189,15 @@ CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args) {
         "expected K >= 0, got " + std::to_string(args.reorthonormalizeEvery));
 
   // A camera the math refuses came from these options: a usage error naming them.
-  s.initial =
-      asUsage("--eye/--target/--world-up", [&] { return makeCamera(s.eye, s.target, s.worldUp); });
+  if (args.start) {
+    s.initial = *args.start;
+    s.eye = s.initial.eye;
+    s.target = s.eye + out(s.initial.R);
+    s.worldUp = s.initial.worldUp;
+  } else {
+    s.initial = asUsage("--eye/--target/--world-up",
+                        [&] { return makeCamera(s.eye, s.target, s.worldUp); });
+  }
   s.initial.reorthonormalizeEvery = args.reorthonormalizeEvery;
   s.moves = s.articleDefault ? std::vector<Move>{moveFrom(Move::Pitch, kArticlePitchDegrees)}
                              : movesInOrder(cmd, args);

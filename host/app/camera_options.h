@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct CameraArgs {
   CLI::Option* targetOption = nullptr;
   CLI::Option* worldUpOption = nullptr;
   std::array<CLI::Option*, kMoveKinds> moveOptions{};
+  // A camera given whole (render's --camera, --view-matrix: app/camera_file.h), set after the
+  // parse: it replaces the look-at, and the moves apply after it.
+  std::optional<Camera> start;
 };
 
 // Registers the camera options on `cmd` (a subcommand) and appends a note on the defaults and

@@ -11,6 +11,7 @@
 // A sequence reuses one Context and one PointRenderer: the device, pipelines, buffers and
 // command buffers are made once and the points uploaded once; each frame only rewrites the
 // camera uniform and re-records the commands.
+#include "app/camera_file.h"
 #include "app/camera_options.h"
 #include "app/commands.h"
 #include "app/cull_options.h"
@@ -61,6 +62,7 @@ struct RenderArgs {
   StreamChoice stream = StreamChoice::Auto;
   DeviceArgs device;
   CameraArgs camera;
+  CameraFileArgs cameraFile;
   SceneViewArgs sceneView;
 };
 
@@ -78,6 +80,7 @@ CullSettings cullSettings(const RenderArgs& args, const gpu::ViewSettings& view)
     s.far = view.farPlane;
     s.fovY = view.fovYRadians;
     s.aspect = double(view.width) / view.height;
+    s.orthoWidth = view.orthoWidth;
   }
   return s;
 }
@@ -142,8 +145,11 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
     std::fprintf(statsFile->file(), "%s\n", text.c_str());
     statsFile->close();
   }
+  const auto cameraFile =
+      writeCameraOut(args.cameraFile.cameraOut, cameraRecord(camera, view, args.view.fovDegrees));
   pngFile.commit();
   if (statsFile) statsFile->commit();
+  if (cameraFile) cameraFile->commit();
   std::printf("wrote   %s (%ux%u%s) in %.0f ms\n", args.out.c_str(), image.width, image.height,
               mode == ObserverMode::None   ? ""
               : mode == ObserverMode::Only ? ", the observer's view"
@@ -183,8 +189,9 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   // directory: checking the first name checks them all.
   io::checkWritable(steps.empty() ? args.out : frameName(args.out, 1, 4));
   if (!args.stats.empty()) io::checkWritable(args.stats);
+  if (!args.cameraFile.cameraOut.empty()) io::checkWritable(args.cameraFile.cameraOut);
   if (!args.trace.empty()) prepareTraceDir(args.trace);
-  for (const std::string* out : {&args.out, &args.stats})
+  for (const std::string* out : {&args.out, &args.stats, &args.cameraFile.cameraOut})
     if (!out->empty() && (steps.empty() || out == &args.stats)) io::removeStaleTemps(*out);
 
   Stages stages;
@@ -207,6 +214,8 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
                    args.raster,
                    args.device};
     s.chunkPoints = streamChunkPoints();
+    s.cameraOut = args.cameraFile.cameraOut;
+    s.fovDegrees = args.view.fovDegrees;
     return renderStreamed(s);
   }
   if (args.stream == StreamChoice::Always)
@@ -373,6 +382,7 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   addOutputOptions(cmd, a);
   addDeviceOptions(*cmd, a.device);
   addCameraOptions(*cmd, a.camera);
+  addCameraFileOptions(*cmd, a.cameraFile, a.view);
   cmd->footer(cmd->get_footer() + "\n\n" + kPathFooter);
 }
 
@@ -387,7 +397,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
       "keeps points with (p - eye).Out > t and writes a VkDrawIndirectCommand; the draw reads\n"
       "it directly.");
   addRenderOptions(cmd, args);
-  cmd->callback([cmd, &exitCode] { exitCode = render(args, buildCamera(*cmd, args.camera)); });
+  cmd->callback([cmd, &exitCode] {
+    applyCameraFile(*cmd, args.cameraFile, args.camera, args.view);
+    exitCode = render(args, buildCamera(*cmd, args.camera));
+  });
 }
 
 int runDefaultRender() {

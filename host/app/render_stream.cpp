@@ -1,5 +1,7 @@
 #include "app/render_stream.h"
 
+#include "app/camera_file.h"
+
 #include "app/point_stream.h"
 #include "app/progress.h"
 #include "app/render_frame.h"
@@ -202,6 +204,7 @@ int renderStreamed(const StreamRender& r) {
     j["stream"] = {{"chunks", k}, {"chunk_points", r.chunkPoints}, {"peak_rss_mib", peakRssMib()}};
     io::writeJsonFile(r.stats, j);
   }
+  if (auto f = writeCameraOut(r.cameraOut, cameraRecord(camera, view, r.fovDegrees))) f->commit();
   std::printf("wrote   %s (%ux%u) in %.0f ms\n", r.out.c_str(), view.width, view.height,
               msSince(start));
   return validationExitCode(ctx, 0);

@@ -47,6 +47,8 @@ struct StreamRender {
   gpu::RasterKind raster = gpu::RasterKind::Auto;
   DeviceArgs device;
   size_t chunkPoints = kStreamChunkPoints;
+  std::string cameraOut{};  // --camera-out, "" for none
+  double fovDegrees = 60;   // --fov as given, for --camera-out
 };
 
 // Renders the file and writes --out (and --stats); prints what `lookout render` prints, with a

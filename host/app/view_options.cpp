@@ -57,6 +57,10 @@ gpu::ViewSettings viewSettings(const ViewArgs& args) {
                      std::to_string(args.nearPlane) + ", far " + std::to_string(args.farPlane));
   if (!(args.pointSize >= 1.0f && args.pointSize <= 64.0f))
     throw UsageError("--point-size: expected 1..64 pixels, got " + std::to_string(args.pointSize));
+  if (args.orthoWidth != 0.0 && !(args.orthoWidth > 0.0 && args.orthoWidth < 3.4e38))
+    throw UsageError("--ortho: expected a width W > 0 in world units, got " +
+                     std::to_string(args.orthoWidth));
+  view.orthoWidth = args.orthoWidth;
   view.fovYRadians = radians(args.fovDegrees);
   view.nearPlane = float(args.nearPlane);
   view.farPlane = float(args.farPlane);

@@ -16,7 +16,7 @@ Verdict classify(const glm::vec4& p, const gpu::CullParams& params) {
     if (params.cullMode == gpu::kCullModeFrustum) {
       if (d >= params.farPlane.x) return Verdict::BeyondFar;
       for (const glm::vec4& side : params.sides)
-        if (planeDistance(p, params, side) < 0.0f) return Verdict::OutsideSides;
+        if (planeDistance(p, params, side) < -side.w) return Verdict::OutsideSides;
     }
     return Verdict::Kept;
   }

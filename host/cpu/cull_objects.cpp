@@ -22,8 +22,10 @@ Verdict classifyObject(const glm::vec4& s, const gpu::ObjectCullParams& p) {
     if (p.cullMode == gpu::kCullModeFrustum) {
       const float farLimit = p.eye.w + s.w;
       if (d >= farLimit) return Verdict::BeyondFar;
-      for (const glm::vec4& n : p.sides)
-        if (objectDistance(s, p.eye, n) < -s.w) return Verdict::OutsideSides;
+      for (const glm::vec4& n : p.sides) {
+        const float sideLimit = -s.w - n.w;  // -r - c, rounded to float as the shader does
+        if (objectDistance(s, p.eye, n) < sideLimit) return Verdict::OutsideSides;
+      }
     }
     return Verdict::Kept;
   }

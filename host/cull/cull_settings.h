@@ -23,6 +23,7 @@ struct CullSettings {
   float far = 500.0f;          // frustum mode: keep iff (p - eye).Out < far
   double fovY = kPi / 3;       // frustum mode: vertical field of view, radians
   double aspect = 16.0 / 9.0;  // frustum mode: width / height
+  double orthoWidth = 0.0;     // frustum mode: > 0 for an orthographic view this wide (no fovY)
 };
 
 // The four side planes through the eye of a vertical field of view fovY at this aspect ratio,
@@ -30,5 +31,12 @@ struct CullSettings {
 // edge = tanX Out - Right, tanX Out + Right, tanY Out - Up, tanY Out + Up. Not unit length: a
 // view-space point (x, y, z) is inside when |x| <= z tanX and |y| <= z tanY.
 std::array<glm::dvec3, 4> frustumSidePlanes(const Camera& camera, double fovY, double aspect);
+
+// The side planes of the settings' view as (n, c): inside iff (p - eye).n >= -c. Perspective:
+// frustumSidePlanes (normalized when `unit`) with c = 0. Orthographic (orthoWidth W > 0): the
+// parallel planes n = -Right, Right, -Up, Up with c = W/2, W/2, H/2, H/2, H = W / aspect: a
+// view-space point is inside when |x| <= W/2 and |y| <= H/2.
+std::array<glm::dvec4, 4> frustumSides(const Camera& camera, const CullSettings& settings,
+                                       bool unit);
 
 }  // namespace lookout

@@ -11,8 +11,8 @@ CullParams makeCullParams(const Camera& camera, const CullSettings& settings) {
   if (settings.mode == CullMode::Frustum) {
     p.cullMode = kCullModeFrustum;
     p.farPlane = glm::vec4(settings.far, 0, 0, 0);
-    const auto n = frustumSidePlanes(camera, settings.fovY, settings.aspect);
-    for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(glm::vec3(n[k]), 0);
+    const auto n = frustumSides(camera, settings, false);
+    for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(n[k]);
   }
   return p;
 }
@@ -25,8 +25,8 @@ ObjectFrameParams makeObjectFrameParams(const Camera& camera, const CullSettings
   if (settings.mode == CullMode::Frustum) {
     p.cullMode = kCullModeFrustum;
     p.eye.w = settings.far;
-    const auto n = frustumSidePlanes(camera, settings.fovY, settings.aspect);
-    for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(glm::vec3(glm::normalize(n[k])), 0.0f);
+    const auto n = frustumSides(camera, settings, true);
+    for (int k = 0; k < 4; ++k) p.sides[k] = glm::vec4(n[k]);
   }
   return p;
 }

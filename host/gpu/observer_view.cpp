@@ -12,11 +12,19 @@ void line(std::vector<glm::vec4>& v, const glm::dvec3& a, const glm::dvec3& b, u
   v.emplace_back(glm::vec3(b), float(kind));
 }
 
-// The rectangle the view projects at distance z along Out: corners eye + z (Out +- tanX Right
-// +- tanY Up), in the order (+,+) (-,+) (-,-) (+,-).
-void corners(glm::dvec3 c[4], const Camera& cam, double z, double tanX, double tanY) {
+// The rectangle the view projects at distance z along Out: corners eye + z Out +- hx Right
+// +- hy Up (halfExtent: z tan(fov/2) for a perspective view, W/2 for an orthographic one), in the
+// order (+,+) (-,+) (-,-) (+,-).
+void corners(glm::dvec3 c[4], const Camera& cam, double z, const ViewSettings& view) {
   const glm::dvec3 o = out(cam.R), r = right(cam.R), u = up(cam.R);
   const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+  if (view.orthoWidth > 0) {
+    const glm::dvec2 h = halfExtent(view, z);
+    for (int i = 0; i < 4; ++i) c[i] = cam.eye + z * o + sx[i] * h.x * r + sy[i] * h.y * u;
+    return;
+  }
+  const double tanY = std::tan(view.fovYRadians / 2);
+  const double tanX = tanY * double(view.width) / view.height;
   for (int i = 0; i < 4; ++i) c[i] = cam.eye + z * (o + sx[i] * tanX * r + sy[i] * tanY * u);
 }
 
@@ -49,13 +57,12 @@ ObserverView makeObserverView(const Camera& main, const CullParams& cull,
   const glm::dvec3 target = eye + 0.05 * reach * o;
   ov.camera = makeCamera(target + 1.35 * reach * offset, target, main.worldUp);
   ov.view = mainView;
+  ov.view.orthoWidth = 0;  // the observer itself looks in perspective
   const double distance = glm::length(ov.camera.eye - target);
   ov.view.nearPlane = float(0.01 * distance);
   ov.view.farPlane = float(distance + 2.0 * reach);
 
   // The lines, from R's rows (Right, Up, Out: the article's rows 1, 2, 3), the FOV and aspect.
-  const double tanY = std::tan(mainView.fovYRadians / 2);
-  const double tanX = tanY * double(mainView.width) / mainView.height;
   const double t = cull.Out.w;
   const bool frustum = cull.cullMode == kCullModeFrustum;
   const double length = 0.35 * reach;  // the drawn frustum's depth in behind mode
@@ -63,11 +70,13 @@ ObserverView makeObserverView(const Camera& main, const CullParams& cull,
   const double zNear = std::max(t, double(mainView.nearPlane));
   std::vector<glm::vec4>& v = ov.lines;
 
-  // The frustum: eye to the far rectangle's corners, the near and far rectangles.
+  // The frustum: eye to the far rectangle's corners, the near and far rectangles; an
+  // orthographic view's box: the near rectangle's corners to the far one's.
   glm::dvec3 nearC[4], farC[4];
-  corners(nearC, main, zNear, tanX, tanY);
-  corners(farC, main, zFar, tanX, tanY);
-  for (const glm::dvec3& c : farC) line(v, eye, c, kObserverLineFrustum);
+  corners(nearC, main, zNear, mainView);
+  corners(farC, main, zFar, mainView);
+  for (int i = 0; i < 4; ++i)
+    line(v, mainView.orthoWidth > 0 ? nearC[i] : eye, farC[i], kObserverLineFrustum);
   rectangle(v, nearC, kObserverLineFrustum);
   rectangle(v, farC, kObserverLineFrustum);
 
