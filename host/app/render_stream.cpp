@@ -1,5 +1,6 @@
 #include "app/render_stream.h"
 
+#include "app/camera_file.h"
 #include "app/interrupt.h"
 #include "app/point_stream.h"
 #include "app/progress.h"
@@ -222,8 +223,11 @@ int renderStreamed(const StreamRender& r) {
     std::fprintf(statsFile->file(), "%s\n", text.c_str());
     statsFile->close();
   }
+  const std::unique_ptr<io::OutputFile> cameraFile =
+      writeCameraOut(r.cameraOut, cameraRecord(camera, view, r.fovDegrees));
   pngFile.commit();
   if (statsFile) statsFile->commit();
+  if (cameraFile) cameraFile->commit();
   std::printf("wrote   %s (%ux%u) in %.0f ms\n", r.out.c_str(), view.width, view.height,
               msSince(start));
   return validationExitCode(ctx, 0);
