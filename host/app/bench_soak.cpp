@@ -2,6 +2,7 @@
 
 #include "app/camera_options.h"
 #include "app/render_frame.h"
+#include "gpu/memory_blocks.h"
 #include "gpu/owned.h"
 #include "math/move.h"
 #include "scene/scene_source.h"
@@ -48,7 +49,13 @@ SoakResult benchSoak(const DeviceArgs& device, uint64_t frames, uint32_t width, 
   applyMove(camera, moveFrom(Move::Pitch, kArticlePitchDegrees));
   const Move turn = moveFrom(Move::Yaw, 0.12);
 
-  SoakResult r{width, height, {}};
+  SoakResult r{width, height, ctx.memoryBlocks->touchesMemory(), {}, {}};
+  for (uint64_t i = 1; i <= kSoakWarmupFrames; ++i) {
+    applyMove(camera, turn);
+    renderFrame(g, frameInputs(camera, CullSettings{}, view, ObserverMode::None, source));
+    if (i == 1 || i == kSoakWarmupFrames)
+      r.warmup.push_back({i, residentMb(), gpu::liveVulkanObjects()});
+  }
   const uint64_t every = frames >= 10 ? frames / 10 : 1;
   for (uint64_t i = 1; i <= frames; ++i) {
     applyMove(camera, turn);
@@ -61,30 +68,31 @@ SoakResult benchSoak(const DeviceArgs& device, uint64_t frames, uint32_t width, 
   return r;
 }
 
-const SoakSample* SoakResult::afterTurn() const {
-  for (const SoakSample& s : samples)
-    if (s.frame >= kSoakTurnFrames && &s != &samples.back()) return &s;
-  return nullptr;
-}
-
 void printSoak(const SoakResult& r) {
   const SoakSample& a = r.samples.front();
   const SoakSample& b = r.samples.back();
-  std::printf("soak    %" PRIu64 " frames of the default scene at %ux%u, yaw 0.12 a frame\n",
-              b.frame, r.width, r.height);
+  std::printf("soak    %" PRIu64 " frames of the default scene at %ux%u, yaw 0.12 a frame; %s\n",
+              b.frame, r.width, r.height,
+              r.touched ? "device memory made resident when allocated (a CPU device)"
+                        : "device memory as the driver gives it");
+  const SoakSample& w0 = r.warmup.front();
+  const SoakSample& w1 = r.warmup.back();
+  std::printf("warm-up %" PRIu64
+              " frames first: RSS %.1f MiB after the first, %.1f after the last "
+              "(%+.1f MiB, once: llvmpipe's per-frame blocks at their high-water mark, which "
+              "lookout's malloc thresholds keep resident, host/app/main.cpp)\n",
+              w1.frame, w0.rssMb, w1.rssMb, w1.rssMb - w0.rssMb);
   for (const SoakSample& s : r.samples)
     std::printf("        frame %7" PRIu64 ": RSS %8.1f MiB, %" PRId64 " Vulkan objects\n", s.frame,
                 s.rssMb, s.vkObjects);
   const double perFrame = b.frame > a.frame ? r.growthMb() * 1024.0 / double(b.frame - a.frame) : 0;
-  std::printf("        growth %.1f MiB from frame 1 (%.2f KiB a frame), Vulkan objects %+" PRId64
-              "\n",
-              r.growthMb(), perFrame, b.vkObjects - a.vkObjects);
-  if (const SoakSample* t = r.afterTurn())
-    std::printf("        after the first whole turn (frame %" PRIu64 "): %.2f MiB in %" PRIu64
-                " frames (%.3f KiB a frame), Vulkan objects %+" PRId64 "\n",
-                t->frame, b.rssMb - t->rssMb, b.frame - t->frame,
-                (b.rssMb - t->rssMb) * 1024.0 / double(b.frame - t->frame),
-                b.vkObjects - t->vkObjects);
+  std::printf("        RSS %.1f -> %.1f MiB from frame %" PRIu64 " to %" PRIu64
+              ": growth %.2f MiB (%.3f KiB a frame), %.2f of the %.2f MiB (5 MB) allowed "
+              "(target < 1)\n",
+              a.rssMb, b.rssMb, a.frame, b.frame, r.growthMb(), perFrame,
+              r.growthMb() / kSoakTargetMib, kSoakTargetMib);
+  std::printf("        Vulkan objects %" PRId64 " -> %" PRId64 " (%+" PRId64 "; target +0)\n",
+              a.vkObjects, b.vkObjects, b.vkObjects - a.vkObjects);
 }
 
 io::Json soakJson(const SoakResult& r) {
@@ -93,11 +101,17 @@ io::Json soakJson(const SoakResult& r) {
     samples.push_back({{"frame", s.frame}, {"rss_mb", s.rssMb}, {"vulkan_objects", s.vkObjects}});
   return {{"width", r.width},
           {"height", r.height},
+          {"memory_touched_at_allocation", r.touched},
+          {"warmup_frames", r.warmup.back().frame},
+          {"warmup_rss_mb", {r.warmup.front().rssMb, r.warmup.back().rssMb}},
           {"samples", samples},
+          {"rss_start_mb", r.samples.front().rssMb},
+          {"rss_end_mb", r.samples.back().rssMb},
           {"rss_growth_mb", r.growthMb()},
-          {"vulkan_objects_change", r.samples.back().vkObjects - r.samples.front().vkObjects},
-          {"rss_growth_after_first_turn_mb",
-           r.afterTurn() ? io::Json(r.samples.back().rssMb - r.afterTurn()->rssMb) : io::Json()}};
+          {"rss_growth_over_target", r.growthMb() / kSoakTargetMib},
+          {"vulkan_objects_start", r.samples.front().vkObjects},
+          {"vulkan_objects_end", r.samples.back().vkObjects},
+          {"vulkan_objects_change", r.samples.back().vkObjects - r.samples.front().vkObjects}};
 }
 
 }  // namespace lookout::app

@@ -21,15 +21,21 @@ struct SoakSample {
 
 struct SoakResult {
   uint32_t width = 0, height = 0;
+  bool touched = false;             // device memory made resident at allocation (a CPU device)
+  std::vector<SoakSample> warmup;   // after the warm-up's first frame and its last
   std::vector<SoakSample> samples;  // after frame 1, every tenth of the run, after the last
   double growthMb() const { return samples.back().rssMb - samples.front().rssMb; }
-  // From the first sample after one whole turn (3000 frames of 0.12 degrees) to the last: the
-  // first turn raises high-water marks (memory the driver and malloc keep for the busiest view
-  // seen so far), what comes after is growth per frame. Null when the run is shorter.
-  const SoakSample* afterTurn() const;
 };
 
-inline constexpr uint64_t kSoakTurnFrames = 3000;  // 360 / 0.12
+// Frames rendered before frame 1, along the same path. Within its first few dozen frames,
+// llvmpipe's large per-frame blocks (freed each frame, kept by lookout's malloc thresholds)
+// reach their high-water mark once, when two of them happen to be live together: a one-time
+// step of ~24 MiB at 320x240 at a frame that varies with timing (docs/performance.md, the
+// soak). The warm-up's RSS is reported; the growth is measured from frame 1 after it.
+inline constexpr uint64_t kSoakWarmupFrames = 100;
+
+// Issue 13's target: RSS growth from frame 1 under 5 MB over 10,000 frames, in MiB.
+inline constexpr double kSoakTargetMib = 5e6 / (1024.0 * 1024.0);
 
 SoakResult benchSoak(const DeviceArgs& device, uint64_t frames, uint32_t width, uint32_t height);
 void printSoak(const SoakResult& r);

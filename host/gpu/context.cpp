@@ -273,7 +273,8 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
   readProperties();
   createDevice();
   createPipelineCache();
-  memoryBlocks = std::make_unique<MemoryBlocks>(device);
+  memoryBlocks =
+      std::make_unique<MemoryBlocks>(device, properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU);
 }
 
 void Context::readProperties() {

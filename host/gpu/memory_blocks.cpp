@@ -2,6 +2,7 @@
 
 #include "gpu/check.h"
 
+#include <cstring>
 #include <iterator>
 #include <utility>
 
@@ -31,6 +32,7 @@ vk::DeviceMemory MemoryBlocks::allocateMemory(VkDeviceSize size, uint32_t type, 
   vk::DeviceMemory owned(device_, memory);
   // Mapped once, for as long as the memory lives (unmapped implicitly when it is freed).
   if (hostVisible) VK_CHECK(vkMapMemory(device_, memory, 0, VK_WHOLE_SIZE, 0, mapped));
+  if (hostVisible && touch_) std::memset(*mapped, 0, size);  // resident now, not frame by frame
   return owned;
 }
 

@@ -53,12 +53,19 @@ class MemoryBlocks {
   static constexpr VkDeviceSize kBlockBytes = VkDeviceSize(4) << 20;
   static constexpr VkDeviceSize kLargestSlice = VkDeviceSize(1) << 20;  // larger: its own
 
-  explicit MemoryBlocks(VkDevice device) : device_(device) {}
+  // `touch`: write every byte of host-visible memory once when it is allocated. On a CPU device
+  // (lavapipe) device memory is the process's own memory, whose pages become resident only when
+  // first written; buffers sized for the worst case (survivors, indices, readbacks) were otherwise
+  // made resident frame by frame as the view swept the scene, which reads as RSS growth along a
+  // path (docs/performance.md, the soak). Touched up front, the RSS a run needs is there at
+  // frame 1.
+  MemoryBlocks(VkDevice device, bool touch) : device_(device), touch_(touch) {}
   // `req` as the buffer or image reports it, `type` the memory type chosen for it. Images and
   // buffers never share a block (no bufferImageGranularity to keep between them).
   DeviceAllocation allocate(const VkMemoryRequirements& req, uint32_t type, bool hostVisible,
                             bool image);
   size_t blockCount() const;
+  bool touchesMemory() const { return touch_; }
 
  private:
   friend class DeviceAllocation;
@@ -75,6 +82,7 @@ class MemoryBlocks {
   void release(size_t block, VkDeviceSize offset, VkDeviceSize size);
 
   VkDevice device_;
+  bool touch_ = false;
   mutable std::mutex mutex_;
   std::vector<Block> blocks_;  // only grows: a slice names its block by index
 };
