@@ -4,6 +4,7 @@
 #include "app/commands.h"
 #include "app/cull_options.h"
 #include "app/gpu_session.h"
+#include "app/interrupt.h"
 #include "app/point_stream.h"
 #include "app/render_stream.h"
 #include "app/report.h"
@@ -68,6 +69,7 @@ void writeCsvHeader(std::FILE* f, const CsvAttributes& a) {
 void writeCsvRows(std::FILE* f, const std::vector<uint32_t>& indices,
                   const std::vector<glm::vec4>& view, const CsvAttributes& a, uint64_t base = 0) {
   for (size_t i = 0; i < indices.size(); ++i) {
+    if (i % 65536 == 0) throwIfStopped();  // a long CSV stops within a few milliseconds
     const uint32_t k = indices[i];
     std::fprintf(f, "%" PRIu64 ",%.9g,%.9g,%.9g", base + k, view[i].x, view[i].y, view[i].z);
     if (!a.colors.empty()) {
@@ -96,6 +98,7 @@ void writeOutputs(const CullCmdArgs& args, const std::vector<uint32_t>& indices,
     const std::string text = io::jsonText(stats, io::JsonLayout::Pretty, io::JsonDigits::Shortest);
     std::fprintf(json->file(), "%s\n", text.c_str());
   }
+  throwIfStopped();  // the last point before anything is renamed into place
   if (csv) csv->close();
   if (json) json->close();
   if (csv) csv->commit();
@@ -153,6 +156,7 @@ int cullPointsStreamed(const CullCmdArgs& args, const CameraSetup& cam) {
   uint64_t base = 0, chunks = 0;
   bool header = false;
   for (const scene::PointChunk* c; (c = stream.next()) != nullptr; ++chunks) {
+    throwIfStopped();
     renderer.setPoints(c->points);
     gpu::CullOutput out;
     stats += renderer.cull(params, &out).stats;
@@ -167,6 +171,7 @@ int cullPointsStreamed(const CullCmdArgs& args, const CameraSetup& cam) {
     base += c->size();
   }
   if (csv && !header) writeCsvHeader(csv->file(), {});
+  throwIfStopped();
   std::printf("backend gpu, device %s; %s streamed in %llu chunks\n", ctx.info().name.c_str(),
               info.description.c_str(), (unsigned long long)chunks);
   printCullStats(stdout, stats);
@@ -201,6 +206,7 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   const scene::LoadedPoints loaded = scene::loadPointScene(args.points);
   const std::vector<glm::vec4>& points = loaded.scene.points;
   const double loadMs = msSince(t);
+  throwIfStopped();
   for (const std::string& w : loaded.warnings)
     std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
   // The camera options are in the file's coordinates; the points relative to its origin.
@@ -282,6 +288,7 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   auto t = Clock::now();
   const std::vector<glm::vec4> spheres = scene::loadSpheres(args.points);
   const double loadMs = msSince(t);
+  throwIfStopped();
   const gpu::ObjectFrameParams params = makeObjectParams(cam.final, args.cull);
 
   std::vector<uint32_t> kept;
@@ -385,7 +392,16 @@ void addCullCommand(CLI::App& app, int& exitCode) {
   addCameraOptions(*cmd, args.camera);
   cmd->callback([cmd, &exitCode] {
     const CameraSetup cam = buildCamera(*cmd, args.camera);
-    exitCode = args.objects ? cullObjectsCommand(args, cam) : cullPointsCommand(args, cam);
+    // SIGINT/SIGTERM: the load, the cull and the rows stop at the next check; --out and --stats
+    // are written together or not at all, so a stop writes nothing (app/interrupt.h).
+    const StopOnSignal stopOnSignal;
+    try {
+      exitCode = args.objects ? cullObjectsCommand(args, cam) : cullPointsCommand(args, cam);
+    } catch (const StopRequested& stop) {
+      std::fflush(stdout);
+      std::fprintf(stderr, "lookout: stopped by %s; wrote nothing\n", signalName(stop.signal));
+      exitCode = 128 + stop.signal;
+    }
   });
 }
 

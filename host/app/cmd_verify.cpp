@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/cull_options.h"
 #include "app/gpu_session.h"
+#include "app/interrupt.h"
 #include "app/report.h"
 #include "app/usage_error.h"
 #include "app/verify_raster.h"
@@ -25,6 +26,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 namespace lookout::app {
 
@@ -114,6 +116,19 @@ std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& 
   return spheres;
 }
 
+// A stop signal between two chunks: what was compared so far, and whether it matched. Nothing
+// is written by verify, so there is nothing to remove.
+struct VerifyStopped {
+  std::string where;  // "after 3 of 10 chunks of the points (... compared, ...)"
+};
+
+VerifyStopped stoppedAt(const char* what, uint64_t done, uint64_t chunks, uint64_t compared,
+                        uint64_t mismatches) {
+  return {"after " + std::to_string(done) + " of " + std::to_string(chunks) + " chunks of the " +
+          what + " (" + std::to_string(compared) + " compared, " +
+          (mismatches ? "some differ" : "all matched") + ")"};
+}
+
 // Totals over the chunks, reason by reason.
 void addStats(CullStats& total, const CullStats& s) {
   total.pointsIn += s.pointsIn;
@@ -148,6 +163,7 @@ int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
   if (renderer.supports(gpu::DrawPath::IndirectCount))
     paths.push_back(gpu::DrawPath::IndirectCount);
   for (uint64_t c = 0; c < chunks; ++c) {
+    if (StopOnSignal::received()) throw stoppedAt("objects", c, chunks, c * chunk, mismatches);
     const uint64_t n = std::min(chunk, args.count - c * chunk);
     const auto spheres = makeSphereChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params);
     std::vector<uint32_t> meshIds(n);
@@ -234,6 +250,11 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
   CullStats cpuTotal;
   const uint64_t chunks = (args.count + args.chunk - 1) / args.chunk;
   for (uint64_t c = 0; c < chunks; ++c) {
+    if (StopOnSignal::received()) {
+      uint64_t bad = 0;
+      for (const KernelTally& t : tallies) bad += t.indexMismatches + t.valueMismatches;
+      throw stoppedAt("points", c, chunks, c * args.chunk, bad);
+    }
     const uint64_t n = std::min(args.chunk, args.count - c * args.chunk);
     const std::vector<glm::vec4> points =
         makeChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params);
@@ -273,7 +294,7 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
 }
 
 // Points, then spheres, in the same mode, then the rasterizer: one run checks every kernel.
-int verify(const VerifyArgs& args, const CameraSetup& cam) {
+int verifyAll(const VerifyArgs& args, const CameraSetup& cam) {
   if (args.raster) return verifyRaster(args.seed, cam.final, args.device);
   checkCounts(args);
   if (args.objects) return verifyObjects(args, cam);
@@ -281,7 +302,25 @@ int verify(const VerifyArgs& args, const CameraSetup& cam) {
   VerifyArgs spheres = args;
   spheres.count = std::min<uint64_t>(args.count, uint64_t(1) << 20);
   const int objects = verifyObjects(spheres, cam);
+  if (StopOnSignal::received())
+    throw VerifyStopped{std::string("before the rasterizer, the points and objects ") +
+                        (std::max(points, objects) == 0 ? "matched" : "differed")};
   return std::max({points, objects, verifyRaster(args.seed, cam.final, args.device)});
+}
+
+// SIGINT/SIGTERM stop the comparison between chunks (a chunk in flight is finished): one line
+// says how far it got, what it found, and the exit code is 128 + the signal (app/interrupt.h).
+int verify(const VerifyArgs& args, const CameraSetup& cam) {
+  const StopOnSignal stopOnSignal;
+  try {
+    return verifyAll(args, cam);
+  } catch (const VerifyStopped& s) {
+    std::fflush(stdout);
+    const int signal = StopOnSignal::received();
+    std::fprintf(stderr, "lookout: stopped by %s %s; wrote nothing\n", signalName(signal),
+                 s.where.c_str());
+    return 128 + signal;
+  }
 }
 
 }  // namespace

@@ -38,6 +38,10 @@ int StopOnSignal::received() {
   return g_received;
 }
 
+void throwIfStopped() {
+  if (const int signal = StopOnSignal::received()) throw StopRequested{signal};
+}
+
 const char* signalName(int signal) {
   return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";
 }

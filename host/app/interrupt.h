@@ -20,4 +20,12 @@ class StopOnSignal {
 // "SIGINT", "SIGTERM".
 const char* signalName(int signal);
 
+// Thrown by throwIfStopped() where work that has no frames (cull's load, cull and CSV rows)
+// reaches a point it can stop at; the command catches it, says what it wrote and exits 128 + the
+// signal. Its outputs are OutputFiles not yet committed, so unwinding removes their temp files.
+struct StopRequested {
+  int signal = 0;
+};
+void throwIfStopped();  // throws StopRequested if StopOnSignal::received()
+
 }  // namespace lookout::app
