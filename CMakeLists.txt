@@ -127,6 +127,9 @@ add_library(lookout_core STATIC
   host/io/compose.cpp
   host/io/json_out.cpp
   host/scene/camera_path.cpp
+  host/scene/stroke_font.cpp
+  host/scene/figure_builder.cpp
+  host/scene/figures.cpp
 )
 target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
                            PRIVATE ${LOOKOUT_SPV_DIR})
@@ -165,6 +168,7 @@ add_executable(lookout
   host/app/trace_buffers.cpp
   host/app/trace_render.cpp
   host/app/cmd_devices.cpp
+  host/app/cmd_figure.cpp
   host/app/report.cpp
   host/app/cull_options.cpp
   host/app/gpu_session.cpp

@@ -13,10 +13,16 @@ void main() {
   // Instance i moves the line by (i & 1, i >> 1) pixels (scaled by w: the offset is in NDC).
   const vec2 shift = vec2(float(gl_InstanceIndex & 1), float(gl_InstanceIndex >> 1));
   gl_Position.xy += shift * vec2(draw.pixelX, draw.pixelY) * gl_Position.w;
-  const uint kind = uint(vertex.w);
-  color = kind == kObserverLineOut       ? vec3(0.3, 1.0, 0.15)
-          : kind == kObserverLineFrustum ? vec3(0.9, 0.9, 0.9)
-          : kind == kObserverLineRight   ? vec3(1.0, 0.15, 0.15)
-          : kind == kObserverLineUp      ? vec3(0.2, 0.9, 1.0)
-                                         : vec3(0.3, 0.55, 1.0);
+  const uint kind = uint(vertex.w) & (kObserverLineDim - 1u);
+  const vec3 c = kind == kObserverLineOut       ? vec3(0.3, 1.0, 0.15)
+                 : kind == kObserverLineFrustum ? vec3(0.9, 0.9, 0.9)
+                 : kind == kObserverLineRight   ? vec3(1.0, 0.15, 0.15)
+                 : kind == kObserverLineUp      ? vec3(0.2, 0.9, 1.0)
+                 : kind == kObserverLinePlane   ? vec3(0.3, 0.55, 1.0)
+                 : kind == kObserverLineWorld   ? vec3(0.32, 0.32, 0.32)
+                 : kind == kObserverLineText    ? vec3(0.95, 0.95, 0.95)
+                 : kind == kObserverLineKept    ? vec3(1.0, 0.42, 0.04)
+                 : kind == kObserverLineCulled  ? vec3(0.45, 0.35, 1.0)
+                                                : vec3(1.0, 0.85, 0.1);
+  color = (uint(vertex.w) & kObserverLineDim) != 0u ? 0.25 * c : c;
 }

@@ -165,6 +165,13 @@ LOOKOUT_CONST uint kObserverLineFrustum = 1;  // the view frustum's edges
 LOOKOUT_CONST uint kObserverLineRight = 2;    // the eye's Right axis
 LOOKOUT_CONST uint kObserverLineUp = 3;       // the eye's Up axis
 LOOKOUT_CONST uint kObserverLinePlane = 4;    // the cull plane (p - eye).Out = t, a square
+// The article's figures (host/scene/figures.cpp) draw these too.
+LOOKOUT_CONST uint kObserverLineWorld = 5;   // the world's axes and grid: grey
+LOOKOUT_CONST uint kObserverLineText = 6;    // labels: white
+LOOKOUT_CONST uint kObserverLineKept = 7;    // kept by the cull: the kept points' orange
+LOOKOUT_CONST uint kObserverLineCulled = 8;  // culled: a light violet, visible on the dark ground
+LOOKOUT_CONST uint kObserverLineAccent = 9;  // a point, a distance, an angle: yellow
+LOOKOUT_CONST uint kObserverLineDim = 16;    // added to a colour: a quarter of its brightness
 
 // Push constants of both observer draws.
 struct ObserverDrawParams {

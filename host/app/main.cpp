@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   lookout::app::addBenchCommand(app, exitCode);
   lookout::app::addGenPointsCommand(app, exitCode);
   lookout::app::addDevicesCommand(app, exitCode);
+  lookout::app::addFigureCommand(app, exitCode);
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) return lookout::app::runDefaultRender();

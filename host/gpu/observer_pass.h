@@ -30,8 +30,9 @@ class ObserverPass : public Pass {
  public:
   ObserverPass(const Context& ctx, uint32_t width, uint32_t height);
 
-  // At most this many line vertices (ObserverView::lines) are drawn.
-  static constexpr uint32_t kMaxLineVertices = 256;
+  // At most this many line vertices (ObserverView::lines) are drawn: the camera's diagram
+  // needs under 100, an article figure with its labels (scene/figures.h) a few thousand.
+  static constexpr uint32_t kMaxLineVertices = 8192;
 
   // This frame: `count` points of `points` (a vertex buffer of world-space vec4s) coloured by
   // `camera` (the main camera's CullParams), with `objects` every object's mesh

@@ -1,0 +1,104 @@
+// `lookout figure NAME --out F.png`: one of the article's figures (scene/figures.h), drawn by
+// the observer's pass (gpu/observer_pass.h): its lines over its points, the points coloured by
+// the article's camera's cull, seen by the figure's world-fixed observer.
+#include "app/commands.h"
+#include "app/gpu_session.h"
+#include "app/usage_error.h"
+#include "gpu/cull_params.h"
+#include "gpu/frame.h"
+#include "gpu/observer_pass.h"
+#include "io/atomic_file.h"
+#include "io/png_write.h"
+#include "scene/figures.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace lookout::app {
+
+namespace {
+
+struct FigureArgs {
+  std::string name;
+  std::string out;
+  std::string size = "800x500";
+  DeviceArgs device;
+};
+
+void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
+  unsigned long a = 0, b = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%lu%c%lu%c", &a, &x, &b, &extra) != 3 || x != 'x' || a < 64 ||
+      b < 64 || a > 8192 || b > 8192)
+    throw UsageError("--size: expected WxH with 64..8192 each, got '" + text + "'");
+  w = uint32_t(a);
+  h = uint32_t(b);
+}
+
+int drawFigure(const FigureArgs& args) {
+  uint32_t w = 0, h = 0;
+  parseSize(args.size, w, h);
+  scene::FigureScene fig;
+  try {
+    fig = scene::makeFigure(args.name, double(w) / h);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("figure: ") + e.what());
+  }
+  if (fig.lines.size() > gpu::ObserverPass::kMaxLineVertices)
+    throw std::logic_error("figure " + fig.name + " has " + std::to_string(fig.lines.size()) +
+                           " line vertices, more than the observer draws");
+  io::checkWritable(args.out);
+  io::removeStaleTemps(args.out);
+
+  gpu::Context ctx(contextOptions(args.device));
+  gpu::Submitter submitter(ctx);
+  gpu::ObserverView observer;
+  observer.camera = fig.observer;
+  observer.view.width = w;
+  observer.view.height = h;
+  observer.view.fovYRadians = fig.fovYDegrees * kPi / 180.0;
+  observer.view.nearPlane = 0.05f;
+  observer.view.farPlane = 100.0f;
+  observer.view.pointSize = 3.0f;
+  observer.lines = fig.lines;
+  // A vertex buffer of one point at least (a buffer cannot be empty); count 0 draws none.
+  gpu::Buffer points(ctx, std::max<size_t>(fig.points.size(), 1) * sizeof(glm::vec4),
+                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                     gpu::MemoryUse::DeviceLocal);
+  if (!fig.points.empty())
+    gpu::upload(ctx, submitter, points, std::as_bytes(std::span(fig.points)));
+  gpu::ObserverPass pass(ctx, w, h);
+  pass.set(points, uint32_t(fig.points.size()), gpu::makeCullParams(fig.camera, 0.0f), observer);
+  gpu::Frame({&pass}).run(submitter);
+
+  const std::vector<uint8_t> png = io::encodePng(pass.pixels(), w, h);
+  io::OutputFile file(args.out);
+  std::fwrite(png.data(), 1, png.size(), file.file());
+  file.commit();
+  std::printf("figure  %s: %s\n", fig.name.c_str(), fig.caption.c_str());
+  std::printf("drawn   %zu lines, %zu points, %ux%u, device %s\n", fig.lines.size() / 2,
+              fig.points.size(), w, h, ctx.info().name.c_str());
+  std::printf("wrote   %s\n", args.out.c_str());
+  return validationExitCode(ctx, 0);
+}
+
+}  // namespace
+
+void addFigureCommand(CLI::App& app, int& exitCode) {
+  static FigureArgs args;
+  std::string names;
+  for (const std::string& n : scene::figureNames()) names += (names.empty() ? "" : ", ") + n;
+  auto* cmd = app.add_subcommand(
+      "figure",
+      "Draw one of the article's figures with lookout's renderer: its vectors, planes and\n"
+      "labels as lines, built from the article's camera (eye -1,0,1, target -2,0,2, pitch 45)\n"
+      "with lookout's own math, seen by a world-fixed observer. Names: " +
+          names + ".\nThe walkthrough (docs/walkthrough.md) shows each beside its text.");
+  cmd->add_option("name", args.name, "Which figure: " + names)->required();
+  cmd->add_option("--out", args.out, "The PNG to write (atomically)")->required();
+  cmd->add_option("--size", args.size, "Image size WxH")->capture_default_str();
+  addDeviceOptions(*cmd, args.device);
+  cmd->callback([&exitCode] { exitCode = drawFigure(args); });
+}
+
+}  // namespace lookout::app

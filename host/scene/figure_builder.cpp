@@ -1,0 +1,102 @@
+#include "scene/figure_builder.h"
+
+#include "math/angles.h"
+#include "scene/stroke_font.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lookout::scene {
+
+FigureBuilder::FigureBuilder(const Camera& observer, double fovYDegrees, double labelHeight)
+    : observer_(observer),
+      tanHalfFov_(std::tan(fovYDegrees * kPi / 360.0)),
+      labelHeight_(labelHeight) {}
+
+void FigureBuilder::line(const glm::dvec3& a, const glm::dvec3& b, unsigned kind) {
+  lines_.emplace_back(glm::vec3(a), float(kind));
+  lines_.emplace_back(glm::vec3(b), float(kind));
+}
+
+void FigureBuilder::dashed(const glm::dvec3& a, const glm::dvec3& b, unsigned kind, double dash) {
+  const double length = glm::length(b - a);
+  const int n = std::max(1, int(std::round(length / (2 * dash))));
+  for (int i = 0; i < n; ++i)
+    line(a + (b - a) * (double(2 * i) / (2 * n - 1)),
+         a + (b - a) * (double(2 * i + 1) / (2 * n - 1)), kind);
+}
+
+void FigureBuilder::arrow(const glm::dvec3& a, const glm::dvec3& b, unsigned kind, double head) {
+  line(a, b, kind);
+  const glm::dvec3 along = glm::normalize(b - a);
+  // Across the shaft and across the line of sight: the head is seen flat, never edge-on.
+  glm::dvec3 side = glm::cross(along, b - observer_.eye);
+  if (glm::length(side) < 1e-9) side = right(observer_.R);
+  side = glm::normalize(side);
+  line(b, b - head * (along * 1.8 + side), kind);
+  line(b, b - head * (along * 1.8 - side), kind);
+}
+
+void FigureBuilder::circle(const glm::dvec3& centre, const glm::dvec3& u, const glm::dvec3& v,
+                           double radius, unsigned kind, int segments) {
+  for (int i = 0; i < segments; ++i) {
+    const double a0 = 2 * kPi * i / segments, a1 = 2 * kPi * (i + 1) / segments;
+    line(centre + radius * (std::cos(a0) * u + std::sin(a0) * v),
+         centre + radius * (std::cos(a1) * u + std::sin(a1) * v), kind);
+  }
+}
+
+void FigureBuilder::outline(const glm::dvec3& centre, double radius, unsigned kind) {
+  // Seen from a finite distance the outline is a slightly smaller circle nearer the observer;
+  // at a figure's distances the difference is under a pixel, so the great circle facing the
+  // observer is drawn.
+  const glm::dvec3 toEye = glm::normalize(observer_.eye - centre);
+  glm::dvec3 u = glm::normalize(glm::cross(toEye, up(observer_.R)));
+  const glm::dvec3 v = glm::cross(u, toEye);
+  circle(centre, u, v, radius, kind);
+}
+
+void FigureBuilder::arc(const glm::dvec3& centre, const glm::dvec3& from, const glm::dvec3& to,
+                        double radius, unsigned kind) {
+  const double angle = std::acos(std::clamp(glm::dot(from, to), -1.0, 1.0));
+  glm::dvec3 ortho = to - glm::dot(to, from) * from;  // from and ortho span the arc's plane
+  if (glm::length(ortho) < 1e-9) return;
+  ortho = glm::normalize(ortho);
+  const int n = std::max(4, int(angle / (kPi / 48)));
+  auto at = [&](double a) { return centre + radius * (std::cos(a) * from + std::sin(a) * ortho); };
+  for (int i = 0; i < n; ++i) line(at(angle * i / n), at(angle * (i + 1) / n), kind);
+  const glm::dvec3 tip = at(angle);
+  const glm::dvec3 tangent = glm::normalize(-std::sin(angle) * from + std::cos(angle) * ortho);
+  const glm::dvec3 inward = glm::normalize(centre - tip);
+  const double head = 0.09 * radius + 0.02;
+  line(tip, tip - head * (1.6 * tangent + inward), kind);
+  line(tip, tip - head * (1.6 * tangent - inward), kind);
+}
+
+void FigureBuilder::mark(const glm::dvec3& p, unsigned kind, double size) {
+  const glm::dvec3 r = right(observer_.R), u = up(observer_.R);
+  line(p - size * (r + u), p + size * (r + u), kind);
+  line(p - size * (r - u), p + size * (r - u), kind);
+}
+
+double FigureBuilder::unitAt(const glm::dvec3& p) const {
+  // The view's height at p's depth, times the label's share of it, over the glyph's height.
+  const double depth = std::max(1e-6, glm::dot(p - observer_.eye, out(observer_.R)));
+  return 2 * tanHalfFov_ * depth * labelHeight_ / kGlyphHeight;
+}
+
+double FigureBuilder::widthOf(std::string_view text) const {
+  return strokeTextWidth(text) / kGlyphHeight;
+}
+
+void FigureBuilder::label(std::string_view text, const glm::dvec3& at, unsigned kind, double dx,
+                          double dy) {
+  const double unit = unitAt(at);
+  const glm::dvec3 r = right(observer_.R) * unit, u = up(observer_.R) * unit;
+  const glm::dvec3 corner = at + kGlyphHeight * (dx * r + dy * u);
+  std::vector<glm::dvec3> strokes;
+  strokeText(strokes, text, corner, r, u);
+  for (size_t i = 0; i + 1 < strokes.size(); i += 2) line(strokes[i], strokes[i + 1], kind);
+}
+
+}  // namespace lookout::scene

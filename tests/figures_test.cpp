@@ -1,0 +1,96 @@
+// The article's figures as scenes (scene/figures.h) and their labels' stroke font: what is
+// drawn comes from the article's camera, fits the observer's line buffer, uses only the line
+// colours the observer's shader knows, and the command refuses an unknown name. The pictures
+// themselves are compared by the docs test (docs/walkthrough.md draws each).
+#include "scene/figures.h"
+#include "gpu/observer_pass.h"
+#include "math/rotation.h"
+#include "run_command.h"
+#include "scene/stroke_font.h"
+#include "shared.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace lookout::test {
+namespace {
+
+TEST(StrokeFont, XIsTwoCrossingStrokesOnTheGlyphGrid) {
+  std::vector<glm::dvec3> v;
+  scene::strokeText(v, "X", glm::dvec3(10, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0));
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(v[0], glm::dvec3(10, 0, 0));
+  EXPECT_EQ(v[1], glm::dvec3(14, 6, 0));
+  EXPECT_EQ(v[2], glm::dvec3(10, 6, 0));
+  EXPECT_EQ(v[3], glm::dvec3(14, 0, 0));
+}
+
+TEST(StrokeFont, TheNextGlyphStartsOneAdvanceOnAndLowerCaseIsUpperCase) {
+  std::vector<glm::dvec3> a, b;
+  scene::strokeText(a, "xx", glm::dvec3(0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0));
+  scene::strokeText(b, "X", glm::dvec3(scene::kGlyphAdvance, 0, 0), glm::dvec3(1, 0, 0),
+                    glm::dvec3(0, 1, 0));
+  ASSERT_EQ(a.size(), 8u);
+  EXPECT_EQ(std::vector<glm::dvec3>(a.begin() + 4, a.end()), b);
+  EXPECT_EQ(scene::strokeTextWidth("xx"), scene::kGlyphAdvance + scene::kGlyphWidth);
+}
+
+TEST(StrokeFont, ACharacterWithoutAGlyphIsABoxAndASpaceIsNothing) {
+  std::vector<glm::dvec3> v;
+  scene::strokeText(v, "~", glm::dvec3(0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0));
+  EXPECT_EQ(v.size(), 8u);  // four sides
+  v.clear();
+  scene::strokeText(v, " ", glm::dvec3(0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0));
+  EXPECT_TRUE(v.empty());
+}
+
+TEST(Figures, EachFitsTheObserversLinesAndUsesItsColours) {
+  for (const std::string& name : scene::figureNames()) {
+    const scene::FigureScene f = scene::makeFigure(name, 1.6);
+    EXPECT_EQ(f.name, name);
+    EXPECT_FALSE(f.caption.empty()) << name;
+    EXPECT_GT(f.lines.size(), 20u) << name;
+    EXPECT_EQ(f.lines.size() % 2, 0u) << name;
+    EXPECT_LE(f.lines.size(), gpu::ObserverPass::kMaxLineVertices) << name;
+    for (const glm::vec4& v : f.lines) {
+      const uint32_t kind = uint32_t(v.w) & ~gpu::kObserverLineDim;
+      EXPECT_LE(kind, gpu::kObserverLineAccent) << name;
+      EXPECT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << name;
+    }
+  }
+}
+
+// Every figure is of the article's example: the eye at (-1, 0, 1), Out toward (-2, 0, 2).
+TEST(Figures, AreDrawnForTheArticlesCamera) {
+  for (const std::string& name : scene::figureNames()) {
+    const scene::FigureScene f = scene::makeFigure(name, 1.6);
+    if (name == "rotations") continue;  // three frames apart, each R of the article's camera
+    EXPECT_NEAR(glm::length(f.camera.eye - glm::dvec3(-1, 0, 1)), 0, 1e-12) << name;
+    EXPECT_NEAR(out(f.camera.R).x, name == "axes" ? -1 / std::sqrt(2.0) : -0.5, 1e-12) << name;
+  }
+}
+
+TEST(Figures, AnUnknownNameNamesTheFigures) {
+  try {
+    scene::makeFigure("teapot", 1.6);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "expected one of axes, up, rotations, distance, sphere, got 'teapot'");
+  }
+}
+
+TEST(Figures, TheCommandRefusesAnUnknownNameWithUsageAndWritesNothing) {
+  const std::filesystem::path out = std::filesystem::path(LOOKOUT_TEST_OUT) / "figure-nope.png";
+  std::filesystem::remove(out);
+  const CommandResult r = runCommand("figure teapot --out " + out.string());
+  EXPECT_EQ(r.exitCode, 64) << r.err;
+  EXPECT_EQ(r.err,
+            "lookout: figure: expected one of axes, up, rotations, distance, sphere, got "
+            "'teapot'\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace lookout::test
