@@ -129,6 +129,9 @@ add_library(lookout_core STATIC
   host/io/json_out.cpp
   host/io/camera_json.cpp
   host/scene/camera_path.cpp
+  host/scene/stroke_font.cpp
+  host/scene/figure_builder.cpp
+  host/scene/figures.cpp
 )
 target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
                            PRIVATE ${LOOKOUT_SPV_DIR})
@@ -168,6 +171,7 @@ add_executable(lookout
   host/app/trace_buffers.cpp
   host/app/trace_render.cpp
   host/app/cmd_devices.cpp
+  host/app/cmd_figure.cpp
   host/app/report.cpp
   host/app/cull_options.cpp
   host/app/gpu_session.cpp
