@@ -8,13 +8,12 @@ namespace lookout::gpu {
 
 glm::mat4 projection(const ViewSettings& view) {
   const float aspect = float(view.width) / float(view.height);
-  glm::mat4 P(1.0f);
+  glm::mat4 P =
+      glm::perspectiveLH_ZO(float(view.fovYRadians), aspect, view.nearPlane, view.farPlane);
   if (view.orthoWidth > 0) {
     const glm::dvec2 h = halfExtent(view, 0.0);
     P = glm::orthoLH_ZO(float(-h.x), float(h.x), float(-h.y), float(h.y), view.nearPlane,
                         view.farPlane);
-  } else {
-    P = glm::perspectiveLH_ZO(float(view.fovYRadians), aspect, view.nearPlane, view.farPlane);
   }
   P[1][1] = -P[1][1];
   return P;

@@ -63,7 +63,7 @@ Pose poseFromTr(const glm::dmat4& Tr, double tolerance) {
   if (!check.ok) throw MathError("Tr: " + rotationProblem(check, tolerance));
   // Tr's last column is -R eye, so T = R^T Tr has -eye there.
   const glm::dmat4 T = translationFrom(p.R, Tr);
-  p.eye = -glm::dvec3(T[3]);
+  p.eye = -glm::dvec3(T[3]) + glm::dvec3(0.0);  // + 0: no -0 in a printed eye
   return p;
 }
 
