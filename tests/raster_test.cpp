@@ -130,6 +130,20 @@ TEST_P(Raster, PointsOnPixelEdgesAndLargeSizesMatchTheCpuReference) {
   }
 }
 
+TEST_P(Raster, OrthographicViewMatchesTheCpuReference) {
+  if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
+  // --ortho: w = 1 for every point, the same near/far and side clipping; behind mode and
+  // frustum mode's parallel sides.
+  const Camera cam = articleCamera();
+  gpu::ViewSettings v = rasterView(120, 80, 2.0f);
+  v.orthoWidth = 5.0;
+  const std::vector<glm::vec4> p = pointsAhead(cam, 5000, 9, 3.0);
+  expectWordsMatchReference(ctx(), kind(), p, v, gpu::makeCullParams(cam, 0.0f));
+  CullSettings frustum{CullMode::Frustum, 0.05f, 6.0f, v.fovYRadians, 1.5};
+  frustum.orthoWidth = v.orthoWidth;
+  expectWordsMatchReference(ctx(), kind(), p, v, gpu::makeCullParams(cam, frustum));
+}
+
 TEST_P(Raster, FrustumModeAndChunkSeamsMatchTheCpuReference) {
   if (!available()) GTEST_FAIL() << "this device has no 64-bit atomics";
   const Camera cam = articleCamera();
