@@ -95,9 +95,10 @@ TEST(CliSignals, ASignalDuringCullsLoadWritesNothing) {
   for (const int sig : {SIGINT, SIGTERM}) {
     const fs::path dir = scratchDir(sig == SIGINT ? "cull_load_int" : "cull_load_term");
     ASSERT_EQ(mkfifo((dir / "points.xyz").c_str(), 0644), 0);
-    const pid_t pid = spawnLookout({"cull", "--points", "points.xyz", "--stream", "never", "--out",
-                                    "kept.csv", "--stats", "s.json"},
-                                   dir);
+    // The default --stream auto: a FIFO is not opened to look for a header first, which would
+    // take the data the load then waits for.
+    const pid_t pid = spawnLookout(
+        {"cull", "--points", "points.xyz", "--out", "kept.csv", "--stats", "s.json"}, dir);
     const int fd = open((dir / "points.xyz").c_str(), O_WRONLY);  // returns once lookout opened it
     ASSERT_GE(fd, 0);
     const std::string rows = "-2 0 2\n0 0 0\n-3 1 3\n";

@@ -17,6 +17,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -95,6 +96,10 @@ double peakRssMib() {
 bool shouldStream(const std::string& scene, StreamChoice choice) {
   if (choice == StreamChoice::Never || isEmbeddedName(scene)) return false;
   if (scene.size() >= 4 && scene.compare(scene.size() - 4, 4, ".obj") == 0) return false;
+  // Streaming reads the file twice; a FIFO or another stream can be read once, and opening one
+  // here would take its data from the load that follows (which then waits for a writer).
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(scene, ec)) return false;
   try {
     const scene::PointReader reader = scene::PointReader::open(scene);
     if (choice == StreamChoice::Always) return true;
