@@ -24,7 +24,8 @@ void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
 
 // --background takes the colour as it appears in the PNG (sRGB-encoded, 0..1, like a colour
 // picker's value / 255); the clear colour of the sRGB attachment is linear, so decode it here.
-const char* const kBackgroundProblem = "expected r,g,b, each 0..1 as it appears in the PNG";
+const char* const kBackgroundProblem =
+    "expected r,g,b, each 0..1 as it appears in the PNG, or transparent";
 
 float srgbToLinear(double v) {
   return float(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
@@ -35,6 +36,7 @@ float srgbToLinear(double v) {
 CLI::Validator backgroundCheck() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
+        if (text == "transparent") return "";
         try {
           const glm::dvec3 c = parseVec3("--background", text);
           for (int i = 0; i < 3; ++i)
@@ -61,7 +63,9 @@ gpu::ViewSettings viewSettings(const ViewArgs& args) {
   view.nearPlane = float(args.nearPlane);
   view.farPlane = float(args.farPlane);
   view.pointSize = args.pointSize;
-  if (!args.background.empty()) {
+  if (args.background == "transparent") {
+    view.background.a = 0.0f;  // the default colour, alpha 0 where nothing is drawn
+  } else if (!args.background.empty()) {
     const glm::dvec3 c = parseVec3("--background", args.background);
     view.background = glm::vec4(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), 1.0f);
   }

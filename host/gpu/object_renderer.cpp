@@ -283,8 +283,9 @@ void ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& target)
   d.depthNear = view_.depthNear;
   d.depthFar = view_.depthFar > view_.depthNear ? view_.depthFar : view_.depthNear + 1.0f;
   d.objectBase = 0;
-  // Far meshes fade to the background; the default one is sent as 0 so its exact value is kept.
-  if (view_.background != ViewSettings{}.background) {
+  // Far meshes fade to the background; the default one (whatever its alpha: --background
+  // transparent) is sent as 0 so its exact value is kept.
+  if (glm::vec3(view_.background) != glm::vec3(ViewSettings{}.background)) {
     const glm::vec4 c = glm::clamp(view_.background, 0.0f, 1.0f);
     d.fogColor = glm::packUnorm4x8(glm::vec4(glm::vec3(c), 1.0f));
   }
