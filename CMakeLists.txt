@@ -46,7 +46,7 @@ set(LOOKOUT_SHADERS
     cull_points.comp cull_points_subgroup.comp cull_points_atomic.comp cull_points_nocompact.comp
     points.vert points.frag cull_objects.comp mesh.vert mesh.frag observer_points.vert
     observer_lines.vert observer.frag observer_mesh.vert observer_mesh.frag raster_points64.comp
-    raster_points32.comp raster_resolve.comp)
+    raster_points32.comp raster_resolve.comp raster_index.comp)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})
@@ -98,6 +98,7 @@ add_library(lookout_core STATIC
   host/gpu/observer_view.cpp
   host/gpu/observer_pass.cpp
   host/gpu/point_renderer.cpp
+  host/gpu/view_readback.cpp
   host/scene/default_scene.cpp
   host/scene/procedural.cpp
   host/scene/point_file.cpp
@@ -125,6 +126,9 @@ add_library(lookout_core STATIC
   host/io/read_input.cpp
   host/io/png_queue.cpp
   host/io/compose.cpp
+  host/io/png_gray16.cpp
+  host/image/depth_image.cpp
+  host/image/eye_dome.cpp
   host/io/json_out.cpp
   host/scene/camera_path.cpp
 )
@@ -149,6 +153,7 @@ add_executable(lookout
   host/app/render_frame.cpp
   host/app/render_path.cpp
   host/app/render_stream.cpp
+  host/app/frame_outputs.cpp
   host/app/point_stream.cpp
   host/app/render_report.cpp
   host/app/scene_view.cpp

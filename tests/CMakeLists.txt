@@ -61,6 +61,8 @@ lookout_test(mixed_test GPU SOURCES mixed_test.cpp gpu_fixture.cpp)
 lookout_test(raster_test GPU SOURCES raster_test.cpp image_compare.cpp gpu_fixture.cpp)
 lookout_test(point_colors_test GPU SOURCES point_colors_test.cpp gpu_fixture.cpp)
 lookout_test(draw_over_last_test GPU SOURCES draw_over_last_test.cpp gpu_fixture.cpp)
+lookout_test(outputs_test GPU SOURCES outputs_test.cpp gpu_fixture.cpp)
+lookout_test(image_test SOURCES image_test.cpp)
 # The CLI tests read the commands' JSON back with the library that wrote it.
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(cli_explain_test PRIVATE nlohmann_json::nlohmann_json)
@@ -73,6 +75,8 @@ lookout_test(cli_clouds_test GPU SOURCES cli_clouds_test.cpp)
 lookout_test(cli_stream_test GPU SOURCES cli_stream_test.cpp)
 add_dependencies(cli_stream_test lookout)
 add_dependencies(cli_clouds_test lookout)
+lookout_test(cli_outputs_test GPU SOURCES cli_outputs_test.cpp)
+add_dependencies(cli_outputs_test lookout)
 
 # Docs that run (docs/conventions.md, "Commands in the docs"): the extractor, its rules' tests,
 # the tool scripts/figures runs, and the test that runs every documented command.

@@ -14,6 +14,7 @@
 #include "app/camera_options.h"
 #include "app/commands.h"
 #include "app/cull_options.h"
+#include "app/frame_outputs.h"
 #include "app/gpu_session.h"
 #include "app/interrupt.h"
 #include "app/render_frame.h"
@@ -62,6 +63,7 @@ struct RenderArgs {
   DeviceArgs device;
   CameraArgs camera;
   SceneViewArgs sceneView;
+  FrameOutputArgs outputs;  // --depth-out, --index-out, --shade (app/frame_outputs.h)
 };
 
 // The points' and the objects' cull of a frame share mode, planes and tolerance; frustum mode's
@@ -107,12 +109,16 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
   }
 
   t = Clock::now();
-  std::vector<uint8_t> scratch;
-  const OutImage image = outImage(mode, g.renderer, in.view, scratch);
+  std::vector<uint8_t> scratch, shaded;
+  const FrameOutputs outputs = frameOutputs(args.outputs);
+  const FrameData data = frameData(outputs, g.renderer, in.view);
+  const OutImage image =
+      shadeImage(outputs, data, outImage(mode, g.renderer, in.view, scratch), shaded);
   const std::vector<uint8_t> png = io::encodePng(image.pixels, image.width, image.height);
   io::OutputFile pngFile(args.out);
   std::fwrite(png.data(), 1, png.size(), pngFile.file());
   pngFile.close();
+  PendingOutputs extras = writeOutputs(outputs, data, 0, 0);
   stages.emplace_back("png", msSince(t));
   if (!args.trace.empty()) {
     t = Clock::now();
@@ -143,12 +149,14 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
     statsFile->close();
   }
   pngFile.commit();
+  extras.commit();
   if (statsFile) statsFile->commit();
   std::printf("wrote   %s (%ux%u%s) in %.0f ms\n", args.out.c_str(), image.width, image.height,
               mode == ObserverMode::None   ? ""
               : mode == ObserverMode::Only ? ", the observer's view"
                                            : ", the camera's view | the observer's",
               msSince(start));
+  for (const std::string& line : extras.lines) std::printf("%s\n", line.c_str());
   if (!args.trace.empty())
     std::printf("trace   %s/: camera.json, points, segments, survivors, %simages (docs/trace.md)\n",
                 args.trace.c_str(), source.hasObjects ? "objects, " : "");
@@ -184,6 +192,12 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   io::checkWritable(steps.empty() ? args.out : frameName(args.out, 1, 4));
   if (!args.stats.empty()) io::checkWritable(args.stats);
   if (!args.trace.empty()) prepareTraceDir(args.trace);
+  const FrameOutputs outputs = frameOutputs(args.outputs);
+  if (!args.observer.empty() && outputs.request().any())
+    throw UsageError(
+        "--observer: not with --depth-out, --index-out or --shade (they are the "
+        "camera's view)");
+  prepareOutputs(outputs, !steps.empty());
   for (const std::string* out : {&args.out, &args.stats})
     if (!out->empty() && (steps.empty() || out == &args.stats)) io::removeStaleTemps(*out);
 
@@ -207,6 +221,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
                    args.raster,
                    args.device};
     s.chunkPoints = streamChunkPoints();
+    s.outputs = outputs;
     return renderStreamed(s);
   }
   if (args.stream == StreamChoice::Always)
@@ -225,6 +240,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   gpu::Context ctx(contextOptions(args.device));
   gpu::PointRenderer renderer(ctx);
   renderer.setRaster(args.raster);  // an explicit compute kind the device lacks fails here
+  renderer.setReadback(outputs.request());
   std::optional<gpu::ObjectRenderer> objects;
   gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
   if (source.hasObjects) {
@@ -241,8 +257,9 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
 
   const Gpu g{ctx, renderer, objects ? &*objects : nullptr, path};
   if (steps.empty()) return renderOne(args, cam, camera, view, source, g, stages, start);
-  const PathRun run{args.path, args.out, args.stats, cullSettings(args, view),
-                    observerMode(args.observer)};
+  const PathRun run{
+      args.path, args.out, args.stats, cullSettings(args, view), observerMode(args.observer),
+      outputs};
   return renderPath(run, steps, camera, view, source, g, stages, start);
 }
 
@@ -331,8 +348,9 @@ void addImageAndCullOptions(CLI::App* cmd, RenderArgs& a) {
       ->capture_default_str();
   cmd->add_option("--background", a.view.background,
                   "Background colour r,g,b, each 0..1 as it appears in the PNG (sRGB): 1,1,1 is "
-                  "white, 0.5,0.5,0.5 mid grey (default: near-black, 0.05,0.05,0.11)")
-      ->type_name("r,g,b")
+                  "white, 0.5,0.5,0.5 mid grey (default: near-black, 0.05,0.05,0.11); transparent: "
+                  "the default colour with alpha 0 wherever no point or mesh was drawn")
+      ->type_name("r,g,b|transparent")
       ->check(backgroundCheck());
 }
 
@@ -363,6 +381,7 @@ void addOutputOptions(CLI::App* cmd, RenderArgs& a) {
                   "objects' stages, the image after each pass (docs/trace.md)")
       ->type_name("DIR")
       ->excludes("--path");
+  addFrameOutputOptions(*cmd, a.outputs);
 }
 
 // In the order --help lists them.

@@ -104,6 +104,7 @@ void drawFrames(const PathRun& run, const std::vector<scene::PathStep>& steps, C
   Progress progress(total);
   bool stop = false;
   std::vector<uint8_t> scratch;  // --observer side-by-side: the composed frame
+  std::vector<uint8_t> shaded;   // --shade
   for (const scene::PathStep& step : steps) {
     for (uint32_t i = 0; i < step.frames && !stop; ++i) {
       scene::applyStep(camera, step);  // checked by checkPath: cannot throw here
@@ -116,9 +117,12 @@ void drawFrames(const PathRun& run, const std::vector<scene::PathStep>& steps, C
       f.result = renderFrame(g, in);
       f.renderMs = msSince(t);
       // pixels() is overwritten by the next render: the queue takes a copy.
-      const OutImage image = outImage(run.observer, g.renderer, in.view, scratch);
+      const FrameData data = frameData(run.outputs, g.renderer, in.view);
+      const OutImage image = shadeImage(
+          run.outputs, data, outImage(run.observer, g.renderer, in.view, scratch), shaded);
       stop = !writer.push(f.file, image.pixels, image.width, image.height, &f.pngWaitMs);
       if (stop) break;
+      writeOutputs(run.outputs, data, frames.done + 1, digits).commit();
       ++frames.done;
       frames.renderSum += f.renderMs;
       frames.waitSum += f.pngWaitMs;

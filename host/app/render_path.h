@@ -3,6 +3,7 @@
 // thread (io/png_queue.h) so that encoding frame k overlaps drawing frame k+1.
 #pragma once
 
+#include "app/frame_outputs.h"
 #include "app/render_frame.h"
 #include "app/render_report.h"
 #include "app/stopwatch.h"
@@ -31,6 +32,7 @@ struct PathRun {
   std::string stats;     // --stats, "" for none
   CullSettings cull;
   ObserverMode observer = ObserverMode::None;
+  FrameOutputs outputs;  // each frame's NAME_0001.png / .u32 beside --out's
 };
 
 // Renders every frame of `steps` from `start`, prints the progress and the summary, writes

@@ -151,6 +151,7 @@ int renderStreamed(const StreamRender& r) {
   renderer.setRaster(r.raster == gpu::RasterKind::Auto && !ctx.features.int64Atomics
                          ? gpu::RasterKind::Pipeline
                          : r.raster);
+  renderer.setReadback(r.outputs.request());
   stages.emplace_back("vulkan_init", msSince(t));
 
   const Gpu g{ctx, renderer, nullptr, gpu::DrawPath::PerObjectFallback};
@@ -163,7 +164,9 @@ int renderStreamed(const StreamRender& r) {
   Frame total;
   std::vector<uint32_t> solid;
   t = Clock::now();
-  uint64_t k = 0;
+  uint64_t k = 0, base = 0;
+  StreamedIndices indices;  // --index-out: global input indices across the chunks
+  const bool unorm24 = renderer.depthFormat() != VK_FORMAT_D32_SFLOAT;
   for (const scene::PointChunk* c; (c = stream.next()) != nullptr;) {
     const auto chunkStart = Clock::now();
     renderer.setPoints(c->points);
@@ -175,6 +178,9 @@ int renderStreamed(const StreamRender& r) {
     }
     renderer.drawOverLast(k > 0);
     addStats(total.points, renderFrame(g, in).points);
+    if (r.outputs.request().index)
+      indices.add(renderer.pixelIndices(), renderer.depthTexels(), unorm24, base);
+    base += c->size();
     ++k;
     progress.item(k, std::to_string(total.points.stats.pointsIn) + " points", msSince(chunkStart));
   }
@@ -184,7 +190,14 @@ int renderStreamed(const StreamRender& r) {
   if (k == 0) renderFrame(g, in);  // an empty file: the background
 
   t = Clock::now();
-  io::writePng(r.out, renderer.pixels(), view.width, view.height);
+  FrameData data = frameData(r.outputs, renderer, view);
+  if (!indices.indices.empty()) data.indices = indices.indices;
+  std::vector<uint8_t> shaded;
+  const OutImage image =
+      shadeImage(r.outputs, data, {renderer.pixels(), view.width, view.height}, shaded);
+  io::writePng(r.out, image.pixels, image.width, image.height);
+  PendingOutputs extras = writeOutputs(r.outputs, data, 0, 0);
+  extras.commit();
   stages.emplace_back("png", msSince(t));
 
   printCamera("camera", camera);
@@ -204,6 +217,7 @@ int renderStreamed(const StreamRender& r) {
   }
   std::printf("wrote   %s (%ux%u) in %.0f ms\n", r.out.c_str(), view.width, view.height,
               msSince(start));
+  for (const std::string& line : extras.lines) std::printf("%s\n", line.c_str());
   return validationExitCode(ctx, 0);
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "app/camera_options.h"
+#include "app/frame_outputs.h"
 #include "app/gpu_session.h"
 #include "cull/cull_settings.h"
 #include "gpu/point_raster.h"
@@ -47,6 +48,7 @@ struct StreamRender {
   gpu::RasterKind raster = gpu::RasterKind::Auto;
   DeviceArgs device;
   size_t chunkPoints = kStreamChunkPoints;
+  FrameOutputs outputs;  // of the whole image, after the last chunk
 };
 
 // Renders the file and writes --out (and --stats); prints what `lookout render` prints, with a

@@ -16,7 +16,7 @@ void CameraView::set(const vec4& background, std::initializer_list<TargetDraw*> 
 
 void CameraView::record(VkCommandBuffer cmd) {
   TargetFill fill;
-  fill.depthTestedLater = draws_.size() > 1;
+  fill.depthTestedLater = draws_.size() > 1 || readDepth_;
   fill.keepLast = overLast_;
   for (size_t i = 0; i < draws_.size(); ++i)
     draws_[i]->recordBeforeTarget(cmd, i == 0 ? &fill : nullptr);

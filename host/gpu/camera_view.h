@@ -35,6 +35,10 @@ class CameraView : public Pass {
   // draw fills it).
   void set(const vec4& background, std::initializer_list<TargetDraw*> draws, bool overLast = false);
   void record(VkCommandBuffer cmd) override;
+  // The depth is read after the frame (gpu/view_readback.h): the first draw must leave every
+  // point's depth in the target even when no later draw tests it.
+  void readDepth(bool read) { readDepth_ = read; }
+  const RenderTarget& target() const { return target_; }
 
   // RGBA8, sRGB-encoded, row 0 at the top, valid after the frame's fence.
   std::span<const uint8_t> pixels() const { return target_.pixels(); }
@@ -45,6 +49,7 @@ class CameraView : public Pass {
   RenderTarget target_;
   vec4 background_{0, 0, 0, 1};
   bool overLast_ = false;
+  bool readDepth_ = false;
   std::vector<TargetDraw*> draws_;
 };
 

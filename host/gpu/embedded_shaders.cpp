@@ -55,6 +55,9 @@ constexpr uint32_t kRasterPoints32Comp[] = {
 constexpr uint32_t kRasterResolveComp[] = {
 #include "raster_resolve.comp.inc"
 };
+constexpr uint32_t kRasterIndexComp[] = {
+#include "raster_index.comp.inc"
+};
 }  // namespace
 
 std::span<const uint32_t> cullPointsComp() {
@@ -108,6 +111,9 @@ std::span<const uint32_t> rasterPoints32Comp() {
 }
 std::span<const uint32_t> rasterResolveComp() {
   return kRasterResolveComp;
+}
+std::span<const uint32_t> rasterIndexComp() {
+  return kRasterIndexComp;
 }
 
 }  // namespace lookout::gpu::spirv

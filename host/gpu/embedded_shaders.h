@@ -24,5 +24,6 @@ std::span<const uint32_t> observerMeshFrag();
 std::span<const uint32_t> rasterPoints64Comp();
 std::span<const uint32_t> rasterPoints32Comp();
 std::span<const uint32_t> rasterResolveComp();
+std::span<const uint32_t> rasterIndexComp();
 
 }  // namespace lookout::gpu::spirv

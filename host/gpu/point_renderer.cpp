@@ -39,6 +39,7 @@ void PointRenderer::setLimits(const CullLimits& limits) {
   cull_.bind(cullBindings(), chunks_, limits_.maxGroups);
   pipeline_->bindCull(rasterBindings());
   if (compute_) compute_->bindCull(rasterBindings());
+  if (viewReadback_) viewReadback_->bindCull(rasterBindings());
 }
 
 RasterBindings PointRenderer::rasterBindings() const {
@@ -141,9 +142,11 @@ void PointRenderer::Readback::record(VkCommandBuffer cmd) {
   // The copies' writes -> the host's reads after the fence.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  if (view) view->record(cmd);  // the camera's depth (and indices), with their own barriers
 }
 
 void PointRenderer::Readback::collect() {
+  if (view) view->collect();
   // Add up the segments: the stable kernel writes every one.
   const uint32_t segments = r->segmentCount();
   const auto* cmds = static_cast<const DrawCmd*>(r->countsReadback_.mapped);
@@ -203,6 +206,7 @@ FrameResult PointRenderer::cull(const CullParams& params, CullOutput* output, Cu
   cull_.setKernel(kernel == CullKernel::Stable ? stable_ : kernelCode(ctx_, kernel),
                   params.cullMode, output != nullptr);
   readback_.output = output;
+  readback_.view = nullptr;
   const Frame frame = {clock_.start(),     &cull_,     clock_.afterCull(),
                        clock_.afterDraw(), &readback_, clock_.afterCopies()};
   return result(frame.run(submitter_));
@@ -223,13 +227,24 @@ FrameResult PointRenderer::render(const CullParams& params, const ViewSettings& 
     observer_->set(points_, count_, params, o, objects ? &seen : nullptr);
   }
   writeParams(params);
-  // The rasterizers find a point's colour by the survivor's input index.
-  cull_.setKernel(stable_, params.cullMode, pointColors_);
+  // The rasterizers find a point's colour, and --index-out its index, by the survivor's input
+  // index.
+  cull_.setKernel(stable_, params.cullMode, pointColors_ || request_.index);
   // Over the last frame: the same rasterizer, whatever `auto` would pick for these points.
   if (!overLast_ || !raster_) raster_ = chooseRaster(view);
-  raster_->set({&survivors_, &drawCmds_, segmentCount(), makeDrawParams(view), view.width,
-                view.height, view.background, overLast_});
+  const PointDraw draw = {&survivors_, &drawCmds_,  segmentCount(),  makeDrawParams(view),
+                          view.width,  view.height, view.background, overLast_};
+  raster_->set(draw);
   view_->set(view.background, {raster_, objects ? &objects->renderer.draw() : nullptr}, overLast_);
+  view_->readDepth(request_.any());
+  if (request_.any()) {
+    if (!viewReadback_) {
+      viewReadback_ = std::make_unique<ViewReadback>(ctx_);
+      viewReadback_->bindCull(rasterBindings());
+    }
+    viewReadback_->set(*view_, draw, request_);
+  }
+  readback_.view = request_.any() ? viewReadback_.get() : nullptr;
   readback_.output = nullptr;
   ObjectRenderer* o = objects ? &objects->renderer : nullptr;
   const Frame frame = {
@@ -299,6 +314,15 @@ void PointRenderer::keepRasterWords(bool keep) {
 std::span<const glm::uvec2> PointRenderer::rasterWords() const {
   if (!compute_ || raster_ != compute_.get()) return {};
   return static_cast<const ComputeRaster&>(*compute_).words();
+}
+
+std::span<const uint32_t> PointRenderer::depthTexels() const {
+  return request_.any() && viewReadback_ ? viewReadback_->depthTexels()
+                                         : std::span<const uint32_t>{};
+}
+
+std::span<const uint32_t> PointRenderer::pixelIndices() const {
+  return request_.index && viewReadback_ ? viewReadback_->indices() : std::span<const uint32_t>{};
 }
 
 std::span<const uint8_t> PointRenderer::observerPixels() const {

@@ -13,6 +13,7 @@
 #include "gpu/frame.h"
 #include "gpu/observer_pass.h"
 #include "gpu/point_raster.h"
+#include "gpu/view_readback.h"
 #include "gpu/view_settings.h"
 #include "shared.h"
 
@@ -101,6 +102,13 @@ class PointRenderer {
   // set; empty with the pipeline rasterizer.
   void keepRasterWords(bool keep);
   std::span<const glm::uvec2> rasterWords() const;
+  // What the next frames read back of the camera's view besides its colour (gpu/view_readback.h):
+  // the final depth texels (depthFormat()) and the input index of each pixel's point, valid
+  // after render() until the next one; empty when not asked.
+  void setReadback(ReadbackRequest request) { request_ = request; }
+  std::span<const uint32_t> depthTexels() const;
+  std::span<const uint32_t> pixelIndices() const;
+  VkFormat depthFormat() const { return targetDepthFormat(ctx_); }
 
  private:
   // The copies of the counts (and, for cull(..., output), the survivors) to the host; after the
@@ -108,6 +116,7 @@ class PointRenderer {
   struct Readback : Pass {
     PointRenderer* r = nullptr;
     CullOutput* output = nullptr;
+    ViewReadback* view = nullptr;  // the camera's depth and indices, when asked
     CullStats stats;
     void record(VkCommandBuffer cmd) override;
     void collect() override;
@@ -132,6 +141,8 @@ class PointRenderer {
   PointRaster* raster_ = nullptr;
   std::unique_ptr<CameraView> view_;
   std::unique_ptr<ObserverPass> observer_;
+  ReadbackRequest request_;
+  std::unique_ptr<ViewReadback> viewReadback_;  // made on the first frame that asks
   Readback readback_;
   Buffer params_;  // CullParams, host-written each frame
   Buffer points_, survivors_, survivorIndex_, drawCmds_, segmentStats_;

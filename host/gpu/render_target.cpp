@@ -47,8 +47,13 @@ RenderTarget::RenderTarget(const Context& ctx, uint32_t width, uint32_t height) 
   color_ = Image(ctx, width, height, kTargetColorFormat,
                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | fill,
                  VK_IMAGE_ASPECT_COLOR_BIT);
+  // Also a copy source where the format allows: the depth read back (gpu/view_readback.h).
+  const VkImageUsageFlags readable = supports(ctx, depthFormat, VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)
+                                         ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT
+                                         : 0;
   depth_ = Image(ctx, width, height, depthFormat,
-                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | fill, VK_IMAGE_ASPECT_DEPTH_BIT);
+                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | fill | readable,
+                 VK_IMAGE_ASPECT_DEPTH_BIT);
   readback_ = Buffer(ctx, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                      MemoryUse::Readback);
 }

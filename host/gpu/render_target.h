@@ -24,8 +24,9 @@ bool targetFillable(const Context& ctx);
 // format, in buffers the draw's writes to are already made visible to copies. begin() copies
 // them into the images in place of the clear.
 struct TargetFill {
-  bool depthTestedLater = false;  // set by the camera's view: a draw after the first tests depth
-  bool keepLast = false;          // set by the camera's view: load the last frame's images
+  // Set by the camera's view: a draw after the first tests depth, or the depth is read back.
+  bool depthTestedLater = false;
+  bool keepLast = false;  // set by the camera's view: load the last frame's images
   const Buffer* color = nullptr;
   const Buffer* depth = nullptr;  // needed when depthTestedLater
 };
@@ -50,6 +51,8 @@ class RenderTarget {
   uint32_t height() const { return color_.height; }
   VkFormat colorFormat() const { return color_.format; }
   VkFormat depthFormat() const { return depth_.format; }
+  // After end(): in DEPTH_ATTACHMENT_OPTIMAL, last written by the fragment tests.
+  const Image& depthImage() const { return depth_; }
 
  private:
   Image color_, depth_;

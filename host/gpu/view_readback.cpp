@@ -1,0 +1,220 @@
+#include "gpu/view_readback.h"
+
+#include "gpu/compute_raster.h"
+#include "gpu/cull_pass.h"
+#include "gpu/embedded_shaders.h"
+#include "gpu/vk_objects.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace lookout::gpu {
+
+namespace {
+
+const VkImageSubresourceRange kDepthRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+
+void depthLayout(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
+                 VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                 VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+  VkImageMemoryBarrier2 b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = srcStage;
+  b.srcAccessMask = srcAccess;
+  b.dstStageMask = dstStage;
+  b.dstAccessMask = dstAccess;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.image = image;
+  b.subresourceRange = kDepthRange;
+  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.imageMemoryBarrierCount = 1;
+  dep.pImageMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+constexpr VkPipelineStageFlags2 kFragmentTests =
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+
+}  // namespace
+
+ViewReadback::ViewReadback(const Context& ctx) : ctx_(ctx), depthFormat_(targetDepthFormat(ctx)) {
+  VkFormatProperties p;
+  vkGetPhysicalDeviceFormatProperties(ctx.physical, depthFormat_, &p);
+  if (!(p.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
+    throw std::runtime_error("device '" + ctx.info().name +
+                             "' cannot copy from its depth format, which --depth-out, --index-out "
+                             "and --shade read");
+}
+
+void ViewReadback::bindCull(const RasterBindings& bindings) {
+  cull_ = bindings;
+  setsStale_ = true;
+}
+
+void ViewReadback::makeIndexPass() {
+  const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
+  const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  const VkDescriptorSetLayoutBinding bindings[6] = {
+      layoutBinding(kBindingRasterSurvivors, storage, compute),
+      layoutBinding(kBindingRasterDrawCmds, storage, compute),
+      layoutBinding(kBindingRasterDepths, storage, compute),
+      layoutBinding(kBindingSurvivorInputIndex, storage, compute),
+      layoutBinding(kBindingPointColors, storage, compute),
+      layoutBinding(kBindingRasterIndices, storage, compute)};
+  setLayout_ = makeSetLayout(ctx_.device, bindings);
+  layout_ = makePipelineLayout(ctx_.device, {setLayout_}, {{compute, 0, sizeof(RasterParams)}});
+  // The compute rasterizer's work split for the kind of device (compute_raster.cpp).
+  segmentPerInvocation_ = stableKernelFor(ctx_) == CullKernel::StableLanes;
+  const uint32_t spec[2] = {segmentPerInvocation_ ? 1u : 0u, depthFormat_ == VK_FORMAT_D32_SFLOAT
+                                                                 ? kRasterDepthFloat
+                                                                 : kRasterDepthUnorm24};
+  const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(VkBool32)},
+                                               {1, sizeof(uint32_t), sizeof(uint32_t)}};
+  const VkSpecializationInfo info = {2, entries, sizeof(spec), spec};
+  pipeline_ = makeComputePipeline(ctx_, layout_, spirv::rasterIndexComp(), &info);
+}
+
+void ViewReadback::set(const CameraView& view, const PointDraw& draw, ReadbackRequest request) {
+  view_ = &view;
+  draw_ = draw;
+  request_ = request;
+  if (request.index && !pipeline_) makeIndexPass();
+  const VkDeviceSize bytes = VkDeviceSize(view.width()) * view.height() * 4;
+  const VkBufferUsageFlags usage =
+      VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  if (depths_.size != bytes) {
+    depths_ = Buffer(ctx_, bytes, usage, MemoryUse::Readback);
+    setsStale_ = true;
+  }
+  if (request.index && indices_.size != 2 * bytes) {
+    indices_ = Buffer(ctx_, 2 * bytes, usage, MemoryUse::Readback);
+    setsStale_ = true;
+  }
+  width_ = view.width();
+  height_ = view.height();
+  if (!request.index || !setsStale_) return;
+  // The previous frame has finished: its sets can be rewritten.
+  chunkSets_.clear();
+  pool_.reset();
+  setsStale_ = false;
+  if (cull_.chunks.empty()) return;
+  const uint32_t n = uint32_t(cull_.chunks.size());
+  pool_ = makeDescriptorPool(ctx_.device, n, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6 * n}});
+  for (const Chunk& k : cull_.chunks) {
+    const VkDescriptorSet set = allocateSet(ctx_.device, pool_, setLayout_);
+    chunkSets_.push_back(set);
+    const auto bind = [&](uint32_t binding, const Buffer& buffer, VkDeviceSize offset,
+                          VkDeviceSize size) {
+      writeBufferDescriptor(ctx_.device, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                            buffer.handle, offset, size);
+    };
+    bind(kBindingRasterSurvivors, *cull_.survivors, VkDeviceSize(k.firstPoint) * sizeof(vec4),
+         VkDeviceSize(k.count) * sizeof(vec4));
+    bind(kBindingRasterDrawCmds, *cull_.drawCmds, VkDeviceSize(k.firstSegment) * sizeof(DrawCmd),
+         VkDeviceSize(k.segments) * sizeof(DrawCmd));
+    const VkDeviceSize first = VkDeviceSize(k.firstPoint) * 4, count = VkDeviceSize(k.count) * 4;
+    bind(kBindingSurvivorInputIndex, *cull_.survivorIndex, first, count);
+    bind(kBindingPointColors, *cull_.survivorIndex, first, count);  // declared, never read
+    bind(kBindingRasterDepths, depths_, 0, VK_WHOLE_SIZE);
+    bind(kBindingRasterIndices, indices_, 0, VK_WHOLE_SIZE);
+  }
+}
+
+RasterParams ViewReadback::params(const Chunk& chunk, uint32_t pass) const {
+  RasterParams p{};
+  p.projection = draw_.params.projection;
+  p.depthRange = draw_.params.depthRange;
+  const float maxSize = ctx_.features.largePoints ? ctx_.properties.limits.pointSizeRange[1] : 1.0f;
+  p.pointSize = std::min(draw_.params.pointSize, maxSize);
+  p.width = width_;
+  p.height = height_;
+  p.segments = chunk.segments;
+  p.firstSegment = chunk.firstSegment;
+  p.firstPoint = chunk.firstPoint;
+  p.pass = pass;
+  p.subpixels = ComputeRaster::subpixels(ctx_);
+  p.clipXY = ctx_.pointsClippedAtSides ? 1u : 0u;
+  return p;
+}
+
+void ViewReadback::recordIndexPass(VkCommandBuffer cmd, uint32_t pass) const {
+  for (size_t c = 0; c < chunkSets_.size(); ++c) {
+    const Chunk& chunk = cull_.chunks[c];
+    const RasterParams p = params(chunk, pass);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &chunkSets_[c], 0,
+                            nullptr);
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+    const uint64_t items =
+        uint64_t(chunk.segments) * (segmentPerInvocation_ ? 1 : kPointsPerSegment);
+    const uint64_t groups = (items + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
+    vkCmdDispatch(cmd, uint32_t(std::clamp<uint64_t>(groups, 1, cull_.maxGroups)), 1, 1);
+  }
+}
+
+void ViewReadback::record(VkCommandBuffer cmd) {
+  if (!request_.any()) return;
+  const Image& depth = view_->target().depthImage();
+  // The previous frame's index pass and copies -> this frame's copy and fill (WAW).
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  // The frame's depth writes (the fill's load, the draws' tests) -> the copy's read.
+  depthLayout(cmd, depth.handle, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kFragmentTests,
+              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+              VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region = {};
+  region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+  region.imageExtent = {width_, height_, 1};
+  vkCmdCopyImageToBuffer(cmd, depth.handle, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depths_.handle, 1,
+                         &region);
+  // The copy's read -> the next frame's depth clear, load or tests, in the layout they expect.
+  depthLayout(cmd, depth.handle, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+              VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+              kFragmentTests,
+              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  if (request_.index) {
+    vkCmdFillBuffer(cmd, indices_.handle, 0, indices_.size, kRasterEmpty);
+    // The depth copy and the fill (transfer writes) and the cull's survivors, DrawCmds and
+    // indices (compute writes) -> the index pass's reads and atomics.
+    memoryBarrier(cmd,
+                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+    for (const uint32_t pass : {kRasterPassDepth, kRasterPassPayload}) {
+      if (pass == kRasterPassPayload)
+        // The distance pass's atomics -> the index pass's reads of them and its atomics.
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+      recordIndexPass(cmd, pass);
+    }
+  }
+  // The copy's and the index pass's writes -> the host's reads after the fence.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+}
+
+std::span<const uint32_t> ViewReadback::depthTexels() const {
+  if (!request_.any() || !depths_.mapped) return {};
+  return {static_cast<const uint32_t*>(depths_.mapped), size_t(depths_.size / 4)};
+}
+
+void ViewReadback::collect() {
+  if (!request_.index) return;
+  const auto* matches = static_cast<const glm::uvec2*>(indices_.mapped);
+  indexCopy_.resize(size_t(width_) * height_);
+  for (size_t i = 0; i < indexCopy_.size(); ++i) indexCopy_[i] = matches[i].x;
+}
+
+std::span<const uint32_t> ViewReadback::indices() const {
+  if (!request_.index) return {};
+  return indexCopy_;
+}
+
+}  // namespace lookout::gpu
