@@ -2,13 +2,19 @@
 // (with its colours, with the depth ramp, across chunk seams), and what cannot be streamed is
 // refused with a line naming the option.
 #include "run_command.h"
+#include "spawn_lookout.h"
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace lookout::test {
 namespace {
@@ -87,6 +93,35 @@ TEST(CliStream, WhatCannotBeStreamedIsRefusedNamingTheOption) {
   EXPECT_FALSE(fs::exists(dir / "f.png"));
   r = runCommand("render --scene p.ply --stream sometimes --out f.png", dir.string());
   EXPECT_EQ(r.exitCode, 64);
+}
+
+// SIGINT while the chunks stream: the chunk in flight finishes, nothing is written (no PNG, no
+// --stats, no temp file), and the exit code is 130.
+TEST(CliStream, ASignalDuringTheStreamStopsWithNothingWritten) {
+  const fs::path dir = scratchDir("signal");
+  ASSERT_EQ(runCommand("gen-points --count 400000 --out p.f32", dir.string()).exitCode, 0);
+  setenv("LOOKOUT_STREAM_CHUNK_POINTS", "100", 1);  // 4000 chunks: seconds of streaming
+  const pid_t pid = spawnLookout({"render", "--scene", "p.f32", "--stream", "always", "--size",
+                                  "32x24", "--out", "s.png", "--stats", "s.json"},
+                                 dir);
+  unsetenv("LOOKOUT_STREAM_CHUNK_POINTS");
+  // The progress lines are flushed one by one: the stream is under way at "chunk   3/".
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (readBytes(dir / "out.txt").find("chunk   3/4000") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string err = readBytes(dir / "err.txt");
+  EXPECT_NE(err.find("lookout: stopped by SIGINT after "), std::string::npos) << err;
+  EXPECT_NE(err.find(" of 4000 chunks; wrote nothing"), std::string::npos) << err;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string f = e.path().filename().string();
+    EXPECT_TRUE(f == "p.f32" || f == "out.txt" || f == "err.txt") << "written: " << f;
+  }
 }
 
 }  // namespace
