@@ -128,7 +128,7 @@ LOOKOUT_CONST uint kBindingRasterDepths = 4;     // uint[]: the resolve's depth 
 // Both rasterizers, when the points have their own colours (DrawParams.pointColors), per chunk:
 LOOKOUT_CONST uint kBindingSurvivorInputIndex = 5;  // uint[]: the cull's survivor index stream
 LOOKOUT_CONST uint kBindingPointColors = 6;         // uint[]: RGBA8 sRGB per input point
-LOOKOUT_CONST uint kBindingRasterIndices = 7;       // uint[]: --index-out, per pixel (raster_index.comp)
+LOOKOUT_CONST uint kBindingRasterIndices = 7;       // uvec2[]: --index-out (raster_index.comp)
 // The resolve's depth texels (its constant_id 0), by the target's depth format.
 LOOKOUT_CONST uint kRasterDepthFloat = 1;    // VK_FORMAT_D32_SFLOAT: the float's bits
 LOOKOUT_CONST uint kRasterDepthUnorm24 = 2;  // VK_FORMAT_X8_D24_UNORM_PACK32: round(z * (2^24-1))
