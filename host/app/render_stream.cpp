@@ -160,6 +160,7 @@ int renderStreamed(const StreamRender& r) {
   renderer.setRaster(r.raster == gpu::RasterKind::Auto && !ctx.features.int64Atomics
                          ? gpu::RasterKind::Pipeline
                          : r.raster);
+  renderer.setReadback(r.outputs.request());
   stages.emplace_back("vulkan_init", msSince(t));
 
   const Gpu g{ctx, renderer, nullptr, gpu::DrawPath::PerObjectFallback};
@@ -172,7 +173,9 @@ int renderStreamed(const StreamRender& r) {
   Frame total;
   std::vector<uint32_t> solid;
   t = Clock::now();
-  uint64_t k = 0;
+  uint64_t k = 0, base = 0;
+  StreamedIndices indices;  // --index-out: global input indices across the chunks
+  const bool unorm24 = renderer.depthFormat() != VK_FORMAT_D32_SFLOAT;
   // Until here a signal ends the process with nothing written; from here the chunk in flight
   // finishes and the run stops with nothing written either.
   const StopOnSignal stopOnSignal;
@@ -188,6 +191,9 @@ int renderStreamed(const StreamRender& r) {
     }
     renderer.drawOverLast(k > 0);
     addStats(total.points, renderFrame(g, in).points);
+    if (r.outputs.request().index)
+      indices.add(renderer.pixelIndices(), renderer.depthTexels(), unorm24, base);
+    base += c->size();
     ++k;
     progress.item(k, std::to_string(total.points.stats.pointsIn) + " points", msSince(chunkStart));
   }
@@ -203,10 +209,16 @@ int renderStreamed(const StreamRender& r) {
 
   // The PNG and --stats succeed or fail together, as a whole-file render's do.
   t = Clock::now();
-  const std::vector<uint8_t> png = io::encodePng(renderer.pixels(), view.width, view.height);
+  FrameData data = frameData(r.outputs, renderer, view);
+  if (!indices.indices.empty()) data.indices = indices.indices;
+  std::vector<uint8_t> shaded;
+  const OutImage image =
+      shadeImage(r.outputs, data, {renderer.pixels(), view.width, view.height}, shaded);
+  const std::vector<uint8_t> png = io::encodePng(image.pixels, image.width, image.height);
   io::OutputFile pngFile(r.out);
   std::fwrite(png.data(), 1, png.size(), pngFile.file());
   pngFile.close();
+  PendingOutputs extras = writeOutputs(r.outputs, data, 0, 0);
   stages.emplace_back("png", msSince(t));
 
   printCamera("camera", camera);
@@ -231,10 +243,12 @@ int renderStreamed(const StreamRender& r) {
   const std::unique_ptr<io::OutputFile> cameraFile =
       writeCameraOut(r.cameraOut, cameraRecord(camera, view, r.fovDegrees));
   pngFile.commit();
+  extras.commit();
   if (statsFile) statsFile->commit();
   if (cameraFile) cameraFile->commit();
   std::printf("wrote   %s (%ux%u) in %.0f ms\n", r.out.c_str(), view.width, view.height,
               msSince(start));
+  for (const std::string& line : extras.lines) std::printf("%s\n", line.c_str());
   return validationExitCode(ctx, 0);
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "app/camera_options.h"
+#include "app/frame_outputs.h"
 #include "app/gpu_session.h"
 #include "cull/cull_settings.h"
 #include "gpu/point_raster.h"
@@ -49,6 +50,7 @@ struct StreamRender {
   size_t chunkPoints = kStreamChunkPoints;
   std::string cameraOut{};  // --camera-out, "" for none
   double fovDegrees = 60;   // --fov as given, for --camera-out
+  FrameOutputs outputs;  // of the whole image, after the last chunk
 };
 
 // Renders the file and writes --out (and --stats); prints what `lookout render` prints, with a
