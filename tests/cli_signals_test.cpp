@@ -3,11 +3,11 @@
 // exits 128 + the signal. Each test waits for a point the process cannot pass before the signal
 // is sent (a FIFO it reads or writes, or its handlers shown in /proc), so none depends on timing.
 #include "run_command.h"
+#include "spawn_lookout.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -19,8 +19,6 @@
 #include <sstream>
 #include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace lookout::test {
 namespace {
@@ -43,26 +41,6 @@ std::set<std::string> filesIn(const fs::path& dir) {
 std::string readText(const fs::path& p) {
   std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// lookout <args> in `dir`, stdout and stderr to out.txt and err.txt there.
-pid_t spawnLookout(const std::vector<std::string>& args, const fs::path& dir) {
-  std::vector<std::string> argv = {LOOKOUT_BINARY};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> cargv;
-  for (std::string& a : argv) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, "out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, "err.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, LOOKOUT_BINARY, &actions, nullptr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("posix_spawn failed");
-  return pid;
 }
 
 // Whether `pid` has a handler for `sig` (the SigCgt mask of /proc/PID/status).

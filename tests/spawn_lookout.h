@@ -15,8 +15,8 @@ extern char** environ;
 
 namespace lookout::test {
 
-// `lookout <args>` (no shell) in `dir`, stdout to dir/out.txt and stderr to dir/err.txt; the
-// caller waits for the pid.
+// `lookout <args>` (no shell) in `dir`, stdin from /dev/null, stdout to dir/out.txt and stderr
+// to dir/err.txt; the caller waits for the pid.
 inline pid_t spawnLookout(const std::vector<std::string>& args, const std::filesystem::path& dir) {
   std::vector<std::string> argv = {LOOKOUT_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
@@ -26,6 +26,7 @@ inline pid_t spawnLookout(const std::vector<std::string>& args, const std::files
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, "out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, "err.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
