@@ -2,6 +2,11 @@
 
 #include "gpu/check.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
+
 #include <cstring>
 #include <iterator>
 #include <utility>
@@ -22,6 +27,22 @@ void DeviceAllocation::swap(DeviceAllocation& o) noexcept {
   std::swap(mapped_, o.mapped_);
 }
 
+namespace {
+
+// Every page of [p, p + size) resident and writable now: the kernel faults them in one call
+// (MADV_POPULATE_WRITE, Linux 5.14) without writing them again; else a write of every byte.
+void makeResident(void* p, VkDeviceSize size) {
+  const uintptr_t page = uintptr_t(sysconf(_SC_PAGESIZE));
+  const uintptr_t first = uintptr_t(p) & ~(page - 1);
+  const uintptr_t end = (uintptr_t(p) + size + page - 1) & ~(page - 1);
+#ifdef MADV_POPULATE_WRITE
+  if (madvise(reinterpret_cast<void*>(first), end - first, MADV_POPULATE_WRITE) == 0) return;
+#endif
+  std::memset(p, 0, size);
+}
+
+}  // namespace
+
 vk::DeviceMemory MemoryBlocks::allocateMemory(VkDeviceSize size, uint32_t type, bool hostVisible,
                                               void** mapped) const {
   VkMemoryAllocateInfo info = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -32,7 +53,7 @@ vk::DeviceMemory MemoryBlocks::allocateMemory(VkDeviceSize size, uint32_t type, 
   vk::DeviceMemory owned(device_, memory);
   // Mapped once, for as long as the memory lives (unmapped implicitly when it is freed).
   if (hostVisible) VK_CHECK(vkMapMemory(device_, memory, 0, VK_WHOLE_SIZE, 0, mapped));
-  if (hostVisible && touch_) std::memset(*mapped, 0, size);  // resident now, not frame by frame
+  if (hostVisible && touch_) makeResident(*mapped, size);  // resident now, not frame by frame
   return owned;
 }
 

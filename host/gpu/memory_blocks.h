@@ -53,7 +53,8 @@ class MemoryBlocks {
   static constexpr VkDeviceSize kBlockBytes = VkDeviceSize(4) << 20;
   static constexpr VkDeviceSize kLargestSlice = VkDeviceSize(1) << 20;  // larger: its own
 
-  // `touch`: write every byte of host-visible memory once when it is allocated. On a CPU device
+  // `touch`: make every page of host-visible memory resident when it is allocated (faulted in by
+  // the kernel, MADV_POPULATE_WRITE; written once where that is missing). On a CPU device
   // (lavapipe) device memory is the process's own memory, whose pages become resident only when
   // first written; buffers sized for the worst case (survivors, indices, readbacks) were otherwise
   // made resident frame by frame as the view swept the scene, which reads as RSS growth along a
