@@ -117,6 +117,7 @@ add_library(lookout_core STATIC
   host/scene/obj_mesh.cpp
   host/scene/object_scenes.cpp
   host/scene/scene_source.cpp
+  host/scene/file_axes.cpp
   host/cpu/cull_objects.cpp
   host/cpu/raster.cpp
   host/gpu/object_renderer.cpp
@@ -153,6 +154,7 @@ set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu
 # --- the CLI ---------------------------------------------------------------------------------
 add_executable(lookout
   host/app/main.cpp
+  host/app/axes_options.cpp
   host/app/camera_options.cpp
   host/app/camera_file.cpp
   host/app/cmd_render.cpp

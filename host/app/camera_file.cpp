@@ -50,7 +50,7 @@ const char* const kCameraFileFooter =
 
 }  // namespace
 
-void addCameraFileOptions(CLI::App& cmd, CameraFileArgs& args, ViewArgs& view) {
+void addCameraFileOptions(CLI::App& cmd, CameraFileArgs& args, ViewArgs& view, AxesArgs& axes) {
   const char* const group = "Camera (see below)";
   CLI::Option* camera =
       cmd.add_option("--camera", args.camera,
@@ -63,13 +63,23 @@ void addCameraFileOptions(CLI::App& cmd, CameraFileArgs& args, ViewArgs& view) {
   CLI::Option* matrix =
       cmd.add_option("--view-matrix", args.viewMatrix,
                      "Start from the world-to-view matrix Tr = R T(-eye): 16 numbers, row-major "
-                     "(rows Right, Up, Out, then 0,0,0,1; left-handed, docs/conventions.md "
-                     "converts an OpenCV [R|t]), or @FILE holding them. R and the eye are "
+                     "(in the file's coordinates and --view-convention: the article's rows Right, "
+                     "Up, Out, then 0,0,0,1), or @FILE holding them. R and the eye are "
                      "recovered as the article recovers T (R^T Tr = T); a matrix that is not a "
-                     "rotation plus a translation is refused. Moves apply after it")
+                     "rotation plus a translation, or is a mirror, is refused. Moves apply after "
+                     "it")
           ->type_name("m00,...,m33|@FILE")
           ->group(group)
           ->excludes(camera);
+  cmd.add_option("--view-convention", axes.viewConvention,
+                 "The convention of --view-matrix: article (rows Right, Up, Out; Right = Up x "
+                 "Out), opengl (the camera looks down -z, y up: three.js, Open3D, Blender), opencv "
+                 "(looks down +z, y down: OpenCV, COLMAP, photogrammetry)")
+      ->type_name("article|opengl|opencv")
+      ->check(CLI::IsMember({"article", "opengl", "opencv"}))
+      ->capture_default_str()
+      ->group(group)
+      ->needs(matrix);
   for (const char* name : {"--eye", "--target", "--world-up"})
     if (CLI::Option* o = cmd.get_option_no_throw(name)) {
       camera->excludes(o);
@@ -125,18 +135,22 @@ glm::dmat4 parseViewMatrix(const std::string& text) {
 }
 
 void applyCameraFile(const CLI::App& cmd, const CameraFileArgs& args, CameraArgs& camera,
-                     ViewArgs& view) {
+                     ViewArgs& view, const AxesArgs& axes) {
   if (!args.viewMatrix.empty()) {
-    const glm::dmat4 Tr = parseViewMatrix(args.viewMatrix);
-    const Pose pose =
-        asUsage("--view-matrix", [&] { return poseFromTr(Tr, io::kCameraFileTolerance); });
+    const glm::dmat4 Tr =
+        worldViewMatrix(parseViewMatrix(args.viewMatrix), axes.viewConvention, camera.axes);
+    const Pose pose = asUsage("--view-matrix (in the file's coordinates, --view-convention " +
+                                  axes.viewConvention + ")",
+                              [&] { return poseFromTr(Tr, io::kCameraFileTolerance); });
     camera.start = cameraOf(pose.R, pose.eye, glm::dvec3(0, 1, 0));
   }
   if (!args.camera.empty()) {
     const io::InputBytes bytes = io::readInput(args.camera);  // unreadable: exit 2
-    const io::CameraRecord c =
-        asUsage("--camera " + args.camera, [&] { return io::parseCameraJson(bytes.text()); });
-    camera.start = cameraOf(c.R, c.eye, c.worldUp);
+    // In the file's coordinates: a right-handed file's rows have det -1 there.
+    const double det = scene::determinant(camera.axes);
+    const io::CameraRecord c = asUsage("--camera " + args.camera,
+                                       [&] { return io::parseCameraJson(bytes.text(), det); });
+    camera.start = worldCamera(cameraOf(c.R, c.eye, c.worldUp), camera.axes);
     takeView(cmd, c, view);
   }
 }

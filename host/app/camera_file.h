@@ -9,6 +9,7 @@
 // and the other.
 #pragma once
 
+#include "app/axes_options.h"
 #include "app/camera_options.h"
 #include "app/view_options.h"
 #include "gpu/view_settings.h"
@@ -30,20 +31,24 @@ struct CameraFileArgs {
 // Registers --camera, --view-matrix and --camera-out in the camera group and --ortho beside
 // --fov (storing into view.orthoWidth). Call after addCameraOptions and the --size/--fov/--near/
 // --far options.
-void addCameraFileOptions(CLI::App& cmd, CameraFileArgs& args, ViewArgs& view);
+// Also --view-convention (into axes.viewConvention).
+void addCameraFileOptions(CLI::App& cmd, CameraFileArgs& args, ViewArgs& view, AxesArgs& axes);
 
 // After parsing, before buildCamera and viewSettings: a --camera file's or --view-matrix's
 // camera into camera.start, and the file's image settings into `view` where the command line
-// did not give them. Throws UsageError naming the option (and for a file the field and value);
-// a file that cannot be read is a runtime error (io::InputError).
+// did not give them. Both are in the file's coordinates (camera.axes, set before) and, for
+// --view-matrix, in axes.viewConvention; camera.start is their world camera. Throws UsageError
+// naming the option (and for a file the field and value); a file that cannot be read is a
+// runtime error (io::InputError).
 void applyCameraFile(const CLI::App& cmd, const CameraFileArgs& args, CameraArgs& camera,
-                     ViewArgs& view);
+                     ViewArgs& view, const AxesArgs& axes);
 
 // --view-matrix's value: 16 numbers separated by commas or white space, or @FILE holding them.
 // Throws UsageError naming --view-matrix.
 glm::dmat4 parseViewMatrix(const std::string& text);
 
-// What --camera-out records of a frame drawn from `camera` (file coordinates) with `view`;
+// What --camera-out records of a frame drawn from `camera` (file coordinates: fileCamera()) with
+// `view`;
 // `fovDegrees` as given, so it reads back to the same radians.
 io::CameraRecord cameraRecord(const Camera& camera, const gpu::ViewSettings& view,
                               double fovDegrees);

@@ -2,6 +2,7 @@
 // building the camera the article's way (look-at, then relative rotation and motion).
 #include "app/camera_options.h"
 
+#include "app/axes_options.h"
 #include "app/usage_error.h"
 
 #include <climits>
@@ -77,7 +78,9 @@ const char* const kCameraFooter =
     "of R to the eye (\"Relative Motion\"). With no camera option the camera is the article's\n"
     "\"An Example\": eye -1,0,1, target -2,0,2, World Up 0,1,0, then --pitch 45. With any of\n"
     "--eye, --target, --world-up or a move, unspecified --eye/--target/--world-up keep those\n"
-    "defaults and only the moves given apply (no implicit pitch).";
+    "defaults and only the moves given apply (no implicit pitch). A file's camera options are\n"
+    "in its own coordinates (--up, --handedness); given no --eye or --target, a file is seen\n"
+    "from a view (--view, else from in front and above) and fitted.";
 
 }  // namespace
 
@@ -144,6 +147,21 @@ void addCameraOptions(CLI::App& cmd, CameraArgs& args) {
   cmd.footer(prior.empty() ? std::string(kCameraFooter) : prior + "\n\n" + kCameraFooter);
 }
 
+void addViewOption(CLI::App& cmd, CameraArgs& args) {
+  args.viewOption =
+      cmd.add_option("--view", args.view,
+                     "Look from a standard view, fitted to the data (as --fit): top (down the up "
+                     "axis: a map, +x right, the file's forward axis up: north for a LAS), bottom, "
+                     "front (along forward, up up, +x right), back, left, right, or iso (from "
+                     "above the front-left). A file given no camera option is seen from in front and "
+                     "above (30 degrees up, 20 to the left). Moves apply after it")
+          ->type_name(viewNames())
+          ->check(CLI::IsMember({"top", "bottom", "front", "back", "left", "right", "iso"}))
+          ->group("Camera (see below)");
+  for (const char* name : {"--eye", "--target", "--camera", "--view-matrix"})
+    if (CLI::Option* o = cmd.get_option_no_throw(name)) args.viewOption->excludes(o);
+}
+
 namespace {
 
 // CLI11 keeps each option's values in order, and parse_order() lists the option once per value
@@ -175,21 +193,39 @@ bool given(const CLI::Option* opt) {
 
 CameraSetup buildCamera(const CLI::App& cmd, const CameraArgs& args) {
   CameraSetup s{};
+  s.axes = args.axes;
   bool anyGiven = given(args.eyeOption) || given(args.targetOption) || given(args.worldUpOption);
   for (const CLI::Option* opt : args.moveOptions) anyGiven = anyGiven || given(opt);
-  s.articleDefault = !anyGiven && !args.start;
+  const bool lookAtGiven = given(args.eyeOption) || given(args.targetOption) || args.start;
+  s.fitView = !args.view.empty() || (args.fileScene && !lookAtGiven);
+  s.articleDefault = !anyGiven && !args.start && !s.fitView;
 
-  s.eye = given(args.eyeOption) ? parseVec3("--eye", args.eye) : kArticleEye;
-  s.target = given(args.targetOption) ? parseVec3("--target", args.target) : kArticleTarget;
-  s.worldUp =
-      given(args.worldUpOption) ? parseVec3("--world-up", args.worldUp) : glm::dvec3(0, 1, 0);
+  // Given in the file's coordinates (as the article's defaults are read too); World Up's default
+  // is the file's up, which is the world's +y.
+  const auto world = [&](const glm::dvec3& v) { return scene::toWorld(args.axes, v); };
+  s.eye = world(given(args.eyeOption) ? parseVec3("--eye", args.eye) : kArticleEye);
+  s.target = world(given(args.targetOption) ? parseVec3("--target", args.target) : kArticleTarget);
+  s.worldUp = given(args.worldUpOption) ? world(parseVec3("--world-up", args.worldUp))
+                                        : glm::dvec3(0, 1, 0);
   if (args.reorthonormalizeEvery < 0)
     throw CLI::ValidationError(
         "--reorthonormalize-every",
         "expected K >= 0, got " + std::to_string(args.reorthonormalizeEvery));
 
   // A camera the math refuses came from these options: a usage error naming them.
-  if (args.start) {
+  if (s.fitView && !lookAtGiven) {
+    // The view's direction; the fit places the eye (scene/fit.h).
+    const std::optional<glm::dmat4> R =
+        args.view.empty() ? std::optional(defaultFileView()) : namedView(args.view);
+    if (!R)
+      throw UsageError("--view: expected " + std::string(viewNames()) + ", got '" + args.view +
+                       "'");
+    s.initial.R = *R;
+    s.initial.eye = glm::dvec3(0.0);
+    s.initial.worldUp = s.worldUp;
+    s.eye = s.initial.eye;
+    s.target = s.eye + out(s.initial.R);
+  } else if (args.start) {
     s.initial = *args.start;
     s.eye = s.initial.eye;
     s.target = s.eye + out(s.initial.R);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "math/move.h"
+#include "scene/file_axes.h"
 
 namespace lookout::app {
 
@@ -34,19 +35,31 @@ struct CameraArgs {
   std::array<CLI::Option*, kMoveKinds> moveOptions{};
   // A camera given whole (render's --camera, --view-matrix: app/camera_file.h), set after the
   // parse: it replaces the look-at, and the moves apply after it.
-  std::optional<Camera> start;
+  std::optional<Camera> start;  // in the world (app/axes_options.h converts a file's)
+  // The scene's axes (app/axes_options.h), set after the parse: --eye, --target and --world-up
+  // are in the file's coordinates and mapped into the world here. A file scene given no --eye,
+  // --target or whole camera starts from a named view (--view, else iso) and is fitted.
+  scene::FileAxes axes;
+  bool fileScene = false;
+  std::string view;  // --view (render), "" = none
+  CLI::Option* viewOption = nullptr;
 };
 
 // Registers the camera options on `cmd` (a subcommand) and appends a note on the defaults and
 // the order of moves to its footer.
 void addCameraOptions(CLI::App& cmd, CameraArgs& args);
+// --view top|bottom|front|back|left|right|iso (render): the direction the fit looks from.
+void addViewOption(CLI::App& cmd, CameraArgs& args);
 
 struct CameraSetup {
-  glm::dvec3 eye, target, worldUp;
+  glm::dvec3 eye, target, worldUp;  // in the world
   Camera initial;           // after the look-at, before any move
   std::vector<Move> moves;  // in the order applied
   Camera final;             // after every move
   bool articleDefault;      // no camera option was given: the article's camera and pitch
+  bool fitView = false;     // the camera is a view's direction (--view, or a file's default):
+                            // fitted to the data (scene/fit.h)
+  scene::FileAxes axes;     // the scene's: what printed cameras are converted back with
 };
 
 // Call after parsing (e.g. in the subcommand's callback). Throws CLI::ValidationError for a bad

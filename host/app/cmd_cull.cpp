@@ -1,5 +1,6 @@
 // `lookout cull`: cull a point file from the camera, on the GPU or with the CPU reference, and
 // write the survivors (input index and view-space position, in input order) as CSV.
+#include "app/axes_options.h"
 #include "app/camera_options.h"
 #include "app/commands.h"
 #include "app/cull_options.h"
@@ -42,6 +43,7 @@ struct CullCmdArgs {
   bool attributes = false;
   StreamChoice stream = StreamChoice::Auto;
   CameraArgs camera;
+  AxesArgs axes;  // --up, --handedness (app/axes_options.h)
   CullArgs cull;
   DeviceArgs device;
 };
@@ -142,14 +144,15 @@ int cullPointsStreamed(const CullCmdArgs& args, const CameraSetup& cam) {
     std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
   const scene::PointFileInfo info = first.info();
   const glm::dvec3 origin = scene::chooseOrigin(scene::scanBounds(first).all);
+  printAxes(cam.axes);
   Camera camera = cam.final;
-  camera.eye -= origin;
+  camera.eye -= scene::toWorld(cam.axes, origin);
   const gpu::CullParams params = makeParams(camera, args.cull);
   gpu::Context ctx(contextOptions(args.device));
   gpu::PointRenderer renderer(ctx);
   scene::PointReader reader = scene::PointReader::open(args.points);
   reader.setOrigin(origin);
-  PointStream stream(std::move(reader), streamChunkPoints());
+  PointStream stream(std::move(reader), streamChunkPoints(), cam.axes);
   std::optional<io::OutputFile> csv;
   if (!args.out.empty()) csv.emplace(args.out);
   CullStats stats;
@@ -203,20 +206,23 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     return cullPointsStreamed(args, cam);
 
   auto t = Clock::now();
-  const scene::LoadedPoints loaded = scene::loadPointScene(args.points);
+  scene::LoadedPoints loaded = scene::loadPointScene(args.points);
+  const glm::dvec3 fileOrigin = loaded.scene.origin;
+  scene::toWorld(cam.axes, loaded.scene);  // the one mapping, as render's load applies it
   const std::vector<glm::vec4>& points = loaded.scene.points;
   const double loadMs = msSince(t);
   throwIfStopped();
   for (const std::string& w : loaded.warnings)
     std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
   // The camera options are in the file's coordinates; the points relative to its origin.
+  printAxes(cam.axes);
   Camera camera = cam.final;
   camera.eye -= loaded.scene.origin;
   const gpu::CullParams params = makeParams(camera, args.cull);
-  if (loaded.scene.origin != glm::dvec3(0.0))
+  if (fileOrigin != glm::dvec3(0.0))
     std::printf(
         "origin  (%.17g, %.17g, %.17g): the file's large coordinates are kept relative to it\n",
-        loaded.scene.origin.x, loaded.scene.origin.y, loaded.scene.origin.z);
+        fileOrigin.x, fileOrigin.y, fileOrigin.z);
 
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> view;
@@ -390,7 +396,11 @@ void addCullCommand(CLI::App& app, int& exitCode) {
   addCullOptions(*cmd, args.cull);
   addDeviceOptions(*cmd, args.device);
   addCameraOptions(*cmd, args.camera);
+  addAxesOptions(*cmd, args.axes);
   cmd->callback([cmd, &exitCode] {
+    // --objects reads spheres in the article's world (lookout's own format).
+    args.camera.axes =
+        args.objects ? scene::worldAxes() : resolveAxes(args.axes, args.points, false);
     const CameraSetup cam = buildCamera(*cmd, args.camera);
     // SIGINT/SIGTERM: the load, the cull and the rows stop at the next check; --out and --stats
     // are written together or not at all, so a stop writes nothing (app/interrupt.h).

@@ -11,6 +11,7 @@
 // A sequence reuses one Context and one PointRenderer: the device, pipelines, buffers and
 // command buffers are made once and the points uploaded once; each frame only rewrites the
 // camera uniform and re-records the commands.
+#include "app/axes_options.h"
 #include "app/camera_file.h"
 #include "app/camera_options.h"
 #include "app/commands.h"
@@ -63,6 +64,7 @@ struct RenderArgs {
   StreamChoice stream = StreamChoice::Auto;
   DeviceArgs device;
   CameraArgs camera;
+  AxesArgs axes;  // --up, --handedness, --view-convention (app/axes_options.h)
   CameraFileArgs cameraFile;
   SceneViewArgs sceneView;
   FrameOutputArgs outputs;  // --depth-out, --index-out, --shade (app/frame_outputs.h)
@@ -129,11 +131,11 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
     stages.emplace_back("trace", msSince(t));
   }
 
-  printCamera("camera", camera);
+  printCamera("camera", camera, source.axes);
   if (in.observer) {
     Camera observer = in.observer->camera;  // placed relative to the scene's origin
     observer.eye += source.scene.origin;
-    printCamera("observer", observer);
+    printCamera("observer", observer, source.axes);
   }
   printDevice(g.ctx);
   printSceneNote(source);
@@ -144,15 +146,16 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
   std::optional<io::OutputFile> statsFile;
   if (!args.stats.empty()) {
     io::Json j = io::Json::object();
-    addFrameJson(j, camera, frame);
+    addFrameJson(j, fileCamera(camera, source.axes), frame);
     j["stages_ms"] = stagesJson(stages);
     statsFile.emplace(args.stats);
     const std::string text = io::jsonText(j, io::JsonLayout::Pretty, io::JsonDigits::Shortest);
     std::fprintf(statsFile->file(), "%s\n", text.c_str());
     statsFile->close();
   }
-  const auto cameraFile =
-      writeCameraOut(args.cameraFile.cameraOut, cameraRecord(camera, view, args.view.fovDegrees));
+  const auto cameraFile = writeCameraOut(
+      args.cameraFile.cameraOut,
+      cameraRecord(fileCamera(camera, source.axes), view, args.view.fovDegrees));
   pngFile.commit();
   extras.commit();
   if (statsFile) statsFile->commit();
@@ -192,6 +195,10 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   std::vector<scene::PathStep> steps;
   if (!args.path.empty()) {
     steps = scene::loadCameraPath(args.path);  // a parse error names file:line
+    for (scene::PathStep& s : steps) {           // its lookats are in the file's coordinates
+      s.eye = scene::toWorld(cam.axes, s.eye);
+      s.target = scene::toWorld(cam.axes, s.target);
+    }
   }
   // Fail on an unwritable output before any GPU work. The frames of a sequence share one
   // directory: checking the first name checks them all.
@@ -222,7 +229,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
                    cullSettings(args, view),
                    view,
                    cam,
-                   args.sceneView.fit || cam.articleDefault,
+                   args.sceneView.fit || cam.articleDefault || cam.fitView,
                    args.sceneView.color,
                    args.sceneView.farOption,
                    args.raster,
@@ -240,7 +247,8 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
         args.scene + "'");
   auto t = Clock::now();
   // The scene's "no such name" and "--mesh with a point scene" are the command line's mistakes.
-  scene::SceneSource source = asUsage("", [&] { return scene::loadScene(args.scene, args.mesh); });
+  scene::SceneSource source =
+      asUsage("", [&] { return scene::loadScene(args.scene, args.mesh, cam.axes); });
   const Camera camera = prepareSceneView(source, args.sceneView, cam, view);
   if (!steps.empty()) checkPath(args.path, steps, camera);  // from the camera chosen
   stages.emplace_back("scene", msSince(t));
@@ -401,8 +409,17 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   addOutputOptions(cmd, a);
   addDeviceOptions(*cmd, a.device);
   addCameraOptions(*cmd, a.camera);
-  addCameraFileOptions(*cmd, a.cameraFile, a.view);
+  addCameraFileOptions(*cmd, a.cameraFile, a.view, a.axes);
+  addViewOption(*cmd, a.camera);
+  addAxesOptions(*cmd, a.axes);
   cmd->footer(cmd->get_footer() + "\n\n" + kPathFooter);
+}
+
+// The scene's axes, for the camera options to be read in (a file's coordinates).
+void setSceneAxes(RenderArgs& a) {
+  const bool embedded = scene::isEmbeddedSceneName(a.scene);
+  a.camera.axes = resolveAxes(a.axes, a.scene, embedded);
+  a.camera.fileScene = !embedded;
 }
 
 }  // namespace
@@ -417,7 +434,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
       "it directly.");
   addRenderOptions(cmd, args);
   cmd->callback([cmd, &exitCode] {
-    applyCameraFile(*cmd, args.cameraFile, args.camera, args.view);
+    setSceneAxes(args);
+    applyCameraFile(*cmd, args.cameraFile, args.camera, args.view, args.axes);
     exitCode = render(args, buildCamera(*cmd, args.camera));
   });
 }
@@ -429,6 +447,7 @@ int runDefaultRender() {
   addRenderOptions(&app, args);
   app.parse(std::vector<std::string>{});
   try {
+    setSceneAxes(args);
     return render(args, buildCamera(app, args.camera));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lookout: %s\n", e.what());

@@ -4,8 +4,12 @@
 
 namespace lookout::app {
 
-PointStream::PointStream(scene::PointReader reader, size_t chunkPoints, size_t slots)
-    : reader_(std::move(reader)), chunkPoints_(chunkPoints), ring_(std::max<size_t>(slots, 2)) {
+PointStream::PointStream(scene::PointReader reader, size_t chunkPoints,
+                         const scene::FileAxes& axes, size_t slots)
+    : reader_(std::move(reader)),
+      chunkPoints_(chunkPoints),
+      axes_(axes),
+      ring_(std::max<size_t>(slots, 2)) {
   if (chunkPoints_ == 0) throw std::invalid_argument("PointStream: chunks of 0 points");
   thread_ = std::thread([this] { run(); });
 }
@@ -32,6 +36,7 @@ void PointStream::run() {
       }
       // Read outside the lock: the consumer works on another slot meanwhile.
       const bool more = reader_.next(ring_[slot], chunkPoints_);
+      scene::toWorld(axes_, ring_[slot]);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (more)

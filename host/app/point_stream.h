@@ -3,6 +3,7 @@
 // (slots x chunk), not by the file.
 #pragma once
 
+#include "scene/file_axes.h"
 #include "scene/point_reader.h"
 
 #include <condition_variable>
@@ -17,8 +18,10 @@ namespace lookout::app {
 
 class PointStream {
  public:
-  // Takes the reader (its origin already set); starts reading at once.
-  PointStream(scene::PointReader reader, size_t chunkPoints, size_t slots = 2);
+  // Takes the reader (its origin already set, in the file's coordinates); starts reading at once.
+  // Each chunk's points are mapped into the world by `axes` as the whole-file load maps them.
+  PointStream(scene::PointReader reader, size_t chunkPoints, const scene::FileAxes& axes,
+              size_t slots = 2);
   ~PointStream();  // stops the reader and joins it
   PointStream(const PointStream&) = delete;
   PointStream& operator=(const PointStream&) = delete;
@@ -32,6 +35,7 @@ class PointStream {
 
   scene::PointReader reader_;
   size_t chunkPoints_;
+  scene::FileAxes axes_;
   std::vector<scene::PointChunk> ring_;
   std::mutex mutex_;
   std::condition_variable changed_;

@@ -1,5 +1,7 @@
 #include "app/render_path.h"
 
+#include "app/axes_options.h"
+
 #include "app/gpu_session.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
@@ -165,7 +167,7 @@ void removeStaleFrameTemps(const std::string& out) {
 }
 
 io::Json pathStatsJson(const PathRun& run, const Frames& frames, const std::vector<double>& pngMs,
-                       const Stages& stages) {
+                       const Stages& stages, const scene::FileAxes& axes) {
   io::Json j = {{"path", run.pathFile},
                 {"frame_count", frames.kept.size()},
                 {"stages_ms", stagesJson(stages)},
@@ -173,7 +175,7 @@ io::Json pathStatsJson(const PathRun& run, const Frames& frames, const std::vect
   for (size_t i = 0; i < frames.kept.size(); ++i) {
     const FrameRecord& f = frames.kept[i];
     io::Json entry = {{"frame", i + 1}, {"file", f.file}, {"line", f.line}};
-    addFrameJson(entry, f.camera, f.result);
+    addFrameJson(entry, fileCamera(f.camera, axes), f.result);
     entry["stages_ms"] = {{"gpu_frame", f.renderMs},
                           {"png_wait", f.pngWaitMs},
                           {"png", i < pngMs.size() ? pngMs[i] : 0.0}};
@@ -189,7 +191,7 @@ int renderPath(const PathRun& run, const std::vector<scene::PathStep>& steps, co
                Stages& stages, Clock::time_point begin) {
   const uint64_t total = scene::frameCount(steps);
   const int digits = digitsFor(total);
-  printCamera("start ", start);
+  printCamera("start ", start, source.axes);
   printDevice(g.ctx);
   std::printf("path    %s: %zu commands, %llu frames -> %s .. %s\n", run.pathFile.c_str(),
               steps.size(), (unsigned long long)total, frameName(run.out, 1, digits).c_str(),
@@ -233,7 +235,7 @@ int renderPath(const PathRun& run, const std::vector<scene::PathStep>& steps, co
   const std::vector<double> pngMs = writer.writeMs();
   for (const double ms : pngMs) pngSum += ms;
   const double n = double(std::max<uint64_t>(frames.done, 1));
-  printCamera("end   ", frames.last.camera);
+  printCamera("end   ", frames.last.camera, source.axes);
   printSceneNote(source);
   printFrameStats(source, frames.last.result);  // the last frame
   printStages(stages);
@@ -241,7 +243,7 @@ int renderPath(const PathRun& run, const std::vector<scene::PathStep>& steps, co
       "frame   %.1f ms each: gpu frame %.1f ms + waiting for the PNG writer %.1f ms; PNG encode "
       "%.1f ms on the writer thread, overlapped\n",
       loopMs / n, frames.renderSum / n, frames.waitSum / n, pngSum / n);
-  if (!run.stats.empty()) io::writeJsonFile(run.stats, pathStatsJson(run, frames, pngMs, stages));
+  if (!run.stats.empty()) io::writeJsonFile(run.stats, pathStatsJson(run, frames, pngMs, stages, source.axes));
   std::printf("wrote   %llu frames %s .. %s (%ux%u) in %.0f ms\n", (unsigned long long)frames.done,
               frameName(run.out, 1, digits).c_str(), frames.last.file.c_str(),
               run.observer == ObserverMode::SideBySide ? 2 * view.width : view.width, view.height,

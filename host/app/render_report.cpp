@@ -1,12 +1,14 @@
 #include "app/render_report.h"
 
+#include "app/axes_options.h"
 #include "app/report.h"
 
 #include <cstdio>
 
 namespace lookout::app {
 
-void printCamera(const char* label, const Camera& c) {
+void printCamera(const char* label, const Camera& world, const scene::FileAxes& axes) {
+  const Camera c = fileCamera(world, axes);
   const glm::dvec3 o = lookout::out(c.R), u = lookout::up(c.R), r = lookout::right(c.R);
   std::printf(
       "%s  eye (%.9g, %.9g, %.9g)  Out (%.4f, %.4f, %.4f)  Up (%.4f, %.4f, %.4f)  "
@@ -23,11 +25,12 @@ void printDevice(const gpu::Context& ctx) {
 }
 
 void printSceneNote(const scene::SceneSource& s) {
+  const glm::dvec3 centre =
+      s.objMesh ? scene::fromWorld(s.axes, glm::dvec3(s.objMesh->centre)) : glm::dvec3(0.0);
   if (s.objMesh)
     std::printf(
         "mesh    %s: %zu triangles, bounding sphere centre (%.4g, %.4g, %.4g) radius %.4g%s\n",
-        s.objPath.c_str(), s.objMesh->triangles, s.objMesh->centre.x, s.objMesh->centre.y,
-        s.objMesh->centre.z, s.objMesh->radius,
+        s.objPath.c_str(), s.objMesh->triangles, centre.x, centre.y, centre.z, s.objMesh->radius,
         s.fromFile ? "" : "; scaled to each object's radius");
 }
 

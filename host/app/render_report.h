@@ -15,8 +15,9 @@ namespace lookout::app {
 // The host's stages in the order they ran: ("scene", ms), ("vulkan_init", ms), ...
 using Stages = std::vector<std::pair<const char*, double>>;
 
-// "camera  eye (-1, 0, 1)  Out (...)  Up (...)  Right (...)", and a note when World Up fell back.
-void printCamera(const char* label, const Camera& c);
+// "camera  eye (-1, 0, 1)  Out (...)  Up (...)  Right (...)", and a note when World Up fell back:
+// the world camera `c` in the file's coordinates (`axes`).
+void printCamera(const char* label, const Camera& c, const scene::FileAxes& axes);
 // "device  llvmpipe (...) (validation: core + synchronization)"
 void printDevice(const gpu::Context& ctx);
 // "mesh    FILE.obj: N triangles, bounding sphere ..." when the scene has an OBJ mesh.

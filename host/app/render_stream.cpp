@@ -1,5 +1,6 @@
 #include "app/render_stream.h"
 
+#include "app/axes_options.h"
 #include "app/camera_file.h"
 #include "app/interrupt.h"
 #include "app/point_stream.h"
@@ -7,6 +8,7 @@
 #include "app/render_frame.h"
 #include "app/render_report.h"
 #include "app/report.h"
+#include "app/scene_view.h"
 #include "app/stopwatch.h"
 #include "app/usage_error.h"
 #include "io/atomic_file.h"
@@ -130,27 +132,27 @@ int renderStreamed(const StreamRender& r) {
   source.fromFile = true;
   source.fileFormat = info.description;
   source.scene.name = r.file;
-  source.scene.origin = scene::chooseOrigin(bounds.all);
-  source.scene.boundsMin = glm::vec3(bounds.all.min - source.scene.origin);
-  source.scene.boundsMax = glm::vec3(bounds.all.max - source.scene.origin);
+  source.axes = r.cam.axes;
+  const glm::dvec3 fileOrigin = scene::chooseOrigin(bounds.all);
+  source.scene.origin = scene::toWorld(source.axes, fileOrigin);
+  const scene::Bounds all = scene::toWorld(source.axes, bounds.all);
+  source.scene.boundsMin = glm::vec3(all.min - source.scene.origin);
+  source.scene.boundsMax = glm::vec3(all.max - source.scene.origin);
   std::printf("points  %s: %s, %llu points, streamed in chunks of %zu\n", r.file.c_str(),
               info.description.c_str(), (unsigned long long)bounds.points, r.chunkPoints);
+  printAxes(source.axes);
   std::printf("color   %s\n", scene::colorModeName(mode).c_str());
 
   gpu::ViewSettings view = r.view;
   Camera camera = r.cam.final;
   if (r.fit && bounds.finite > 0) {
-    scene::Fit fit = scene::fitCamera(bounds.robust, r.cam.final, view.fovYRadians,
-                                      double(view.width) / double(view.height));
+    scene::Fit fit = scene::fitCamera(scene::toWorld(source.axes, bounds.robust), r.cam.final,
+                                      view.fovYRadians, double(view.width) / double(view.height));
     const double reach = 1.05 * (fit.distance + fit.radius);
     if ((!r.farOption || r.farOption->count() == 0) && reach > view.farPlane)
       view.farPlane = float(reach);
     camera = fit.camera;
-    std::printf(
-        "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): the bounding sphere "
-        "(radius %.4g) of the 1st-99th percentile box fills the fov; far %.4g\n",
-        camera.eye.x, camera.eye.y, camera.eye.z, fit.target.x, fit.target.y, fit.target.z,
-        fit.radius, double(view.farPlane));
+    printFit(fit, source.axes, view);
   }
 
   t = Clock::now();
@@ -166,8 +168,8 @@ int renderStreamed(const StreamRender& r) {
   const Gpu g{ctx, renderer, nullptr, gpu::DrawPath::PerObjectFallback};
   const FrameInputs in = frameInputs(camera, r.cull, view, ObserverMode::None, source);
   scene::PointReader reader = scene::PointReader::open(r.file);
-  reader.setOrigin(source.scene.origin);
-  PointStream stream(std::move(reader), r.chunkPoints);
+  reader.setOrigin(fileOrigin);
+  PointStream stream(std::move(reader), r.chunkPoints, source.axes);
   const uint64_t chunks = (bounds.points + r.chunkPoints - 1) / r.chunkPoints;
   Progress progress(std::max<uint64_t>(chunks, 1), "chunk");
   Frame total;
@@ -221,7 +223,7 @@ int renderStreamed(const StreamRender& r) {
   PendingOutputs extras = writeOutputs(r.outputs, data, 0, 0);
   stages.emplace_back("png", msSince(t));
 
-  printCamera("camera", camera);
+  printCamera("camera", camera, source.axes);
   printDevice(ctx);
   printFrameStats(source, total);
   printStages(stages);
@@ -232,7 +234,7 @@ int renderStreamed(const StreamRender& r) {
   std::optional<io::OutputFile> statsFile;
   if (!r.stats.empty()) {
     io::Json j = io::Json::object();
-    addFrameJson(j, camera, total);
+    addFrameJson(j, fileCamera(camera, source.axes), total);
     j["stages_ms"] = stagesJson(stages);
     j["stream"] = {{"chunks", k}, {"chunk_points", r.chunkPoints}, {"peak_rss_mib", peakRssMib()}};
     statsFile.emplace(r.stats);
@@ -241,7 +243,7 @@ int renderStreamed(const StreamRender& r) {
     statsFile->close();
   }
   const std::unique_ptr<io::OutputFile> cameraFile =
-      writeCameraOut(r.cameraOut, cameraRecord(camera, view, r.fovDegrees));
+      writeCameraOut(r.cameraOut, cameraRecord(fileCamera(camera, source.axes), view, r.fovDegrees));
   pngFile.commit();
   extras.commit();
   if (statsFile) statsFile->commit();

@@ -1,5 +1,6 @@
 #include "app/scene_view.h"
 
+#include "app/axes_options.h"
 #include "scene/fit.h"
 
 #include <cmath>
@@ -28,11 +29,12 @@ void printPointFile(const scene::SceneSource& s) {
   const scene::PointScene& p = s.scene;
   std::printf("points  %s: %s, %zu points (%s)\n", p.name.c_str(), s.fileFormat.c_str(),
               p.points.size(), attributes(p).c_str());
-  if (p.origin != glm::dvec3(0.0))
+  const glm::dvec3 origin = scene::fromWorld(s.axes, p.origin);
+  if (origin != glm::dvec3(0.0))
     std::printf(
         "origin  (%.17g, %.17g, %.17g): positions are kept relative to it in float; camera "
         "options and printed cameras are in the file's coordinates\n",
-        p.origin.x, p.origin.y, p.origin.z);
+        origin.x, origin.y, origin.z);
 }
 
 const char* colorNote(scene::ColorKind kind, const scene::PointScene& s) {
@@ -75,15 +77,20 @@ Camera fitted(const scene::SceneSource& source, const CameraSetup& cam, gpu::Vie
   fit.camera.eye += origin;
   fit.target += origin;
   widenPlanes(args, fit, view);
-  std::printf(
-      "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): the bounding sphere (radius "
-      "%.4g) of the 1st-99th percentile box fills the fov; far %.4g\n",
-      fit.camera.eye.x, fit.camera.eye.y, fit.camera.eye.z, fit.target.x, fit.target.y,
-      fit.target.z, fit.radius, double(view.farPlane));
+  printFit(fit, source.axes, view);
   return fit.camera;
 }
 
 }  // namespace
+
+void printFit(const scene::Fit& fit, const scene::FileAxes& axes, const gpu::ViewSettings& view) {
+  const glm::dvec3 eye = scene::fromWorld(axes, fit.camera.eye);
+  const glm::dvec3 target = scene::fromWorld(axes, fit.target);
+  std::printf(
+      "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): the bounding sphere (radius "
+      "%.4g) of the 1st-99th percentile box fills the fov; far %.4g\n",
+      eye.x, eye.y, eye.z, target.x, target.y, target.z, fit.radius, double(view.farPlane));
+}
 
 void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args) {
   args.nearOption = cmd.get_option("--near");
@@ -91,7 +98,7 @@ void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args) {
   cmd.add_option("--color", args.color,
                  "What colour the points are drawn in: file (the file's colours, sRGB as stored: "
                  "the default where the file has them), depth (the depth ramp: the default "
-                 "otherwise), height (a ramp along World Up), intensity (grey), class (a colour "
+                 "otherwise), height (a ramp along World Up: the file's up by default), intensity (grey), class (a colour "
                  "per LAS class), or solid:r,g,b (each 0..1, like --background)")
       ->transform(CLI::Validator(
           [](std::string& text) -> std::string {
@@ -117,6 +124,7 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
   for (const std::string& w : source.warnings)
     std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
   if (source.fromFile && !source.objMesh) printPointFile(source);
+  if (source.fromFile) printAxes(source.axes);
   // The colour line for a file's points, or when asked: an embedded scene's is the depth ramp.
   if (!source.scene.points.empty() && (source.fromFile || !args.color.empty())) {
     const scene::ColorMode mode =
@@ -127,7 +135,8 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
     std::printf("color   %s%s\n", scene::colorModeName(shown).c_str(),
                 colorNote(kind, source.scene));
   }
-  if (args.fit || (source.fromFile && cam.articleDefault)) return fitted(source, cam, view, args);
+  if (args.fit || cam.fitView || (source.fromFile && cam.articleDefault))
+    return fitted(source, cam, view, args);
   return cam.final;
 }
 

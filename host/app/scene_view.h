@@ -8,6 +8,7 @@
 #include "app/camera_options.h"
 #include "gpu/point_renderer.h"
 #include "scene/color_mode.h"
+#include "scene/fit.h"
 #include "scene/scene_source.h"
 
 #include <CLI/CLI.hpp>
@@ -30,6 +31,9 @@ void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args);
 // and returns the camera to render from: cam.final, or the fitted one. A fitted camera widens
 // `view`'s far plane (and near with it) unless --far (--near) was given, so the whole bounding
 // sphere is drawn. Throws std::invalid_argument for a --color the scene has no attribute for.
+// "fit     eye (...) target (...): ..." in the file's coordinates.
+void printFit(const scene::Fit& fit, const scene::FileAxes& axes, const gpu::ViewSettings& view);
+
 Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
                         const CameraSetup& cam, gpu::ViewSettings& view);
 

@@ -1,6 +1,8 @@
 // The trace's directory, camera and images; the buffers are in trace_buffers.cpp.
 #include "app/trace.h"
 
+#include "app/axes_options.h"
+
 #include "io/json_out.h"
 #include "io/png_write.h"
 
@@ -62,25 +64,30 @@ void prepareTraceDir(const std::string& dir) {
 
 void writeTraceCamera(const std::string& dir, const CameraSetup& setup, const Camera& camera,
                       const gpu::CullParams& params) {
+  // The cameras in the file's coordinates, as the options gave them; "gpu" is what the shader
+  // reads, in the world.
+  const scene::FileAxes& axes = setup.axes;
+  const auto file = [&](const Camera& c) { return cameraJson(fileCamera(c, axes)); };
   io::Json j = io::Json::object();
-  j["eye"] = vec3(setup.eye);
-  j["target"] = vec3(setup.target);
-  j["world_up"] = vec3(setup.worldUp);
-  j["fallback_axis"] =
-      setup.initial.fallbackAxis ? vec3(*setup.initial.fallbackAxis) : io::Json(nullptr);
-  j["lookat"] = cameraJson(setup.initial);
+  j["eye"] = vec3(scene::fromWorld(axes, setup.eye));
+  j["target"] = vec3(scene::fromWorld(axes, setup.target));
+  j["world_up"] = vec3(scene::fromWorld(axes, setup.worldUp));
+  j["fallback_axis"] = setup.initial.fallbackAxis
+                           ? vec3(scene::fromWorld(axes, *setup.initial.fallbackAxis))
+                           : io::Json(nullptr);
+  j["lookat"] = file(setup.initial);
   io::Json moves = io::Json::array();
   Camera c = setup.initial;
   for (const Move& m : setup.moves) {
     applyMove(c, m);
-    io::Json step = cameraJson(c);
+    io::Json step = file(c);
     step["move"] = describe(m);
     step["matrix"] = moveMatrix(m);
     moves.push_back(step);
   }
   j["moves"] = moves;
   // The frame's camera: after the moves (a path's frame has its own), or where --fit put it.
-  j["frame"] = cameraJson(camera);
+  j["frame"] = file(camera);
   j["fitted"] = camera.eye != setup.final.eye || camera.R != setup.final.R;
   io::Json sides = io::Json::array();
   for (const glm::vec4& s : params.sides) sides.push_back(vec4f(s));

@@ -108,9 +108,16 @@ void readProjection(const Json& j, CameraRecord& c) {
 }
 
 // R from the rows, checked as a rotation; Tr checked against R and the eye.
-void readPose(const Json& j, CameraRecord& c) {
+// Right's row negated: a camera of det -1 (a right-handed file's) checked as the rotation it
+// mirrors.
+void negateRight(glm::dmat4& m) {
+  for (int k = 0; k < 4; ++k) m[k][0] = -m[k][0];
+}
+
+void readPose(const Json& j, CameraRecord& c, double det) {
   c.eye = vec3(j, "eye");
   c.R = fromRows(vec3(j, "right"), vec3(j, "up"), vec3(j, "out"));
+  if (det < 0) negateRight(c.R);
   c.worldUp = vec3(j, "world_up");
   if (c.worldUp == glm::dvec3(0.0)) refuse("world_up", "is zero");
   const RotationCheck check = checkRotation(c.R, kCameraFileTolerance);
@@ -119,10 +126,12 @@ void readPose(const Json& j, CameraRecord& c) {
     std::snprintf(buf, sizeof buf,
                   "right, up, out are not the rows of a rotation: max | |row|^2 - 1 | %.3g, "
                   "max |row.row| %.3g, det %.9g (tolerance %.0e)",
-                  check.maxNormError, check.maxDot, check.det, kCameraFileTolerance);
+                  check.maxNormError, check.maxDot, det < 0 ? -check.det : check.det,
+                  kCameraFileTolerance);
     refuse("right/up/out", buf);
   }
-  const glm::dmat4 Tr = matrix(j, "Tr");
+  glm::dmat4 Tr = matrix(j, "Tr");
+  if (det < 0) negateRight(Tr);
   Pose pose;
   try {
     pose = poseFromTr(Tr, kCameraFileTolerance);
@@ -137,6 +146,7 @@ void readPose(const Json& j, CameraRecord& c) {
   if (!(glm::length(pose.eye - c.eye) <= kCameraFileTolerance * scale))
     refuse("Tr", "its translation puts the eye at " + vecText(pose.eye) + ", not at 'eye' " +
                      vecText(c.eye));
+  if (det < 0) negateRight(c.R);
 }
 
 }  // namespace
@@ -167,7 +177,7 @@ Json cameraJson(const CameraRecord& c) {
   return j;
 }
 
-CameraRecord parseCameraJson(std::string_view text) {
+CameraRecord parseCameraJson(std::string_view text, double det) {
   Json j;
   try {
     j = Json::parse(text.begin(), text.end());
@@ -185,7 +195,7 @@ CameraRecord parseCameraJson(std::string_view text) {
   if (format != kCameraFormat)
     refuse("format", std::string("expected \"") + kCameraFormat + "\", got " + quoted(j["format"]));
   CameraRecord c;
-  readPose(j, c);
+  readPose(j, c, det);
   readProjection(j, c);
   readSize(j, c);
   return c;

@@ -36,8 +36,10 @@ Json cameraJson(const CameraRecord& c);
 // Parses and checks a camera file's text. Throws std::invalid_argument with one line naming the
 // field and the value: not JSON, a missing field, a wrong type, a non-finite number, a value out
 // of range (the ranges of --fov, --ortho, --near/--far, --size), rows that are not a rotation
-// (checkRotation within kCameraFileTolerance), a Tr that is not R T(-eye).
-CameraRecord parseCameraJson(std::string_view text);
+// (checkRotation within kCameraFileTolerance), a Tr that is not R T(-eye). `det` is the
+// determinant the rows must have: +1, or -1 for a camera written in a right-handed file's
+// coordinates (scene/file_axes.h), whose Right is Out x Up there.
+CameraRecord parseCameraJson(std::string_view text, double det = 1.0);
 
 // How far from orthonormal R, and from R T(-eye) Tr, may be: the six digits a hand-edited file
 // keeps, and far above what a written file rounds to (~1e-16).

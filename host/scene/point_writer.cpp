@@ -91,7 +91,8 @@ PointWriter::PointWriter(std::FILE* f, WriteFormat format, uint64_t count, bool 
   } else if (format_ == WriteFormat::Ply) {
     const char* type = double_ ? "double" : "float";
     std::string h =
-        "ply\nformat binary_little_endian 1.0\ncomment lookout gen-points\nelement vertex " +
+        "ply\nformat binary_little_endian 1.0\ncomment lookout gen-points\n"
+        "comment axes: left-handed, y up (lookout's world)\nelement vertex " +
         std::to_string(count) + "\n";
     for (const char* axis : {"x", "y", "z"})
       h += std::string("property ") + type + " " + axis + "\n";

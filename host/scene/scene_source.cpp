@@ -38,24 +38,31 @@ SceneSource objectScene(ObjectScene&& objects, const std::string& mesh) {
 }
 
 // --scene FILE.obj: the mesh drawn once where the file puts it.
-SceneSource meshFile(const std::string& name, const std::string& mesh) {
+SceneSource meshFile(const std::string& name, const std::string& mesh, const FileAxes& axes) {
   if (!mesh.empty())
     throw std::invalid_argument("--mesh: --scene " + name +
                                 " is a mesh already; --mesh is for object scenes (" +
                                 objectSceneNames() + ")");
   ObjectScene o = makeMeshFileScene(name);
   const uint32_t id = o.objects.meshIds.front();
+  meshToWorld(axes, o.meshes, id);
+  glm::vec4& sphere = o.objects.spheres[0];
+  sphere = glm::vec4(glm::vec3(toWorld(axes, glm::vec4(glm::vec3(sphere), 1.0f))), sphere.w);
+  updateBounds(o);
   const size_t triangles = o.meshes.meshes[id].indexCount / 3;
   SceneSource s = fromObjectScene(std::move(o));
   s.fromFile = true;
   s.objMesh = ObjMesh{id, triangles, glm::vec3(s.objects.spheres[0]), s.objects.spheres[0].w};
   s.objPath = name;
+  s.axes = axes;
   return s;
 }
 
-SceneSource pointFile(const std::string& name) {
+SceneSource pointFile(const std::string& name, const FileAxes& axes) {
   LoadedPoints loaded = loadPointScene(name);
+  toWorld(axes, loaded.scene);
   SceneSource s;
+  s.axes = axes;
   s.fromFile = true;
   s.scene = std::move(loaded.scene);
   s.fileFormat = loaded.info.description;
@@ -65,7 +72,13 @@ SceneSource pointFile(const std::string& name) {
 
 }  // namespace
 
-SceneSource loadScene(const std::string& name, const std::string& mesh) {
+bool isEmbeddedSceneName(const std::string& name) {
+  for (const char* n : {"default", "lattice", "grid", "cloud", "objects", "mix"})
+    if (name == n || name.rfind(std::string(n) + ":", 0) == 0) return true;
+  return false;
+}
+
+SceneSource loadScene(const std::string& name, const std::string& mesh, const FileAxes& axes) {
   if (std::optional<PointScene> named = makeNamedScene(name)) {
     if (!mesh.empty()) throw noObjects(name);
     SceneSource s;
@@ -81,9 +94,9 @@ SceneSource loadScene(const std::string& name, const std::string& mesh) {
     throw std::invalid_argument(
         "--scene: '" + name + "' is neither a scene name (" + sceneNames() + ", " +
         objectSceneNames() + ") nor a point file (.ply .las .xyz .csv .txt .f32) or mesh (.obj)");
-  if (isObjFile(name)) return meshFile(name, mesh);
+  if (isObjFile(name)) return meshFile(name, mesh, axes);
   if (!mesh.empty()) throw noObjects(name);
-  return pointFile(name);
+  return pointFile(name, axes);
 }
 
 // The default scene surrounds the camera and most of what is visible lies well inside the
