@@ -122,7 +122,7 @@ std::vector<LasPoint> survey() {
   std::vector<LasPoint> pts;
   const glm::dvec3 o = kOffset;
   const auto white = [&](double e, double n) { pts.push_back({o + glm::dvec3(e, n, 0), kWhite}); };
-  for (double n = 0; n <= 8.001; n += 0.25) white(0, n);  // the stem
+  for (double n = 0; n <= 8.001; n += 0.25) white(0, n);     // the stem
   for (double e = 0.25; e <= 5.001; e += 0.25) white(e, 8);  // the top bar
   for (double e = 0.25; e <= 3.001; e += 0.25) white(e, 4);  // the middle bar
   for (double z = 0; z <= 6.001; z += 0.2) pts.push_back({o + glm::dvec3(8, 10, z), kRed});
@@ -241,8 +241,8 @@ void expectMarkers(const fs::path& dir, const std::string& file, const std::stri
                    Expect e, const std::string& extra = "") {
   static int renders = 0;
   const std::string png = "markers" + std::to_string(renders++) + ".png";
-  const CommandResult r = render(
-      dir, "--scene " + file + " " + camera + extra + " --color solid:1,1,1 --size 64x48 --out " + png);
+  const CommandResult r = render(dir, "--scene " + file + " " + camera + extra +
+                                          " --color solid:1,1,1 --size 64x48 --out " + png);
   const io::PngImage img = io::readPng((dir / png).string());
   // Only the two markers are drawn: one on the horizontal through the centre, one on the
   // vertical.
@@ -266,9 +266,9 @@ void expectMarkers(const fs::path& dir, const std::string& file, const std::stri
 TEST(CliAxes, LasIsRightHandedZUpAndUpRotates) {
   const fs::path dir = scratchDir("las_markers");
   const glm::ivec3 w = kWhite;
-  writeBytes(dir / "m.las",
-             lasFile({{kOffset + glm::dvec3(1, 0, 0), w}, {kOffset + glm::dvec3(0, 0, 1), w}})
-                 .span());
+  writeBytes(
+      dir / "m.las",
+      lasFile({{kOffset + glm::dvec3(1, 0, 0), w}, {kOffset + glm::dvec3(0, 0, 1), w}}).span());
   // From the south looking north: east is right, up is up.
   const std::string south = "--eye 500000,4199995,100 --target 500000,4200000,100";
   expectMarkers(dir, "m.las", south, {+1, +1});
@@ -299,8 +299,9 @@ TEST(CliAxes, PlyIsRightHandedYUp) {
   expectMarkers(dir, "m.ply", "--eye 0,0,5 --target 0,0,0", {+1, +1});
   // A binary little-endian PLY, z up as a scan's, told so.
   Bytes b;
-  b.text("ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n"
-         "property float y\nproperty float z\nend_header\n");
+  b.text(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n");
   b.le(1.0f).le(0.0f).le(0.0f).le(0.0f).le(0.0f).le(1.0f);
   writeBytes(dir / "z.ply", b.span());
   expectMarkers(dir, "z.ply", "--eye 0,-5,0 --target 0,0,0", {+1, +1}, " --up z");
@@ -427,7 +428,8 @@ TEST(CliAxes, ViewConventionsProjectAsTheirToolsDo) {
   const double fp = 1 / std::tan(glm::radians(30.0)), aspect = W / H;
   const glm::dvec2 ndc(fp / aspect * g.x / -g.z, fp * g.y / -g.z);
   const glm::dvec2 window((ndc.x + 1) * W / 2, (ndc.y + 1) * H / 2);
-  const glm::dvec2 uvGl(window.x - 0.5, (H - window.y) - 0.5);  // the pixel centre, row from the top
+  const glm::dvec2 uvGl(window.x - 0.5,
+                        (H - window.y) - 0.5);  // the pixel centre, row from the top
   r = runCommand("render --view-convention opengl --view-matrix " + matrixText(gl, e.eye) + common +
                      " --out gl.png",
                  dir.string());

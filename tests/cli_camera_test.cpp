@@ -198,7 +198,7 @@ TEST(CliCamera, OrthoPutsViewPointsOnThePredictedPixelsWithBothRasterizers) {
   // Camera at the origin looking down +z: view = world. 80x40 pixels, 50 units wide (25 high):
   // column c's centre at x = ((c + 0.5) / 80 - 0.5) 50, row r's at y = (0.5 - (r + 0.5) / 40) 25.
   const std::pair<int, int> pixels[] = {{0, 0}, {79, 39}, {40, 20}, {13, 31}, {66, 4}};
-  std::string xyz;
+  std::string xyz = "# axes: left-handed, y up\n";  // the article's world
   std::set<std::pair<int, int>> expected;
   int k = 0;
   for (const auto& [c, r] : pixels) {
@@ -239,7 +239,7 @@ TEST(CliCamera, OrthoTopDownMapsTheGroundWithXRightAndZUp) {
   // 100x60 pixels, 50 x 30 units: ground point (x, 0, z) at column (x/50 + 1/2) 100, row
   // (1/2 - z/30) 60. Centres: x = (c + 0.5)/2 - 25, z = 15 - (r + 0.5)/2.
   const std::pair<int, int> pixels[] = {{70, 19}, {5, 55}, {50, 30}};
-  std::string xyz;
+  std::string xyz = "# axes: left-handed, y up\n";  // the article's world
   std::set<std::pair<int, int>> expected;
   for (const auto& [c, r] : pixels) {
     xyz += std::to_string((c + 0.5) / 2 - 25) + " 0 " + std::to_string(15 - (r + 0.5) / 2) + "\n";

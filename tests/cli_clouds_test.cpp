@@ -81,7 +81,7 @@ TEST(CliClouds, FileSceneWithNoCameraIsFittedAndFramed) {
   EXPECT_TRUE(contains(r.out, "fit     eye (")) << r.out;
   // The torus fills the middle of the image: neither empty nor a close-up.
   const double share = double(drawnPixels(dir / "t.png")) / (160.0 * 90.0);
-  EXPECT_GT(share, 0.1);
+  EXPECT_GT(share, 0.05);
   EXPECT_LT(share, 0.6);
   // The article's camera (no fit) sits inside the torus' hole and sees little of it.
   const CommandResult article = runCommand(

@@ -44,6 +44,7 @@ const std::vector<Known> kKnown = {{10, 10, 2.0}, {40, 30, 5.0}, {20, 35, 9.5},
 // (col, row) at distance z along Out: tan(30 degrees) is half the image height at distance 1.
 void writePoints(const fs::path& file, const std::vector<Known>& points) {
   std::ofstream out(file);
+  out << "# axes: left-handed, y up\n";  // the article's world: view = world from the origin
   out.precision(9);
   const double t = std::tan(3.14159265358979323846 / 6), aspect = double(kW) / kH;
   for (const Known& k : points)

@@ -107,7 +107,8 @@ std::string readFile(const fs::path& path) {
 
 TEST(Cli, CullWritesTheSameCsvOnGpuAndCpu) {
   const fs::path dir = scratchDir("cull");
-  std::ofstream(dir / "p.xyz") << "# x y z\n0 0 5\n1,2,3\n-1 -1 -1\nnan 0 0\n-2 1.41421356 2\n";
+  std::ofstream(dir / "p.xyz")
+      << "# x y z; axes: left-handed, y up\n0 0 5\n1,2,3\n-1 -1 -1\nnan 0 0\n-2 1.41421356 2\n";
   const CommandResult g = runCommand("cull --points p.xyz --out g.csv", dir.string());
   ASSERT_EQ(g.exitCode, 0) << g.err;
   const CommandResult c = runCommand("cull --points p.xyz --backend cpu --out c.csv", dir.string());
@@ -542,6 +543,7 @@ TEST(Cli, PointFileLandsOnThePixelsTheProjectionFormulaPredicts) {
   const fs::path dir = scratchDir("projection");
   {
     std::ofstream f(dir / "p.xyz");
+    f << "# axes: left-handed, y up\n";  // the article's world
     f.precision(17);
     for (auto [col, row] : pixels)
       f << (2.0 * (col + 0.5) / W - 1.0) * z * t * aspect << " "

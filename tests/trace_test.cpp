@@ -48,6 +48,7 @@ std::vector<std::vector<std::string>> csvRows(const fs::path& path) {
 // all kept.
 std::string writePoints(const fs::path& dir) {
   std::ofstream f(dir / "pts.txt");
+  f << "# axes: left-handed, y up\n";  // the article's world
   for (int i = 0; i < 300; ++i) {
     const int k = i - 128;
     if (i < 128)
@@ -145,7 +146,8 @@ TEST(Trace, AFittedRenderRecordsTheCameraItDrewWith) {
   std::ifstream cam(dir / "t" / "camera.json");
   const nlohmann::json j = nlohmann::json::parse(cam);
   EXPECT_TRUE(j["fitted"].get<bool>());
-  EXPECT_EQ(j["eye"], (nlohmann::json{-1, 0, 1}));  // the options' look-at, as given
+  // No look-at was given: the view's direction from the origin, before the fit places the eye.
+  EXPECT_EQ(j["eye"], (nlohmann::json{0, 0, 0}));
   const auto eye = j["frame"]["eye"];
   char printed[160];
   std::snprintf(printed, sizeof printed, "fit     eye (%.9g, %.9g, %.9g)", eye[0].get<double>(),

@@ -139,17 +139,17 @@ void applyCameraFile(const CLI::App& cmd, const CameraFileArgs& args, CameraArgs
   if (!args.viewMatrix.empty()) {
     const glm::dmat4 Tr =
         worldViewMatrix(parseViewMatrix(args.viewMatrix), axes.viewConvention, camera.axes);
-    const Pose pose = asUsage("--view-matrix (in the file's coordinates, --view-convention " +
-                                  axes.viewConvention + ")",
-                              [&] { return poseFromTr(Tr, io::kCameraFileTolerance); });
+    const Pose pose = asUsage(
+        "--view-matrix (in the file's coordinates, --view-convention " + axes.viewConvention + ")",
+        [&] { return poseFromTr(Tr, io::kCameraFileTolerance); });
     camera.start = cameraOf(pose.R, pose.eye, glm::dvec3(0, 1, 0));
   }
   if (!args.camera.empty()) {
     const io::InputBytes bytes = io::readInput(args.camera);  // unreadable: exit 2
     // In the file's coordinates: a right-handed file's rows have det -1 there.
     const double det = scene::determinant(camera.axes);
-    const io::CameraRecord c = asUsage("--camera " + args.camera,
-                                       [&] { return io::parseCameraJson(bytes.text(), det); });
+    const io::CameraRecord c =
+        asUsage("--camera " + args.camera, [&] { return io::parseCameraJson(bytes.text(), det); });
     camera.start = worldCamera(cameraOf(c.R, c.eye, c.worldUp), camera.axes);
     takeView(cmd, c, view);
   }

@@ -149,12 +149,13 @@ void addCameraOptions(CLI::App& cmd, CameraArgs& args) {
 
 void addViewOption(CLI::App& cmd, CameraArgs& args) {
   args.viewOption =
-      cmd.add_option("--view", args.view,
-                     "Look from a standard view, fitted to the data (as --fit): top (down the up "
-                     "axis: a map, +x right, the file's forward axis up: north for a LAS), bottom, "
-                     "front (along forward, up up, +x right), back, left, right, or iso (from "
-                     "above the front-left). A file given no camera option is seen from in front and "
-                     "above (30 degrees up, 20 to the left). Moves apply after it")
+      cmd.add_option(
+             "--view", args.view,
+             "Look from a standard view, fitted to the data (as --fit): top (down the up "
+             "axis: a map, +x right, the file's forward axis up: north for a LAS), bottom, "
+             "front (along forward, up up, +x right), back, left, right, or iso (from "
+             "above the front-left). A file given no camera option is seen from in front and "
+             "above (30 degrees up, 20 to the left). Moves apply after it")
           ->type_name(viewNames())
           ->check(CLI::IsMember({"top", "bottom", "front", "back", "left", "right", "iso"}))
           ->group("Camera (see below)");

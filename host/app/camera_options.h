@@ -53,13 +53,13 @@ void addViewOption(CLI::App& cmd, CameraArgs& args);
 
 struct CameraSetup {
   glm::dvec3 eye, target, worldUp;  // in the world
-  Camera initial;           // after the look-at, before any move
-  std::vector<Move> moves;  // in the order applied
-  Camera final;             // after every move
-  bool articleDefault;      // no camera option was given: the article's camera and pitch
-  bool fitView = false;     // the camera is a view's direction (--view, or a file's default):
-                            // fitted to the data (scene/fit.h)
-  scene::FileAxes axes;     // the scene's: what printed cameras are converted back with
+  Camera initial;                   // after the look-at, before any move
+  std::vector<Move> moves;          // in the order applied
+  Camera final;                     // after every move
+  bool articleDefault;              // no camera option was given: the article's camera and pitch
+  bool fitView = false;  // the camera is a view's direction (--view, or a file's default):
+                         // fitted to the data (scene/fit.h)
+  scene::FileAxes axes;  // the scene's: what printed cameras are converted back with
 };
 
 // Call after parsing (e.g. in the subcommand's callback). Throws CLI::ValidationError for a bad

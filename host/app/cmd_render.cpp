@@ -153,9 +153,9 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
     std::fprintf(statsFile->file(), "%s\n", text.c_str());
     statsFile->close();
   }
-  const auto cameraFile = writeCameraOut(
-      args.cameraFile.cameraOut,
-      cameraRecord(fileCamera(camera, source.axes), view, args.view.fovDegrees));
+  const auto cameraFile =
+      writeCameraOut(args.cameraFile.cameraOut,
+                     cameraRecord(fileCamera(camera, source.axes), view, args.view.fovDegrees));
   pngFile.commit();
   extras.commit();
   if (statsFile) statsFile->commit();
@@ -195,7 +195,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   std::vector<scene::PathStep> steps;
   if (!args.path.empty()) {
     steps = scene::loadCameraPath(args.path);  // a parse error names file:line
-    for (scene::PathStep& s : steps) {           // its lookats are in the file's coordinates
+    for (scene::PathStep& s : steps) {         // its lookats are in the file's coordinates
       s.eye = scene::toWorld(cam.axes, s.eye);
       s.target = scene::toWorld(cam.axes, s.target);
     }

@@ -4,8 +4,8 @@
 
 namespace lookout::app {
 
-PointStream::PointStream(scene::PointReader reader, size_t chunkPoints,
-                         const scene::FileAxes& axes, size_t slots)
+PointStream::PointStream(scene::PointReader reader, size_t chunkPoints, const scene::FileAxes& axes,
+                         size_t slots)
     : reader_(std::move(reader)),
       chunkPoints_(chunkPoints),
       axes_(axes),

@@ -243,7 +243,8 @@ int renderPath(const PathRun& run, const std::vector<scene::PathStep>& steps, co
       "frame   %.1f ms each: gpu frame %.1f ms + waiting for the PNG writer %.1f ms; PNG encode "
       "%.1f ms on the writer thread, overlapped\n",
       loopMs / n, frames.renderSum / n, frames.waitSum / n, pngSum / n);
-  if (!run.stats.empty()) io::writeJsonFile(run.stats, pathStatsJson(run, frames, pngMs, stages, source.axes));
+  if (!run.stats.empty())
+    io::writeJsonFile(run.stats, pathStatsJson(run, frames, pngMs, stages, source.axes));
   std::printf("wrote   %llu frames %s .. %s (%ux%u) in %.0f ms\n", (unsigned long long)frames.done,
               frameName(run.out, 1, digits).c_str(), frames.last.file.c_str(),
               run.observer == ObserverMode::SideBySide ? 2 * view.width : view.width, view.height,

@@ -242,8 +242,8 @@ int renderStreamed(const StreamRender& r) {
     std::fprintf(statsFile->file(), "%s\n", text.c_str());
     statsFile->close();
   }
-  const std::unique_ptr<io::OutputFile> cameraFile =
-      writeCameraOut(r.cameraOut, cameraRecord(fileCamera(camera, source.axes), view, r.fovDegrees));
+  const std::unique_ptr<io::OutputFile> cameraFile = writeCameraOut(
+      r.cameraOut, cameraRecord(fileCamera(camera, source.axes), view, r.fovDegrees));
   pngFile.commit();
   extras.commit();
   if (statsFile) statsFile->commit();

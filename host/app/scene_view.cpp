@@ -98,7 +98,8 @@ void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args) {
   cmd.add_option("--color", args.color,
                  "What colour the points are drawn in: file (the file's colours, sRGB as stored: "
                  "the default where the file has them), depth (the depth ramp: the default "
-                 "otherwise), height (a ramp along World Up: the file's up by default), intensity (grey), class (a colour "
+                 "otherwise), height (a ramp along World Up: the file's up by default), intensity "
+                 "(grey), class (a colour "
                  "per LAS class), or solid:r,g,b (each 0..1, like --background)")
       ->transform(CLI::Validator(
           [](std::string& text) -> std::string {

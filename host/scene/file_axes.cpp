@@ -62,7 +62,10 @@ std::string extension(const std::string& path) {
   return lower(std::filesystem::path(path).extension().string());
 }
 
+// The first bytes of a regular file; "" for anything else (a FIFO's data belong to the load).
 std::string head(const std::string& path, size_t bytes) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return "";
   std::ifstream f(path, std::ios::binary);
   std::string s(bytes, '\0');
   f.read(s.data(), std::streamsize(bytes));

@@ -24,8 +24,8 @@
 namespace lookout::scene {
 
 struct FileAxes {
-  int up = 1;          // the file's axis that is up: 0 x, 1 y, 2 z
-  int upSign = 1;      // +1, or -1 for --up -x|-y|-z
+  int up = 1;      // the file's axis that is up: 0 x, 1 y, 2 z
+  int upSign = 1;  // +1, or -1 for --up -x|-y|-z
   bool rightHanded = false;
   std::string source;  // why: "LAS", "stated in the file", "--up", ... ("" = the article's world)
 };
