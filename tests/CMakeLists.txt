@@ -49,6 +49,7 @@ lookout_test(memory_blocks_test GPU SOURCES memory_blocks_test.cpp gpu_fixture.c
 lookout_test(read_input_test SOURCES read_input_test.cpp)
 lookout_test(point_file_test SOURCES point_file_test.cpp)
 lookout_test(scene_test SOURCES scene_test.cpp)
+lookout_test(file_axes_test SOURCES file_axes_test.cpp)
 lookout_test(camera_path_test SOURCES camera_path_test.cpp)
 lookout_test(png_queue_test SOURCES png_queue_test.cpp)
 lookout_test(compose_test SOURCES compose_test.cpp)

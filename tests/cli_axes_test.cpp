@@ -335,7 +335,8 @@ TEST(CliAxes, AStreamedLasIsMappedAsTheWholeFile) {
   writeSurvey(dir);
   render(dir, "--scene survey.las --stream never --size 80x60 --out whole.png");
   setenv("LOOKOUT_STREAM_CHUNK_POINTS", "7", 1);
-  const CommandResult r = render(dir, "--scene survey.las --stream always --size 80x60 --out s.png");
+  const CommandResult r =
+      render(dir, "--scene survey.las --stream always --size 80x60 --out s.png");
   unsetenv("LOOKOUT_STREAM_CHUNK_POINTS");
   EXPECT_TRUE(contains(r.out, "streamed in chunks of 7")) << r.out;
   EXPECT_TRUE(contains(r.out, "axes    right-handed, z up (LAS)")) << r.out;
@@ -346,14 +347,14 @@ TEST(CliAxes, AStreamedLasIsMappedAsTheWholeFile) {
 TEST(CliAxes, CullOfALasTakesTheCameraInTheFilesCoordinates) {
   const fs::path dir = scratchDir("las_cull");
   const glm::ivec3 w = kWhite;
-  writeBytes(dir / "m.las",
-             lasFile({{kOffset + glm::dvec3(1, 0, 0), w}, {kOffset + glm::dvec3(0, 0, 1), w}})
-                 .span());
+  writeBytes(
+      dir / "m.las",
+      lasFile({{kOffset + glm::dvec3(1, 0, 0), w}, {kOffset + glm::dvec3(0, 0, 1), w}}).span());
   for (const char* backend : {"cpu", "gpu"}) {
-    const CommandResult r = runCommand(
-        std::string("cull --points m.las --backend ") + backend +
-            " --eye 500000,4199995,100 --target 500000,4200000,100 --out v.csv",
-        dir.string());
+    const CommandResult r =
+        runCommand(std::string("cull --points m.las --backend ") + backend +
+                       " --eye 500000,4199995,100 --target 500000,4200000,100 --out v.csv",
+                   dir.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "axes    right-handed, z up (LAS)")) << r.out;
     EXPECT_EQ(readText(dir / "v.csv"), "index,x,y,z\n0,1,0,5\n1,0,1,5\n") << backend;
