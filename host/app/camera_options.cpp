@@ -110,8 +110,9 @@ void addCameraOptions(CLI::App& cmd, CameraArgs& args) {
                           ->group(group);
   args.worldUpOption =
       cmd.add_option("--world-up", args.worldUp,
-                     "World Up Up_w (default 0,1,0; need not be unit). If it is parallel to Out, "
-                     "(0,0,1) then (1,0,0) is used, and reported")
+                     "World Up Up_w (default: a file's up, --up; 0,1,0 for lookout's own scenes; "
+                     "need not be unit). If it is parallel to Out, (0,0,1) then (1,0,0) is used, "
+                     "and reported")
           ->type_name("x,y,z")
           ->check(vec3Check())
           ->group(group);
