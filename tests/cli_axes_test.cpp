@@ -329,6 +329,27 @@ TEST(CliAxes, ObjIsRightHandedYUpAndKeepsItsFront) {
   expectMarkers(dir, "m.obj", "--eye 0,0,5 --target 0,0,0", {+1, +1});
 }
 
+// --color height is along the file's up (World Up's default): seen from above, the F on the
+// ground is viridis' bottom at its south and its north end alike, the pole's top its top.
+TEST(CliAxes, HeightIsAlongTheFilesUp) {
+  const fs::path dir = scratchDir("las_height");
+  writeSurvey(dir);
+  const double W = 24.0, w = 160, h = 120, H = W * h / w;
+  const CommandResult r = render(
+      dir, "--scene survey.las --color height --view top --ortho 24 --size 160x120 --out h.png");
+  const glm::dvec3 target = fitLine(r.out).second;
+  const io::PngImage img = io::readPng((dir / "h.png").string());
+  const auto colourAt = [&](double e, double n) {
+    const double x = kOffset.x + e - target.x, y = kOffset.y + n - target.y;
+    const size_t col = size_t((x / W + 0.5) * w), row = size_t((0.5 - y / H) * h);
+    const uint8_t* q = &img.rgba[(row * img.width + col) * 4];
+    return glm::ivec3(q[0], q[1], q[2]);
+  };
+  for (const glm::ivec3 ground : {colourAt(0, 0), colourAt(0, 8), colourAt(5, 8)})
+    EXPECT_EQ(ground, glm::ivec3(68, 1, 84));            // viridis at t = 0
+  EXPECT_EQ(colourAt(8, 10), glm::ivec3(253, 231, 37));  // t = 1
+}
+
 // A streamed file is mapped chunk by chunk as the whole file is: the same image.
 TEST(CliAxes, AStreamedLasIsMappedAsTheWholeFile) {
   const fs::path dir = scratchDir("las_stream");
