@@ -80,19 +80,23 @@ add_dependencies(cli_outputs_test lookout)
 
 # Docs that run (docs/conventions.md, "Commands in the docs"): the extractor, its rules' tests,
 # the tool scripts/figures runs, and the test that runs every documented command.
-add_library(lookout_doc_commands STATIC doc_commands.cpp)
+add_library(lookout_doc_commands STATIC doc_commands.cpp doc_prose.cpp)
 target_link_libraries(lookout_doc_commands PRIVATE lookout_warnings)
 # GCC 12's <regex> warns of a maybe-uninitialized std::function inside libstdc++ when built with
 # the sanitizers (a false positive in the library's own code, not in lookout's).
 target_compile_options(lookout_doc_commands PRIVATE -Wno-maybe-uninitialized)
 add_executable(doc_commands doc_commands_main.cpp)
 target_link_libraries(doc_commands PRIVATE lookout_doc_commands lookout_warnings)
-lookout_test(doc_commands_test SOURCES doc_commands_test.cpp)
+lookout_test(doc_commands_test SOURCES doc_commands_test.cpp doc_prose_test.cpp)
 target_link_libraries(doc_commands_test PRIVATE lookout_doc_commands)
 lookout_test(docs_test GPU SOURCES docs_test.cpp image_compare.cpp)
 target_link_libraries(docs_test PRIVATE lookout_doc_commands)
 target_compile_definitions(docs_test PRIVATE LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(docs_test lookout)
+lookout_test(docs_prose_test GPU SOURCES docs_prose_test.cpp)
+target_link_libraries(docs_prose_test PRIVATE lookout_doc_commands)
+target_compile_definitions(docs_prose_test PRIVATE LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(docs_prose_test lookout)
 lookout_test(cli_explain_steps_test SOURCES cli_explain_steps_test.cpp)
 target_link_libraries(cli_explain_steps_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_explain_steps_test lookout)

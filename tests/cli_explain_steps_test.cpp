@@ -127,7 +127,19 @@ TEST(ExplainRightHanded, TheArticlesPointLandsOnMinusZ) {
   EXPECT_EQ(count(t, "det 1.000000 => a rotation matrix"), 1) << t;
 }
 
-TEST(ExplainRightHanded, AYawAfterARollTurnsTheOtherWay) {
+TEST(ExplainRightHanded, AYawTurnsOutTheOtherWay) {
+  // Looking down +z, Right is (1, 0, 0) left-handed (Up x Out) and (-1, 0, 0) right-handed
+  // (Out x Up); yaw +30 turns Out toward -Right in both, so to x = -1/2 in one and +1/2 in the
+  // other: a plain yaw already turns the other way in the world.
+  const std::string plain = explainText("--right-handed --eye 0,0,0 --target 0,0,1 --yaw 30");
+  EXPECT_NE(plain.find("Out:   (-0.500000, 0.000000, 0.866025) and (0.500000, 0.000000, 0.866025)"),
+            std::string::npos)
+      << plain;
+  // A pitch, about the mirrored Right with the sine negated, turns Out up in both.
+  const std::string pitch = explainText("--right-handed --eye 0,0,0 --target 0,0,1 --pitch 30");
+  EXPECT_NE(pitch.find("Out:   (0.000000, 0.500000, 0.866025) and (0.000000, 0.500000, 0.866025)"),
+            std::string::npos)
+      << pitch;
   // Looking down +z, roll 90: Up becomes (1, 0, 0) both ways; then Right is (0, -1, 0)
   // left-handed (Up x Out) and (0, 1, 0) right-handed (Out x Up), so yaw +30 (toward -Right)
   // lifts Out to y = +1/2 in one and lowers it to -1/2 in the other.
@@ -146,8 +158,11 @@ TEST(ExplainErrata, ListsEveryDepartureOnce) {
        {"Right_x = Up_x Out_x - Up_x Out_x", "looking at (-2,0,1)", "printed as (2, sqrt(2), 2)",
         "T14, T24 and T34 must be the eye", "it is Out . Up_w", "moves the eye by -n Out",
         "phi in R_Xrot, theta in R_Yrot", "translation matrix Tr", "a dot product is one number",
-        "looking to\n    the right is a negative yaw"})
+        "looking to\n    the right is a negative yaw", "negating the sines gives R(-theta)",
+        "rotAxis((1,0,0), a) = rotX(a)"})
     EXPECT_EQ(count(t, what), 1) << what << "\n" << t;
+  // The sines' sign is the direction of a turn, not the handedness (rotAxis(x, a) == rotX(a)).
+  EXPECT_EQ(count(t, "signs of the sines"), 0) << t;
   EXPECT_EQ(count(t, "(typo)"), 5) << t;
   EXPECT_EQ(count(t, "(sign)"), 2) << t;
   EXPECT_EQ(count(t, "(letters)"), 1) << t;

@@ -72,6 +72,19 @@ TEST(Figures, AreDrawnForTheArticlesCamera) {
   }
 }
 
+// The camera options turn a figure around: a given camera replaces the article's, and every
+// line and point stays finite.
+TEST(Figures, AGivenCameraReplacesTheArticles) {
+  const Camera given = makeCamera({2, 1, 0}, {2, 1, 5});
+  for (const std::string& name : scene::figureNames()) {
+    const scene::FigureScene f = scene::makeFigure(name, 1.6, given);
+    EXPECT_EQ(f.camera.eye, given.eye) << name;
+    EXPECT_NEAR(glm::length(out(f.camera.R) - glm::dvec3(0, 0, 1)), 0, 1e-12) << name;
+    for (const glm::vec4& v : f.lines)
+      EXPECT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << name;
+  }
+}
+
 TEST(Figures, AnUnknownNameNamesTheFigures) {
   try {
     scene::makeFigure("teapot", 1.6);

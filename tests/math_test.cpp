@@ -353,6 +353,31 @@ TEST(RelativeRotation, OrderMatters) {
   EXPECT_GT(glm::length(out(a.R) - out(b.R)), 0.1);
 }
 
+// Premultiplying turns about the camera's own axes; the same turn, post-multiplied, is a
+// rotAxis about that axis in world coordinates: Ry R = R (R^T Ry R) = R rotAxis(Up, theta).
+TEST(RelativeRotation, PremultiplyingIsPostMultiplyingByRotAxisAboutTheOwnAxis) {
+  const Camera c0 = articleCameraPitched();
+  for (const double a : {0.3, -1.2, 2.5}) {
+    Camera y = c0, p = c0, r = c0;
+    yaw(y, a);
+    pitch(p, a);
+    roll(r, a);
+    expectMat(y.R, c0.R * rotAxis(up(c0.R), a), 1e-12);
+    expectMat(p.R, c0.R * rotAxis(right(c0.R), a), 1e-12);
+    expectMat(r.R, c0.R * rotAxis(out(c0.R), a), 1e-12);
+  }
+}
+
+// Turning about the world's axes is post-multiplying: pitch then yaw about the world's X and Y
+// is the same R as yaw then pitch about the camera's own axes, from R = I.
+TEST(RelativeRotation, WorldAxesTurnInTheOtherOrder) {
+  Camera own = makeCamera({0, 0, 0}, {0, 0, 1});
+  yaw(own, 0.7);
+  pitch(own, 0.4);
+  const glm::dmat4 world = glm::dmat4(1.0) * rotX(0.4) * rotY(0.7);
+  expectMat(own.R, world, 1e-12);
+}
+
 TEST(RelativeRotation, FullTurnOfYawInDegreeStepsReturnsToStart) {
   Camera c = articleCamera();
   const glm::dmat4 R0 = c.R;

@@ -1,6 +1,7 @@
-// `lookout figure NAME --out F.png`: one of the article's figures (scene/figures.h), drawn by
+// `lookout figure NAME --out F.png`: a figure (scene/figures.h), drawn by
 // the observer's pass (gpu/observer_pass.h): its lines over its points, the points coloured by
 // the article's camera's cull, seen by the figure's world-fixed observer.
+#include "app/camera_options.h"
 #include "app/commands.h"
 #include "app/gpu_session.h"
 #include "app/usage_error.h"
@@ -12,6 +13,7 @@
 #include "scene/figures.h"
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 namespace lookout::app {
@@ -23,6 +25,7 @@ struct FigureArgs {
   std::string out;
   std::string size = "800x500";
   DeviceArgs device;
+  CameraArgs camera;
 };
 
 void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
@@ -35,12 +38,16 @@ void parseSize(const std::string& text, uint32_t& w, uint32_t& h) {
   h = uint32_t(b);
 }
 
-int drawFigure(const FigureArgs& args) {
+int drawFigure(const CLI::App& cmd, const FigureArgs& args) {
   uint32_t w = 0, h = 0;
   parseSize(args.size, w, h);
+  // No camera option: each figure's own view of the article's camera.
+  const CameraSetup setup = buildCamera(cmd, args.camera);
+  const std::optional<Camera> camera =
+      setup.articleDefault ? std::nullopt : std::optional<Camera>(setup.final);
   scene::FigureScene fig;
   try {
-    fig = scene::makeFigure(args.name, double(w) / h);
+    fig = scene::makeFigure(args.name, double(w) / h, camera);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("figure: ") + e.what());
   }
@@ -90,15 +97,19 @@ void addFigureCommand(CLI::App& app, int& exitCode) {
   for (const std::string& n : scene::figureNames()) names += (names.empty() ? "" : ", ") + n;
   auto* cmd = app.add_subcommand(
       "figure",
-      "Draw one of the article's figures with lookout's renderer: its vectors, planes and\n"
-      "labels as lines, built from the article's camera (eye -1,0,1, target -2,0,2, pitch 45)\n"
-      "with lookout's own math, seen by a world-fixed observer. Names: " +
+      "Draw a figure with lookout's renderer: vectors, planes and labels as lines, built with\n"
+      "lookout's own math from the article's camera (eye -1,0,1, target -2,0,2; axes and\n"
+      "rotations before its pitch 45, the others after it), seen by a world-fixed observer.\n"
+      "axes, up and distance are the article's Figs 1-2 and 5, 6-7, 8-9; rotations and sphere\n"
+      "are lookout's own. The camera options replace the article's camera, to turn a figure\n"
+      "around. Names: " +
           names + ".\nThe walkthrough (docs/walkthrough.md) shows each beside its text.");
   cmd->add_option("name", args.name, "Which figure: " + names)->required();
   cmd->add_option("--out", args.out, "The PNG to write (atomically)")->required();
   cmd->add_option("--size", args.size, "Image size WxH")->capture_default_str();
   addDeviceOptions(*cmd, args.device);
-  cmd->callback([&exitCode] { exitCode = drawFigure(args); });
+  addCameraOptions(*cmd, args.camera);
+  cmd->callback([&exitCode, cmd] { exitCode = drawFigure(*cmd, args); });
 }
 
 }  // namespace lookout::app

@@ -324,7 +324,8 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
                   "pixel with one 64-bit atomicMin, then one draw resolves it; faster on a CPU "
                   "device), compute32 (its two-pass 32-bit fallback, for devices without 64-bit "
                   "atomics), pipeline (fixed-function points from vkCmdDrawIndirect), or auto "
-                  "(compute when the device and the image allow it). Same pixels either way")
+                  "(compute when the device and the image allow it). The same pixels lit, at the "
+                  "same depths; a tie of depths may show another point")
       ->transform(CLI::Validator(
           [rasters](std::string& text) -> std::string {
             const auto it = rasters.find(text);

@@ -60,11 +60,20 @@ const std::vector<Erratum>& articleErrata() {
        {"\"pre- or post- multiplied (changing between a right-handed system and a left-handed",
         "system)\": multiplying on the other side (row vectors instead of columns) transposes",
         "the matrices; it does not change the handedness. The handedness is the order of the",
-        "cross product for Right and the signs of the sines (explain --right-handed)."}},
+        "cross product for Right (Up x Out here, Out x Up in explain --right-handed)."}},
       {"words",
        "Rotation Matrix Conventions, An Example",
        {"\"the first row of the rotation vector\" is the rotation matrix's first row; Figure",
         "11's Tr [-2 sqrt(2) 2 1] multiplies a column vector written as a row."}},
+      {"words",
+       "Other Ways to Build a Rotation Matrix",
+       {"\"these are the rotation matrices for a left handed system ... Change the signs of all",
+        "the sine terms to change the handedness\": negating the sines gives R(-theta), the turn",
+        "the other way about the same axis. The matrices are those of right-handed OpenGL and",
+        "left-handed Direct3D alike; the Graphics Gems axis matrix, the right-hand rule, gives",
+        "rotAxis((1,0,0), a) = rotX(a). What the handedness changes is how a turn looks: Y",
+        "toward Z is counter-clockwise seen from +X in a right-handed drawing, clockwise in a",
+        "left-handed one. explain --right-handed follows the article's rule to show its effect."}},
   };
   return list;
 }

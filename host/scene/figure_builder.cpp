@@ -27,6 +27,8 @@ void FigureBuilder::dashed(const glm::dvec3& a, const glm::dvec3& b, unsigned ki
 }
 
 void FigureBuilder::arrow(const glm::dvec3& a, const glm::dvec3& b, unsigned kind, double head) {
+  // A zero vector (d Out when Out is level) has no direction to point a head along.
+  if (glm::length(b - a) < 1e-12) return;
   line(a, b, kind);
   const glm::dvec3 along = glm::normalize(b - a);
   // Across the shaft and across the line of sight: the head is seen flat, never edge-on.

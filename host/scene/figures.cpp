@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -55,10 +56,10 @@ void frame(FigureBuilder& b, const glm::dmat4& R, const glm::dvec3& at, double l
 
 // Figures 1, 2 and 5: the world's axes (left-handed: X right, Y up, Z away from the viewer), the
 // camera at the eye and the three rows of R drawn from it, Out toward the target.
-FigureScene axes(double aspect) {
+FigureScene axes(double aspect, const std::optional<Camera>& given) {
   FigureScene f;
   f.fovYDegrees = 30;
-  const Camera cam = lookAtCamera();
+  const Camera cam = given ? *given : lookAtCamera();
   f.camera = cam;
   const glm::dvec3 centre(-0.75, 0.45, 1.0);
   f.observer = observerOf(centre, glm::dvec3(-0.35, 0.8, -1.2), 1.6 / std::min(1.0, aspect / 1.6),
@@ -92,10 +93,10 @@ FigureScene axes(double aspect) {
 // "Relative Rotation": yaw about Up, pitch about Right, roll about Out, each by 45 degrees from
 // the camera of Figure 5 (R before the pitch), drawn with lookout's applyMove. The frame before
 // the move is dim, after it bright; yellow arcs follow the two rows that turn.
-FigureScene rotations(double aspect) {
+FigureScene rotations(double aspect, const std::optional<Camera>& given) {
   FigureScene f;
   f.fovYDegrees = 18;
-  const Camera cam = lookAtCamera();
+  const Camera cam = given ? *given : lookAtCamera();
   f.camera = cam;
   const glm::dvec3 o = out(cam.R), u = up(cam.R), r = right(cam.R);
   // Seen from behind the camera, above and to its right: Out points into the picture, Right to
@@ -138,10 +139,10 @@ FigureScene rotations(double aspect) {
 
 // "An Optimization" (Figures 8 and 9) as a distance: d = Out.P, P the vector from the eye to the
 // point. The plane through the eye spanned by Right and Up splits d > 0 (kept) from d < 0.
-FigureScene distance(double aspect) {
+FigureScene distance(double aspect, const std::optional<Camera>& given) {
   FigureScene f;
   f.fovYDegrees = 30;
-  const Camera cam = articleCamera();
+  const Camera cam = given ? *given : articleCamera();
   f.camera = cam;
   const glm::dvec3 e = cam.eye, o = out(cam.R), u = up(cam.R), r = right(cam.R);
   // From the side (along Right), a little behind: the plane is almost edge-on.
@@ -198,10 +199,10 @@ FigureScene distance(double aspect) {
 
 // The objects' test ("a tolerance equal to the radius"): a sphere is kept iff d > -r. One in
 // front, one straddling the plane (its centre behind, kept), one wholly behind (culled).
-FigureScene sphere(double aspect) {
+FigureScene sphere(double aspect, const std::optional<Camera>& given) {
   FigureScene f;
   f.fovYDegrees = 30;
-  const Camera cam = articleCamera();
+  const Camera cam = given ? *given : articleCamera();
   f.camera = cam;
   const glm::dvec3 e = cam.eye, o = out(cam.R), u = up(cam.R), r = right(cam.R);
   const glm::dvec3 view = glm::normalize(1.0 * r - 0.25 * o + 0.15 * u);
@@ -245,15 +246,17 @@ FigureScene sphere(double aspect) {
 
 // "Building a Rotation Matrix: Row 2" (Figures 6 and 7): Up = Up_w - (Up_w.Out) Out, for the
 // article's camera after the pitch, drawn in the plane of Out and Up_w.
-FigureScene upVector(double aspect) {
+FigureScene upVector(double aspect, const std::optional<Camera>& given) {
   FigureScene f;
   f.fovYDegrees = 30;
-  const Camera cam = articleCamera();
+  const Camera cam = given ? *given : articleCamera();
   f.camera = cam;
   const glm::dvec3 e = cam.eye, o = out(cam.R), r = right(cam.R);
   const glm::dvec3 upW(0, 1, 0);
   const double d = glm::dot(upW, o);
   const glm::dvec3 upRaw = upW - d * o;
+  // Looking along World Up (a given camera may) leaves no Up to draw: the look-at's fallback.
+  const glm::dvec3 un = glm::length(upRaw) > 1e-9 ? glm::normalize(upRaw) : up(cam.R);
   f.observer = observerOf(e + glm::dvec3(0, 0.6, 0) + 0.2 * o, r - 0.15 * o,
                           0.95 / std::min(1.0, aspect / 1.6), f.fovYDegrees);
   FigureBuilder b(f.observer, f.fovYDegrees);
@@ -268,12 +271,11 @@ FigureScene upVector(double aspect) {
   b.label(formula, e + upW, kObserverLineAccent, -0.5 * b.widthOf(formula), 2.4);
   b.dashed(e + d * o, e + upW, kObserverLineAccent, 0.03);
   b.arrow(e, e + upRaw, kObserverLineUp | kDim, 0.05);
-  b.arrow(e, e + glm::normalize(upRaw), kObserverLineUp, 0.07);
-  b.label("UP", e + glm::normalize(upRaw), kObserverLineUp, -0.4 - b.widthOf("UP"), 0.2);
+  b.arrow(e, e + un, kObserverLineUp, 0.07);
+  b.label("UP", e + un, kObserverLineUp, -0.4 - b.widthOf("UP"), 0.2);
   b.label("UP_W - D OUT", e + 0.5 * upRaw, kObserverLineUp, -0.5 - b.widthOf("UP_W - D OUT"), -0.5);
   // The right angle between Up and Out.
   const double s = 0.09;
-  const glm::dvec3 un = glm::normalize(upRaw);
   b.line(e + s * o, e + s * (o + un), kObserverLineText | kDim);
   b.line(e + s * un, e + s * (o + un), kObserverLineText | kDim);
   b.mark(e, kObserverLineText, 0.03);
@@ -292,18 +294,19 @@ const std::vector<std::string>& figureNames() {
   return names;
 }
 
-FigureScene makeFigure(const std::string& name, double aspect) {
+FigureScene makeFigure(const std::string& name, double aspect,
+                       const std::optional<Camera>& camera) {
   FigureScene f;
   if (name == "axes")
-    f = axes(aspect);
+    f = axes(aspect, camera);
   else if (name == "up")
-    f = upVector(aspect);
+    f = upVector(aspect, camera);
   else if (name == "rotations")
-    f = rotations(aspect);
+    f = rotations(aspect, camera);
   else if (name == "distance")
-    f = distance(aspect);
+    f = distance(aspect, camera);
   else if (name == "sphere")
-    f = sphere(aspect);
+    f = sphere(aspect, camera);
   else {
     std::string list;
     for (const std::string& n : figureNames()) list += (list.empty() ? "" : ", ") + n;

@@ -1,13 +1,16 @@
-// The article's own figures, as scenes: lines (vectors, planes, circles, labels) and points in
-// world space, built on the CPU from the article's example camera (eye (-1,0,1), target
-// (-2,0,2), pitch 45) with lookout's own math (lookAt, yaw/pitch/roll, the plane and sphere
-// tests), and a world-fixed observer to see them. `lookout figure NAME` draws one with the
+// The article's figures (and two of lookout's own, rotations and sphere), as scenes: lines
+// (vectors, planes, circles, labels) and points in world space, built on the CPU from the
+// article's example camera (eye (-1,0,1), target (-2,0,2), before or after its pitch 45) with
+// lookout's own math (lookAt, yaw/pitch/roll, the plane and sphere tests), and a world-fixed
+// observer to see them. `lookout figure NAME` draws one with the
 // observer's pass (gpu/observer_pass.h); docs/walkthrough.md shows them beside the text.
 #pragma once
 
 #include "math/camera.h"
 
 #include <glm/glm.hpp>
+
+#include <optional>
 
 #include <string>
 #include <vector>
@@ -29,6 +32,9 @@ const std::vector<std::string>& figureNames();
 
 // Throws std::invalid_argument naming the figures for an unknown name. `aspect` (width /
 // height of the image) sizes the labels and places the observer so the figure fills the view.
-FigureScene makeFigure(const std::string& name, double aspect);
+// `camera`, when given, replaces the article's (before or after its pitch, as the figure uses
+// it), so a learner can turn a figure around with the camera options.
+FigureScene makeFigure(const std::string& name, double aspect,
+                       const std::optional<Camera>& camera = std::nullopt);
 
 }  // namespace lookout::scene
