@@ -96,7 +96,9 @@ std::vector<ProseSentence> proseSentences(std::string_view markdown) {
         continue;
       }
       s.text += c;
-      const bool end = (c == '.' || c == ';') && (k + 1 == l.size() || l[k + 1] == ' ');
+      const bool abbreviation = s.text.ends_with("e.g.") || s.text.ends_with("i.e.");
+      const bool end =
+          (c == '.' || c == ';') && !abbreviation && (k + 1 == l.size() || l[k + 1] == ' ');
       if (end) {
         finish(s, out);
         s.line = i + 1;

@@ -11,10 +11,10 @@ const std::vector<std::string> kSubs = {"render", "explain", "figure"};
 
 TEST(DocProseRules, SpansOutsideFencesAreFoundWithTheirSentence) {
   const auto s = proseSentences(
-      "See `lookAt()` here. Then `a`\n```sh\n`notprose()`\n```\n<!-- `hidden()` -->\n"
+      "See `lookAt()`, e.g. here. Then `a`\n```sh\n`notprose()`\n```\n<!-- `hidden()` -->\n"
       "and `b`; last.\n\n| `c()` | d |\n");
   ASSERT_EQ(s.size(), 5u);
-  EXPECT_EQ(s[0].text, "See `lookAt()` here.");
+  EXPECT_EQ(s[0].text, "See `lookAt()`, e.g. here.");  // "e.g." ends no sentence
   ASSERT_EQ(s[0].spans.size(), 1u);
   EXPECT_EQ(s[0].spans[0].text, "lookAt()");
   EXPECT_EQ(s[0].spans[0].line, 1u);

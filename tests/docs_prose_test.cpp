@@ -249,6 +249,64 @@ TEST_P(DocProse, EveryExitCodeBesideACommandIsTheOneItGives) {
   }
 }
 
+// Statements found false by running what they say (issue 23), by their words: a page or a
+// --help that says one again fails. What is true instead is beside each.
+struct Retracted {
+  const char* words;
+  const char* instead;
+};
+constexpr Retracted kRetracted[] = {
+    {"the CLI exits 2 with one line", "a camera the math refuses is a usage error: exit 64"},
+    {"a yaw after a roll turns Out the other way",
+     "a plain yaw already turns the other way right-handed"},
+    {"after a roll a yaw turns the camera the other way",
+     "a plain yaw already turns the other way right-handed"},
+    {"Pitch and yaw then move Out as the left-handed ones do",
+     "only pitch and roll turn as the left-handed ones do"},
+    {"as the left-handed ones do, but Right is the left-handed Right negated",
+     "only pitch and roll turn as the left-handed ones do"},
+    {"one compute invocation per survivor slot",
+     "on a CPU device one invocation walks one segment (stableKernelFor)"},
+    {"it gives the same pixels and colours",
+     "the same pixels and depths; a tie of depths may show another point"},
+    {"Same pixels either way", "the same pixels and depths; a tie may show another point"},
+    {"nothing else in `host/` indexes R by hand",
+     "matrixFromRows, camera_json.cpp, trace.cpp and cpu/raster.cpp take matrices apart"},
+    {"one of the article's figures (axes, up, rotations, distance, sphere)",
+     "rotations and sphere are lookout's own"},
+    {"built from the article's camera (eye -1,0,1, target -2,0,2, pitch 45)",
+     "axes and rotations use the camera before its pitch"},
+    {"the signs of the sines", "the sines' sign is the direction of a turn, not the handedness"},
+};
+
+// Runs of white space made one space, so a statement wrapped over lines is still found.
+std::string collapsed(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const bool space = c == ' ' || c == '\n' || c == '\t' || c == '\r';
+    if (space && (out.empty() || out.back() == ' ')) continue;
+    out += space ? ' ' : c;
+  }
+  return out;
+}
+
+void expectNoRetracted(const std::string& where, const std::string& text) {
+  const std::string t = collapsed(text);
+  for (const Retracted& r : kRetracted)
+    EXPECT_EQ(t.find(r.words), std::string::npos)
+        << where << " says again \"" << r.words << "\", found false: " << r.instead;
+}
+
+TEST_P(DocProse, NoStatementFoundFalseReturns) {
+  expectNoRetracted(GetParam(), readText(kSource / GetParam()));
+}
+
+TEST(DocProseHelp, NoStatementFoundFalseReturnsInAnyHelp) {
+  expectNoRetracted("lookout --help", runCommand("--help").out);
+  for (const std::string& sub : help().subcommands)
+    expectNoRetracted("lookout " + sub + " --help", runCommand(sub + " --help").out);
+}
+
 INSTANTIATE_TEST_SUITE_P(Docs, DocProse, ::testing::ValuesIn(pages()),
                          [](const ::testing::TestParamInfo<std::string>& page) {
                            std::string name = page.param;
