@@ -275,7 +275,7 @@ constexpr Retracted kRetracted[] = {
     {"one of the article's figures (axes, up, rotations, distance, sphere)",
      "rotations and sphere are lookout's own"},
     {"built from the article's camera (eye -1,0,1, target -2,0,2, pitch 45)",
-     "axes and rotations use the camera before its pitch"},
+     "axes, views, rotations and example use the camera before its pitch"},
     {"the signs of the sines", "the sines' sign is the direction of a turn, not the handedness"},
 };
 

@@ -37,6 +37,16 @@ TEST(StrokeFont, TheNextGlyphStartsOneAdvanceOnAndLowerCaseIsUpperCase) {
   EXPECT_EQ(scene::strokeTextWidth("xx"), scene::kGlyphAdvance + scene::kGlyphWidth);
 }
 
+// The radius r is not the matrix R: a lower case glyph of its own.
+TEST(StrokeFont, LowerCaseRHasItsOwnGlyph) {
+  std::vector<glm::dvec3> lower, upper;
+  scene::strokeText(lower, "r", glm::dvec3(0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0));
+  scene::strokeText(upper, "R", glm::dvec3(0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0));
+  EXPECT_NE(lower, upper);
+  ASSERT_FALSE(lower.empty());
+  for (const glm::dvec3& v : lower) EXPECT_LE(v.y, 4.0);  // x-height: below the capitals' 6
+}
+
 TEST(StrokeFont, ACharacterWithoutAGlyphIsABoxAndASpaceIsNothing) {
   std::vector<glm::dvec3> v;
   scene::strokeText(v, "~", glm::dvec3(0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0));
@@ -68,7 +78,9 @@ TEST(Figures, AreDrawnForTheArticlesCamera) {
     const scene::FigureScene f = scene::makeFigure(name, 1.6);
     if (name == "rotations") continue;  // three frames apart, each R of the article's camera
     EXPECT_NEAR(glm::length(f.camera.eye - glm::dvec3(-1, 0, 1)), 0, 1e-12) << name;
-    EXPECT_NEAR(out(f.camera.R).x, name == "axes" ? -1 / std::sqrt(2.0) : -0.5, 1e-12) << name;
+    // Before the pitch (Figures 1, 2, 4, 5, 10) or after it (3, 6-9, 11).
+    const bool before = name == "axes" || name == "views" || name == "example";
+    EXPECT_NEAR(out(f.camera.R).x, before ? -1 / std::sqrt(2.0) : -0.5, 1e-12) << name;
   }
 }
 
@@ -79,7 +91,10 @@ TEST(Figures, AGivenCameraReplacesTheArticles) {
   for (const std::string& name : scene::figureNames()) {
     const scene::FigureScene f = scene::makeFigure(name, 1.6, given);
     EXPECT_EQ(f.camera.eye, given.eye) << name;
-    EXPECT_NEAR(glm::length(out(f.camera.R) - glm::dvec3(0, 0, 1)), 0, 1e-12) << name;
+    // look-up draws the given camera looking up 45 degrees, as Figure 3 does the article's.
+    const glm::dvec3 expected =
+        name == "look-up" ? glm::dvec3(0, std::sqrt(0.5), std::sqrt(0.5)) : glm::dvec3(0, 0, 1);
+    EXPECT_NEAR(glm::length(out(f.camera.R) - expected), 0, 1e-12) << name;
     for (const glm::vec4& v : f.lines)
       EXPECT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << name;
   }
@@ -90,7 +105,9 @@ TEST(Figures, AnUnknownNameNamesTheFigures) {
     scene::makeFigure("teapot", 1.6);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "expected one of axes, up, rotations, distance, sphere, got 'teapot'");
+    EXPECT_STREQ(e.what(),
+                 "expected one of axes, look-up, views, up, rotations, distance, sphere, example, "
+                 "verified, got 'teapot'");
   }
 }
 
@@ -100,8 +117,8 @@ TEST(Figures, TheCommandRefusesAnUnknownNameWithUsageAndWritesNothing) {
   const CommandResult r = runCommand("figure teapot --out " + out.string());
   EXPECT_EQ(r.exitCode, 64) << r.err;
   EXPECT_EQ(r.err,
-            "lookout: figure: expected one of axes, up, rotations, distance, sphere, got "
-            "'teapot'\n");
+            "lookout: figure: expected one of axes, look-up, views, up, rotations, distance, "
+            "sphere, example, verified, got 'teapot'\n");
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 

@@ -98,11 +98,11 @@ void addFigureCommand(CLI::App& app, int& exitCode) {
   auto* cmd = app.add_subcommand(
       "figure",
       "Draw a figure with lookout's renderer: vectors, planes and labels as lines, built with\n"
-      "lookout's own math from the article's camera (eye -1,0,1, target -2,0,2; axes and\n"
-      "rotations before its pitch 45, the others after it), seen by a world-fixed observer.\n"
-      "axes, up and distance are the article's Figs 1-2 and 5, 6-7, 8-9; rotations and sphere\n"
-      "are lookout's own. The camera options replace the article's camera, to turn a figure\n"
-      "around. Names: " +
+      "lookout's own math from the article's camera (eye -1,0,1, target -2,0,2; axes, views,\n"
+      "rotations and example before its pitch 45, the others after it), seen by a world-fixed\n"
+      "observer. The article's Figs 1-2 and 5 (axes), 3 (look-up), 4 (views), 6-7 (up), 8-9\n"
+      "(distance), 10 (example), 11 (verified); rotations and sphere are lookout's own. The\n"
+      "camera options replace the article's camera, to turn a figure around. Names: " +
           names + ".\nThe walkthrough (docs/walkthrough.md) shows each beside its text.");
   cmd->add_option("name", args.name, "Which figure: " + names)->required();
   cmd->add_option("--out", args.out, "The PNG to write (atomically)")->required();

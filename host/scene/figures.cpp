@@ -231,8 +231,8 @@ FigureScene sphere(double aspect, const std::optional<Camera>& given) {
     const glm::dvec3 onPlane = centre - s.d * o;
     b.line(onPlane, centre, kObserverLineAccent);
     b.dashed(centre, centre + (s.d > 0 ? -1.0 : 1.0) * s.radius * o, kObserverLineText, 0.04);
-    const std::string text = "D = " + fixed2(s.d) + ", R = " + fixed2(s.radius);
-    const std::string verdict = s.d > 0 ? "D > 0: KEPT" : kept ? "D > -R: KEPT" : "D < -R: CULLED";
+    const std::string text = "D = " + fixed2(s.d) + ", r = " + fixed2(s.radius);
+    const std::string verdict = s.d > 0 ? "D > 0: KEPT" : kept ? "D > -r: KEPT" : "D < -r: CULLED";
     const glm::dvec3 below = centre - (s.radius + 0.05) * u;
     b.label(text, below, kind, -0.5 * b.widthOf(text), -1.3);
     b.label(verdict, below, kind, -0.5 * b.widthOf(verdict), -2.6);
@@ -287,10 +287,163 @@ FigureScene upVector(double aspect, const std::optional<Camera>& given) {
   return f;
 }
 
+// Figure 3, "Looking up slowly": the eye P on a circle about the origin in the XZ plane, facing
+// P' away from the centre; looking up by theta turns Out about L, the circle's tangent at P,
+// which is Right (Figure 5: "Right is parallel to the tangent of the circle at point P").
+FigureScene lookUp(double aspect, const std::optional<Camera>& given) {
+  FigureScene f;
+  f.fovYDegrees = 30;
+  const Camera before = given ? *given : lookAtCamera();
+  Camera after = before;
+  applyMove(after, moveFrom(Move::Pitch, 45));
+  f.camera = after;
+  const glm::dvec3 e = before.eye, o = out(before.R), r = right(before.R);
+  const double radius = glm::length(glm::dvec3(e.x, 0, e.z));
+  f.observer = observerOf(glm::dvec3(-0.55, 0.3, 0.55), glm::dvec3(1.1, 0.9, -0.25),
+                          1.95 / std::min(1.0, aspect / 1.6), f.fovYDegrees);
+  FigureBuilder b(f.observer, f.fovYDegrees);
+  b.circle(glm::dvec3(0.0), {1, 0, 0}, {0, 0, 1}, radius, kObserverLineWorld);
+  b.mark(glm::dvec3(0.0), kObserverLineWorld);
+  b.label("O", glm::dvec3(0.0), kObserverLineText | kDim, 0.3, -1.2);
+  b.dashed(glm::dvec3(0.0), e, kObserverLineWorld | kDim);
+  b.line(e - 1.3 * r, e + 1.3 * r, kObserverLineRight);
+  b.label("L (RIGHT)", e + 1.3 * r, kObserverLineRight, 0.3, -0.4);
+  const glm::dvec3 facing = e + 0.9 * o;
+  b.arrow(e, facing, kObserverLineOut | kDim, 0.07);
+  b.mark(facing, kObserverLineText);
+  b.label("P'", facing, kObserverLineText, 0.3, -1.0);
+  b.arrow(e, e + 0.9 * out(after.R), kObserverLineOut, 0.07);
+  b.label("OUT AFTER", e + 0.9 * out(after.R), kObserverLineOut, 0.3, 0.0);
+  b.arc(e, o, out(after.R), 0.45, kObserverLineAccent);
+  b.label("THETA = 45", e + 0.45 * glm::normalize(o + out(after.R)), kObserverLineAccent,
+          -0.6 - b.widthOf("THETA = 45"), 0.2);
+  b.mark(e, kObserverLineText, 0.03);
+  b.label("P", e, kObserverLineText, -0.4 - b.widthOf("P"), -1.0);
+  f.lines = b.take();
+  f.caption =
+      "Looking up slowly: P on a circle about the origin in the XZ plane, facing P' (dim "
+      "green); looking up by theta turns Out (green) about L, the tangent at P, which is Right "
+      "(red).";
+  return f;
+}
+
+// Figure 4, "Different views of the same plane": a line of sight from P0 to P1 fixes the plane
+// normal to it at P1, but not how that plane is turned about the line: every roll has the same
+// Out. World Up picks one (bright); a few of the others are dim.
+FigureScene views(double aspect, const std::optional<Camera>& given) {
+  FigureScene f;
+  f.fovYDegrees = 30;
+  const Camera cam = given ? *given : lookAtCamera();
+  f.camera = cam;
+  const glm::dvec3 e = cam.eye, o = out(cam.R), u = up(cam.R), r = right(cam.R);
+  const glm::dvec3 p1 = e + 1.6 * o;
+  f.observer = observerOf(e + 0.9 * o + 0.1 * u, 1.0 * r + 0.45 * u - 0.35 * o,
+                          1.35 / std::min(1.0, aspect / 1.6), f.fovYDegrees);
+  FigureBuilder b(f.observer, f.fovYDegrees);
+  b.dashed(e, p1, kObserverLineOut | kDim);
+  b.arrow(p1, p1 + 0.45 * o, kObserverLineOut, 0.05);
+  b.label("LOS", p1 + 0.45 * o, kObserverLineOut, 0.3, -0.4);
+  b.circle(p1, r, u, 0.75, kObserverLinePlane);
+  for (int k = 1; k < 6; ++k) {
+    const double a = k * kPi / 6;
+    const glm::dvec3 uk = std::cos(a) * u + std::sin(a) * r, rk = std::cos(a) * r - std::sin(a) * u;
+    b.arrow(p1, p1 + 0.55 * uk, kObserverLineUp | kDim, 0.04);
+    b.line(p1, p1 + 0.55 * rk, kObserverLineRight | kDim);
+  }
+  b.arrow(p1, p1 + 0.6 * u, kObserverLineUp, 0.05);
+  b.arrow(p1, p1 + 0.6 * r, kObserverLineRight, 0.05);
+  b.label("UP FROM WORLD UP", p1 + 0.6 * u, kObserverLineUp, -0.5 * b.widthOf("UP FROM WORLD UP"),
+          0.5);
+  b.mark(e, kObserverLineText, 0.03);
+  b.label("P0", e, kObserverLineText, -0.4 - b.widthOf("P0"), -1.0);
+  b.mark(p1, kObserverLineText, 0.03);
+  b.label("P1", p1, kObserverLineText, -0.4 - b.widthOf("P1"), -1.5);
+  f.lines = b.take();
+  f.caption =
+      "Different views of the same plane: the line of sight P0 to P1 (green) is normal to the "
+      "plane (blue) at P1, and every roll about it (dim Up and Right) has that Out; World Up "
+      "picks one (bright).";
+  return f;
+}
+
+// Figure 10, the worked example from above: the XZ plane, the eye (-1,0,1), the target
+// (-2,0,2), and Out = (-1/sqrt2, 0, 1/sqrt2) along the line of sight.
+FigureScene example(double aspect, const std::optional<Camera>& given) {
+  FigureScene f;
+  f.fovYDegrees = 30;
+  const Camera cam = given ? *given : lookAtCamera();
+  f.camera = cam;
+  const glm::dvec3 e = cam.eye, o = out(cam.R);
+  // From straight above: the look-at's fallback makes +Z up and +X right in the image.
+  f.observer = observerOf(glm::dvec3(-1.0, 0, 1.15), glm::dvec3(0, 1, 0),
+                          1.75 / std::min(1.0, aspect / 1.6), f.fovYDegrees);
+  FigureBuilder b(f.observer, f.fovYDegrees);
+  for (int i = -3; i <= 1; ++i) b.line({i, 0, -0.2}, {i, 0, 2.5}, kObserverLineWorld | kDim);
+  for (int z = 0; z <= 2; ++z) b.line({-3, 0, z}, {1, 0, z}, kObserverLineWorld | kDim);
+  b.arrow({-3, 0, 0}, {1.1, 0, 0}, kObserverLineWorld, 0.06);
+  b.label("X", {1.1, 0, 0}, kObserverLineText, 0.3, -0.5);
+  b.arrow({0, 0, -0.2}, {0, 0, 2.5}, kObserverLineWorld, 0.06);
+  b.label("Z", {0, 0, 2.5}, kObserverLineText, 0.3, -0.5);
+  const glm::dvec3 target = e + glm::length(kTarget - kEye) * o;
+  b.dashed(e, target, kObserverLineText | kDim);
+  b.arrow(e, e + o, kObserverLineOut, 0.07);
+  b.label("OUT = (-0.71, 0, 0.71)", e + o, kObserverLineOut, 0.5, -0.6);
+  b.mark(e, kObserverLineText, 0.04);
+  b.label(given ? "EYE" : "EYE (-1,0,1)", e, kObserverLineText, 0.4, -1.2);
+  b.mark(target, kObserverLineText, 0.04);
+  b.label(given ? "TARGET" : "TARGET (-2,0,2)", target, kObserverLineText, 0.4, 0.3);
+  f.lines = b.take();
+  f.caption =
+      "The worked example from above: the XZ plane (X right, Z up the page), the eye, the "
+      "target, and Out (green), the unit vector along the line of sight.";
+  return f;
+}
+
+// Figure 11, "Verifying a point": after looking up 45 degrees from the eye, the point straight
+// ahead at distance 2 is (-2, sqrt2, 2): sqrt2 along the ground, sqrt2 up, 2 along Out. (The
+// article prints (2, sqrt2, 2), erratum 3.)
+FigureScene verified(double aspect, const std::optional<Camera>& given) {
+  FigureScene f;
+  f.fovYDegrees = 30;
+  const Camera cam = given ? *given : articleCamera();
+  f.camera = cam;
+  const glm::dvec3 e = cam.eye, o = out(cam.R), r = right(cam.R);
+  const glm::dvec3 p = e + 2.0 * o;
+  const glm::dvec3 ground(p.x, e.y, p.z);
+  f.observer = observerOf(0.5 * (e + p), r, 1.35 / std::min(1.0, aspect / 1.6), f.fovYDegrees);
+  FigureBuilder b(f.observer, f.fovYDegrees);
+  b.line(e - 0.3 * (ground - e), ground + 0.3 * (ground - e), kObserverLineWorld | kDim);
+  b.dashed(e, ground, kObserverLineText | kDim);
+  b.dashed(ground, p, kObserverLineText | kDim);
+  b.label("1.41", 0.5 * (e + ground), kObserverLineText, -0.5 * b.widthOf("1.41"), -1.4);
+  b.label("1.41", 0.5 * (ground + p), kObserverLineText, 0.4, -0.5);
+  b.line(p, e, kObserverLineAccent);
+  b.arrow(e, e + o, kObserverLineOut, 0.07);
+  b.label("OUT", e + o, kObserverLineOut, -0.4 - b.widthOf("OUT"), 0.3);
+  b.label("D = 2", 0.5 * (e + p) + 0.25 * up(cam.R), kObserverLineAccent, -0.5 * b.widthOf("D = 2"),
+          0.3);
+  if (glm::length(ground - e) > 1e-9)
+    b.arc(e, glm::normalize(ground - e), o, 0.5, kObserverLineAccent);
+  b.label("45", e + 0.5 * glm::normalize(glm::normalize(ground - e) + o), kObserverLineAccent, 0.4,
+          -0.6);
+  b.mark(e, kObserverLineText, 0.04);
+  b.label(given ? "EYE" : "EYE (-1,0,1)", e, kObserverLineText, -0.4 - b.widthOf("EYE (-1,0,1)"),
+          -1.2);
+  b.mark(p, kObserverLineKept, 0.05);
+  b.label(given ? "P" : "P (-2,1.41,2)", p, kObserverLineKept, 0.4, 0.2);
+  b.label("VIEW (0,0,2)", p, kObserverLineKept, 0.4, -1.1);
+  f.lines = b.take();
+  f.caption =
+      "Verifying a point: looking up 45 degrees from the eye, the point 2 ahead is (-2, sqrt2, "
+      "2), sqrt2 along the ground and sqrt2 up; Tr takes it to (0, 0, 2).";
+  return f;
+}
+
 }  // namespace
 
 const std::vector<std::string>& figureNames() {
-  static const std::vector<std::string> names = {"axes", "up", "rotations", "distance", "sphere"};
+  static const std::vector<std::string> names = {
+      "axes", "look-up", "views", "up", "rotations", "distance", "sphere", "example", "verified"};
   return names;
 }
 
@@ -307,6 +460,14 @@ FigureScene makeFigure(const std::string& name, double aspect,
     f = distance(aspect, camera);
   else if (name == "sphere")
     f = sphere(aspect, camera);
+  else if (name == "look-up")
+    f = lookUp(aspect, camera);
+  else if (name == "views")
+    f = views(aspect, camera);
+  else if (name == "example")
+    f = example(aspect, camera);
+  else if (name == "verified")
+    f = verified(aspect, camera);
   else {
     std::string list;
     for (const std::string& n : figureNames()) list += (list.empty() ? "" : ", ") + n;

@@ -60,6 +60,8 @@ const char* glyph(char c) {
     case ')': return "16252110";
     case '/': return "0046";
     case ':': return "2223 2425";
+    case '\'': return "0604";
+    case 'r': return "1014 13243443";  // lower case: the radius r, not the matrix R
     case ' ': return "";
     default: return nullptr;
   }
@@ -72,7 +74,9 @@ void strokeText(std::vector<glm::dvec3>& out, std::string_view text, const glm::
                 const glm::dvec3& across, const glm::dvec3& upward) {
   double x0 = 0;
   for (const char raw : text) {
-    const char* g = glyph(char(std::toupper(static_cast<unsigned char>(raw))));
+    // Its own glyph (r), else the upper case one: the font is upper case but for a few letters.
+    const char* g = glyph(raw);
+    if (!g) g = glyph(char(std::toupper(static_cast<unsigned char>(raw))));
     const std::string strokes = g ? g : "0006464000";  // no glyph: a box
     auto point = [&](size_t i) {
       return at + (x0 + (strokes[i] - '0')) * across + double(strokes[i + 1] - '0') * upward;
