@@ -75,18 +75,39 @@ FigureScene axes(double aspect, const std::optional<Camera>& given) {
     b.label(names[i], tip, kObserverLineText, 0.2, 0.1);
   }
   b.label("(0,0,0)", glm::dvec3(0.0), kObserverLineText | kDim, 0.2, -1.3);
-  b.dashed(cam.eye, kTarget, kObserverLineText | kDim);
-  b.mark(kTarget, kObserverLineText);
-  b.label("TARGET (-2,0,2)", kTarget, kObserverLineText, -0.5 * b.widthOf("TARGET (-2,0,2)"), 0.5);
+  // A given camera's target is not known here: a point as far along its Out.
+  const glm::dvec3 target = given ? cam.eye + glm::length(kTarget - kEye) * out(cam.R) : kTarget;
+  const std::string targetText = given ? "TARGET" : "TARGET (-2,0,2)";
+  b.dashed(cam.eye, target, kObserverLineText | kDim);
+  b.mark(target, kObserverLineText);
+  b.label(targetText, target, kObserverLineText, -0.5 * b.widthOf(targetText), 0.5);
   frame(b, cam.R, cam.eye, 1.0);
   b.label("RIGHT", cam.eye + right(cam.R), kObserverLineRight, 0.2, -0.2);
   b.label("UP", cam.eye + up(cam.R), kObserverLineUp, 0.3, 0.0);
   b.label("OUT", cam.eye + out(cam.R), kObserverLineOut, 0.3, -0.2);
-  b.label("EYE (-1,0,1)", cam.eye, kObserverLineText, 0.3, -1.2);
+  b.label(given ? "EYE" : "EYE (-1,0,1)", cam.eye, kObserverLineText, 0.3, -1.2);
+  // Figure 1: Out's projections on the world's axes are row 3, R31 R32 R33 (yellow, from the
+  // eye along X, then Z; R32 is 0 before the pitch).
+  const glm::dvec3 o = out(cam.R);
+  const glm::dvec3 px = cam.eye + glm::dvec3(o.x, 0, 0), pxy = px + glm::dvec3(0, o.y, 0);
+  b.line(cam.eye, px, kObserverLineAccent);
+  b.line(px, pxy, kObserverLineAccent);
+  b.line(pxy, pxy + glm::dvec3(0, 0, o.z), kObserverLineAccent);
+  b.label("R31", 0.5 * (cam.eye + px), kObserverLineAccent, -0.5 * b.widthOf("R31"), -1.3);
+  b.label("R33", pxy + glm::dvec3(0, 0, 0.5 * o.z), kObserverLineAccent, -0.4 - b.widthOf("R33"),
+          -0.4);
+  // Figure 5: the circle about the origin through the eye in the plane perpendicular to World
+  // Up, and its tangent at the eye, which is Right.
+  const double radius = glm::length(glm::dvec3(cam.eye.x, 0, cam.eye.z));
+  if (radius > 1e-9)
+    b.circle({0, cam.eye.y, 0}, {1, 0, 0}, {0, 0, 1}, radius, kObserverLineText | kDim);
+  b.dashed(cam.eye - 1.6 * right(cam.R), cam.eye + 1.6 * right(cam.R), kObserverLineRight | kDim);
   f.lines = b.take();
   f.caption =
       "The rows of R drawn at the eye: Right (red), Up (cyan), Out (green) toward the target; "
-      "the world's X, Y, Z in white, the XZ plane's grid in grey. Left-handed: Right = Up x Out.";
+      "Out's projections R31 and R33 on X and Z (yellow); the circle through the eye about the "
+      "origin and its tangent, Right (dim); the world's X, Y, Z in white. Left-handed: "
+      "Right = Up x Out.";
   return f;
 }
 
@@ -118,22 +139,38 @@ FigureScene rotations(double aspect, const std::optional<Camera>& given) {
     Camera moved = cam;
     moved.eye = at;
     applyMove(moved, moveFrom(moves[i].kind, 45));
-    frame(b, cam.R, at, 1.0, kDim);
-    frame(b, moved.R, at, 1.0);
     const glm::dvec3 before[3] = {right(cam.R), up(cam.R), out(cam.R)};
     const glm::dvec3 after[3] = {right(moved.R), up(moved.R), out(moved.R)};
-    for (int row = 0; row < 3; ++row)
+    const unsigned colours[3] = {kObserverLineRight, kObserverLineUp, kObserverLineOut};
+    const char* names[3] = {"RIGHT", "UP", "OUT"};
+    // Before: dashed and dim; after: solid arrows, each named at its tip.
+    for (int row = 0; row < 3; ++row) {
+      b.dashed(at, at + before[row], colours[row] | kDim, 0.06);
+      b.arrow(at, at + after[row], colours[row]);
+      b.label(names[row], at + 1.08 * after[row], colours[row], row == 1 ? -0.5 : 0.2,
+              row == 1 ? 0.3 : -0.5);
       if (glm::dot(before[row], after[row]) < 1 - 1e-9)
         b.arc(at, before[row], after[row], 0.7, kObserverLineAccent);
+    }
     b.label(moves[i].title, at - 0.9 * u, kObserverLineText, -0.5 * b.widthOf(moves[i].title),
             -1.2);
     b.label(moves[i].axis, at - 0.9 * u, kObserverLineText, -0.5 * b.widthOf(moves[i].axis), -2.6);
   }
+  // The world's axes, for reference: the turns are about the camera's own axes, not these.
+  const glm::dvec3 world = -1.55 * spacing * across - 0.6 * u;
+  const char* axisNames[3] = {"X", "Y", "Z"};
+  for (int i = 0; i < 3; ++i) {
+    glm::dvec3 tip(0.0);
+    tip[i] = 0.6;
+    b.arrow(world, world + tip, kObserverLineWorld, 0.06);
+    b.label(axisNames[i], world + tip, kObserverLineWorld, 0.2, 0.1);
+  }
+  b.label("WORLD", world - 0.4 * u, kObserverLineWorld, -0.5 * b.widthOf("WORLD"), -1.2);
   f.lines = b.take();
   f.caption =
-      "Yaw, pitch and roll by +45 degrees from the camera of Figure 5: dim before, bright after "
-      "(Right red, Up cyan, Out green); yellow arcs follow the two rows that turn, the axis row "
-      "stays.";
+      "Yaw, pitch and roll by +45 degrees from the camera of Figure 5: dashed before, arrows "
+      "after (Right red, Up cyan, Out green); yellow arcs follow the two rows that turn, the axis "
+      "row stays; the world's axes (grey) for reference.";
   return f;
 }
 
