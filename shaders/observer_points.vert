@@ -21,7 +21,7 @@ void main() {
   } else {
     gl_Position = draw.viewProjection * vec4(worldPos.xyz, 1.0);
     color = why == kKept ? vec3(1.0, 0.42, 0.04)      // kept: warm
-            : why == kRemovedBehind ? vec3(0.01, 0.025, 0.12)  // behind the camera: dim blue
+            : why == kRemovedBehind ? vec3(0.015, 0.07, 0.55)  // behind: blue, seen on the ground
                                     : vec3(0.2, 0.05, 0.25);  // beyond far / outside a side: purple
   }
   gl_PointSize = draw.pointSize;

@@ -219,18 +219,25 @@ FigureScene distance(double aspect, const std::optional<Camera>& given) {
   }
 
   // Points around the eye, coloured by the real cull of the article's camera (the observer's
-  // shader classifies them): kept orange, behind dim blue.
+  // shader classifies them): kept orange, behind blue.
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> a(-1.0, 1.0);
   for (int i = 0; i < 1500; ++i) {
     const glm::dvec3 p = e + 2.2 * a(rng) * o + 1.6 * a(rng) * u + 1.6 * a(rng) * r;
     f.points.emplace_back(glm::vec3(p), 1.0f);
   }
+  // The legend, in the picture's bottom left corner (on the plane through the figure's centre that
+  // faces the observer).
+  const double half = 2.3 / std::min(1.0, aspect / 1.6);
+  const glm::dvec3 corner =
+      e + 0.4 * o - 0.95 * half * aspect * right(f.observer.R) - 0.92 * half * up(f.observer.R);
+  b.label("POINTS: KEPT", corner, kObserverLineKept, 0.0, 1.5);
+  b.label("POINTS: BEHIND", corner, kObserverLinePlane, 0.0, 0.0);
   f.lines = b.take();
   f.caption =
       "Out.P as a distance: d is the length of P's shadow on the Out line (yellow). P in front "
       "(d > 0) is kept (orange), Q behind (d < 0) culled (violet); the points around are "
-      "coloured by the cull itself, kept orange, behind dark blue. Plane: light blue.";
+      "coloured by the cull itself, kept orange, behind blue (the legend). Plane: light blue.";
   return f;
 }
 
