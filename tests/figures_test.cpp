@@ -89,6 +89,10 @@ TEST(Figures, AreDrawnForTheArticlesCamera) {
 TEST(Figures, AGivenCameraReplacesTheArticles) {
   const Camera given = makeCamera({2, 1, 0}, {2, 1, 5});
   for (const std::string& name : scene::figureNames()) {
+    if (name == "buffers") {  // a diagram, not geometry: no camera to give it
+      EXPECT_THROW(scene::makeFigure(name, 1.6, given), std::invalid_argument);
+      continue;
+    }
     const scene::FigureScene f = scene::makeFigure(name, 1.6, given);
     EXPECT_EQ(f.camera.eye, given.eye) << name;
     // look-up draws the given camera looking up 45 degrees, as Figure 3 does the article's.
@@ -107,7 +111,7 @@ TEST(Figures, AnUnknownNameNamesTheFigures) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
                  "expected one of axes, look-up, views, up, rotations, distance, sphere, example, "
-                 "verified, got 'teapot'");
+                 "verified, buffers, got 'teapot'");
   }
 }
 
@@ -118,7 +122,7 @@ TEST(Figures, TheCommandRefusesAnUnknownNameWithUsageAndWritesNothing) {
   EXPECT_EQ(r.exitCode, 64) << r.err;
   EXPECT_EQ(r.err,
             "lookout: figure: expected one of axes, look-up, views, up, rotations, distance, "
-            "sphere, example, verified, got 'teapot'\n");
+            "sphere, example, verified, buffers, got 'teapot'\n");
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
