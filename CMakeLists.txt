@@ -22,7 +22,7 @@ find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Threads REQUIRED)
-find_package(tinyobjloader REQUIRED)
+find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 # scripts/test's second build: the whole suite under ASan and UBSan, any report fatal.
@@ -114,7 +114,8 @@ add_library(lookout_core STATIC
   host/scene/fit.cpp
   host/scene/point_writer.cpp
   host/scene/meshes.cpp
-  host/scene/obj_mesh.cpp
+  host/scene/mesh_file.cpp
+  host/scene/mesh_color.cpp
   host/scene/object_scenes.cpp
   host/scene/scene_source.cpp
   host/cpu/cull_objects.cpp
@@ -142,7 +143,7 @@ target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
 target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE
                            GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
-                      nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader ZLIB::ZLIB
+                      nlohmann_json::nlohmann_json PRIVATE assimp::assimp ZLIB::ZLIB
                       PkgConfig::LIBDEFLATE lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.

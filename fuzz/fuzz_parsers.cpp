@@ -1,6 +1,6 @@
 // libFuzzer harnesses for every parser of user input, one binary each (FUZZ_TARGET picks the
 // body, fuzz/CMakeLists.txt builds each): the text point and sphere files, PLY, .f32, OBJ
-// (through lookout's own vertex check, then tinyobjloader and the mesh's checks), camera paths
+// (through Assimp, as a file named .obj, then lookout's placing of the meshes), camera paths
 // (parsed, then each step applied to a camera), camera files (render --camera, with the view
 // matrix reader they share) and the command line's value parsers. An input
 // may be refused only with the error type the parser documents; anything else escaping, a
@@ -11,8 +11,8 @@
 #include "io/camera_json.h"
 #include "math/rotation.h"
 #include "scene/camera_path.h"
+#include "scene/mesh_file.h"
 #include "scene/meshes.h"
-#include "scene/obj_mesh.h"
 #include "scene/point_file.h"
 #include "scene/point_reader.h"
 
@@ -66,11 +66,12 @@ using namespace lookout;
   }
 }
 
-[[maybe_unused]] void obj(std::string_view text, std::span<const std::byte>) {
+[[maybe_unused]] void obj(std::string_view, std::span<const std::byte> bytes) {
   scene::MeshLibrary library;
   try {
-    (void)scene::addObjMeshText(library, std::string(text), "fuzz.obj");
-  } catch (const std::runtime_error&) {  // addObjMesh's documented refusal
+    const scene::MeshFileData data = scene::readMeshMemory(bytes, "obj", "fuzz.obj");
+    (void)scene::addMeshParts(library, data, "fuzz.obj", false);
+  } catch (const std::runtime_error&) {  // readMeshFile's and addMeshParts' documented refusal
   }
 }
 

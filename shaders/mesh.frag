@@ -6,7 +6,7 @@
 // is linear until encodeSrgb (srgb.glsl) writes it to the UNORM target.
 layout(location = 0) in vec3 viewPos;
 layout(location = 1) in float depth01;
-layout(location = 2) flat in vec3 baseColor;
+layout(location = 2) in vec3 baseColor;
 layout(location = 3) flat in vec3 fogColor;  // the background (linear), from the draw params
 layout(location = 0) out vec4 color;
 
@@ -15,7 +15,8 @@ const vec3 kToLight = vec3(-0.408248, 0.816497, -0.408248);  // unit: up, left, 
 void main() {
   vec3 n = cross(dFdx(viewPos), dFdy(viewPos));
   const float len = length(n);
-  // The eye is the view-space origin: turn n to face it, whichever way the derivatives ran.
+  // The eye is the view-space origin: turn n to face it, whichever way the derivatives ran. So a
+  // triangle seen from behind is lit as its front is (meshes are drawn from both sides).
   n = len > 0.0 ? n / len : vec3(0.0, 0.0, -1.0);
   if (dot(n, viewPos) > 0.0) n = -n;
   const float diffuse = max(dot(n, kToLight), 0.0);

@@ -17,7 +17,7 @@ layout(std140, set = 1, binding = kBindingObserverObjectCull) uniform Cull {
 
 #include "cull_object_classify.glsl"
 
-layout(location = 0) in vec3 meshPosition;
+layout(location = 0) in vec4 meshVertex;  // xyz the position, w the colour (not used here)
 layout(location = 0) out vec3 worldPos;
 layout(location = 1) flat out vec3 baseColor;
 layout(location = 2) flat out vec3 eye;
@@ -31,7 +31,7 @@ void main() {
     worldPos = vec3(0.0);
     baseColor = vec3(0.0);
   } else {
-    const vec3 world = s.xyz + s.w * meshPosition;
+    const vec3 world = s.xyz + s.w * meshVertex.xyz;
     gl_Position = draw.viewProjection * vec4(world, 1.0);
     worldPos = world;
     baseColor = why == kKept ? vec3(1.0, 0.42, 0.04)  // kept: warm

@@ -3,7 +3,7 @@
 #include "gpu/point_renderer.h"
 #include "gpu_fixture.h"
 #include "math/camera.h"
-#include "scene/obj_mesh.h"
+#include "scene/mesh_file.h"
 #include "scene/object_scenes.h"
 
 #include <gtest/gtest.h>
@@ -114,7 +114,8 @@ TEST_F(Mixed, CullsObjectsBehindTheEyeInTheSameFrame) {
 }
 
 TEST_F(Mixed, ObjMeshRendersAsAnObject) {
-  scene::ObjectScene scene = scene::makeMeshFileScene(kData + "/tetra.obj");
+  const std::string path = kData + "/tetra.obj";
+  scene::ObjectScene scene = scene::makeMeshFileScene(path, scene::readMeshFile(path));
   ASSERT_EQ(scene.objects.spheres.size(), 1u);
   Stage s;
   s.meshes = scene.meshes;
@@ -126,15 +127,19 @@ TEST_F(Mixed, ObjMeshRendersAsAnObject) {
   EXPECT_NE(pixelAt(m.pixels, 64, 32, 24), background) << "the tetrahedron is not drawn";
 }
 
-TEST(ObjMesh, LoadsTheTrianglesIntoTheUnitBallWoundOutward) {
+TEST(MeshFile, LoadsTheTrianglesIntoTheUnitBallWoundOutward) {
   scene::MeshLibrary lib = scene::makeMeshLibrary();
   const size_t before = lib.meshes.size();
-  const scene::ObjMesh m = scene::addObjMesh(lib, kData + "/tetra.obj");
-  EXPECT_EQ(m.meshId, before);
-  EXPECT_EQ(m.triangles, 4u);
-  EXPECT_NEAR(m.radius, std::sqrt(3.0f), 1e-6f);
-  EXPECT_EQ(m.centre, glm::vec3(0.0f));
-  const scene::Mesh& mesh = lib.meshes[m.meshId];
+  const std::string path = kData + "/tetra.obj";
+  const scene::MeshFileData data = scene::readMeshFile(path);
+  EXPECT_EQ(data.triangles(), 4u);
+  EXPECT_EQ(data.formatName, "OBJ");
+  const scene::MeshObjects m = scene::addMeshParts(lib, data, path, false);
+  ASSERT_EQ(m.meshIds.size(), 1u);
+  EXPECT_EQ(m.meshIds[0], before);
+  EXPECT_NEAR(m.spheres[0].w, std::sqrt(3.0f), 1e-6f);
+  EXPECT_EQ(glm::vec3(m.spheres[0]), glm::vec3(0.0f));
+  const scene::Mesh& mesh = lib.meshes[m.meshIds[0]];
   EXPECT_EQ(mesh.name, "tetra.obj");
   ASSERT_EQ(mesh.indexCount, 12u);
   for (uint32_t t = 0; t < mesh.indexCount; t += 3) {
@@ -147,18 +152,17 @@ TEST(ObjMesh, LoadsTheTrianglesIntoTheUnitBallWoundOutward) {
   }
 }
 
-TEST(ObjMesh, QuadsAreTriangulated) {
+TEST(MeshFile, QuadsAreTriangulated) {
   const std::string path = std::string(LOOKOUT_TEST_OUT) + "/quad.obj";
   std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
-  scene::MeshLibrary lib;
-  EXPECT_EQ(scene::addObjMesh(lib, path).triangles, 2u);
+  EXPECT_EQ(scene::readMeshFile(path).triangles(), 2u);
 }
 
-TEST(ObjMesh, BadFilesThrowNamingTheFileAndTheReason) {
+TEST(MeshFile, BadFilesThrowNamingTheFileAndTheReason) {
   scene::MeshLibrary lib;
   const auto message = [&](const std::string& path) {
     try {
-      scene::addObjMesh(lib, path);
+      scene::addMeshParts(lib, scene::readMeshFile(path), path, false);
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
     }
@@ -166,13 +170,12 @@ TEST(ObjMesh, BadFilesThrowNamingTheFileAndTheReason) {
   };
   const std::string bad = message(kData + "/bad_face.obj");
   EXPECT_NE(bad.find("bad_face.obj"), std::string::npos) << bad;
-  EXPECT_NE(bad.find("vertex"), std::string::npos) << bad;
   EXPECT_EQ(bad.find('\n'), std::string::npos) << bad;
   const std::string missing = message(kData + "/no_such.obj");
   EXPECT_NE(missing.find("no_such.obj"), std::string::npos) << missing;
-  const std::string empty = std::string(LOOKOUT_TEST_OUT) + "/nofaces.obj";
-  std::ofstream(empty) << "v 0 0 0\nv 1 0 0\n";
-  EXPECT_NE(message(empty).find("no triangles"), std::string::npos) << message(empty);
+  const std::string empty = std::string(LOOKOUT_TEST_OUT) + "/empty.obj";
+  std::ofstream(empty) << "# nothing\n";
+  EXPECT_NE(message(empty).find("empty.obj: "), std::string::npos) << message(empty);
   EXPECT_TRUE(lib.meshes.empty());
 }
 

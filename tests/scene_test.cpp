@@ -1,5 +1,4 @@
 // The embedded scenes: deterministic, the sizes they promise, inside their bounds.
-#include "scene/obj_mesh.h"
 #include "scene/procedural.h"
 
 #include <gtest/gtest.h>
@@ -42,40 +41,6 @@ TEST(Scenes, UnknownNamesAndBadCountsAreRefused) {
   EXPECT_THROW(scene::makeNamedScene("cloud:"), std::invalid_argument);
   EXPECT_THROW(scene::makeNamedScene("cloud:12x"), std::invalid_argument);
   EXPECT_THROW(scene::makeNamedScene("cloud:0"), std::invalid_argument);
-}
-
-std::string objError(const std::string& text) {
-  try {
-    scene::checkObjVertices(text, "m.obj");
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-// tinyobjloader reads these as 0; lookout refuses them with the line.
-TEST(ObjVertices, NonNumbersNonFiniteAndMissingCoordinatesAreRefusedWithTheLine) {
-  EXPECT_EQ(objError("v 0 0 0\nv 1 nan 0\n"),
-            "m.obj:2: vertex 'v 1 nan 0': 'nan' is not a finite number");
-  EXPECT_EQ(objError("# c\n\nv inf 0 0\n"),
-            "m.obj:3: vertex 'v inf 0 0': 'inf' is not a finite number");
-  EXPECT_EQ(objError("v 1 -INF 0\n"),
-            "m.obj:1: vertex 'v 1 -INF 0': '-INF' is not a finite number");
-  EXPECT_EQ(objError("v 1 one 0\n"), "m.obj:1: vertex 'v 1 one 0': 'one' is not a finite number");
-  EXPECT_EQ(objError("v 1 2\r\n"),
-            "m.obj:1: vertex 'v 1 2': expected x y z [w] or x y z r g b, found 2 numbers");
-  EXPECT_EQ(objError("v\n"),
-            "m.obj:1: vertex 'v': expected x y z [w] or x y z r g b, found 0 numbers");
-  EXPECT_EQ(objError("v 1 2 3 4 5\n"),
-            "m.obj:1: vertex 'v 1 2 3 4 5': expected x y z [w] or x y z r g b, found 5 numbers");
-  EXPECT_EQ(objError("v 1e39 1e400 0\n"),
-            "m.obj:1: vertex 'v 1e39 1e400 0': '1e400' is not a finite number");
-}
-
-TEST(ObjVertices, WellFormedVerticesAndOtherLinesPass) {
-  EXPECT_EQ(objError("v 1 2 3\nv -1.5e2 +2 .5 1\nv 0 0 0 1 0.5 0\n\tv  1\t2 3 \r\n"
-                     "vt nan nan\nvn 0 0 one\nf 1 2 3\n# v nan\n"),
-            "");
 }
 
 }  // namespace

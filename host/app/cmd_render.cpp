@@ -1,7 +1,7 @@
 // `lookout render` (and `lookout` with no arguments): a scene (an embedded one, a point file or
 // an OBJ mesh) culled and drawn on the GPU from the camera, written as a PNG; with --path, a
 // numbered sequence of PNGs along a camera path (scene/camera_path.h). Scenes with objects
-// (objects, mix, FILE.obj) add an ObjectRenderer whose cull and draw PointRenderer records into
+// (objects, mix, a mesh file) add an ObjectRenderer whose cull and draw PointRenderer records into
 // the same frame: points and meshes in one image with one depth buffer.
 //
 // This file is the options and the order of the calls: the scene comes from scene/scene_source.h,
@@ -57,7 +57,7 @@ struct RenderArgs {
   std::string stats;
   std::string trace;     // --trace DIR: every stage of the frame as files (app/trace.h)
   std::string observer;  // "" = none, "only" or "side-by-side"
-  std::string mesh;      // --mesh FILE.obj: the mesh of every object of an object scene
+  std::string mesh;      // --mesh FILE: the mesh of every object of an object scene
   std::string drawPath = "auto";
   gpu::RasterKind raster = gpu::RasterKind::Auto;
   StreamChoice stream = StreamChoice::Auto;
@@ -295,15 +295,16 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
                   "meshes culled by their bounding spheres, 10000 by default), mix (the grid, a "
                   "point cloud and 1500 objects in one image and one depth buffer; try --pitch "
                   "-10), a point file read as `lookout cull --points` reads it (.ply .las .xyz "
-                  ".csv .txt .f32), or an OBJ mesh (.obj) drawn once where the file puts it. A "
+                  ".csv .txt .f32), or a mesh file (.obj .ply with faces .stl .gltf .glb .off .dae "
+                  ".fbx .3ds .3mf) drawn once where the file puts it, in its own colours. A "
                   "file given no camera option is framed as --fit frames it")
       ->type_name("NAME|FILE")
       ->capture_default_str();
   cmd->add_option("--mesh", a.mesh,
-                  "With --scene objects, objects:N or mix: draw every object as this OBJ mesh "
-                  "(tinyobjloader; polygons triangulated), scaled so its bounding sphere is the "
-                  "object's")
-      ->type_name("FILE.obj");
+                  "With --scene objects, objects:N or mix: draw every object as this mesh file "
+                  "(as --scene reads one, all its meshes as one), scaled so its bounding sphere "
+                  "is the object's")
+      ->type_name("FILE");
   cmd->add_option("--draw-path", a.drawPath,
                   "How objects are drawn: count (vkCmdDrawIndexedIndirectCount with a GPU-written "
                   "draw count; needs drawIndirectCount), per-object (one command per object, "

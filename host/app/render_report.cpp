@@ -3,6 +3,7 @@
 #include "app/report.h"
 
 #include <cstdio>
+#include <string>
 
 namespace lookout::app {
 
@@ -23,12 +24,15 @@ void printDevice(const gpu::Context& ctx) {
 }
 
 void printSceneNote(const scene::SceneSource& s) {
-  if (s.objMesh)
-    std::printf(
-        "mesh    %s: %zu triangles, bounding sphere centre (%.4g, %.4g, %.4g) radius %.4g%s\n",
-        s.objPath.c_str(), s.objMesh->triangles, s.objMesh->centre.x, s.objMesh->centre.y,
-        s.objMesh->centre.z, s.objMesh->radius,
-        s.fromFile ? "" : "; scaled to each object's radius");
+  if (!s.mesh) return;
+  const scene::MeshNote& m = *s.mesh;
+  std::string meshes;
+  if (m.meshes > 1) meshes = ", " + std::to_string(m.meshes) + " meshes (an object each)";
+  std::printf(
+      "mesh    %s (%s): %zu triangles%s, bounding sphere centre (%.4g, %.4g, %.4g) "
+      "radius %.4g%s\n",
+      m.path.c_str(), m.formatName.c_str(), m.triangles, meshes.c_str(), m.sphere.x, m.sphere.y,
+      m.sphere.z, m.sphere.w, s.fromFile ? "" : "; scaled to each object's radius");
 }
 
 // "objects 10000 in, 5120 kept, 4880 culled (48.8%, ...): ..., 0 non-finite; draw path

@@ -1,9 +1,12 @@
 #include "app/scene_view.h"
 
+#include "app/usage_error.h"
 #include "scene/fit.h"
+#include "scene/mesh_color.h"
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace lookout::app {
 
@@ -63,23 +66,47 @@ void widenPlanes(const SceneViewArgs& args, const scene::Fit& fit, gpu::ViewSett
 
 Camera fitted(const scene::SceneSource& source, const CameraSetup& cam, gpu::ViewSettings& view,
               const SceneViewArgs& args) {
-  const std::optional<scene::Bounds> b =
-      scene::robustBounds(source.scene.points, source.objects.spheres);
-  if (!b) {
-    std::printf("fit     nothing finite to fit; the camera options' camera is kept\n");
-    return cam.final;
+  const double aspect = double(view.width) / double(view.height);
+  const char* what = "the bounding sphere (radius %.4g) of the 1st-99th percentile box";
+  scene::Fit fit;
+  if (source.mesh && source.fromFile) {
+    // A mesh file by its own vertices' sphere, not the box of the objects' spheres around it
+    // (which is sqrt(3) times as wide).
+    std::vector<glm::vec3> vertices;
+    for (size_t i = 0; i < source.objects.meshIds.size(); ++i) {
+      const uint32_t id = source.objects.meshIds[i];
+      if (id < scene::kMeshCount) continue;
+      const scene::Mesh& m = source.meshes.meshes[id];
+      const glm::vec4 s = source.objects.spheres[i];
+      // A file's meshes follow each other in the buffer: this one's vertices end where the
+      // next one's begin.
+      const size_t end = id + 1 < source.meshes.meshes.size()
+                             ? size_t(source.meshes.meshes[id + 1].vertexOffset)
+                             : source.meshes.vertices.size();
+      for (size_t v = size_t(m.vertexOffset); v < end; ++v)
+        vertices.push_back(glm::vec3(s) + s.w * glm::vec3(source.meshes.vertices[v]));
+    }
+    fit = scene::fitVertices(vertices, source.mesh->sphere, cam.final, view.fovYRadians, aspect);
+    what = "the mesh (bounding sphere radius %.4g), by its vertices,";
+  } else {
+    const std::optional<scene::Bounds> b =
+        scene::robustBounds(source.scene.points, source.objects.spheres);
+    if (!b) {
+      std::printf("fit     nothing finite to fit; the camera options' camera is kept\n");
+      return cam.final;
+    }
+    fit = scene::fitCamera(*b, cam.final, view.fovYRadians, aspect);
   }
-  scene::Fit fit =
-      scene::fitCamera(*b, cam.final, view.fovYRadians, double(view.width) / double(view.height));
   const glm::dvec3 origin = source.scene.origin;
   fit.camera.eye += origin;
   fit.target += origin;
   widenPlanes(args, fit, view);
+  char radius[96];
+  std::snprintf(radius, sizeof radius, what, fit.radius);
   std::printf(
-      "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): the bounding sphere (radius "
-      "%.4g) of the 1st-99th percentile box fills the fov; far %.4g\n",
+      "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): %s fills the fov; far %.4g\n",
       fit.camera.eye.x, fit.camera.eye.y, fit.camera.eye.z, fit.target.x, fit.target.y,
-      fit.target.z, fit.radius, double(view.farPlane));
+      fit.target.z, radius, double(view.farPlane));
   return fit.camera;
 }
 
@@ -116,7 +143,7 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
                         const CameraSetup& cam, gpu::ViewSettings& view) {
   for (const std::string& w : source.warnings)
     std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
-  if (source.fromFile && !source.objMesh) printPointFile(source);
+  if (source.fromFile && !source.mesh) printPointFile(source);
   // The colour line for a file's points, or when asked: an embedded scene's is the depth ramp.
   if (!source.scene.points.empty() && (source.fromFile || !args.color.empty())) {
     const scene::ColorMode mode =
@@ -126,6 +153,22 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
     shown.kind = kind;
     std::printf("color   %s%s\n", scene::colorModeName(shown).c_str(),
                 colorNote(kind, source.scene));
+  }
+  if (source.mesh && source.fromFile) {
+    const scene::ColorMode mode =
+        args.color.empty() ? scene::ColorMode{} : scene::parseColorMode(args.color);
+    const scene::ColorKind kind = asUsage("", [&] {
+      return scene::applyMeshColorMode(source.meshes, source.objects, scene::kMeshCount,
+                                       source.mesh->fileColors, mode, cam.worldUp,
+                                       source.mesh->path);
+    });
+    scene::ColorMode shown = mode;
+    shown.kind = kind;
+    std::printf("color   %s\n", kind == scene::ColorKind::Depth
+                                    ? "palette (the file has no colours), lit and faded with depth"
+                                : kind == scene::ColorKind::File
+                                    ? "file (the file's vertex or material colours)"
+                                    : scene::colorModeName(shown).c_str());
   }
   if (args.fit || (source.fromFile && cam.articleDefault)) return fitted(source, cam, view, args);
   return cam.final;

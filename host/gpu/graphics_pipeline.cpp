@@ -113,13 +113,11 @@ vk::Pipeline createMeshPipeline(const Context& ctx, VkPipelineLayout layout, VkF
   desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   desc.colorFormat = kTargetColorFormat;
   desc.depthFormat = depthFormat;
-  // Mesh positions are vec4 (w = 1) in the buffer; the shader reads xyz.
-  desc.attributeFormat = VK_FORMAT_R32G32B32_SFLOAT;
-  // Meshes are wound so cross(b - a, c - a) points outward (scene/meshes.h). Tr is a rotation
-  // plus a translation, the scale r > 0, and the projection flips y, so an outward-facing
-  // triangle in front of the eye is clockwise in framebuffer coordinates: cull the others.
-  desc.cullMode = VK_CULL_MODE_BACK_BIT;
-  desc.frontFace = VK_FRONT_FACE_CLOCKWISE;
+  // Mesh vertices are vec4: the position and the colour (scene/meshes.h).
+  desc.attributeFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  // Both sides are drawn: a file's mesh may be an open surface (a scan, a flat logo) seen from
+  // behind, or wound either way; mesh.frag lights a back face as its front.
+  desc.cullMode = VK_CULL_MODE_NONE;
   return createGraphicsPipeline(ctx, layout, desc);
 }
 

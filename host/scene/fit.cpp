@@ -89,15 +89,59 @@ FileBounds scanBounds(PointReader& reader, size_t chunkPoints) {
 }
 
 Fit fitCamera(const Bounds& bounds, const Camera& direction, double fovYRadians, double aspect) {
+  return fitSphere(0.5 * (bounds.min + bounds.max), 0.5 * glm::length(bounds.max - bounds.min),
+                   direction, fovYRadians, aspect);
+}
+
+Fit fitSphere(const glm::dvec3& centre, double radius, const Camera& direction, double fovYRadians,
+              double aspect) {
   Fit f;
-  f.target = 0.5 * (bounds.min + bounds.max);
-  f.radius = 0.5 * glm::length(bounds.max - bounds.min);
+  f.target = centre;
+  f.radius = radius;
   if (!(f.radius > 0.0)) f.radius = 1.0;
   const double halfY = 0.5 * fovYRadians;
   const double halfX = std::atan(std::tan(halfY) * aspect);
   f.distance = f.radius / std::sin(std::min(halfY, halfX));
   f.camera = direction;
   f.camera.eye = f.target - f.distance * glm::dvec3(out(direction.R));
+  return f;
+}
+
+}  // namespace lookout::scene
+
+namespace lookout::scene {
+
+Fit fitVertices(const std::vector<glm::vec3>& vertices, const glm::vec4& sphere,
+                const Camera& direction, double fovYRadians, double aspect) {
+  Fit f = fitSphere(glm::dvec3(sphere), double(sphere.w), direction, fovYRadians, aspect);
+  if (vertices.empty()) return f;
+  const glm::dvec3 o = out(direction.R), u = up(direction.R), r = right(direction.R);
+  const double ty = std::tan(0.5 * fovYRadians) / 1.03, tx = ty * aspect;
+  glm::dvec3 target = f.target;
+  double d = 0.0;
+  // Two rounds of: the distance for this target, then the target moved by the image's offset
+  // at that distance; the last round's distance is kept.
+  for (int round = 0; round < 3; ++round) {
+    d = 0.0;
+    for (const glm::vec3& v : vertices) {
+      const glm::dvec3 p = glm::dvec3(v) - target;
+      const double x = glm::dot(p, r), y = glm::dot(p, u), z = glm::dot(p, o);
+      d = std::max(d, std::max(std::fabs(x) / tx, std::fabs(y) / ty) - z);
+    }
+    if (round == 2) break;
+    double lx = INFINITY, hx = -INFINITY, ly = INFINITY, hy = -INFINITY;
+    for (const glm::vec3& v : vertices) {
+      const glm::dvec3 p = glm::dvec3(v) - target;
+      const double depth = std::max(glm::dot(p, o) + d, 1e-9 * d);
+      const double x = glm::dot(p, r) / depth, y = glm::dot(p, u) / depth;
+      lx = std::min(lx, x), hx = std::max(hx, x), ly = std::min(ly, y), hy = std::max(hy, y);
+    }
+    target += d * (0.5 * (lx + hx) * r + 0.5 * (ly + hy) * u);
+  }
+  if (!(d > 0.0) || !std::isfinite(d)) return f;
+  f.target = target;
+  f.distance = d;
+  f.camera.eye = target - d * o;
   return f;
 }
 

@@ -44,5 +44,15 @@ struct Fit {
 // The eye at target - distance * Out, distance = radius / sin(half the smaller of the vertical
 // and horizontal fov). A box of one point (radius 0) is fitted as a sphere of radius 1.
 Fit fitCamera(const Bounds& bounds, const Camera& direction, double fovYRadians, double aspect);
+// The same for a sphere known already.
+Fit fitSphere(const glm::dvec3& centre, double radius, const Camera& direction, double fovYRadians,
+              double aspect);
+// A mesh file by its own vertices: the nearest eye along `direction` from which every vertex is
+// inside the fov less a 3% margin, the target moved across the view so the vertices' image is
+// centred. So a model fills the image side that limits it (the narrower one for a model about
+// as wide as tall), whatever its shape. `sphere` (the vertices' bounding sphere) is the radius
+// reported and the planes' reach.
+Fit fitVertices(const std::vector<glm::vec3>& vertices, const glm::vec4& sphere,
+                const Camera& direction, double fovYRadians, double aspect);
 
 }  // namespace lookout::scene

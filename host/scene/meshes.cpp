@@ -25,7 +25,7 @@ void addMesh(MeshLibrary& lib, std::string name, const std::vector<glm::vec3>& p
   mesh.vertexOffset = int32_t(lib.vertices.size());
   std::vector<glm::vec3> unitPositions;
   for (const glm::vec3& p : positions) unitPositions.push_back(glm::normalize(p));
-  for (const glm::vec3& p : unitPositions) lib.vertices.emplace_back(p, 1.0f);
+  for (const glm::vec3& p : unitPositions) lib.vertices.emplace_back(p, kMeshPalette);
   for (Triangle t : triangles) {
     const glm::vec3 a = unitPositions[t[0]], b = unitPositions[t[1]], c = unitPositions[t[2]];
     if (glm::dot(glm::cross(b - a, c - a), a + b + c) < 0.0f) std::swap(t[1], t[2]);

@@ -25,10 +25,19 @@ struct Mesh {
   int32_t vertexOffset = 0;  // added to each index (indices are local to the mesh)
 };
 
+// A mesh vertex's w: kMeshPalette for mesh.vert's colour per mesh and object, else 1 + the sRGB
+// colour r | g << 8 | b << 16 (at most 2^24: exact in float).
+inline constexpr float kMeshPalette = 0.0f;
+inline float meshVertexColor(uint32_t rgba) {
+  return float((rgba & 0xFFFFFFu) + 1u);
+}
+
 struct MeshLibrary {
-  std::vector<glm::vec4> vertices;  // positions on the unit sphere, w = 1
-  std::vector<uint32_t> indices;    // triangle lists, local to each mesh
-  std::vector<Mesh> meshes;         // indexed by MeshId
+  // Positions on the unit sphere (a file's: in the unit ball), w the colour (kMeshPalette or
+  // meshVertexColor()).
+  std::vector<glm::vec4> vertices;
+  std::vector<uint32_t> indices;  // triangle lists, local to each mesh
+  std::vector<Mesh> meshes;       // indexed by MeshId
 };
 
 // Cube, octahedron, icosahedron (kMeshCount meshes), in MeshId order.

@@ -1,6 +1,6 @@
 #include "scene/object_scenes.h"
 
-#include "scene/obj_mesh.h"
+#include "scene/mesh_file.h"
 #include "scene/procedural.h"
 
 #include <charconv>
@@ -115,13 +115,13 @@ const char* objectSceneNames() {
   return "default, objects, objects:N, mix";
 }
 
-ObjectScene makeMeshFileScene(const std::string& path) {
+ObjectScene makeMeshFileScene(const std::string& path, const MeshFileData& data) {
   ObjectScene s;
   s.name = path;
   s.meshes = makeMeshLibrary();
-  const ObjMesh mesh = addObjMesh(s.meshes, path);
-  s.objects.spheres.emplace_back(mesh.centre, mesh.radius);
-  s.objects.meshIds.push_back(mesh.meshId);
+  MeshObjects objects = addMeshParts(s.meshes, data, path, false);
+  s.objects.spheres = std::move(objects.spheres);
+  s.objects.meshIds = std::move(objects.meshIds);
   updateBounds(s);
   return s;
 }

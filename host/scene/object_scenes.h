@@ -1,6 +1,7 @@
 // The embedded scenes with objects (`lookout render --scene default|objects|objects:N|mix`) and the
-// mesh file scene (`--scene FILE.obj`): an object field of instanced meshes, alone or standing on
-// the ground grid of points, so that points and meshes share one image and one depth buffer.
+// mesh file scene (`--scene FILE.obj|.stl|.gltf...`): an object field of instanced meshes, alone or
+// standing on the ground grid of points, so that points and meshes share one image and one depth
+// buffer.
 #pragma once
 
 #include "scene/default_scene.h"
@@ -26,11 +27,12 @@ struct ObjectScene {
 std::optional<ObjectScene> makeNamedObjectScene(const std::string& name);
 const char* objectSceneNames();  // for --help and errors
 
-// One mesh file drawn once where the file puts it: the library's meshes plus the file's, one
-// object whose sphere is the mesh's bounding sphere. Throws as addObjMesh does.
-ObjectScene makeMeshFileScene(const std::string& path);
+// A mesh file drawn once where the file puts it: the library's meshes plus the file's, one object
+// per mesh of the file, each with its own bounding sphere.
+struct MeshFileData;
+ObjectScene makeMeshFileScene(const std::string& path, const MeshFileData& data);
 
-// Every object of `scene` uses mesh `meshId` (--mesh FILE.obj on an object field).
+// Every object of `scene` uses mesh `meshId` (--mesh FILE on an object field).
 void useMesh(ObjectScene& scene, uint32_t meshId);
 
 // The bounds of the spheres (centre -+ radius) joined with the points' bounds.

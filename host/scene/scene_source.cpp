@@ -27,29 +27,66 @@ std::invalid_argument noObjects(const std::string& name) {
                                objectSceneNames());
 }
 
+MeshNote noteOf(const std::string& path, const MeshFileData& data, size_t meshes) {
+  MeshNote n;
+  n.path = path;
+  n.format = data.format;
+  n.formatName = data.formatName;
+  n.triangles = data.triangles();
+  n.meshes = meshes;
+  n.sphere = meshBoundingSphere(data);
+  for (const MeshPart& p : data.parts) n.fileColors = n.fileColors || p.fileColors;
+  return n;
+}
+
 SceneSource objectScene(ObjectScene&& objects, const std::string& mesh) {
   if (mesh.empty()) return fromObjectScene(std::move(objects));
-  const ObjMesh m = addObjMesh(objects.meshes, mesh);
-  useMesh(objects, m.meshId);
+  const MeshFileData data = readMeshFile(mesh);
+  if (data.parts.empty())
+    throw std::runtime_error(mesh + ": no faces (" + std::to_string(data.points.size()) +
+                             " vertices only): --mesh needs a mesh with triangles");
+  const MeshObjects m = addMeshParts(objects.meshes, data, mesh, true);
+  useMesh(objects, m.meshIds.front());
   SceneSource s = fromObjectScene(std::move(objects));
-  s.objMesh = m;
-  s.objPath = mesh;
+  s.mesh = noteOf(mesh, data, 1);
+  s.warnings = data.warnings;
   return s;
 }
 
-// --scene FILE.obj: the mesh drawn once where the file puts it.
+// A file of vertices only (OBJ 'v' lines, STL is never one): its points.
+SceneSource meshVertices(const std::string& name, MeshFileData&& data) {
+  SceneSource s;
+  s.fromFile = true;
+  s.scene.name = name;
+  s.scene.points.reserve(data.points.size());
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (const glm::vec3& p : data.points) {
+    s.scene.points.emplace_back(p, 1.0f);
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  s.scene.boundsMin = lo;
+  s.scene.boundsMax = hi;
+  s.scene.fileColors = std::move(data.pointColors);
+  s.fileFormat = data.formatName + ", vertices only (no faces): drawn as points";
+  s.warnings = std::move(data.warnings);
+  return s;
+}
+
+// --scene FILE (a mesh format): each of the file's meshes drawn once where the file puts it.
 SceneSource meshFile(const std::string& name, const std::string& mesh) {
   if (!mesh.empty())
     throw std::invalid_argument("--mesh: --scene " + name +
                                 " is a mesh already; --mesh is for object scenes (" +
                                 objectSceneNames() + ")");
-  ObjectScene o = makeMeshFileScene(name);
-  const uint32_t id = o.objects.meshIds.front();
-  const size_t triangles = o.meshes.meshes[id].indexCount / 3;
+  MeshFileData data = readMeshFile(name);
+  if (data.parts.empty()) return meshVertices(name, std::move(data));
+  ObjectScene o = makeMeshFileScene(name, data);
   SceneSource s = fromObjectScene(std::move(o));
   s.fromFile = true;
-  s.objMesh = ObjMesh{id, triangles, glm::vec3(s.objects.spheres[0]), s.objects.spheres[0].w};
-  s.objPath = name;
+  s.mesh = noteOf(name, data, s.objects.spheres.size());
+  s.fileFormat = data.formatName;
+  s.warnings = std::move(data.warnings);
   return s;
 }
 
@@ -78,10 +115,11 @@ SceneSource loadScene(const std::string& name, const std::string& mesh) {
   if (std::filesystem::is_directory(name, ec))
     throw std::runtime_error("--scene: '" + name + "' is a directory, not a scene or a file");
   if (!std::filesystem::exists(name, ec))
-    throw std::invalid_argument(
-        "--scene: '" + name + "' is neither a scene name (" + sceneNames() + ", " +
-        objectSceneNames() + ") nor a point file (.ply .las .xyz .csv .txt .f32) or mesh (.obj)");
-  if (isObjFile(name)) return meshFile(name, mesh);
+    throw std::invalid_argument("--scene: '" + name + "' is neither a scene name (" + sceneNames() +
+                                ", " + objectSceneNames() +
+                                ") nor a point file (.ply .las .xyz .csv .txt .f32) or mesh (" +
+                                meshFileExtensions() + ")");
+  if (isMeshFile(name)) return meshFile(name, mesh);
   if (!mesh.empty()) throw noObjects(name);
   return pointFile(name);
 }

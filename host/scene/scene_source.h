@@ -1,10 +1,10 @@
-// What `lookout render --scene NAME|FILE [--mesh FILE.obj]` draws, loaded once: the points, the
+// What `lookout render --scene NAME|FILE [--mesh FILE]` draws, loaded once: the points, the
 // objects and their meshes, and where they came from (for the depth ramp and the mesh note).
 #pragma once
 
 #include "math/camera.h"
+#include "scene/mesh_file.h"
 #include "scene/meshes.h"
-#include "scene/obj_mesh.h"
 #include "scene/object_scenes.h"
 
 #include <optional>
@@ -13,20 +13,30 @@
 
 namespace lookout::scene {
 
+// A mesh file as loaded, for the report and the fit.
+struct MeshNote {
+  std::string path;
+  MeshFormat format = MeshFormat::Other;
+  std::string formatName;  // "OBJ", "glTF 2.0", ...
+  size_t triangles = 0, meshes = 0;
+  glm::vec4 sphere{0.0f};   // of all its vertices, in the file's coordinates
+  bool fileColors = false;  // some vertex or material colour came from the file
+};
+
 struct SceneSource {
   PointScene scene;  // the points (none for objects, FILE.obj); bounds include objects
   bool fromFile = false;
   bool hasObjects = false;
   MeshLibrary meshes;
   ObjectField objects;
-  std::optional<ObjMesh> objMesh;  // the mesh loaded from --mesh or --scene FILE.obj
-  std::string objPath;
+  std::optional<MeshNote> mesh;       // the mesh file of --mesh or --scene FILE (a mesh format)
   std::string fileFormat;             // a point file's format, "LAS 1.2, point format 3", ...
   std::vector<std::string> warnings;  // what reading the file tolerated, one line each
 };
 
-// An embedded scene by name (scene/procedural.h, scene/object_scenes.h), else an OBJ mesh
-// (.obj), else a point file (the loaders `lookout cull` uses). A name wins over a file of the
+// An embedded scene by name (scene/procedural.h, scene/object_scenes.h), else a mesh file
+// (scene/mesh_file.h; one with no faces is drawn as its vertices' points), else a point file (the
+// loaders `lookout cull` uses). A name wins over a file of the
 // same name. `mesh` (--mesh, "" for none) replaces the meshes of an object scene. Throws
 // std::invalid_argument naming --scene or --mesh for a name that is neither, or a --mesh that
 // does not fit the scene; the loaders' errors otherwise.
