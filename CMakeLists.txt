@@ -23,6 +23,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Threads REQUIRED)
 find_package(assimp REQUIRED)
+find_package(liblzf REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 # scripts/test's second build: the whole suite under ASan and UBSan, any report fatal.
@@ -109,6 +110,7 @@ add_library(lookout_core STATIC
   host/scene/ply_header.cpp
   host/scene/ply_file.cpp
   host/scene/las_file.cpp
+  host/scene/pcd_file.cpp
   host/scene/point_cloud.cpp
   host/scene/color_mode.cpp
   host/scene/fit.cpp
@@ -143,7 +145,7 @@ target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
 target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE
                            GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
-                      nlohmann_json::nlohmann_json PRIVATE assimp::assimp ZLIB::ZLIB
+                      nlohmann_json::nlohmann_json PRIVATE assimp::assimp liblzf::liblzf ZLIB::ZLIB
                       PkgConfig::LIBDEFLATE lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.

@@ -1,6 +1,7 @@
 # libFuzzer harnesses (scripts/fuzz builds and runs them): clang with
 # -fsanitize=fuzzer,address,undefined, every parser of user input and only what it needs.
 find_package(assimp REQUIRED)
+find_package(liblzf REQUIRED)
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "LOOKOUT_FUZZ needs clang (scripts/fuzz uses clang++-15)")
 endif()
@@ -13,6 +14,7 @@ add_library(lookout_parsers STATIC
   ${PROJECT_SOURCE_DIR}/host/scene/text_points.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/ply_header.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/las_file.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/pcd_file.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/camera_path.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/mesh_file.cpp
   ${PROJECT_SOURCE_DIR}/host/io/read_input.cpp
@@ -32,7 +34,7 @@ target_compile_definitions(lookout_parsers PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DE
 target_compile_options(lookout_parsers PUBLIC ${_sanitize} -fsanitize=fuzzer-no-link)
 target_link_libraries(lookout_parsers PUBLIC glm::glm CLI11::CLI11 Vulkan::Headers
                       nlohmann_json::nlohmann_json
-                      assimp::assimp lookout_warnings)
+                      assimp::assimp liblzf::liblzf lookout_warnings)
 
 set(LOOKOUT_FUZZ_TARGETS points ply f32 las obj camera_path camera_json cli_values)
 set(_fn_points points)

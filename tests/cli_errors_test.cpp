@@ -111,9 +111,11 @@ TEST(CliErrors, RuntimeErrorsExit2InOneLine) {
       {"render --path adir", "adir: is a directory, not a file"},
       {"render --scene objects --mesh adir", "adir: is a directory, not a file"},
       {"render --scene adir", "--scene: 'adir' is a directory"},
-      {"render --scene nan.obj", "nan.obj:4: vertex 'v 0 nan 0': 'nan' is not a finite number"},
-      {"render --scene short.obj", "short.obj:2: vertex 'v 1 0': expected x y z"},
-      {"render --scene word.obj", "word.obj:2: vertex 'v 1 zero 0': 'zero' is not a finite"},
+      // Assimp's reasons (its OBJ reader reads a word or a missing coordinate as 0, so the face
+      // then names a vertex that is not there).
+      {"render --scene nan.obj", "nan.obj: vertex 3 is not a finite position"},
+      {"render --scene short.obj", "short.obj: OBJ: vertex index out of range"},
+      {"render --scene word.obj", "word.obj: OBJ: vertex index out of range"},
       {"render --out /nonexistent-dir/x.png", "/nonexistent-dir"},
       {"render --out adir", "cannot write 'adir': it is a directory"},
       {"render --device no-such-gpu", "no-such-gpu"},

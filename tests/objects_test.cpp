@@ -470,15 +470,16 @@ TEST_F(Objects, NearerObjectWinsTheDepthTest) {
   }
 }
 
-TEST_F(Objects, CameraInsideAMeshSeesNoBackFaces) {
-  // From inside a closed mesh every triangle faces away: with the winding and cullMode right,
-  // none is drawn (the cull keeps the object: d = 0 > 0 - r).
+TEST_F(Objects, CameraInsideAMeshSeesItsBackFaces) {
+  // From inside a closed mesh every triangle faces away: both sides are drawn (issue 18 s4: a
+  // mesh seen from behind must not vanish), so the inside fills the view (the cull keeps the
+  // object: d = 0 > 0 - r).
   scene::ObjectField field;
   field.spheres = {glm::vec4(0.2f, -0.1f, 0.3f, 5.0f)};
   field.meshIds = {scene::kMeshIcosahedron};
   const Render r = renderField(ctx(), field, axisCamera(), smallView(), DrawPath::IndirectCount);
   EXPECT_EQ(r.frame.stats.kept, 1u);
-  EXPECT_EQ(litCount(r.pixels), 0u) << "back faces were drawn";
+  EXPECT_GT(litCount(r.pixels), 0u) << "back faces were not drawn";
 }
 
 TEST_F(Objects, ZeroObjectsDrawNothing) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <stdexcept>
@@ -220,6 +221,10 @@ std::string utf16AsUtf8(const std::string& path) {
 }  // namespace
 
 MeshFileData readMeshFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a directory, not a file");
+  if (!std::filesystem::exists(path, ec)) throw std::runtime_error("no such file: " + path);
   const std::string ext = extensionOf(path);
   if (ext == "obj")
     if (const std::string text = utf16AsUtf8(path); !text.empty())

@@ -36,12 +36,13 @@
 namespace lookout::scene {
 
 enum class PointFileFormat {
-  Auto,  // by extension: .ply -> Ply, .f32 -> F32, .las -> Las; otherwise by magic ("ply\n",
-         // "LASF"), else Text
+  Auto,  // by extension: .ply -> Ply, .f32 -> F32, .las -> Las, .pcd -> Pcd; otherwise by magic
+         // ("ply\n", "LASF"), else Text
   Text,
   Ply,
   F32,
   Las,
+  Pcd,  // PCL's Point Cloud Data (pcd_file.cpp)
 };
 
 struct PointFileError : std::runtime_error {

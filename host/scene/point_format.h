@@ -40,5 +40,6 @@ std::unique_ptr<PointReader::Format> openTextPoints(ByteSource src);
 std::unique_ptr<PointReader::Format> openPlyPoints(ByteSource src);
 std::unique_ptr<PointReader::Format> openF32Points(ByteSource src);
 std::unique_ptr<PointReader::Format> openLasPoints(ByteSource src);
+std::unique_ptr<PointReader::Format> openPcdPoints(ByteSource src);
 
 }  // namespace lookout::scene

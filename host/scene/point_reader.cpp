@@ -76,6 +76,7 @@ std::unique_ptr<PointReader::Format> openSource(ByteSource src, PointFileFormat 
     format = ext == ".ply"                                              ? PointFileFormat::Ply
              : ext == ".f32"                                            ? PointFileFormat::F32
              : ext == ".las"                                            ? PointFileFormat::Las
+             : ext == ".pcd"                                            ? PointFileFormat::Pcd
              : startsWith(head, "ply\n") || startsWith(head, "ply\r\n") ? PointFileFormat::Ply
              : startsWith(head, "LASF")                                 ? PointFileFormat::Las
                                                                         : PointFileFormat::Text;
@@ -87,6 +88,8 @@ std::unique_ptr<PointReader::Format> openSource(ByteSource src, PointFileFormat 
       return std::make_unique<F32Points>(std::move(src));
     case PointFileFormat::Las:
       return openLasPoints(std::move(src));
+    case PointFileFormat::Pcd:
+      return openPcdPoints(std::move(src));
     default:
       return openTextPoints(std::move(src));
   }

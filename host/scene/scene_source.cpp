@@ -100,7 +100,66 @@ SceneSource pointFile(const std::string& name) {
   return s;
 }
 
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext)
+    if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
+  return ext;
+}
+
+// Formats a user may hold that lookout does not read, and what to do instead.
+struct Unsupported {
+  const char* extension;
+  const char* what;
+};
+constexpr Unsupported kUnsupported[] = {
+    {".laz",
+     "LAZ (compressed LAS), which lookout cannot read; decompress it to .las first (e.g. "
+     "pdal translate in.laz out.las)"},
+    {".e57",
+     "E57 (ASTM scans), which lookout cannot read; convert it to .las or .ply first (e.g. "
+     "pdal translate in.e57 out.las, or CloudCompare)"},
+    {".rcp",
+     "an Autodesk ReCap project, which lookout cannot read; export the scan as E57 or LAS "
+     "from ReCap, then to .las"},
+    {".rcs",
+     "an Autodesk ReCap scan, which lookout cannot read; export it as E57 or LAS from "
+     "ReCap, then to .las"},
+    {".ptx",
+     "Leica PTX, which lookout cannot read; convert it to .las or .ply first (e.g. "
+     "CloudCompare)"},
+    {".blend", "a Blender scene, which lookout cannot read; export it from Blender as glTF (.glb)"},
+    {".usd", "USD, which lookout cannot read; export it as glTF (.glb)"},
+    {".usdz", "USDZ, which lookout cannot read; export it as glTF (.glb)"},
+    {".skp", "a SketchUp model, which lookout cannot read; export it as .obj or .dae"},
+    {".gz", "gzip-compressed; decompress it first (gunzip)"},
+    {".zip", "a zip archive; unpack it first"},
+};
+
 }  // namespace
+
+const char* pointFileExtensions() {
+  return ".ply .las .pcd .xyz .csv .txt .f32";
+}
+
+void checkSceneFile(const std::string& name) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(name, ec))
+    throw std::runtime_error("--scene: '" + name + "' is a directory, not a scene or a file");
+  const std::string ext = lowerExtension(name);
+  for (const Unsupported& u : kUnsupported)
+    if (ext == u.extension) throw std::runtime_error(name + ": " + u.what);
+  if (!std::filesystem::exists(name, ec))
+    throw std::invalid_argument("no such file: " + name + " (nor a scene name: " + sceneNames() +
+                                ", " + objectSceneNames() + ")");
+  if (ext.empty()) return;  // read by its magic ("ply", "LASF"), else as text
+  const std::string known =
+      std::string(" ") + pointFileExtensions() + " " + meshFileExtensions() + " ";
+  if (known.find(" " + ext + " ") == std::string::npos)
+    throw std::invalid_argument(name + ": '" + ext + "' is not a format lookout reads; it reads " +
+                                "points (" + pointFileExtensions() + ") and meshes (" +
+                                meshFileExtensions() + ")");
+}
 
 SceneSource loadScene(const std::string& name, const std::string& mesh) {
   if (std::optional<PointScene> named = makeNamedScene(name)) {
@@ -111,14 +170,7 @@ SceneSource loadScene(const std::string& name, const std::string& mesh) {
   }
   if (std::optional<ObjectScene> objects = makeNamedObjectScene(name))
     return objectScene(std::move(*objects), mesh);
-  std::error_code ec;
-  if (std::filesystem::is_directory(name, ec))
-    throw std::runtime_error("--scene: '" + name + "' is a directory, not a scene or a file");
-  if (!std::filesystem::exists(name, ec))
-    throw std::invalid_argument("--scene: '" + name + "' is neither a scene name (" + sceneNames() +
-                                ", " + objectSceneNames() +
-                                ") nor a point file (.ply .las .xyz .csv .txt .f32) or mesh (" +
-                                meshFileExtensions() + ")");
+  checkSceneFile(name);
   if (isMeshFile(name)) return meshFile(name, mesh);
   if (!mesh.empty()) throw noObjects(name);
   return pointFile(name);
