@@ -125,6 +125,7 @@ add_library(lookout_core STATIC
   host/gpu/object_renderer.cpp
   host/gpu/object_observer_draw.cpp
   host/io/png_write.cpp
+  host/io/library_versions.cpp
   host/io/png_encode.cpp
   host/io/atomic_file.cpp
   host/io/read_input.cpp
@@ -153,9 +154,14 @@ set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu
                             PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 
+set_source_files_properties(host/app/cmd_help.cpp PROPERTIES COMPILE_DEFINITIONS
+                            LOOKOUT_VERSION="${PROJECT_VERSION}")
+
 # --- the CLI ---------------------------------------------------------------------------------
 add_executable(lookout
   host/app/main.cpp
+  host/app/bench_mesh.cpp
+  host/app/cmd_help.cpp
   host/app/camera_options.cpp
   host/app/camera_file.cpp
   host/app/cmd_render.cpp

@@ -4,6 +4,7 @@
 // sequences per rasterizer (app/bench_render.h), start-up and the default run with warm and
 // disabled caches (app/bench_startup.h), the PNG encoders (app/bench_png.h). Optionally as JSON.
 #include "app/bench_kernels.h"
+#include "app/bench_mesh.h"
 #include "app/bench_png.h"
 #include "app/bench_render.h"
 #include "app/bench_soak.h"
@@ -41,6 +42,9 @@ struct BenchArgs {
   RenderBenchArgs render;
   StreamBenchArgs stream;
   bool skipStream = false;
+  uint64_t meshTriangles = 1000000;
+  int meshRounds = 3;
+  bool skipMesh = false;
   int defaultRuns = 3;
   int pngRepeat = 5;
   bool skipCull = false, skipRender = false, skipSequence = false, skipStartup = false,
@@ -326,6 +330,13 @@ int bench(BenchArgs args) {
     printStreamBench(s);
     addStreamJson(j, s);
   }
+  j["mesh"] = nullptr;
+  if (!args.skipMesh) {
+    std::fprintf(stderr, "bench: mesh loads...\n");
+    const std::vector<MeshBenchRow> rows = benchMesh(args.meshTriangles, args.meshRounds);
+    printMeshBench(rows, args.meshRounds);
+    j["mesh"] = meshBenchJson(rows);
+  }
   if (!args.skipPng) {
     std::fprintf(stderr, "bench: PNG encoders...\n");
     const std::vector<PngBenchRow> rows =
@@ -369,6 +380,8 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
       "  stream    a --stream-points .f32 (gen-points) rendered at 1920x1080 by a subprocess,\n"
       "            loaded whole against streamed, alternating: points/s, their ratio, peak\n"
       "            RSS; then a --stream-big-points file streamed (0 skips it), its peak RSS.\n"
+      "  mesh      a --mesh-triangles model (a generated grid) as OBJ and binary PLY, loaded as\n"
+      "            render loads a mesh file (Assimp), against reading its bytes alone.\n"
       "  png       the PNG encoders on generated frames against libpng level 1 (bytes, time).\n"
       "About 2-3 minutes at the defaults on a 2-core lavapipe machine, plus about 2 for the\n"
       "200M-point stream (a 2.4 GB scratch file in the temp directory).");
@@ -400,6 +413,12 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                   "Points of the file only streamed, for its peak memory (0: skip)")
       ->capture_default_str();
   cmd->add_flag("--no-stream", args.skipStream, "Skip the stream rows");
+  cmd->add_option("--mesh-triangles", args.meshTriangles, "Triangles of the mesh rows' model")
+      ->capture_default_str();
+  cmd->add_option("--mesh-rounds", args.meshRounds, "Rounds of the mesh rows")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  cmd->add_flag("--no-mesh", args.skipMesh, "Skip the mesh rows");
   cmd->add_option("--soak", args.soak,
                   "Instead of the sections: render N frames of the default scene along a path "
                   "(yaw 0.12 a frame, no PNGs) and report the resident memory and the Vulkan "

@@ -412,12 +412,22 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   static RenderArgs args;
   auto* cmd = app.add_subcommand(
       "render",
-      "Cull and draw the scene on the GPU from the camera and write a PNG (or, with --path, a\n"
-      "numbered sequence). The host builds R and Tr as the article does; cull_points.comp\n"
-      "keeps points with (p - eye).Out > t and writes a VkDrawIndirectCommand; the draw reads\n"
-      "it directly.");
+      "Draw a point cloud, a mesh or a built-in scene as a picture (a PNG), seen from a camera\n"
+      "you place or one fitted to the data. Example:\n"
+      "  lookout render scan.las --out scan.png\n"
+      "(How it works: README, \"How it is built\".)");
   addRenderOptions(cmd, args);
+  static std::string file;
+  cmd->add_option("FILE", file,
+                  "The scene file or name to draw (the same as --scene): a point file, a mesh "
+                  "file or a scene name")
+      ->type_name("");
   cmd->callback([cmd, &exitCode] {
+    if (!file.empty()) {
+      if (cmd->count("--scene") > 0)
+        throw UsageError("render: give the scene once, as FILE or as --scene, not both");
+      args.scene = file;
+    }
     applyCameraFile(*cmd, args.cameraFile, args.camera, args.view);
     exitCode = render(args, buildCamera(*cmd, args.camera));
   });

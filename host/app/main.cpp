@@ -1,9 +1,12 @@
 #include "app/commands.h"
 #include "app/usage_error.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
+#include <vector>
 
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -21,10 +24,12 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif
   CLI::App app{
-      "lookout: the article \"The Mathematics of the 3D Rotation Matrix\" as a Vulkan pipeline.\n"
-      "The host builds the camera's R and Tr as the article does; a compute shader transforms\n"
-      "points and culls those behind the camera; a graphics pass draws the survivors headlessly.\n"
-      "With no subcommand, renders the default scene from the article's camera to lookout.png."};
+      "lookout: draws point clouds and meshes as pictures, with the camera of the article \"The\n"
+      "Mathematics of the 3D Rotation Matrix\". Examples:\n"
+      "  lookout scan.las                     a file, framed by a fitted camera, to lookout.png\n"
+      "  lookout help render                  what render does and its options\n"
+      "With no command, renders the default scene from the article's camera to lookout.png.\n"
+      "How it is built (the GPU pipeline): README, \"How it is built\"."};
   app.require_subcommand(0, 1);
   int exitCode = 0;
   lookout::app::addRenderCommand(app, exitCode);
@@ -35,8 +40,20 @@ int main(int argc, char** argv) {
   lookout::app::addGenPointsCommand(app, exitCode);
   lookout::app::addDevicesCommand(app, exitCode);
   lookout::app::addFigureCommand(app, exitCode);
+  lookout::app::addHelpCommand(app);
+  lookout::app::addVersionFlag(app);
+  // `lookout FILE ...` is `lookout render FILE ...`: a first word that is neither an option nor a
+  // command is a scene.
+  std::vector<std::string> words(argv + 1, argv + argc);
+  if (!words.empty() && !words[0].empty() && words[0][0] != '-') {
+    bool command = false;
+    for (const CLI::App* sub : app.get_subcommands({}))
+      command = command || sub->check_name(words[0]);
+    if (!command) words.insert(words.begin(), "render");
+  }
+  std::reverse(words.begin(), words.end());  // CLI11 parses a reversed vector (argv order)
   try {
-    app.parse(argc, argv);
+    app.parse(words);
     if (app.get_subcommands().empty()) return lookout::app::runDefaultRender();
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
