@@ -36,11 +36,12 @@ target_link_libraries(lookout_parsers PUBLIC glm::glm CLI11::CLI11 Vulkan::Heade
                       nlohmann_json::nlohmann_json
                       assimp::assimp liblzf::liblzf lookout_warnings)
 
-set(LOOKOUT_FUZZ_TARGETS points ply f32 las obj camera_path camera_json cli_values)
+set(LOOKOUT_FUZZ_TARGETS points ply f32 las pcd obj camera_path camera_json cli_values)
 set(_fn_points points)
 set(_fn_ply ply)
 set(_fn_f32 f32)
 set(_fn_las las)
+set(_fn_pcd pcd)
 set(_fn_obj obj)
 set(_fn_camera_path cameraPath)
 set(_fn_camera_json cameraJson)

@@ -1,5 +1,5 @@
 // libFuzzer harnesses for every parser of user input, one binary each (FUZZ_TARGET picks the
-// body, fuzz/CMakeLists.txt builds each): the text point and sphere files, PLY, .f32, OBJ
+// body, fuzz/CMakeLists.txt builds each): the text point and sphere files, PLY, .f32, LAS, PCD, OBJ
 // (through Assimp, as a file named .obj, then lookout's placing of the meshes), camera paths
 // (parsed, then each step applied to a camera), camera files (render --camera, with the view
 // matrix reader they share) and the command line's value parsers. An input
@@ -60,6 +60,17 @@ using namespace lookout;
   try {
     scene::PointReader r =
         scene::PointReader::fromMemory(bytes, "fuzz.las", scene::PointFileFormat::Las);
+    for (scene::PointChunk c; r.next(c, 7);) {
+    }
+  } catch (const scene::PointFileError&) {
+  }
+}
+
+// PCD through the chunked reader, as LAS.
+[[maybe_unused]] void pcd(std::string_view, std::span<const std::byte> bytes) {
+  try {
+    scene::PointReader r =
+        scene::PointReader::fromMemory(bytes, "fuzz.pcd", scene::PointFileFormat::Pcd);
     for (scene::PointChunk c; r.next(c, 7);) {
     }
   } catch (const scene::PointFileError&) {

@@ -80,7 +80,7 @@ TEST(CliErrors, UsageErrorsExit64InOneLineNamingTheOption) {
       {"render --tolerance nan", "--tolerance: expected a finite number"},
       {"render --point-size 100", "--point-size"},
       {"render --draw-path sideways", "--draw-path"},
-      {"render --scene nosuch", "--scene: 'nosuch'"},
+      {"render --scene nosuch", "--scene: no such file: nosuch"},
       {"render --scene cloud:0", "--scene: cloud:N"},
       {"render --scene lattice --mesh x.obj", "--mesh"},
       {"render --eye 1,1,1 --target 1,1,1", "--eye/--target/--world-up"},

@@ -380,7 +380,7 @@ void addOutputOptions(CLI::App* cmd, RenderArgs& a) {
                   "right, in one image twice as wide")
       ->expected(0, 1)
       ->default_str("only")
-      ->check(CLI::IsMember({"only", "side-by-side"}))
+      ->check(CLI::IsMember({"only", "side-by-side"}).description(""))
       ->type_name("[only|side-by-side]");
   cmd->add_option("--stats", a.stats,
                   "Also write counts and per-stage times as JSON (with --path: per frame)")

@@ -74,7 +74,8 @@ void addStreamOption(CLI::App& cmd, StreamChoice& choice, const std::string& hel
                                                        {"always", StreamChoice::Always},
                                                        {"never", StreamChoice::Never}};
   cmd.add_option("--stream", choice, help)
-      ->transform(CLI::CheckedTransformer(choices, CLI::ignore_case))
+      // No description: the help shows the values as the type name, not CLI11's mapping text.
+      ->transform(CLI::CheckedTransformer(choices, CLI::ignore_case).description(""))
       ->type_name("auto|always|never")
       ->default_str("auto");
 }

@@ -33,7 +33,7 @@ void addStreamOption(CLI::App& cmd, StreamChoice& choice, const std::string& hel
 size_t streamChunkPoints();
 
 // Whether `scene` (the --scene value) is a point file to stream: a point file (not an embedded
-// scene's name, not .obj) whose header or size gives its count, over kStreamAbovePoints for
+// scene's name, not a mesh file) whose header or size gives its count, over kStreamAbovePoints for
 // Auto. False for anything else (the whole-file path then reports its errors).
 bool shouldStream(const std::string& scene, StreamChoice choice);
 
@@ -50,7 +50,7 @@ struct StreamRender {
   size_t chunkPoints = kStreamChunkPoints;
   std::string cameraOut{};  // --camera-out, "" for none
   double fovDegrees = 60;   // --fov as given, for --camera-out
-  FrameOutputs outputs;  // of the whole image, after the last chunk
+  FrameOutputs outputs;     // of the whole image, after the last chunk
 };
 
 // Renders the file and writes --out (and --stats); prints what `lookout render` prints, with a

@@ -1,11 +1,14 @@
 #include "app/scene_view.h"
 
 #include "app/usage_error.h"
+#include "gpu/srgb.h"
 #include "scene/fit.h"
 #include "scene/mesh_color.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 namespace lookout::app {
@@ -110,6 +113,36 @@ Camera fitted(const scene::SceneSource& source, const CameraSetup& cam, gpu::Vie
   return fit.camera;
 }
 
+// A scene that would come out nearly invisible: a handful of small points, or points coloured
+// like the background. One line, a hint, not an error.
+void hintIfFaint(const scene::PointScene& s, const gpu::ViewSettings& view) {
+  const size_t n = s.points.size();
+  if (n == 0) return;
+  const double covered = double(n) * view.pointSize * view.pointSize;
+  if (covered < 0.001 * double(view.width) * double(view.height)) {
+    std::printf(
+        "hint    %zu point%s at point size %g cover at most %.2g%% of the image; try "
+        "--point-size %d\n",
+        n, n == 1 ? "" : "s", double(view.pointSize),
+        100.0 * covered / (double(view.width) * double(view.height)),
+        std::max(4, int(view.pointSize) * 4));
+    return;
+  }
+  if (s.colors.empty()) return;
+  const uint32_t bg = gpu::packSrgb(view.background);
+  size_t near = 0;
+  for (const uint32_t c : s.colors) {
+    int d = 0;
+    for (int k = 0; k < 3; ++k) d += std::abs(int(c >> (8 * k) & 255) - int(bg >> (8 * k) & 255));
+    near += d < 30;
+  }
+  if (near * 10 > n * 9)
+    std::printf(
+        "hint    %.0f%% of the points are coloured close to the background; try "
+        "--color height, --background 1,1,1 or a larger --point-size\n",
+        100.0 * double(near) / double(n));
+}
+
 }  // namespace
 
 void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args) {
@@ -154,6 +187,7 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
     std::printf("color   %s%s\n", scene::colorModeName(shown).c_str(),
                 colorNote(kind, source.scene));
   }
+  if (source.fromFile && !source.mesh) hintIfFaint(source.scene, view);
   if (source.mesh && source.fromFile) {
     const scene::ColorMode mode =
         args.color.empty() ? scene::ColorMode{} : scene::parseColorMode(args.color);

@@ -114,7 +114,7 @@ struct Unsupported {
 };
 constexpr Unsupported kUnsupported[] = {
     {".laz",
-     "LAZ (compressed LAS), which lookout cannot read; decompress it to .las first (e.g. "
+     "LAZ is compressed LAS, which lookout cannot read; decompress it to .las first (e.g. "
      "pdal translate in.laz out.las)"},
     {".e57",
      "E57 (ASTM scans), which lookout cannot read; convert it to .las or .ply first (e.g. "
@@ -150,8 +150,8 @@ void checkSceneFile(const std::string& name) {
   for (const Unsupported& u : kUnsupported)
     if (ext == u.extension) throw std::runtime_error(name + ": " + u.what);
   if (!std::filesystem::exists(name, ec))
-    throw std::invalid_argument("no such file: " + name + " (nor a scene name: " + sceneNames() +
-                                ", " + objectSceneNames() + ")");
+    throw std::invalid_argument("--scene: no such file: " + name + " (nor a scene name: " +
+                                sceneNames() + ", " + objectSceneNames() + ")");
   if (ext.empty()) return;  // read by its magic ("ply", "LASF"), else as text
   const std::string known =
       std::string(" ") + pointFileExtensions() + " " + meshFileExtensions() + " ";

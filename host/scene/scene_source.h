@@ -43,8 +43,8 @@ struct SceneSource {
 SceneSource loadScene(const std::string& name, const std::string& mesh);
 
 // Why a --scene that is not a scene name cannot be read, thrown, or nothing: a directory; a
-// format lookout knows but does not read (LAZ, E57, ...: which, and what to do); "no such file:
-// PATH" (std::invalid_argument); an extension that is neither a point nor a mesh format (the
+// format lookout knows but does not read (LAZ, E57, ...: which, and what to do); "--scene: no such
+// file: PATH" (std::invalid_argument); an extension that is neither a point nor a mesh format (the
 // known ones listed; std::invalid_argument). A file without an extension passes (read by its
 // magic, else as text).
 void checkSceneFile(const std::string& name);
