@@ -129,6 +129,7 @@ struct Reader {
                                    std::to_string(mesh.mNumVertices));
       part.indices.insert(part.indices.end(), face.mIndices, face.mIndices + 3);
     }
+    if (part.indices.empty()) return;
     if (vertexColors || hasMaterial) {
       part.fileColors = true;
       part.colors.reserve(mesh.mNumVertices);
