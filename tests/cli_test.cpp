@@ -238,7 +238,8 @@ TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
   const fs::path dir = scratchDir("bench");
   const CommandResult r = runCommand(
       "bench --count 200000 --repeat 1 --render-points 20000 --render-frames 1 --sequence-frames 2 "
-      "--sequences 1 --default-runs 1 --no-png --json b.json",
+      "--sequences 1 --default-runs 1 --no-png --mesh-triangles 20000 --mesh-rounds 1 "
+      "--json b.json",
       dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const Json j = readJson(dir / "b.json");
@@ -258,6 +259,12 @@ TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
     EXPECT_TRUE(j[key].is_number()) << key << " missing in " << j;
   for (const char* key : {"fps", "startup_cold_ms", "startup_cached_ms", "default_run_ms"})
     EXPECT_TRUE(j["render"][key].is_number()) << key << " missing in " << j;
+  // The mesh rows: the generated model as OBJ and as binary PLY, each loaded whole.
+  ASSERT_EQ(j["mesh"].size(), 2u) << j;
+  for (const Json& row : j["mesh"]) {
+    EXPECT_EQ(row["triangles"].get<uint64_t>(), 2u * 100 * 100) << row;  // a 101 x 101 grid
+    EXPECT_GT(row["load_ms"].get<double>(), 0.0) << row;
+  }
 }
 
 // --- render --path, --scene FILE, --background ----------------------------------------------
