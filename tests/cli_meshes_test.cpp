@@ -103,13 +103,12 @@ TEST(CliMeshes, TheFitFramesAModelByItsOwnVertices) {
   EXPECT_LT(d.right, 95u) << "cut at the edge";
 }
 
-// STL ascii and binary, PLY with faces, glTF binary, OFF: each drawn as faces (many pixels, not
-// a few vertex dots).
+// STL ascii, PLY with faces, glTF binary, OFF: each drawn as faces (many pixels, not a few
+// vertex dots). (Binary STL: the fit test; the formats' contents: mesh_file_test.)
 TEST(CliMeshes, EachFormatIsDrawnAsFaces) {
   const fs::path dir = scratchDir("formats");
-  for (const std::string file :
-       {"/STL/Spider_ascii.stl", "/PLY/cube.ply", "/OFF/Cube.off",
-        "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "/OBJ/box_UTF16BE.obj"}) {
+  for (const std::string file : {"/STL/Spider_ascii.stl", "/PLY/cube.ply", "/OFF/Cube.off",
+                                 "/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb"}) {
     const CommandResult r = render(dir, kModels + file, "");
     ASSERT_EQ(r.exitCode, 0) << file << ": " << r.err;
     EXPECT_TRUE(contains(r.out, "mesh    ")) << r.out;
