@@ -22,7 +22,8 @@ find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Threads REQUIRED)
-find_package(tinyobjloader REQUIRED)
+find_package(assimp REQUIRED)
+find_package(liblzf REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 # scripts/test's second build: the whole suite under ASan and UBSan, any report fatal.
@@ -109,12 +110,14 @@ add_library(lookout_core STATIC
   host/scene/ply_header.cpp
   host/scene/ply_file.cpp
   host/scene/las_file.cpp
+  host/scene/pcd_file.cpp
   host/scene/point_cloud.cpp
   host/scene/color_mode.cpp
   host/scene/fit.cpp
   host/scene/point_writer.cpp
   host/scene/meshes.cpp
-  host/scene/obj_mesh.cpp
+  host/scene/mesh_file.cpp
+  host/scene/mesh_color.cpp
   host/scene/object_scenes.cpp
   host/scene/scene_source.cpp
   host/scene/file_axes.cpp
@@ -123,6 +126,7 @@ add_library(lookout_core STATIC
   host/gpu/object_renderer.cpp
   host/gpu/object_observer_draw.cpp
   host/io/png_write.cpp
+  host/io/library_versions.cpp
   host/io/png_encode.cpp
   host/io/atomic_file.cpp
   host/io/read_input.cpp
@@ -143,7 +147,7 @@ target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
 target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE
                            GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
-                      nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader ZLIB::ZLIB
+                      nlohmann_json::nlohmann_json PRIVATE assimp::assimp liblzf::liblzf ZLIB::ZLIB
                       PkgConfig::LIBDEFLATE lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
@@ -151,10 +155,15 @@ set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu
                             PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 
+set_source_files_properties(host/app/cmd_help.cpp PROPERTIES COMPILE_DEFINITIONS
+                            LOOKOUT_VERSION="${PROJECT_VERSION}")
+
 # --- the CLI ---------------------------------------------------------------------------------
 add_executable(lookout
   host/app/main.cpp
   host/app/axes_options.cpp
+  host/app/bench_mesh.cpp
+  host/app/cmd_help.cpp
   host/app/camera_options.cpp
   host/app/camera_file.cpp
   host/app/cmd_render.cpp

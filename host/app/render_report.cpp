@@ -4,6 +4,7 @@
 #include "app/report.h"
 
 #include <cstdio>
+#include <string>
 
 namespace lookout::app {
 
@@ -25,13 +26,17 @@ void printDevice(const gpu::Context& ctx) {
 }
 
 void printSceneNote(const scene::SceneSource& s) {
-  const glm::dvec3 centre =
-      s.objMesh ? scene::fromWorld(s.axes, glm::dvec3(s.objMesh->centre)) : glm::dvec3(0.0);
-  if (s.objMesh)
-    std::printf(
-        "mesh    %s: %zu triangles, bounding sphere centre (%.4g, %.4g, %.4g) radius %.4g%s\n",
-        s.objPath.c_str(), s.objMesh->triangles, centre.x, centre.y, centre.z, s.objMesh->radius,
-        s.fromFile ? "" : "; scaled to each object's radius");
+  if (!s.mesh) return;
+  const scene::MeshNote& m = *s.mesh;
+  // The sphere is the world's; the line speaks the file's coordinates.
+  const glm::dvec3 centre = scene::fromWorld(s.axes, glm::dvec3(glm::vec3(m.sphere)));
+  std::string meshes;
+  if (m.meshes > 1) meshes = ", " + std::to_string(m.meshes) + " meshes (an object each)";
+  std::printf(
+      "mesh    %s (%s): %zu triangles%s, bounding sphere centre (%.4g, %.4g, %.4g) "
+      "radius %.4g%s\n",
+      m.path.c_str(), m.formatName.c_str(), m.triangles, meshes.c_str(), centre.x, centre.y,
+      centre.z, m.sphere.w, s.fromFile ? "" : "; scaled to each object's radius");
 }
 
 // "objects 10000 in, 5120 kept, 4880 culled (48.8%, ...): ..., 0 non-finite; draw path

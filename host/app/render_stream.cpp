@@ -16,6 +16,7 @@
 #include "io/png_write.h"
 #include "scene/color_mode.h"
 #include "scene/fit.h"
+#include "scene/mesh_file.h"
 #include "scene/object_scenes.h"
 #include "scene/point_cloud.h"
 #include "scene/procedural.h"
@@ -75,7 +76,8 @@ void addStreamOption(CLI::App& cmd, StreamChoice& choice, const std::string& hel
                                                        {"always", StreamChoice::Always},
                                                        {"never", StreamChoice::Never}};
   cmd.add_option("--stream", choice, help)
-      ->transform(CLI::CheckedTransformer(choices, CLI::ignore_case))
+      // No description: the help shows the values as the type name, not CLI11's mapping text.
+      ->transform(CLI::CheckedTransformer(choices, CLI::ignore_case).description(""))
       ->type_name("auto|always|never")
       ->default_str("auto");
 }
@@ -101,11 +103,11 @@ double peakRssMib() {
 
 bool shouldStream(const std::string& scene, StreamChoice choice) {
   if (choice == StreamChoice::Never || isEmbeddedName(scene)) return false;
-  if (scene.size() >= 4 && scene.compare(scene.size() - 4, 4, ".obj") == 0) return false;
   // Streaming reads the file twice; a FIFO or another stream can be read once, and opening one
   // here would take its data from the load that follows (which then waits for a writer).
   std::error_code ec;
   if (!std::filesystem::is_regular_file(scene, ec)) return false;
+  if (scene::isMeshFile(scene)) return false;  // Assimp reads a mesh whole
   try {
     const scene::PointReader reader = scene::PointReader::open(scene);
     if (choice == StreamChoice::Always) return true;

@@ -1,10 +1,16 @@
 #include "app/scene_view.h"
 
 #include "app/axes_options.h"
+#include "app/usage_error.h"
+#include "gpu/srgb.h"
 #include "scene/fit.h"
+#include "scene/mesh_color.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <vector>
 
 namespace lookout::app {
 
@@ -65,31 +71,86 @@ void widenPlanes(const SceneViewArgs& args, const scene::Fit& fit, gpu::ViewSett
 
 Camera fitted(const scene::SceneSource& source, const CameraSetup& cam, gpu::ViewSettings& view,
               const SceneViewArgs& args) {
-  const std::optional<scene::Bounds> b =
-      scene::robustBounds(source.scene.points, source.objects.spheres);
-  if (!b) {
-    std::printf("fit     nothing finite to fit; the camera options' camera is kept\n");
-    return cam.final;
+  const double aspect = double(view.width) / double(view.height);
+  const char* what = kFitWhatBox;
+  scene::Fit fit;
+  if (source.mesh && source.fromFile) {
+    // A mesh file by its own vertices' sphere, not the box of the objects' spheres around it
+    // (which is sqrt(3) times as wide).
+    std::vector<glm::vec3> vertices;
+    for (size_t i = 0; i < source.objects.meshIds.size(); ++i) {
+      const uint32_t id = source.objects.meshIds[i];
+      if (id < scene::kMeshCount) continue;
+      const scene::Mesh& m = source.meshes.meshes[id];
+      const glm::vec4 s = source.objects.spheres[i];
+      // A file's meshes follow each other in the buffer: this one's vertices end where the
+      // next one's begin.
+      const size_t end = id + 1 < source.meshes.meshes.size()
+                             ? size_t(source.meshes.meshes[id + 1].vertexOffset)
+                             : source.meshes.vertices.size();
+      for (size_t v = size_t(m.vertexOffset); v < end; ++v)
+        vertices.push_back(glm::vec3(s) + s.w * glm::vec3(source.meshes.vertices[v]));
+    }
+    fit = scene::fitVertices(vertices, source.mesh->sphere, cam.final, view.fovYRadians, aspect);
+    what = "the mesh (bounding sphere radius %.4g), by its vertices,";
+  } else {
+    const std::optional<scene::Bounds> b =
+        scene::robustBounds(source.scene.points, source.objects.spheres);
+    if (!b) {
+      std::printf("fit     nothing finite to fit; the camera options' camera is kept\n");
+      return cam.final;
+    }
+    fit = scene::fitCamera(*b, cam.final, view.fovYRadians, aspect);
   }
-  scene::Fit fit =
-      scene::fitCamera(*b, cam.final, view.fovYRadians, double(view.width) / double(view.height));
   const glm::dvec3 origin = source.scene.origin;
   fit.camera.eye += origin;
   fit.target += origin;
   widenPlanes(args, fit, view);
-  printFit(fit, source.axes, view);
+  printFit(fit, source.axes, view, what);
   return fit.camera;
+}
+
+// A scene that would come out nearly invisible: a handful of small points, or points coloured
+// like the background. One line, a hint, not an error.
+void hintIfFaint(const scene::PointScene& s, const gpu::ViewSettings& view) {
+  const size_t n = s.points.size();
+  if (n == 0) return;
+  const double covered = double(n) * view.pointSize * view.pointSize;
+  if (covered < 0.001 * double(view.width) * double(view.height)) {
+    std::printf(
+        "hint    %zu point%s at point size %g cover at most %.2g%% of the image; try "
+        "--point-size %d\n",
+        n, n == 1 ? "" : "s", double(view.pointSize),
+        100.0 * covered / (double(view.width) * double(view.height)),
+        std::max(4, int(view.pointSize) * 4));
+    return;
+  }
+  if (s.colors.empty()) return;
+  const uint32_t bg = gpu::packSrgb(view.background);
+  size_t near = 0;
+  for (const uint32_t c : s.colors) {
+    int d = 0;
+    for (int k = 0; k < 3; ++k) d += std::abs(int(c >> (8 * k) & 255) - int(bg >> (8 * k) & 255));
+    near += d < 30;
+  }
+  if (near * 10 > n * 9)
+    std::printf(
+        "hint    %.0f%% of the points are coloured close to the background; try "
+        "--color height, --background 1,1,1 or a larger --point-size\n",
+        100.0 * double(near) / double(n));
 }
 
 }  // namespace
 
-void printFit(const scene::Fit& fit, const scene::FileAxes& axes, const gpu::ViewSettings& view) {
+void printFit(const scene::Fit& fit, const scene::FileAxes& axes, const gpu::ViewSettings& view,
+              const char* what) {
   const glm::dvec3 eye = scene::fromWorld(axes, fit.camera.eye);
   const glm::dvec3 target = scene::fromWorld(axes, fit.target);
+  char radius[96];
+  std::snprintf(radius, sizeof radius, what, fit.radius);
   std::printf(
-      "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): the bounding sphere (radius "
-      "%.4g) of the 1st-99th percentile box fills the fov; far %.4g\n",
-      eye.x, eye.y, eye.z, target.x, target.y, target.z, fit.radius, double(view.farPlane));
+      "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): %s fills the fov; far %.4g\n",
+      eye.x, eye.y, eye.z, target.x, target.y, target.z, radius, double(view.farPlane));
 }
 
 void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args) {
@@ -124,7 +185,7 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
                         const CameraSetup& cam, gpu::ViewSettings& view) {
   for (const std::string& w : source.warnings)
     std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
-  if (source.fromFile && !source.objMesh) printPointFile(source);
+  if (source.fromFile && !source.mesh) printPointFile(source);
   if (source.fromFile) printAxes(source.axes);
   // The colour line for a file's points, or when asked: an embedded scene's is the depth ramp.
   if (!source.scene.points.empty() && (source.fromFile || !args.color.empty())) {
@@ -135,6 +196,23 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
     shown.kind = kind;
     std::printf("color   %s%s\n", scene::colorModeName(shown).c_str(),
                 colorNote(kind, source.scene));
+  }
+  if (source.fromFile && !source.mesh) hintIfFaint(source.scene, view);
+  if (source.mesh && source.fromFile) {
+    const scene::ColorMode mode =
+        args.color.empty() ? scene::ColorMode{} : scene::parseColorMode(args.color);
+    const scene::ColorKind kind = asUsage("", [&] {
+      return scene::applyMeshColorMode(source.meshes, source.objects, scene::kMeshCount,
+                                       source.mesh->fileColors, mode, cam.worldUp,
+                                       source.mesh->path);
+    });
+    scene::ColorMode shown = mode;
+    shown.kind = kind;
+    std::printf("color   %s\n", kind == scene::ColorKind::Depth
+                                    ? "palette (the file has no colours), lit and faded with depth"
+                                : kind == scene::ColorKind::File
+                                    ? "file (the file's vertex or material colours)"
+                                    : scene::colorModeName(shown).c_str());
   }
   if (args.fit || cam.fitView || (source.fromFile && cam.articleDefault))
     return fitted(source, cam, view, args);

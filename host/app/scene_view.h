@@ -32,7 +32,11 @@ void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args);
 // `view`'s far plane (and near with it) unless --far (--near) was given, so the whole bounding
 // sphere is drawn. Throws std::invalid_argument for a --color the scene has no attribute for.
 // "fit     eye (...) target (...): ..." in the file's coordinates.
-void printFit(const scene::Fit& fit, const scene::FileAxes& axes, const gpu::ViewSettings& view);
+// `what` names what the fit framed, a printf format of its radius.
+inline constexpr const char* kFitWhatBox =
+    "the bounding sphere (radius %.4g) of the 1st-99th percentile box";
+void printFit(const scene::Fit& fit, const scene::FileAxes& axes, const gpu::ViewSettings& view,
+              const char* what = kFitWhatBox);
 
 Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
                         const CameraSetup& cam, gpu::ViewSettings& view);

@@ -114,6 +114,10 @@ FileAxes defaultAxes(const std::string& path) {
   if (ext == ".obj") return rightHanded(1, "OBJ");
   if (ext == ".stl") return rightHanded(2, "STL");
   if (ext == ".ply") return rightHanded(1, "PLY");
+  if (ext == ".pcd") return rightHanded(2, "PCD");
+  if (ext == ".3mf") return rightHanded(2, "3MF");
+  if (ext == ".3ds") return rightHanded(2, "3DS");
+  if (ext == ".off" || ext == ".dae" || ext == ".fbx") return rightHanded(1, "mesh");
   if (ext == ".f32") return FileAxes{1, 1, false, "lookout's .f32"};
   // No known extension: the point reader's choice by magic, else text.
   const std::string h = head(path, 4);
