@@ -160,9 +160,16 @@ io::CameraRecord cameraRecord(const Camera& camera, const gpu::ViewSettings& vie
 std::unique_ptr<io::OutputFile> writeCameraOut(const std::string& path,
                                                const io::CameraRecord& record) {
   if (path.empty()) return nullptr;
-  auto file = std::make_unique<io::OutputFile>(path);
   const std::string text =
       io::jsonText(io::cameraJson(record), io::JsonLayout::Pretty, io::JsonDigits::Shortest);
+  // Never a file that --camera would refuse (a fitted far past float, a pose out of tolerance).
+  try {
+    io::parseCameraJson(text);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("--camera-out " + path + ": the camera cannot be written as one " +
+                             "--camera reads back (" + e.what() + ")");
+  }
+  auto file = std::make_unique<io::OutputFile>(path);
   std::fprintf(file->file(), "%s\n", text.c_str());
   file->close();
   return file;

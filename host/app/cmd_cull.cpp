@@ -3,6 +3,7 @@
 #include "app/camera_options.h"
 #include "app/commands.h"
 #include "app/cull_options.h"
+#include "app/frame_outputs.h"
 #include "app/gpu_session.h"
 #include "app/interrupt.h"
 #include "app/point_stream.h"
@@ -106,6 +107,8 @@ void writeOutputs(const CullCmdArgs& args, const std::vector<uint32_t>& indices,
 }
 
 void checkOutputs(const CullCmdArgs& args) {
+  checkDistinctFiles({{"--out", args.out}, {"--stats", args.stats}, {"--trace", args.trace}},
+                     {{"--points", args.points}});
   for (const std::string* out : {&args.out, &args.stats}) {
     if (out->empty()) continue;
     io::checkWritable(*out);
@@ -238,10 +241,11 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     renderer.setPoints(points);
     gpu::CullOutput out;
     const gpu::FrameResult f = renderer.cull(params, &out);
-    if (!args.trace.empty()) {
-      prepareTraceDir(args.trace);
-      writeTraceCamera(args.trace, cam, cam.final, params);
-      writeTracePoints(args.trace, points, out);
+    if (!args.trace.empty()) {  // one output, complete before the CSV is written
+      TraceOutput trace(args.trace);
+      writeTraceCamera(trace.dir(), cam, cam.final, params);
+      writeTracePoints(trace.dir(), points, out);
+      trace.commit();
     }
     indices = std::move(out.indices);
     view = std::move(out.survivors);
@@ -312,10 +316,11 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
                                    : gpu::DrawPath::PerObjectFallback;
     std::vector<gpu::DrawIndexedCmd> commands;
     const gpu::ObjectFrame f = renderer.cull(params, path, &commands);
-    if (!args.trace.empty()) {
-      prepareTraceDir(args.trace);
-      writeTraceCamera(args.trace, cam, cam.final, makeParams(cam.final, args.cull));
-      writeTraceObjects(args.trace, spheres, meshIds, params, path, commands);
+    if (!args.trace.empty()) {  // one output, complete before the CSV is written
+      TraceOutput trace(args.trace);
+      writeTraceCamera(trace.dir(), cam, cam.final, makeParams(cam.final, args.cull));
+      writeTraceObjects(trace.dir(), spheres, meshIds, params, path, commands);
+      trace.commit();
     }
     for (uint32_t i = 0; i < commands.size(); ++i)
       if (commands[i].instanceCount == 1)

@@ -39,6 +39,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -123,9 +124,11 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
   pngFile.close();
   PendingOutputs extras = writeOutputs(outputs, data, 0, 0);
   stages.emplace_back("png", msSince(t));
+  std::optional<TraceOutput> trace;
   if (!args.trace.empty()) {
     t = Clock::now();
-    traceRenderFrame(args.trace, setup, camera, in, source, g);
+    trace.emplace(args.trace);
+    traceRenderFrame(trace->dir(), setup, camera, in, source, g);
     stages.emplace_back("trace", msSince(t));
   }
 
@@ -157,6 +160,7 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
   extras.commit();
   if (statsFile) statsFile->commit();
   if (cameraFile) cameraFile->commit();
+  if (trace) trace->commit();
   std::printf("wrote   %s (%ux%u%s) in %.0f ms\n", args.out.c_str(), image.width, image.height,
               mode == ObserverMode::None   ? ""
               : mode == ObserverMode::Only ? ", the observer's view"
@@ -186,6 +190,25 @@ gpu::DrawPath drawPathFor(const std::string& drawPath, const gpu::ObjectRenderer
   return path;
 }
 
+// No output may replace another, an input, or be lost in the --trace directory's replacement.
+void checkRenderFiles(const RenderArgs& args, bool numbered) {
+  const auto frame = [&](const std::string& path) {
+    return numbered && !path.empty() ? numberedName(path, 1, 4) : path;
+  };
+  std::error_code ec;
+  const bool sceneIsFile = std::filesystem::exists(args.scene, ec);
+  checkDistinctFiles({{"--out", frame(args.out)},
+                      {"--stats", args.stats},
+                      {"--camera-out", args.cameraFile.cameraOut},
+                      {"--depth-out", frame(args.outputs.depthOut)},
+                      {"--index-out", frame(args.outputs.indexOut)},
+                      {"--trace", args.trace}},
+                     {{"--scene", sceneIsFile ? args.scene : ""},
+                      {"--mesh", args.mesh},
+                      {"--path", args.path},
+                      {"--camera", args.cameraFile.camera}});
+}
+
 int render(const RenderArgs& args, const CameraSetup& cam) {
   const auto start = Clock::now();
   gpu::ViewSettings view = viewSettings(args.view);
@@ -193,6 +216,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   if (!args.path.empty()) {
     steps = scene::loadCameraPath(args.path);  // a parse error names file:line
   }
+  checkRenderFiles(args, !steps.empty());
   // Fail on an unwritable output before any GPU work. The frames of a sequence share one
   // directory: checking the first name checks them all.
   io::checkWritable(steps.empty() ? args.out : frameName(args.out, 1, 4));
@@ -214,8 +238,9 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
     throw UsageError("--draw-path: expected auto, count or per-object, got '" + args.drawPath +
                      "'");
   // A large point file, one frame of it: streamed, chunk by chunk, in bounded memory.
-  if (steps.empty() && args.observer.empty() && args.mesh.empty() && args.trace.empty() &&
-      shouldStream(args.scene, args.stream)) {
+  const bool oneFrame =
+      steps.empty() && args.observer.empty() && args.mesh.empty() && args.trace.empty();
+  if (oneFrame && shouldStream(args.scene, args.stream)) {
     StreamRender s{args.scene,
                    args.out,
                    args.stats,
@@ -233,7 +258,10 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
     s.outputs = outputs;
     return renderStreamed(s);
   }
-  if (args.stream == StreamChoice::Always)
+  // A missing or unreadable file is reported by the load below, as without --stream.
+  std::error_code ec;
+  if (args.stream == StreamChoice::Always &&
+      (!oneFrame || !isPointFileName(args.scene) || std::filesystem::exists(args.scene, ec)))
     throw UsageError(
         "--stream always: only a point file drawn as one frame (no --path, --observer, --mesh "
         "or --trace) can be streamed, got --scene '" +
@@ -259,9 +287,18 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   stages.emplace_back("vulkan_init", msSince(t));
 
   t = Clock::now();
-  renderer.setPoints(source.scene.points);  // once, also for a sequence: the scene is static
-  renderer.setColors(source.scene.colors);  // none: the depth ramp
-  if (objects) objects->setObjects(source.objects.spheres, source.objects.meshIds);
+  try {
+    renderer.setPoints(source.scene.points);  // once, also for a sequence: the scene is static
+    renderer.setColors(source.scene.colors);  // none: the depth ramp
+    if (objects) objects->setObjects(source.objects.spheres, source.objects.meshIds);
+  } catch (const std::runtime_error& e) {
+    // Out of device (or host) memory: say what was being stored and which option sized it.
+    throw std::runtime_error("--scene " + args.scene + ": cannot upload its " +
+                             std::to_string(source.scene.points.size()) + " points and " +
+                             std::to_string(source.objects.spheres.size()) + " objects (" +
+                             std::to_string((source.scene.points.size() * 16) >> 20) +
+                             " MiB of positions): " + e.what());
+  }
   stages.emplace_back("upload", msSince(t));
 
   const Gpu g{ctx, renderer, objects ? &*objects : nullptr, path};

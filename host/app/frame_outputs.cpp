@@ -89,6 +89,36 @@ void prepareOutputs(const FrameOutputs& o, bool numbered) {
   }
 }
 
+void checkDistinctFiles(const std::vector<NamedPath>& outputs,
+                        const std::vector<NamedPath>& inputs) {
+  struct Keyed {
+    const NamedPath* named;
+    std::string key;
+  };
+  const auto keyed = [](const std::vector<NamedPath>& paths) {
+    std::vector<Keyed> k;
+    for (const NamedPath& p : paths)
+      if (!p.path.empty()) k.push_back({&p, io::fileIdentity(p.path)});
+    return k;
+  };
+  const std::vector<Keyed> outs = keyed(outputs), ins = keyed(inputs);
+  const auto text = [](const Keyed& k) { return k.named->option + " '" + k.named->path + "'"; };
+  // `inner` is `outer` itself or a file under it (an output directory's).
+  const auto within = [](const std::string& inner, const std::string& outer) {
+    return !outer.empty() && inner.starts_with(outer) &&
+           (inner.size() == outer.size() || inner[outer.size()] == '/');
+  };
+  for (size_t i = 0; i < outs.size(); ++i) {
+    for (size_t k = 0; k < i; ++k)
+      if (within(outs[i].key, outs[k].key) || within(outs[k].key, outs[i].key))
+        throw UsageError(text(outs[i]) + " and " + text(outs[k]) +
+                         " name one file: each output needs its own");
+    for (const Keyed& in : ins)
+      if (within(in.key, outs[i].key))
+        throw UsageError(text(outs[i]) + " would replace the input " + text(in));
+  }
+}
+
 FrameData frameData(const FrameOutputs& o, const gpu::PointRenderer& renderer,
                     const gpu::ViewSettings& view) {
   FrameData f;

@@ -45,6 +45,17 @@ std::string numberedName(const std::string& path, uint64_t number, int digits);
 // the temp files of an earlier killed run of a single frame's outputs are removed.
 void prepareOutputs(const FrameOutputs& outputs, bool numbered);
 
+// An option's file: "--out" and its path.
+struct NamedPath {
+  std::string option, path;
+};
+// Before any work: throws UsageError when two outputs name one file (after following links and
+// resolving "..": the second would replace the first), when an output is an input (it would be
+// replaced before, or while, it is read), or when an output or input lies inside an output
+// directory (--trace DIR is replaced as a whole). Empty paths are skipped.
+void checkDistinctFiles(const std::vector<NamedPath>& outputs,
+                        const std::vector<NamedPath>& inputs);
+
 // What the outputs read of a drawn frame.
 struct FrameData {
   std::vector<float> viewZ;           // per pixel, NaN where nothing was drawn; empty: not read

@@ -1,6 +1,7 @@
 #include "app/commands.h"
 #include "app/usage_error.h"
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -20,6 +21,9 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif
+  // A file-size limit (ulimit -f) would kill the process mid-write with SIGXFSZ and leave the
+  // temp file: ignored, the write fails with EFBIG and is reported like a full disk.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "lookout: the article \"The Mathematics of the 3D Rotation Matrix\" as a Vulkan pipeline.\n"
       "The host builds the camera's R and Tr as the article does; a compute shader transforms\n"

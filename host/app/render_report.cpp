@@ -3,6 +3,7 @@
 #include "app/report.h"
 
 #include <cstdio>
+#include <string>
 
 namespace lookout::app {
 
@@ -35,6 +36,15 @@ void printSceneNote(const scene::SceneSource& s) {
 // IndirectCount, 1 indirect call"
 void printFrameStats(const scene::SceneSource& source, const Frame& f) {
   if (!source.hasObjects || !source.scene.points.empty()) printCullStats(stdout, f.points.stats);
+  // An image of the background alone is said so on stderr, where a script looks for trouble.
+  const CullStats& p = f.points.stats;
+  if (p.kept == 0 && (!f.objects || f.objects->stats.kept == 0)) {
+    const std::string why = p.pointsIn == 0 && !f.objects ? "the scene has no points"
+                            : p.nonFinite == p.pointsIn && !f.objects
+                                ? "all " + std::to_string(p.pointsIn) + " points are non-finite"
+                                : "everything was culled";
+    std::fprintf(stderr, "lookout: warning: nothing was drawn: %s\n", why.c_str());
+  }
   if (!f.objects) return;
   printObjectCounts(stdout, f.objects->stats);
   std::printf("; draw path %s, %u indirect call%s\n", gpu::drawPathName(f.path),

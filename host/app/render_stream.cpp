@@ -66,6 +66,20 @@ void addStats(gpu::FrameResult& sum, const gpu::FrameResult& f) {
   sum.raster = f.raster;
 }
 
+// The file read twice (bounds, then draw) must be the same file both times: one cut or grown
+// meanwhile would draw part of it, or another one, and say nothing.
+void checkReadWhole(const std::string& file, std::uintmax_t sizeBefore, uint64_t pointsBefore,
+                    uint64_t pointsDrawn) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (pointsDrawn != pointsBefore || ec || size != sizeBefore)
+    throw std::runtime_error(file + ": changed while it was read (" + std::to_string(sizeBefore) +
+                             " bytes and " + std::to_string(pointsBefore) +
+                             " points in the first pass; " +
+                             (ec ? "gone" : std::to_string(size) + " bytes") + " and " +
+                             std::to_string(pointsDrawn) + " points drawn); wrote nothing");
+}
+
 }  // namespace
 
 void addStreamOption(CLI::App& cmd, StreamChoice& choice, const std::string& help) {
@@ -97,16 +111,21 @@ double peakRssMib() {
   return 0;
 }
 
+bool isPointFileName(const std::string& scene) {
+  return !isEmbeddedName(scene) &&
+         !(scene.size() >= 4 && scene.compare(scene.size() - 4, 4, ".obj") == 0);
+}
+
 bool shouldStream(const std::string& scene, StreamChoice choice) {
-  if (choice == StreamChoice::Never || isEmbeddedName(scene)) return false;
-  if (scene.size() >= 4 && scene.compare(scene.size() - 4, 4, ".obj") == 0) return false;
+  if (choice == StreamChoice::Never || !isPointFileName(scene)) return false;
   // Streaming reads the file twice; a FIFO or another stream can be read once, and opening one
   // here would take its data from the load that follows (which then waits for a writer).
   std::error_code ec;
   if (!std::filesystem::is_regular_file(scene, ec)) return false;
+  // Asked to stream, the file's own error (truncated, no x) is the answer.
+  if (choice == StreamChoice::Always) return (void)scene::PointReader::open(scene), true;
   try {
     const scene::PointReader reader = scene::PointReader::open(scene);
-    if (choice == StreamChoice::Always) return true;
     return reader.info().checkedCount > kStreamAbovePoints;
   } catch (const std::exception&) {
     return false;  // the whole-file path reports it
@@ -118,6 +137,8 @@ int renderStreamed(const StreamRender& r) {
   Stages stages;
   auto t = Clock::now();
   // The first pass: positions only, for the origin and the fitted camera's bounds.
+  std::error_code ec;
+  const std::uintmax_t fileSize = std::filesystem::file_size(r.file, ec);
   scene::PointReader first = scene::PointReader::open(r.file);
   for (const std::string& w : first.warnings())
     std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
@@ -143,6 +164,9 @@ int renderStreamed(const StreamRender& r) {
     scene::Fit fit = scene::fitCamera(bounds.robust, r.cam.final, view.fovYRadians,
                                       double(view.width) / double(view.height));
     const double reach = 1.05 * (fit.distance + fit.radius);
+    if ((!r.farOption || r.farOption->count() == 0) && !(reach < 3.4e38))
+      throw std::runtime_error("the scene is too large to frame: its far plane would be past " +
+                               std::string("3.4e38, where float ends; give --far"));
     if ((!r.farOption || r.farOption->count() == 0) && reach > view.farPlane)
       view.farPlane = float(reach);
     camera = fit.camera;
@@ -203,6 +227,7 @@ int renderStreamed(const StreamRender& r) {
                  signalName(signal), (unsigned long long)k, (unsigned long long)chunks);
     return 128 + signal;
   }
+  checkReadWhole(r.file, fileSize, bounds.points, base);
   const double streamMs = msSince(t);
   stages.emplace_back("stream", streamMs);
   if (k == 0) renderFrame(g, in);  // an empty file: the background

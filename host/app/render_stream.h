@@ -34,8 +34,11 @@ size_t streamChunkPoints();
 
 // Whether `scene` (the --scene value) is a point file to stream: a point file (not an embedded
 // scene's name, not .obj) whose header or size gives its count, over kStreamAbovePoints for
-// Auto. False for anything else (the whole-file path then reports its errors).
+// Auto. False for anything else (the whole-file path then reports its errors), except that
+// Always lets the reader's own error of a regular file through.
 bool shouldStream(const std::string& scene, StreamChoice choice);
+// Whether `scene` names a file that may be a point file: not an embedded scene, not .obj.
+bool isPointFileName(const std::string& scene);
 
 struct StreamRender {
   std::string file, out, stats;
@@ -50,7 +53,7 @@ struct StreamRender {
   size_t chunkPoints = kStreamChunkPoints;
   std::string cameraOut{};  // --camera-out, "" for none
   double fovDegrees = 60;   // --fov as given, for --camera-out
-  FrameOutputs outputs;  // of the whole image, after the last chunk
+  FrameOutputs outputs;     // of the whole image, after the last chunk
 };
 
 // Renders the file and writes --out (and --stats); prints what `lookout render` prints, with a

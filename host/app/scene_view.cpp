@@ -55,6 +55,11 @@ const char* colorNote(scene::ColorKind kind, const scene::PointScene& s) {
 
 void widenPlanes(const SceneViewArgs& args, const scene::Fit& fit, gpu::ViewSettings& view) {
   const double reach = 1.05 * (fit.distance + fit.radius);
+  // The draw keeps far in float: a scene it cannot reach is refused, not drawn empty.
+  if (!given(args.farOption) && !(reach < 3.4e38))
+    throw std::runtime_error(
+        "the scene is too large to frame: its far plane would be past 3.4e38, where float ends; "
+        "give --far");
   if (!given(args.farOption) && reach > view.farPlane) view.farPlane = float(reach);
   // Keep far/near under 1e6, where a float depth buffer still separates points.
   if (!given(args.nearOption) && view.farPlane * 1e-6 > view.nearPlane)

@@ -1,9 +1,15 @@
 // The trace's directory, camera and images; the buffers are in trace_buffers.cpp.
 #include "app/trace.h"
 
+#include "io/atomic_file.h"
 #include "io/json_out.h"
 #include "io/png_write.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -53,11 +59,53 @@ io::Json moveMatrix(const Move& m) {
 }  // namespace
 
 void prepareTraceDir(const std::string& dir) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir))
-    throw std::runtime_error("--trace: cannot make the directory '" + dir + "'" +
-                             (ec ? ": " + ec.message() : std::string(" (not a directory)")));
+  const fs::path parent =
+      fs::path(dir).parent_path().empty() ? fs::path(".") : fs::path(dir).parent_path();
+  fs::create_directories(parent, ec);
+  const auto fail = [&](const std::string& why) {
+    return std::runtime_error("--trace: cannot make the directory '" + dir + "': " + why);
+  };
+  if (!fs::is_directory(parent, ec))
+    throw fail(ec ? ec.message() : "'" + parent.string() + "' is not a directory");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw fail("it is not a directory");
+  if (::access(parent.c_str(), W_OK) != 0) throw fail("'" + parent.string() + "' is not writable");
+}
+
+TraceOutput::TraceOutput(const std::string& dir)
+    : final_(dir), staging_(io::tempPathFor(dir, long(::getpid()))) {
+  prepareTraceDir(dir);
+  std::error_code ec;
+  std::filesystem::remove_all(staging_, ec);  // a dead process with this pid may have left one
+  if (!std::filesystem::create_directory(staging_, ec))
+    throw std::runtime_error("--trace: cannot make the directory '" + staging_ +
+                             "': " + (ec ? ec.message() : std::string("it exists")));
+}
+
+TraceOutput::~TraceOutput() {
+  std::error_code ec;
+  if (!committed_) std::filesystem::remove_all(staging_, ec);
+}
+
+void TraceOutput::commit() {
+  namespace fs = std::filesystem;
+  // An absent or empty DIR is replaced whole; one with files (an earlier trace, or the user's)
+  // takes the new files by name, each replacing its namesake, and keeps the rest.
+  if (std::rename(staging_.c_str(), final_.c_str()) != 0) {
+    if (errno != ENOTEMPTY && errno != EEXIST)
+      throw std::runtime_error("--trace: cannot rename '" + staging_ + "' to '" + final_ +
+                               "': " + std::strerror(errno));
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(staging_, ec)) {
+      const fs::path to = fs::path(final_) / e.path().filename();
+      if (std::rename(e.path().c_str(), to.c_str()) != 0)
+        throw std::runtime_error("--trace: cannot rename '" + e.path().string() + "' to '" +
+                                 to.string() + "': " + std::strerror(errno));
+    }
+    fs::remove_all(staging_, ec);
+  }
+  committed_ = true;
 }
 
 void writeTraceCamera(const std::string& dir, const CameraSetup& setup, const Camera& camera,

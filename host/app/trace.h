@@ -28,9 +28,26 @@ namespace lookout::app {
 // Points (and objects) traced at each end of the input: a multiple of the segment size.
 inline constexpr uint32_t kTracePoints = 16 * gpu::kPointsPerSegment;
 
-// Creates DIR (and its parents). Throws std::runtime_error naming it if it cannot, or if it
-// exists and is not a directory.
+// Before any work: creates DIR's parents. Throws std::runtime_error naming DIR if they cannot be
+// made or written, or if DIR exists and is not a directory.
 void prepareTraceDir(const std::string& dir);
+
+// --trace DIR as one output: the files are written into "DIR.tmp.PID" beside it, and commit()
+// renames that into place as DIR (where DIR exists and holds files, each file is renamed into
+// it, over an earlier trace's). Destroyed uncommitted (a full disk, a signal), it leaves nothing.
+class TraceOutput {
+ public:
+  explicit TraceOutput(const std::string& dir);
+  ~TraceOutput();
+  TraceOutput(const TraceOutput&) = delete;
+  TraceOutput& operator=(const TraceOutput&) = delete;
+  const std::string& dir() const { return staging_; }  // where the trace's files are written
+  void commit();
+
+ private:
+  std::string final_, staging_;
+  bool committed_ = false;
+};
 
 void writeTraceCamera(const std::string& dir, const CameraSetup& setup, const Camera& camera,
                       const gpu::CullParams& params);

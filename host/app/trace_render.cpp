@@ -8,7 +8,6 @@ namespace lookout::app {
 
 void traceRenderFrame(const std::string& dir, const CameraSetup& setup, const Camera& camera,
                       const FrameInputs& in, const scene::SceneSource& source, const Gpu& g) {
-  prepareTraceDir(dir);
   const uint32_t w = in.view.width, h = in.view.height;
   const std::vector<uint8_t> last(g.renderer.pixels().begin(), g.renderer.pixels().end());
   if (in.observer) writeTraceImage(dir, "observer.png", g.renderer.observerPixels(), w, h);

@@ -49,6 +49,16 @@ CLI::Validator backgroundCheck() {
       "", "R,G,B");
 }
 
+namespace {
+
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
 gpu::ViewSettings viewSettings(const ViewArgs& args) {
   gpu::ViewSettings view;
   parseSize(args.size, view.width, view.height);
@@ -57,6 +67,10 @@ gpu::ViewSettings viewSettings(const ViewArgs& args) {
   if (!(args.nearPlane > 0.0 && args.farPlane > args.nearPlane))
     throw UsageError("--near/--far: expected 0 < near < far, got near " +
                      std::to_string(args.nearPlane) + ", far " + std::to_string(args.farPlane));
+  // The draw keeps far in float, and a projection with far = inf draws nothing.
+  if (!(args.farPlane < 3.4e38))
+    throw UsageError("--far: expected a finite distance below 3.4e38 (float), got " +
+                     shortNumber(args.farPlane));
   if (!(args.pointSize >= 1.0f && args.pointSize <= 64.0f))
     throw UsageError("--point-size: expected 1..64 pixels, got " + std::to_string(args.pointSize));
   if (args.orthoWidth != 0.0 && !(args.orthoWidth > 0.0 && args.orthoWidth < 3.4e38))

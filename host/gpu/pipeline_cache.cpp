@@ -2,11 +2,15 @@
 
 #include "io/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace lookout::gpu {
 
@@ -63,15 +67,37 @@ std::vector<std::byte> loadPipelineCache(const std::string& path,
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec || size > kMaxCacheBytes || !std::filesystem::is_regular_file(path, ec)) return {};
-  std::vector<std::byte> data(size);
-  std::ifstream in(path, std::ios::binary);
-  if (!in.read(reinterpret_cast<char*>(data.data()), std::streamsize(size))) return {};
+  // Non-blocking, and checked again once open: a FIFO put there after the check must not hold
+  // the start-up forever.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return {};
+  struct stat st;
+  std::vector<std::byte> data;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && uintmax_t(st.st_size) == size) {
+    data.resize(size);
+    size_t got = 0;
+    for (ssize_t n; got < size && (n = ::read(fd, data.data() + got, size - got)) > 0;) got += n;
+    if (got != size) data.clear();
+  }
+  ::close(fd);
   if (!pipelineCacheMatches(data, device)) return {};
   return data;
 }
 
+namespace {
+
+// The cache is replaced only where it is a regular file or nothing: a FIFO, a device or a link
+// put at its name would be waited on or written through.
+bool replaceable(const std::string& path) {
+  struct stat st;
+  if (::lstat(path.c_str(), &st) != 0) return errno == ENOENT;
+  return S_ISREG(st.st_mode);
+}
+
+}  // namespace
+
 void savePipelineCache(VkDevice device, VkPipelineCache cache, const std::string& path) {
-  if (path.empty() || cache == VK_NULL_HANDLE) return;
+  if (path.empty() || cache == VK_NULL_HANDLE || !replaceable(path)) return;
   size_t size = 0;
   if (vkGetPipelineCacheData(device, cache, &size, nullptr) != VK_SUCCESS || size == 0) return;
   std::vector<std::byte> data(size);

@@ -5,8 +5,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <climits>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -69,8 +71,48 @@ std::string followLinks(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// The longest file name the directory of `path` takes (NAME_MAX where it cannot say).
+size_t nameMax(const fs::path& path) {
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  const long n = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+  return n > 0 ? size_t(n) : size_t(NAME_MAX);
+}
+
+// "<name>.tmp.<pid>", the name cut short where the whole would not fit: a temp file must fit
+// wherever its output's name fits.
+std::string tempNameFor(const std::string& name, long pid, size_t max) {
+  const std::string suffix = ".tmp." + std::to_string(pid);
+  return name.substr(0, std::min(name.size(), max > suffix.size() ? max - suffix.size() : 1)) +
+         suffix;
+}
+
+}  // namespace
+
 std::string tempPathFor(const std::string& target, long pid) {
-  return target + ".tmp." + std::to_string(pid);
+  const fs::path p(target);
+  const std::string name = p.filename().string();
+  if (name.empty()) return target + ".tmp." + std::to_string(pid);
+  return (p.parent_path() / tempNameFor(name, pid, nameMax(p))).string();
+}
+
+std::string fileIdentity(const std::string& path) {
+  if (path.empty()) return "";
+  if (const int fd = descriptorOf(path); fd >= 0) return "descriptor " + std::to_string(fd);
+  std::error_code ec;
+  fs::path target;
+  try {
+    target = followLinks(path);
+  } catch (const std::exception&) {
+    target = path;  // a loop of links: refused when written
+  }
+  struct stat st;
+  if (::stat(target.c_str(), &st) == 0 && S_ISCHR(st.st_mode)) return "";
+  const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  fs::path dir = fs::weakly_canonical(fs::absolute(parent, ec), ec);
+  if (ec) dir = fs::absolute(parent, ec).lexically_normal();
+  return (dir / target.filename()).lexically_normal().string();
 }
 
 OutputTarget resolveOutput(const std::string& path) {
@@ -188,10 +230,17 @@ void checkWritable(const std::string& path) {
     throw cannotWrite(path, "directory '" + dir.string() + "' does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
     throw cannotWrite(path, "directory '" + dir.string() + "' is not writable");
+  if (fs::path(t.target).filename().string().size() > nameMax(t.target))
+    throw cannotWrite(path, errnoText(ENAMETOOLONG));
 }
 
-size_t removeStaleTemps(const std::string& directory,
-                        const std::function<bool(std::string_view name)>& belongs) {
+namespace {
+
+// Removes the regular files "<stem>.tmp.<pid>" of `directory` whose process is gone and that
+// `belongs(file, stem, pid)` accepts.
+size_t removeDeadTemps(
+    const std::string& directory,
+    const std::function<bool(std::string_view file, std::string_view stem, long pid)>& belongs) {
   size_t removed = 0;
   std::error_code ec;
   for (fs::directory_iterator it(directory.empty() ? "." : directory, ec), end; !ec && it != end;
@@ -207,7 +256,7 @@ size_t removeStaleTemps(const std::string& directory,
     // A process that still runs (this one, or another lookout writing the same name) keeps its
     // temp file; only one whose process is gone is debris.
     if (pid == long(::getpid()) || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
-    if (!belongs(std::string_view(file).substr(0, at))) continue;
+    if (!belongs(file, std::string_view(file).substr(0, at), pid)) continue;
     struct stat st;
     if (::lstat(it->path().c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
     removed += ::unlink(it->path().c_str()) == 0;
@@ -215,13 +264,25 @@ size_t removeStaleTemps(const std::string& directory,
   return removed;
 }
 
+}  // namespace
+
+size_t removeStaleTemps(const std::string& directory,
+                        const std::function<bool(std::string_view name)>& belongs) {
+  return removeDeadTemps(
+      directory, [&](std::string_view, std::string_view stem, long) { return belongs(stem); });
+}
+
 size_t removeStaleTemps(const std::string& path) {
   const OutputTarget t = resolveOutput(path);
   if (t.kind != OutputKind::Replace) return 0;
   const fs::path target(t.target);
   const std::string name = target.filename().string();
-  return removeStaleTemps(target.parent_path().string(),
-                          [&](std::string_view n) { return n == name; });
+  const size_t max = nameMax(target);
+  // The temp name as tempPathFor made it for that pid (a long name's cut short).
+  return removeDeadTemps(target.parent_path().string(),
+                         [&](std::string_view file, std::string_view, long pid) {
+                           return file == tempNameFor(name, pid, max);
+                         });
 }
 
 }  // namespace lookout::io

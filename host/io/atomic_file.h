@@ -69,7 +69,14 @@ void writeAtomically(const std::string& path, const std::function<void(std::FILE
 // read-only directory, a node not open for writing), before any expensive work is done.
 void checkWritable(const std::string& path);
 
-// The temp file name of an output written by process `pid`: "<target>.tmp.<pid>".
+// Where the bytes written to `path` (or read from it) land, for telling two paths apart: the
+// real path of its directory and its name after following links; "descriptor N" for a
+// descriptor of this process; "" for a character device (/dev/null takes any number of
+// outputs). Never throws: a path that cannot be resolved is taken as written, made absolute.
+std::string fileIdentity(const std::string& path);
+
+// The temp file name of an output written by process `pid`: "<target>.tmp.<pid>", the name cut
+// short where that would be longer than the directory takes.
 std::string tempPathFor(const std::string& target, long pid);
 
 // Removes the temp files a killed process left for outputs in `directory`: "<name>.tmp.<pid>"

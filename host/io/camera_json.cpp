@@ -167,7 +167,41 @@ Json cameraJson(const CameraRecord& c) {
   return j;
 }
 
+namespace {
+
+// A camera file nests two levels (Tr's rows); the JSON library parses, copies, prints and frees a
+// value recursively, so a deeply nested one would overflow the stack before any field is read.
+constexpr int kMaxNesting = 16;
+
+// Refuses text nested deeper than kMaxNesting, before the parser sees it ('[' and '{' inside
+// strings do not count).
+void checkNesting(std::string_view text) {
+  int depth = 0;
+  bool inString = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting)
+        throw std::invalid_argument("not a camera file: nested deeper than " +
+                                    std::to_string(kMaxNesting) + " levels at byte " +
+                                    std::to_string(i));
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+}  // namespace
+
 CameraRecord parseCameraJson(std::string_view text) {
+  checkNesting(text);
   Json j;
   try {
     j = Json::parse(text.begin(), text.end());

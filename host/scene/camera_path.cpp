@@ -3,6 +3,7 @@
 #include "scene/camera_path.h"
 
 #include "io/read_input.h"
+#include "scene/parse_fields.h"
 
 #include <cmath>
 #include <cstdio>
@@ -90,8 +91,10 @@ std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& 
     };
     auto finite = [&](const std::string& word, const char* what) {
       const auto v = number(word);
-      if (!v) throw fail(command + ": " + what + " '" + word + "' is not a number");
-      if (!std::isfinite(*v)) throw fail(command + ": " + what + " '" + word + "' is not finite");
+      if (!v)
+        throw fail(command + ": " + what + " " + parse::quoteValue(word) + " is not a number");
+      if (!std::isfinite(*v))
+        throw fail(command + ": " + what + " " + parse::quoteValue(word) + " is not finite");
       return *v;
     };
     auto vec3 = [&](const std::string& word, const char* what) {
@@ -100,7 +103,7 @@ std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& 
       for (int i = 0; i < 3; ++i) {
         const size_t comma = word.find(',', from);
         if ((i == 2) != (comma == std::string::npos))
-          throw fail(command + ": " + what + " expected x,y,z, got '" + word + "'");
+          throw fail(command + ": " + what + " expected x,y,z, got " + parse::quoteValue(word));
         v[i] = finite(word.substr(from, i == 2 ? std::string::npos : comma - from), what);
         from = comma + 1;
       }
@@ -130,8 +133,8 @@ std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& 
     }
     const std::optional<Move::Kind> kind = moveKindOf(command);
     if (command != "lookat" && !kind)
-      throw fail("unknown command '" + command +
-                 "' (expected lookat, yaw, pitch, roll, forward, strafe, rise or frames)");
+      throw fail("unknown command " + parse::quoteValue(command) +
+                 " (expected lookat, yaw, pitch, roll, forward, strafe, rise or frames)");
     PathStep step;
     step.lookAt = !kind;
     step.line = lineNo;

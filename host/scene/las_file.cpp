@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
+#include <cstdio>
 #include <optional>
 
 namespace lookout::scene {
@@ -29,6 +31,12 @@ constexpr uint16_t kRgbAt[kFormats] = {0, 0, 20, 28, 0, 28, 0, 30, 30, 0, 30};
 // 64-bit counts).
 constexpr uint16_t kHeaderSize[5] = {227, 227, 227, 235, 375};
 
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
 double f64(const std::byte* p) {
   return std::bit_cast<double>(loadLE<uint64_t>(p));
 }
@@ -41,6 +49,14 @@ struct LasPoints : PointReader::Format {
   glm::dvec3 scale{1.0}, offset{0.0};
   std::vector<uint16_t> rgb16;   // one chunk's colours as stored
   std::optional<bool> eightBit;  // decided by the first chunk with colours
+  bool outsideWarned = false;
+
+  // Within the header's bounds, give or take half a scale step (writers round them).
+  bool withinBounds(const glm::dvec3& p) const {
+    const glm::dvec3 slack = 0.5 * glm::abs(scale);
+    return glm::all(glm::lessThanEqual(info.bounds->min - slack, p)) &&
+           glm::all(glm::lessThanEqual(p, info.bounds->max + slack));
+  }
 
   PointFileError at(uint64_t byte, const std::string& reason) const {
     return PointFileError::atByte(src.name(), byte, reason);
@@ -73,13 +89,17 @@ struct LasPoints : PointReader::Format {
     for (int a = 0; a < 3; ++a) {
       scale[a] = f64(&head[131 + 8 * a]);
       offset[a] = f64(&head[155 + 8 * a]);
+      // Every position is record * scale + offset: these must be finite (and scale non-zero),
+      // and so must the farthest position they reach.
+      const double reach = std::fabs(scale[a]) * 2147483648.0;
+      if (!(std::isfinite(scale[a]) && scale[a] != 0.0 && std::isfinite(reach)))
+        throw at(131 + 8 * a, std::string("the ") + "xyz"[a] + " scale factor " + number(scale[a]) +
+                                  " is not a finite non-zero number");
+      if (!(std::isfinite(offset[a]) && std::isfinite(std::fabs(offset[a]) + reach)))
+        throw at(155 + 8 * a, std::string("the ") + "xyz"[a] + " offset " + number(offset[a]) +
+                                  " is not finite (with the scale, a position would overflow)");
     }
-    const Bounds b{{f64(&head[187]), f64(&head[203]), f64(&head[219])},
-                   {f64(&head[179]), f64(&head[195]), f64(&head[211])}};
-    // All zeros is a writer that never filled them in; NaN fails the comparison.
-    if (glm::all(glm::lessThanEqual(b.min, b.max)) &&
-        (b.min != glm::dvec3(0.0) || b.max != glm::dvec3(0.0)))
-      info.bounds = b;
+    readBounds(head);
     if (minor == 4) {
       const auto more = src.take(kHeaderSize[4] - kHeaderSize[0]);
       if (more.size() < kHeaderSize[4] - kHeaderSize[0])
@@ -100,6 +120,26 @@ struct LasPoints : PointReader::Format {
                        ", point format " + std::to_string(pointFormat);
     info.hasIntensity = info.hasClassification = true;
     info.hasColors = kRgbAt[pointFormat] != 0;
+  }
+
+  // The header's bounds are used for the origin only where the records can reach them (offset
+  // +- 2^31 scale): a header that lies about them would put the origin far from every point.
+  // All zeros is a writer that never filled them in; NaN fails the comparisons.
+  void readBounds(std::span<const std::byte> head) {
+    const Bounds b{{f64(&head[187]), f64(&head[203]), f64(&head[219])},
+                   {f64(&head[179]), f64(&head[195]), f64(&head[211])}};
+    if (b.min == glm::dvec3(0.0) && b.max == glm::dvec3(0.0)) return;
+    const glm::dvec3 reach = glm::abs(scale) * 2147483648.0;
+    if (glm::all(glm::lessThanEqual(b.min, b.max)) &&
+        glm::all(glm::lessThanEqual(offset - reach, b.min)) &&
+        glm::all(glm::lessThanEqual(b.max, offset + reach))) {
+      info.bounds = b;
+      return;
+    }
+    warnings.push_back(src.name() + ": the header's bounds (" + number(b.min.x) + ", " +
+                       number(b.min.y) + ", " + number(b.min.z) + ") to (" + number(b.max.x) +
+                       ", " + number(b.max.y) + ", " + number(b.max.z) +
+                       ") are not where its records can be; the origin comes from the points");
   }
 
   void readFormat(uint8_t id, uint16_t length) {
@@ -154,6 +194,11 @@ struct LasPoints : PointReader::Format {
       glm::dvec3 p;
       for (int a = 0; a < 3; ++a)
         p[a] = double(std::bit_cast<int32_t>(loadLE<uint32_t>(r + 4 * a))) * scale[a] + offset[a];
+      if (info.bounds && !outsideWarned && !withinBounds(p)) {
+        outsideWarned = true;
+        warnings.push_back(src.name() + ": point " + std::to_string(done) +
+                           " lies outside the header's bounds (the header is not to be trusted)");
+      }
       if (!addPosition(c, p))
         throw at(recordAt, "position minus the origin is out of range for float");
       c.intensity.push_back(float(loadLE<uint16_t>(r + 12)));

@@ -87,7 +87,7 @@ void load(PointReader& r, PointScene& s) {
 glm::dvec3 chooseOrigin(const Bounds& b) {
   const glm::dvec3 m = glm::max(glm::abs(b.min), glm::abs(b.max));
   if (std::fmax(m.x, std::fmax(m.y, m.z)) < kLargeCoordinate) return glm::dvec3(0.0);
-  return glm::round(0.5 * (b.min + b.max));
+  return glm::round(0.5 * b.min + 0.5 * b.max);  // min + max overflows near the end of double
 }
 
 LoadedPoints loadPointScene(const std::string& path, PointFileFormat format) {
