@@ -183,14 +183,21 @@ TEST(Hostile, DeepCameraJsonIsRefusedNotAStackOverflow) {
   EXPECT_NE(s.err.find("field 'format'"), std::string::npos) << s.err;
 }
 
-TEST(Hostile, AddressSpaceLimitEndsInAMessageNamingTheScene) {
+TEST(Hostile, AddressSpaceLimitEndsInAMessageNotACrash) {
   const fs::path d = freshDir("address_space");
-  // 20M points: 305 MiB of positions on the host, more than 1 GiB of address space on the device.
-  const Outcome r =
-      runLookout(d, {"render", "--size", "32x24", "--scene", "cloud:20000000", "--out", "c.png"},
-                 {.addressSpace = rlim_t(1) << 30});
-  EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_NE(r.err.find("cloud:20000000"), std::string::npos) << r.err;
+  // 10M points: 152 MiB of positions on the host, then more device memory than the limit leaves
+  // (lavapipe's memory is the process's): a message naming the option that sized it.
+  const Outcome big =
+      runLookout(d, {"render", "--size", "32x24", "--scene", "cloud:10000000", "--out", "c.png"},
+                 {.addressSpace = rlim_t(600) << 20});
+  EXPECT_EQ(big.exitCode, 2) << big.err;
+  EXPECT_NE(big.err.find("--scene cloud:10000000"), std::string::npos) << big.err;
+  // Too little left for the device itself, where lavapipe's vkCreateDevice would crash.
+  const Outcome tight =
+      runLookout(d, {"render", "--size", "32x24", "--scene", "cloud:1000", "--out", "c.png"},
+                 {.addressSpace = rlim_t(290) << 20});
+  EXPECT_EQ(tight.exitCode, 2) << tight.err;
+  EXPECT_NE(tight.err.find("address space"), std::string::npos) << tight.err;
   EXPECT_FALSE(fs::exists(d / "c.png"));
 }
 
@@ -356,9 +363,9 @@ TEST(Hostile, LasHeaderBoundsThatLieGiveWayToThePoints) {
     EXPECT_NE(r.out.find("3 in, 3 kept"), std::string::npos) << stream << r.out;
     EXPECT_TRUE(anyDrawn(d / "l.png")) << stream;
   }
-  const Outcome liar = runLookout(d, {"cull", "--points", "liar.las"});
+  const Outcome liar = runLookout(d, {"cull", "--backend", "cpu", "--points", "liar.las"});
   EXPECT_NE(liar.err.find("warning: liar.las: the header's bounds"), std::string::npos) << liar.err;
-  const Outcome narrow = runLookout(d, {"cull", "--points", "narrow.las"});
+  const Outcome narrow = runLookout(d, {"cull", "--backend", "cpu", "--points", "narrow.las"});
   EXPECT_EQ(narrow.exitCode, 0) << narrow.err;
   EXPECT_NE(narrow.err.find("lies outside the header's bounds"), std::string::npos) << narrow.err;
   // The class: every header double that sizes a position.
@@ -372,7 +379,7 @@ TEST(Hostile, LasHeaderBoundsThatLieGiveWayToThePoints) {
   };
   for (const auto& [name, bytes] : bad) {
     writeBytes(d / name, bytes);
-    const Outcome r = runLookout(d, {"cull", "--points", name});
+    const Outcome r = runLookout(d, {"cull", "--backend", "cpu", "--points", name});
     EXPECT_EQ(r.exitCode, 2) << name << r.err;
     EXPECT_TRUE(r.err.find("scale") != std::string::npos ||
                 r.err.find("offset") != std::string::npos)

@@ -5,12 +5,15 @@
 #include "gpu/memory_blocks.h"
 #include "gpu/pipeline_cache.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <string>
 #include <string_view>
 
 namespace lookout::gpu {
@@ -271,10 +274,48 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
   chosen = chooseDevice(devices, options.device);
   physical = pds[chosen];
   readProperties();
+  checkAddressSpace();
   createDevice();
   createPipelineCache();
   memoryBlocks =
       std::make_unique<MemoryBlocks>(device, properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU);
+}
+
+namespace {
+
+// This process's mapped address space (VmSize), in bytes; 0 where /proc cannot say.
+uint64_t mappedBytes() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return 0;
+  char line[256];
+  unsigned long long kib = 0;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "VmSize: %llu kB", &kib) == 1) break;
+  std::fclose(f);
+  return uint64_t(kib) << 10;
+}
+
+}  // namespace
+
+void Context::checkAddressSpace() const {
+  // A CPU device (lavapipe) maps its threads' stacks and JIT memory inside vkCreateDevice and
+  // does not survive a failed mmap there or in the first pipelines: under a tight address-space
+  // limit (ulimit -v) it crashes instead of returning an error. Measured with lavapipe (LLVM 15),
+  // a 32x24 frame of 1000 points: 33-63 MiB beyond what was mapped before the call crashed, 72
+  // MiB drew the frame. Below 128 MiB the run is refused with a message.
+  constexpr uint64_t kDeviceHeadroom = uint64_t(128) << 20;
+  rlimit limit{};
+  if (properties.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU || getrlimit(RLIMIT_AS, &limit) != 0 ||
+      limit.rlim_cur == RLIM_INFINITY)
+    return;
+  const uint64_t used = mappedBytes();
+  if (used + kDeviceHeadroom <= uint64_t(limit.rlim_cur)) return;
+  throw std::runtime_error(
+      "not enough address space for the Vulkan device: the limit (ulimit -v) is " +
+      std::to_string(uint64_t(limit.rlim_cur) >> 20) + " MiB, " + std::to_string(used >> 20) +
+      " MiB are in use (the scene's points among them) and '" + properties.deviceName +
+      "' needs about " + std::to_string(kDeviceHeadroom >> 20) +
+      " MiB more; raise the limit or draw fewer points");
 }
 
 void Context::readProperties() {

@@ -75,9 +75,11 @@ class Context {
 
   // Made in this order, destroyed in the reverse (gpu/owned.h); the log outlives the messenger.
  private:
-  void readProperties();       // properties, limits, memory, the queue family
-  void createDevice();         // the features used, the device and its queue
-  void createPipelineCache();  // from the user's cache directory
+  void readProperties();           // properties, limits
+  void checkAddressSpace() const;  // before createDevice: a CPU device's headroom under ulimit -v,
+                                   // memory, the queue family
+  void createDevice();             // the features used, the device and its queue
+  void createPipelineCache();      // from the user's cache directory
   std::shared_ptr<ValidationLog> log_;
 
  public:
