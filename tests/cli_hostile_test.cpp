@@ -184,6 +184,10 @@ TEST(Hostile, DeepCameraJsonIsRefusedNotAStackOverflow) {
 }
 
 TEST(Hostile, AddressSpaceLimitEndsInAMessageNotACrash) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of shadow memory: under an address-space "
+                  "limit the sanitized binary cannot start (the plain pass runs this)";
+#endif
   const fs::path d = freshDir("address_space");
   // 10M points: 152 MiB of positions on the host, then more device memory than the limit leaves
   // (lavapipe's memory is the process's): a message naming the option that sized it.
