@@ -150,8 +150,7 @@ TEST(Pcd, CullsToTheSameRowsAsThePlyOfTheSamePoints) {
   write("b.pcd", pcdBinary(pts));
   write("c.pcd", pcdCompressed(pts));
   // The same axes for both (their formats' defaults differ: PLY y up, PCD z up).
-  const std::string cull =
-      " --up z --backend cpu --eye 0,0,0 --target 0.5,0,1 --attributes --out ";
+  const std::string cull = " --up z --backend cpu --eye 0,0,0 --target 0.5,0,1 --attributes --out ";
   ASSERT_EQ(runCommand("cull --points same.ply" + cull + "ply.csv", scratch().string()).exitCode,
             0);
   std::ifstream plyRows(scratch() / "ply.csv");

@@ -2,6 +2,7 @@
 #include "app/usage_error.h"
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -23,6 +24,9 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif
+  // A file-size limit (ulimit -f) would kill the process mid-write with SIGXFSZ and leave the
+  // temp file: ignored, the write fails with EFBIG and is reported like a full disk.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "lookout: draws point clouds and meshes as pictures, with the camera of the article \"The\n"
       "Mathematics of the 3D Rotation Matrix\". Examples:\n"

@@ -34,8 +34,11 @@ size_t streamChunkPoints();
 
 // Whether `scene` (the --scene value) is a point file to stream: a point file (not an embedded
 // scene's name, not a mesh file) whose header or size gives its count, over kStreamAbovePoints for
-// Auto. False for anything else (the whole-file path then reports its errors).
+// Auto. False for anything else (the whole-file path then reports its errors), except that
+// Always lets the reader's own error of a regular file through.
 bool shouldStream(const std::string& scene, StreamChoice choice);
+// Whether `scene` names a file that may be a point file: not an embedded scene, not .obj.
+bool isPointFileName(const std::string& scene);
 
 struct StreamRender {
   std::string file, out, stats;

@@ -323,6 +323,9 @@ namespace {
 
 // A PLY header's "element face N" with N > 0, read from at most the first 64 KiB.
 bool plyHasFaces(const std::string& path) {
+  // A FIFO is read once, by the point reader: peeking here would take its data.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   std::ifstream in(path, std::ios::binary);
   std::string line;
   for (size_t bytes = 0; bytes < 65536 && std::getline(in, line); bytes += line.size() + 1) {
