@@ -133,6 +133,12 @@ add_library(lookout_core STATIC
   host/image/eye_dome.cpp
   host/io/json_out.cpp
   host/io/camera_json.cpp
+  host/index/potree_format.cpp
+  host/index/quantize.cpp
+  host/index/octree_build.cpp
+  host/index/potree_write.cpp
+  host/index/potree_read.cpp
+  host/index/index_dir.cpp
   host/scene/camera_path.cpp
   host/scene/stroke_font.cpp
   host/scene/figure_builder.cpp
@@ -179,6 +185,7 @@ add_executable(lookout
   host/app/trace_render.cpp
   host/app/cmd_devices.cpp
   host/app/cmd_figure.cpp
+  host/app/cmd_index.cpp
   host/app/report.cpp
   host/app/cull_options.cpp
   host/app/gpu_session.cpp

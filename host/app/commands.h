@@ -15,6 +15,7 @@ void addCullCommand(CLI::App& app, int& exitCode);
 void addVerifyCommand(CLI::App& app, int& exitCode);
 void addGenPointsCommand(CLI::App& app, int& exitCode);
 void addFigureCommand(CLI::App& app, int& exitCode);
+void addIndexCommand(CLI::App& app, int& exitCode);
 
 // `lookout` with no arguments: render the default scene with every default.
 int runDefaultRender();

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   lookout::app::addGenPointsCommand(app, exitCode);
   lookout::app::addDevicesCommand(app, exitCode);
   lookout::app::addFigureCommand(app, exitCode);
+  lookout::app::addIndexCommand(app, exitCode);
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) return lookout::app::runDefaultRender();

@@ -96,6 +96,8 @@ struct LasPoints : PointReader::Format {
                "the file ends before its point data, at byte " + std::to_string(pointsAt));
     checkSize(pointsAt, countAt);
     info.count = count;
+    info.lasScale = scale;
+    info.lasOffset = offset;
     info.description = "LAS " + std::to_string(major) + "." + std::to_string(minor) +
                        ", point format " + std::to_string(pointFormat);
     info.hasIntensity = info.hasClassification = true;

@@ -65,6 +65,8 @@ struct PointFileInfo {
   // The positions are float32 in the file (.f32, PLY float x/y/z): subtracting an origin chosen
   // after reading them, in double, gives what subtracting it while reading would.
   bool floatPositions = false;
+  // A LAS header's scale and offset (position = integer * scale + offset); an index keeps them.
+  std::optional<glm::dvec3> lasScale, lasOffset;
 };
 
 class PointReader {
