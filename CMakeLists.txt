@@ -193,6 +193,7 @@ add_executable(lookout
   host/app/bench_render.cpp
   host/app/bench_scene.cpp
   host/app/bench_stream.cpp
+  host/app/bench_index.cpp
   host/app/bench_startup.cpp
   host/app/bench_soak.cpp
   host/app/bench_kernels.cpp

@@ -17,8 +17,6 @@ namespace lookout::app {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 // This binary with `args` in `dir`, output to /dev/null: its wall time and peak RSS. Between
 // fork and exec the child calls only async-signal-safe functions.
 StreamRun runSelf(const fs::path& dir, const std::vector<std::string>& args) {
@@ -44,6 +42,8 @@ StreamRun runSelf(const fs::path& dir, const std::vector<std::string>& args) {
     return {};
   return {msSince(t), double(usage.ru_maxrss) / 1024.0};
 }
+
+namespace {
 
 std::vector<std::string> renderArgs(const std::string& file, const char* stream) {
   return {"render", "--scene",    file,       "--stream", stream,  "--size", "1920x1080",

@@ -8,6 +8,9 @@
 #include "io/json_out.h"
 
 #include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 namespace lookout::app {
 
@@ -28,6 +31,10 @@ struct StreamBench {
   double pointsPerSecond(const StreamRun& r, uint64_t points) const;
   double streamOverMemory() const;  // points/s ratio on the first file: > 1 streaming is faster
 };
+
+// This binary run with `args` in `dir`, its stdout to /dev/null: wall time and peak RSS (ms -1
+// if it failed).
+StreamRun runSelf(const std::filesystem::path& dir, const std::vector<std::string>& args);
 
 StreamBench benchStream(const StreamBenchArgs& args);
 void printStreamBench(const StreamBench& s);

@@ -3,6 +3,7 @@
 // transform-only ceiling and the peers' atomic-append cull), the render rows and camera-path
 // sequences per rasterizer (app/bench_render.h), start-up and the default run with warm and
 // disabled caches (app/bench_startup.h), the PNG encoders (app/bench_png.h). Optionally as JSON.
+#include "app/bench_index.h"
 #include "app/bench_kernels.h"
 #include "app/bench_png.h"
 #include "app/bench_render.h"
@@ -41,6 +42,7 @@ struct BenchArgs {
   RenderBenchArgs render;
   StreamBenchArgs stream;
   bool skipStream = false;
+  uint64_t indexPoints = 2'000'000;  // the index row's cloud (0 skips it)
   int defaultRuns = 3;
   int pngRepeat = 5;
   bool skipCull = false, skipRender = false, skipSequence = false, skipStartup = false,
@@ -326,6 +328,12 @@ int bench(BenchArgs args) {
     printStreamBench(s);
     addStreamJson(j, s);
   }
+  j["index_mpts_per_s"] = nullptr;
+  if (args.indexPoints > 0) {
+    const IndexBench b = benchIndex(args.indexPoints);
+    printIndexBench(b);
+    addIndexJson(j, b);
+  }
   if (!args.skipPng) {
     std::fprintf(stderr, "bench: PNG encoders...\n");
     const std::vector<PngBenchRow> rows =
@@ -400,6 +408,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                   "Points of the file only streamed, for its peak memory (0: skip)")
       ->capture_default_str();
   cmd->add_flag("--no-stream", args.skipStream, "Skip the stream rows");
+  cmd->add_option("--index-points", args.indexPoints,
+                  "Points of the cloud the index row indexes (0 skips the row)")
+      ->capture_default_str();
   cmd->add_option("--soak", args.soak,
                   "Instead of the sections: render N frames of the default scene along a path "
                   "(yaw 0.12 a frame, no PNGs) and report the resident memory and the Vulkan "

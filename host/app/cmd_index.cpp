@@ -54,6 +54,18 @@ class PassProgress {
   Clock::time_point last_ = Clock::now();
 };
 
+// 80% of MemAvailable (/proc/meminfo), or 0 (no limit) where it is not known.
+uint64_t memoryBudget() {
+  std::FILE* f = std::fopen("/proc/meminfo", "r");
+  if (!f) return 0;
+  char line[256];
+  unsigned long long kib = 0;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "MemAvailable: %llu kB", &kib) == 1) break;
+  std::fclose(f);
+  return uint64_t(kib) * 1024 / 5 * 4;
+}
+
 std::string describeScale(const index::Quantization& q) {
   char s[160];
   if (q.scale.x == q.scale.y && q.scale.y == q.scale.z)
@@ -69,6 +81,7 @@ int indexCommand(const IndexArgs& args) {
   index::IndexDirectory out(args.out);  // refuses a bad DIR before the file is read
   index::BuildOptions options;
   options.maxLeafPoints = args.maxLeafPoints;
+  options.memoryBudgetBytes = memoryBudget();
   PassProgress progress;
   index::Octree tree = index::buildOctree(
       [&] { return scene::PointReader::open(args.file); }, options,

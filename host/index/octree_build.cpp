@@ -189,6 +189,12 @@ Octree buildOctree(const std::function<scene::PointReader()>& open, const BuildO
   const Pass1 p1 = countAndBound(std::move(first), options, progress);
   if (p1.count == 0) throw std::runtime_error("the file has no points to index");
   t.totalPoints = p1.count;
+  const uint64_t need = p1.count * sizeof(IndexPoint);
+  if (options.memoryBudgetBytes && need > options.memoryBudgetBytes)
+    throw std::runtime_error(std::to_string(p1.count) + " points need " +
+                             std::to_string(need >> 20) + " MiB to index in memory, more than the " +
+                             std::to_string(options.memoryBudgetBytes >> 20) +
+                             " MiB available (lookout cannot index out of core yet)");
   t.quantization = chooseQuantization(p1.bounds, lasScale, lasOffset);
   t.cube = rootCube(p1.bounds, t.quantization);
   t.spacing = (t.cube.max.x - t.cube.min.x) / double(kGrid);

@@ -20,6 +20,9 @@ struct BuildOptions {
   uint32_t maxLeafPoints = 20000;
   int maxDepth = 20;
   size_t chunkPoints = size_t(1) << 20;
+  // The points are held in memory (sizeof(IndexPoint) each): more than this is refused after the
+  // first pass, before any is stored (0: no limit).
+  uint64_t memoryBudgetBytes = 0;
 };
 
 // Reports the points read so far in a pass (1 or 2) and the file's count.
