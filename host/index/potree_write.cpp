@@ -162,6 +162,10 @@ void writePotree(const Octree& t, const std::string& dir) {
     std::vector<unsigned char> records(t.nodes.size() * kHierarchyRecordBytes);
     for (size_t i = 0; i < t.nodes.size(); ++i) {
       const OctreeNode& n = t.nodes[i];
+      if (n.count >
+          UINT32_MAX)  // a record counts in u32: only a pile of identical points gets here
+        throw std::runtime_error("node " + n.name + " holds " + std::to_string(n.count) +
+                                 " points, more than a Potree node can (4294967295)");
       encodeRecord({n.type, n.childMask, uint32_t(n.count), n.byteOffset, n.byteSize},
                    records.data() + i * kHierarchyRecordBytes);
     }
