@@ -7,8 +7,12 @@
 #include "index/potree_write.h"
 #include "run_command.h"
 #include "scene/point_reader.h"
+#include "spawn_lookout.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -17,6 +21,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
 namespace lookout::test {
@@ -438,6 +443,39 @@ TEST(Index, CommandErrors) {
   // No failed build left an index or a temp directory.
   for (const auto& e : fs::directory_iterator(work))
     EXPECT_EQ(e.path().filename().string().find(".idx"), std::string::npos) << e.path();
+}
+
+// Starts `index t.f32 --out t.idx` in `work`, sends `signal` once its temp directory exists;
+// returns the exit status (128 + the signal if killed) and the temp directory's path.
+std::pair<int, fs::path> interruptedBuild(const fs::path& work, int signal) {
+  const pid_t pid = spawnLookout({"index", "t.f32", "--out", "t.idx"}, work);
+  const fs::path temp = work / ("t.idx.tmp." + std::to_string(pid));
+  for (int i = 0; i < 5000 && !fs::exists(temp); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ::kill(pid, signal);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return {WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status), temp};
+}
+
+TEST(Index, AStoppedOrKilledBuildLeavesNoIndex) {
+  const fs::path work = scratchFile("index_scratch", "killed");
+  fs::remove_all(work);
+  fs::create_directories(work);
+  ASSERT_EQ(runCommand("gen-points --count 300000 --out t.f32", work.string()).exitCode, 0);
+  // SIGINT: the build stops at its next check and removes its temp directory.
+  auto [code, temp] = interruptedBuild(work, SIGINT);
+  EXPECT_EQ(code, 130);
+  EXPECT_FALSE(fs::exists(work / "t.idx"));
+  EXPECT_FALSE(fs::exists(temp));
+  // SIGKILL: the temp directory stays, never the final name; the next build removes it.
+  std::tie(code, temp) = interruptedBuild(work, SIGKILL);
+  EXPECT_EQ(code, 128 + SIGKILL);
+  EXPECT_FALSE(fs::exists(work / "t.idx"));
+  EXPECT_TRUE(fs::exists(temp));
+  ASSERT_EQ(runCommand("index t.f32 --out t.idx", work.string()).exitCode, 0);
+  EXPECT_FALSE(fs::exists(temp));
+  EXPECT_TRUE(fs::exists(work / "t.idx" / "metadata.json"));
 }
 
 TEST(Index, FullDiskIsOneLine) {
