@@ -192,7 +192,8 @@ Octree buildOctree(const std::function<scene::PointReader()>& open, const BuildO
   const uint64_t need = p1.count * sizeof(IndexPoint);
   if (options.memoryBudgetBytes && need > options.memoryBudgetBytes)
     throw std::runtime_error(std::to_string(p1.count) + " points need " +
-                             std::to_string(need >> 20) + " MiB to index in memory, more than the " +
+                             std::to_string(need >> 20) +
+                             " MiB to index in memory, more than the " +
                              std::to_string(options.memoryBudgetBytes >> 20) +
                              " MiB available (lookout cannot index out of core yet)");
   t.quantization = chooseQuantization(p1.bounds, lasScale, lasOffset);
