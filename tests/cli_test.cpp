@@ -240,7 +240,7 @@ TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
   const CommandResult r = runCommand(
       "bench --count 200000 --repeat 1 --render-points 20000 --render-frames 1 --sequence-frames 2 "
       "--sequences 1 --default-runs 1 --no-png --mesh-triangles 20000 --mesh-rounds 1 "
-      "--json b.json",
+      "--index-points 50000 --json b.json",
       dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const Json j = readJson(dir / "b.json");
@@ -256,7 +256,7 @@ TEST(Cli, BenchWritesResultsAndRatiosAsJson) {
     EXPECT_TRUE(j["ratios"][key].is_number()) << key << " missing in " << j;
   // The compute rasterizer's rows against the pipeline's, measured in the same run.
   for (const char* key : {"raster_compute_over_pipeline", "sequence_fps_compute_over_pipeline",
-                          "default_run_cold_cache_ms"})
+                          "default_run_cold_cache_ms", "index_mpts_per_s"})
     EXPECT_TRUE(j[key].is_number()) << key << " missing in " << j;
   for (const char* key : {"fps", "startup_cold_ms", "startup_cached_ms", "default_run_ms"})
     EXPECT_TRUE(j["render"][key].is_number()) << key << " missing in " << j;

@@ -3,6 +3,7 @@
 // transform-only ceiling and the peers' atomic-append cull), the render rows and camera-path
 // sequences per rasterizer (app/bench_render.h), start-up and the default run with warm and
 // disabled caches (app/bench_startup.h), the PNG encoders (app/bench_png.h). Optionally as JSON.
+#include "app/bench_index.h"
 #include "app/bench_kernels.h"
 #include "app/bench_mesh.h"
 #include "app/bench_png.h"
@@ -45,6 +46,7 @@ struct BenchArgs {
   uint64_t meshTriangles = 1000000;
   int meshRounds = 3;
   bool skipMesh = false;
+  uint64_t indexPoints = 2'000'000;  // the index row's cloud (0 skips it)
   int defaultRuns = 3;
   int pngRepeat = 5;
   bool skipCull = false, skipRender = false, skipSequence = false, skipStartup = false,
@@ -337,6 +339,12 @@ int bench(BenchArgs args) {
     printMeshBench(rows, args.meshRounds);
     j["mesh"] = meshBenchJson(rows);
   }
+  j["index_mpts_per_s"] = nullptr;
+  if (args.indexPoints > 0) {
+    const IndexBench b = benchIndex(args.indexPoints);
+    printIndexBench(b);
+    addIndexJson(j, b);
+  }
   if (!args.skipPng) {
     std::fprintf(stderr, "bench: PNG encoders...\n");
     const std::vector<PngBenchRow> rows =
@@ -419,6 +427,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   cmd->add_flag("--no-mesh", args.skipMesh, "Skip the mesh rows");
+  cmd->add_option("--index-points", args.indexPoints,
+                  "Points of the cloud the index row indexes (0 skips the row)")
+      ->capture_default_str();
   cmd->add_option("--soak", args.soak,
                   "Instead of the sections: render N frames of the default scene along a path "
                   "(yaw 0.12 a frame, no PNGs) and report the resident memory and the Vulkan "

@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     if (!command) words.insert(words.begin(), "render");
   }
   std::reverse(words.begin(), words.end());  // CLI11 parses a reversed vector (argv order)
+  lookout::app::addIndexCommand(app, exitCode);
   try {
     app.parse(words);
     if (app.get_subcommands().empty()) return lookout::app::runDefaultRender();
