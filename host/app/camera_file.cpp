@@ -177,8 +177,10 @@ std::unique_ptr<io::OutputFile> writeCameraOut(const std::string& path,
   const std::string text =
       io::jsonText(io::cameraJson(record), io::JsonLayout::Pretty, io::JsonDigits::Shortest);
   // Never a file that --camera would refuse (a fitted far past float, a pose out of tolerance).
+  // A right-handed file's rows have det -1 in its coordinates, as --camera then expects.
+  const double det = glm::determinant(glm::dmat3(record.R)) < 0 ? -1.0 : 1.0;
   try {
-    io::parseCameraJson(text);
+    io::parseCameraJson(text, det);
   } catch (const std::exception& e) {
     throw std::runtime_error("--camera-out " + path + ": the camera cannot be written as one " +
                              "--camera reads back (" + e.what() + ")");

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   lookout::app::addGenPointsCommand(app, exitCode);
   lookout::app::addDevicesCommand(app, exitCode);
   lookout::app::addFigureCommand(app, exitCode);
+  lookout::app::addIndexCommand(app, exitCode);
   lookout::app::addHelpCommand(app);
   lookout::app::addVersionFlag(app);
   // `lookout FILE ...` is `lookout render FILE ...`: a first word that is neither an option nor a
@@ -56,7 +57,6 @@ int main(int argc, char** argv) {
     if (!command) words.insert(words.begin(), "render");
   }
   std::reverse(words.begin(), words.end());  // CLI11 parses a reversed vector (argv order)
-  lookout::app::addIndexCommand(app, exitCode);
   try {
     app.parse(words);
     if (app.get_subcommands().empty()) return lookout::app::runDefaultRender();
