@@ -103,6 +103,8 @@ target_compile_definitions(docs_test PRIVATE LOOKOUT_SOURCE_DIR="${PROJECT_SOURC
 add_dependencies(docs_test lookout)
 lookout_test(docs_prose_test GPU SOURCES docs_prose_test.cpp)
 target_link_libraries(docs_prose_test PRIVATE lookout_doc_commands)
+# It uses <regex> too: the same GCC 12 false positive as lookout_doc_commands under the sanitizers.
+target_compile_options(docs_prose_test PRIVATE -Wno-maybe-uninitialized)
 target_compile_definitions(docs_prose_test PRIVATE LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(docs_prose_test lookout)
 lookout_test(cli_explain_steps_test SOURCES cli_explain_steps_test.cpp)
