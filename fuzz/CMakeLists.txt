@@ -26,6 +26,8 @@ add_library(lookout_parsers STATIC
   ${PROJECT_SOURCE_DIR}/host/io/json_out.cpp
   ${PROJECT_SOURCE_DIR}/host/io/atomic_file.cpp
   ${PROJECT_SOURCE_DIR}/host/app/camera_options.cpp
+  ${PROJECT_SOURCE_DIR}/host/app/axes_options.cpp
+  ${PROJECT_SOURCE_DIR}/host/scene/file_axes.cpp
   ${PROJECT_SOURCE_DIR}/host/app/view_options.cpp)
 target_include_directories(lookout_parsers PUBLIC ${PROJECT_SOURCE_DIR}/host
                            ${PROJECT_SOURCE_DIR}/shaders)
