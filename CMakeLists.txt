@@ -67,7 +67,7 @@ foreach(shader ${LOOKOUT_SHADERS})
     VERBATIM)
   list(APPEND LOOKOUT_SPV_INCS ${inc})
 endforeach()
-set_source_files_properties(host/gpu/embedded_shaders.cpp PROPERTIES OBJECT_DEPENDS
+set_source_files_properties(host/vk/embedded_shaders.cpp PROPERTIES OBJECT_DEPENDS
                             "${LOOKOUT_SPV_INCS}")
 
 # --- the core library ------------------------------------------------------------------------
@@ -79,20 +79,20 @@ add_library(lookout_core STATIC
   host/cull/cull_settings.cpp
   host/cpu/cull.cpp
   host/gpu/cull_params.cpp
-  host/gpu/check.cpp
-  host/gpu/context.cpp
-  host/gpu/keep_libraries.cpp
-  host/gpu/resources.cpp
-  host/gpu/memory_blocks.cpp
-  host/gpu/embedded_shaders.cpp
+  host/vk/check.cpp
+  host/vk/context.cpp
+  host/vk/keep_libraries.cpp
+  host/vk/resources.cpp
+  host/vk/memory_blocks.cpp
+  host/vk/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp
   host/gpu/chunks.cpp
-  host/gpu/vk_objects.cpp
+  host/vk/vk_objects.cpp
   host/gpu/frame.cpp
-  host/gpu/pipeline_cache.cpp
+  host/vk/pipeline_cache.cpp
   host/gpu/cull_pass.cpp
   host/gpu/render_target.cpp
-  host/gpu/graphics_pipeline.cpp
+  host/vk/graphics_pipeline.cpp
   host/gpu/view_settings.cpp
   host/gpu/camera_view.cpp
   host/gpu/pipeline_raster.cpp
@@ -161,56 +161,56 @@ set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu
                             PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 
-set_source_files_properties(host/app/cmd_help.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(host/app/cli/cmd_help.cpp PROPERTIES COMPILE_DEFINITIONS
                             LOOKOUT_VERSION="${PROJECT_VERSION}")
 
 # --- the CLI ---------------------------------------------------------------------------------
 add_executable(lookout
   host/app/main.cpp
-  host/app/axes_options.cpp
-  host/app/bench_mesh.cpp
-  host/app/cmd_help.cpp
-  host/app/camera_options.cpp
-  host/app/camera_file.cpp
-  host/app/cmd_render.cpp
-  host/app/render_frame.cpp
-  host/app/render_path.cpp
-  host/app/render_stream.cpp
-  host/app/frame_outputs.cpp
-  host/app/point_stream.cpp
-  host/app/render_report.cpp
-  host/app/scene_view.cpp
-  host/app/cmd_gen_points.cpp
-  host/app/progress.cpp
-  host/app/interrupt.cpp
-  host/app/view_options.cpp
-  host/app/cmd_explain.cpp
-  host/app/explain_print.cpp
-  host/app/explain_errata.cpp
-  host/app/explain_sphere.cpp
-  host/app/explain_right_handed.cpp
-  host/app/trace.cpp
-  host/app/trace_buffers.cpp
-  host/app/trace_render.cpp
-  host/app/cmd_devices.cpp
-  host/app/cmd_figure.cpp
-  host/app/cmd_index.cpp
-  host/app/report.cpp
-  host/app/cull_options.cpp
-  host/app/gpu_session.cpp
-  host/app/cmd_bench.cpp
-  host/app/bench_render.cpp
-  host/app/bench_scene.cpp
-  host/app/bench_stream.cpp
-  host/app/bench_index.cpp
-  host/app/bench_startup.cpp
-  host/app/bench_soak.cpp
-  host/app/bench_kernels.cpp
-  host/app/bench_png.cpp
-  host/app/cmd_cull.cpp
-  host/app/cmd_verify.cpp
-  host/app/verify_raster.cpp
-  host/app/verify_raster_scenes.cpp
+  host/app/cli/axes_options.cpp
+  host/app/bench/bench_mesh.cpp
+  host/app/cli/cmd_help.cpp
+  host/app/cli/camera_options.cpp
+  host/app/cli/camera_file.cpp
+  host/app/render/cmd_render.cpp
+  host/app/render/render_frame.cpp
+  host/app/render/render_path.cpp
+  host/app/render/render_stream.cpp
+  host/app/render/frame_outputs.cpp
+  host/app/render/point_stream.cpp
+  host/app/render/render_report.cpp
+  host/app/render/scene_view.cpp
+  host/app/cli/cmd_gen_points.cpp
+  host/app/cli/progress.cpp
+  host/app/cli/interrupt.cpp
+  host/app/cli/view_options.cpp
+  host/app/explain/cmd_explain.cpp
+  host/app/explain/explain_print.cpp
+  host/app/explain/explain_errata.cpp
+  host/app/explain/explain_sphere.cpp
+  host/app/explain/explain_right_handed.cpp
+  host/app/trace/trace.cpp
+  host/app/trace/trace_buffers.cpp
+  host/app/trace/trace_render.cpp
+  host/app/cli/cmd_devices.cpp
+  host/app/explain/cmd_figure.cpp
+  host/app/index/cmd_index.cpp
+  host/app/cli/report.cpp
+  host/app/cli/cull_options.cpp
+  host/app/cli/gpu_session.cpp
+  host/app/bench/cmd_bench.cpp
+  host/app/bench/bench_render.cpp
+  host/app/bench/bench_scene.cpp
+  host/app/bench/bench_stream.cpp
+  host/app/bench/bench_index.cpp
+  host/app/bench/bench_startup.cpp
+  host/app/bench/bench_soak.cpp
+  host/app/bench/bench_kernels.cpp
+  host/app/bench/bench_png.cpp
+  host/app/cull/cmd_cull.cpp
+  host/app/verify/cmd_verify.cpp
+  host/app/verify/verify_raster.cpp
+  host/app/verify/verify_raster_scenes.cpp
 )
 target_link_libraries(lookout PRIVATE lookout_core CLI11::CLI11 lookout_warnings)
 

@@ -5,9 +5,9 @@
 // matrix reader they share) and the command line's value parsers. An input
 // may be refused only with the error type the parser documents; anything else escaping, a
 // crash, a sanitizer report or a leak is a finding.
-#include "app/camera_options.h"
-#include "app/usage_error.h"
-#include "app/view_options.h"
+#include "app/cli/camera_options.h"
+#include "app/cli/usage_error.h"
+#include "app/cli/view_options.h"
 #include "io/camera_json.h"
 #include "math/rotation.h"
 #include "scene/camera_path.h"

@@ -150,7 +150,7 @@ struct RasterParams {
   float subpixels;    // 2^subPixelPrecisionBits: framebuffer positions snap to 1/subpixels
   uint clipXY;        // 1: a point whose vertex is outside the view volume's sides is dropped
                       // (pointClippingBehavior ALL_CLIP_PLANES); 0: it is drawn where it covers
-  uint background;    // the resolve's empty pixels: RGBA8, sRGB-encoded (gpu/srgb.h)
+  uint background;    // the resolve's empty pixels: RGBA8, sRGB-encoded (vk/srgb.h)
   uint resolveDepth;  // 1: the resolve writes depth texels (a later draw tests depth)
   uint pointColors;   // as DrawParams.pointColors: the payload is the point's RGBA8 colour
 };

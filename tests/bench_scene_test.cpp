@@ -1,6 +1,6 @@
-// The bench's render scene (app/bench_scene.h): every point inside the camera's frustum, at the
+// The bench's render scene (app/bench/bench_scene.h): every point inside the camera's frustum, at the
 // stated depths, the same points every run.
-#include "app/bench_scene.h"
+#include "app/bench/bench_scene.h"
 
 #include <gtest/gtest.h>
 

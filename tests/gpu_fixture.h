@@ -2,7 +2,7 @@
 // expected device, and fails on any validation or performance message it caused.
 #pragma once
 
-#include "gpu/context.h"
+#include "vk/context.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The PNG encoders (io/png_write.h): exact round trips through libpng's reader, and files checked
 // against the PNG spec by hand (chunk list, every CRC, the zlib stream), not by the writer's code.
 #include "io/png_write.h"
-#include "app/bench_png.h"
+#include "app/bench/bench_png.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>

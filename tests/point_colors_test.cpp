@@ -4,7 +4,7 @@
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
 #include "gpu/point_renderer.h"
-#include "gpu/srgb.h"
+#include "vk/srgb.h"
 #include "gpu_fixture.h"
 #include "test_views.h"
 

@@ -1,5 +1,5 @@
-#include "app/commands.h"
-#include "app/usage_error.h"
+#include "app/cli/commands.h"
+#include "app/cli/usage_error.h"
 
 #include <algorithm>
 #include <csignal>

@@ -4,7 +4,7 @@
 // device, or lowered by tests to put a seam every few segments.
 #pragma once
 
-#include "gpu/context.h"
+#include "vk/context.h"
 
 #include <cstdint>
 #include <vector>

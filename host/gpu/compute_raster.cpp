@@ -1,11 +1,11 @@
 #include "gpu/compute_raster.h"
 
-#include "gpu/check.h"
+#include "vk/check.h"
 #include "gpu/cull_pass.h"
-#include "gpu/embedded_shaders.h"
-#include "gpu/graphics_pipeline.h"
-#include "gpu/srgb.h"
-#include "gpu/vk_objects.h"
+#include "vk/embedded_shaders.h"
+#include "vk/graphics_pipeline.h"
+#include "vk/srgb.h"
+#include "vk/vk_objects.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -9,7 +9,7 @@
 #pragma once
 
 #include "gpu/chunks.h"
-#include "gpu/owned.h"
+#include "vk/owned.h"
 #include "gpu/point_raster.h"
 
 #include <span>

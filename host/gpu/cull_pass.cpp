@@ -1,8 +1,8 @@
 #include "gpu/cull_pass.h"
 
-#include "gpu/check.h"
-#include "gpu/embedded_shaders.h"
-#include "gpu/vk_objects.h"
+#include "vk/check.h"
+#include "vk/embedded_shaders.h"
+#include "vk/vk_objects.h"
 
 #include <algorithm>
 #include <cstddef>

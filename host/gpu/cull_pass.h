@@ -1,14 +1,14 @@
 // The point cull as a pass of the frame: one descriptor set per chunk (gpu/chunks.h), one
 // dispatch per chunk, of a kernel of the cull interface (shaders/cull_common.glsl). lookout's
 // kernel is the stable cull, in the work split the device suits (stableKernelFor); the bench
-// builds its baselines on the same interface (host/app/bench_kernels.h).
+// builds its baselines on the same interface (host/app/bench/bench_kernels.h).
 #pragma once
 
 #include "gpu/chunks.h"
 #include "gpu/frame.h"
-#include "gpu/owned.h"
+#include "vk/owned.h"
 #include "gpu/pass.h"
-#include "gpu/resources.h"
+#include "vk/resources.h"
 #include "shared.h"
 
 #include <map>

@@ -1,7 +1,7 @@
 #include "gpu/frame.h"
 
-#include "gpu/check.h"
-#include "gpu/vk_objects.h"
+#include "vk/check.h"
+#include "vk/vk_objects.h"
 
 #include <chrono>
 

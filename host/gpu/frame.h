@@ -3,9 +3,9 @@
 // the stages come from a FrameClock whose marks are passes in the list.
 #pragma once
 
-#include "gpu/owned.h"
+#include "vk/owned.h"
 #include "gpu/pass.h"
-#include "gpu/resources.h"
+#include "vk/resources.h"
 
 #include <cstdint>
 #include <initializer_list>

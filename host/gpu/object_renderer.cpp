@@ -1,9 +1,9 @@
 #include "gpu/object_renderer.h"
 
-#include "gpu/check.h"
-#include "gpu/embedded_shaders.h"
-#include "gpu/graphics_pipeline.h"
-#include "gpu/vk_objects.h"
+#include "vk/check.h"
+#include "vk/embedded_shaders.h"
+#include "vk/graphics_pipeline.h"
+#include "vk/vk_objects.h"
 
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/gtc/packing.hpp>

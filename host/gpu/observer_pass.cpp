@@ -1,10 +1,10 @@
 #include "gpu/observer_pass.h"
 
-#include "gpu/check.h"
-#include "gpu/embedded_shaders.h"
-#include "gpu/graphics_pipeline.h"
+#include "vk/check.h"
+#include "vk/embedded_shaders.h"
+#include "vk/graphics_pipeline.h"
 #include "gpu/object_renderer.h"
-#include "gpu/vk_objects.h"
+#include "vk/vk_objects.h"
 
 #include <algorithm>
 #include <cstring>

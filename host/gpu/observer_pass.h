@@ -5,10 +5,10 @@
 
 #include "gpu/cull_params.h"
 #include "gpu/observer_view.h"
-#include "gpu/owned.h"
+#include "vk/owned.h"
 #include "gpu/pass.h"
 #include "gpu/render_target.h"
-#include "gpu/resources.h"
+#include "vk/resources.h"
 #include "shared.h"
 
 #include <cstdint>

@@ -1,8 +1,8 @@
 #include "gpu/pipeline_raster.h"
 
-#include "gpu/embedded_shaders.h"
-#include "gpu/graphics_pipeline.h"
-#include "gpu/vk_objects.h"
+#include "vk/embedded_shaders.h"
+#include "vk/graphics_pipeline.h"
+#include "vk/vk_objects.h"
 
 #include <algorithm>
 #include <stdexcept>

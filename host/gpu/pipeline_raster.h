@@ -4,7 +4,7 @@
 // index, through one descriptor set per chunk.
 #pragma once
 
-#include "gpu/owned.h"
+#include "vk/owned.h"
 #include "gpu/point_raster.h"
 
 #include <vector>

@@ -7,7 +7,7 @@
 
 #include "gpu/camera_view.h"
 #include "gpu/chunks.h"
-#include "gpu/resources.h"
+#include "vk/resources.h"
 #include "shared.h"
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 #include "gpu/point_renderer.h"
 
-#include "gpu/check.h"
+#include "vk/check.h"
 #include "gpu/compute_raster.h"
 #include "gpu/object_renderer.h"
 #include "gpu/pipeline_raster.h"

@@ -1,7 +1,7 @@
 #include "gpu/render_target.h"
 
-#include "gpu/check.h"
-#include "gpu/srgb.h"
+#include "vk/check.h"
+#include "vk/srgb.h"
 
 #include <span>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 // (ObserverPass) each own one. Dynamic rendering; no render pass objects, no swapchain.
 #pragma once
 
-#include "gpu/resources.h"
+#include "vk/resources.h"
 #include "shared.h"
 
 #include <cstdint>

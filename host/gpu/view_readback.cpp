@@ -2,8 +2,8 @@
 
 #include "gpu/compute_raster.h"
 #include "gpu/cull_pass.h"
-#include "gpu/embedded_shaders.h"
-#include "gpu/vk_objects.h"
+#include "vk/embedded_shaders.h"
+#include "vk/vk_objects.h"
 
 #include <algorithm>
 #include <stdexcept>

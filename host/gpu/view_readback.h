@@ -7,10 +7,10 @@
 #pragma once
 
 #include "gpu/camera_view.h"
-#include "gpu/owned.h"
+#include "vk/owned.h"
 #include "gpu/pass.h"
 #include "gpu/point_raster.h"
-#include "gpu/resources.h"
+#include "vk/resources.h"
 
 #include <cstdint>
 #include <span>

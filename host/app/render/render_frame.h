@@ -1,0 +1,62 @@
+// One frame of `lookout render` on the GPU: what it is drawn with, the one function that calls
+// PointRenderer::render, and the image --out receives. A single frame and every frame of a --path
+// sequence go through here.
+#pragma once
+
+#include "cull/cull_settings.h"
+#include "vk/context.h"
+#include "gpu/cull_params.h"
+#include "gpu/object_renderer.h"
+#include "gpu/observer_view.h"
+#include "gpu/point_renderer.h"
+#include "scene/scene_source.h"
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace lookout::app {
+
+// --observer: none, "only" (the observer's view alone) or "side-by-side" (both, 2W wide).
+enum class ObserverMode { None, Only, SideBySide };
+
+// The GPU side of a run, made once and reused by every frame.
+struct Gpu {
+  gpu::Context& ctx;
+  gpu::PointRenderer& renderer;
+  gpu::ObjectRenderer* objects;  // null for a scene of points only
+  gpu::DrawPath path;
+};
+
+// What a frame from one camera is drawn with.
+struct FrameInputs {
+  gpu::ViewSettings view;                     // with the depth ramp for this camera
+  gpu::CullParams cull;                       // the points'
+  gpu::ObjectFrameParams objects;             // the objects' (unused for a scene of points)
+  std::optional<gpu::ObserverView> observer;  // unless ObserverMode::None
+};
+// The scene's depth ramp from `camera`, the points' and the objects' cull made from one
+// CullSettings, and the observer placed from that cull.
+FrameInputs frameInputs(const Camera& camera, const CullSettings& cull, gpu::ViewSettings view,
+                        ObserverMode observer, const scene::SceneSource& source);
+
+// A frame of any scene: the points' counts and times, and the objects' counts when it has some.
+struct Frame {
+  gpu::FrameResult points;
+  std::optional<gpu::ObjectFrame> objects;
+  gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
+};
+// Cull and draw one frame (with the objects and the observer when there are), read back.
+Frame renderFrame(const Gpu& g, const FrameInputs& in);
+
+// What --out receives of the last frame: the camera's view; with --observer the observer's; with
+// --observer side-by-side both (left the camera's, right the observer's), composed in `scratch`.
+struct OutImage {
+  std::span<const uint8_t> pixels;
+  uint32_t width, height;
+};
+OutImage outImage(ObserverMode observer, const gpu::PointRenderer& renderer,
+                  const gpu::ViewSettings& view, std::vector<uint8_t>& scratch);
+
+}  // namespace lookout::app

@@ -1,0 +1,190 @@
+#include "vk/resources.h"
+
+#include "vk/check.h"
+
+#include <cstring>
+#include <string>
+#include <utility>
+
+namespace lookout::gpu {
+
+namespace {
+
+uint32_t findMemoryType(const Context& ctx, uint32_t typeBits, MemoryUse use) {
+  VkMemoryPropertyFlags need = 0, prefer = 0;
+  switch (use) {
+    case MemoryUse::DeviceLocal:
+      prefer = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+      break;
+    case MemoryUse::Upload:
+      need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+      break;
+    case MemoryUse::Readback:
+      need = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+      prefer = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+      break;
+  }
+  int fallback = -1;
+  for (uint32_t i = 0; i < ctx.memory.memoryTypeCount; ++i) {
+    if (!(typeBits & (1u << i))) continue;
+    VkMemoryPropertyFlags f = ctx.memory.memoryTypes[i].propertyFlags;
+    if ((f & need) != need) continue;
+    if ((f & prefer) == prefer) return i;
+    if (fallback < 0) fallback = int(i);
+  }
+  if (fallback < 0)
+    throw std::runtime_error("no Vulkan memory type fits (type bits " + std::to_string(typeBits) +
+                             ", needed flags " + std::to_string(need) + ")");
+  return uint32_t(fallback);
+}
+
+DeviceAllocation allocate(const Context& ctx, const VkMemoryRequirements& req, MemoryUse use,
+                          bool image) {
+  const uint32_t type = findMemoryType(ctx, req.memoryTypeBits, use);
+  const bool hostVisible =
+      ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+  return ctx.memoryBlocks->allocate(req, type, hostVisible, image);
+}
+
+}  // namespace
+
+Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use)
+    : size(bytes) {
+  VkBufferCreateInfo info = {VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = bytes;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateBuffer(ctx.device, &info, nullptr, &buffer));
+  handle = vk::Buffer(ctx.device, buffer);
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(ctx.device, handle, &req);
+  memory = allocate(ctx, req, use, false);
+  VK_CHECK(vkBindBufferMemory(ctx.device, handle, memory.memory(), memory.offset()));
+  mapped = memory.mapped();
+}
+
+Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUsageFlags usage,
+             VkImageAspectFlags aspect)
+    : format(fmt), width(w), height(h) {
+  VkImageCreateInfo info = {VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = fmt;
+  info.extent = {w, h, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = 1;
+  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkImage image = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image));
+  handle = vk::Image(ctx.device, image);
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(ctx.device, handle, &req);
+  memory = allocate(ctx, req, MemoryUse::DeviceLocal, true);
+  VK_CHECK(vkBindImageMemory(ctx.device, handle, memory.memory(), memory.offset()));
+  VkImageViewCreateInfo viewInfo = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  viewInfo.image = handle;
+  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.format = fmt;
+  viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+  VkImageView imageView = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImageView(ctx.device, &viewInfo, nullptr, &imageView));
+  view = vk::ImageView(ctx.device, imageView);
+}
+
+Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
+  // The pool holds this one command buffer and is reset whole before each recording, so it
+  // needs no per-buffer reset flag (best practices: resetting a pool is the cheaper way).
+  VkCommandPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  poolInfo.queueFamilyIndex = ctx.queueFamily;
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateCommandPool(ctx.device, &poolInfo, nullptr, &pool));
+  pool_ = vk::CommandPool(ctx.device, pool);
+  VkCommandBufferAllocateInfo info = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  info.commandPool = pool_;
+  info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  info.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(ctx.device, &info, &cmd_));
+  VkFenceCreateInfo fenceInfo = {VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence));
+  fence_ = vk::Fence(ctx.device, fence);
+}
+
+VkCommandBuffer Submitter::begin() {
+  VK_CHECK(vkResetCommandPool(ctx_.device, pool_, 0));
+  VkCommandBufferBeginInfo info = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd_, &info));
+  return cmd_;
+}
+
+void Submitter::submitAndWait(double timeoutSeconds) {
+  VK_CHECK(vkEndCommandBuffer(cmd_));
+  VkCommandBufferSubmitInfo cmdInfo = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  cmdInfo.commandBuffer = cmd_;
+  VkSubmitInfo2 submit = {VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &cmdInfo;
+  VK_CHECK(vkResetFences(ctx_.device, 1, fence_.ptr()));
+  VK_CHECK(vkQueueSubmit2(ctx_.queue, 1, &submit, fence_));
+  VkResult r =
+      vkWaitForFences(ctx_.device, 1, fence_.ptr(), VK_TRUE, uint64_t(timeoutSeconds * 1e9));
+  if (r == VK_TIMEOUT)
+    throw VulkanError(
+        "vkWaitForFences: the GPU did not finish within " + std::to_string(timeoutSeconds) + " s",
+        r);
+  VK_CHECK(r);
+}
+
+void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
+            std::span<const std::byte> bytes) {
+  if (bytes.empty()) return;
+  if (bytes.size() > dst.size)
+    throw std::runtime_error("upload of " + std::to_string(bytes.size()) +
+                             " bytes into a buffer of " + std::to_string(dst.size));
+  if (dst.mapped) {
+    std::memcpy(dst.mapped, bytes.data(), bytes.size());
+    return;
+  }
+  Buffer staging(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
+  std::memcpy(staging.mapped, bytes.data(), bytes.size());
+  VkCommandBuffer cmd = submitter.begin();
+  VkBufferCopy region = {0, 0, bytes.size()};
+  vkCmdCopyBuffer(cmd, staging.handle, dst.handle, 1, &region);
+  // Copy write -> any later read: the barrier's second scope covers every command submitted
+  // after it, so the frames that read this buffer need no barrier of their own for it. Every
+  // stage that reads an uploaded buffer, named (best practices: not ALL_COMMANDS).
+  constexpr VkPipelineStageFlags2 kReaders =
+      VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kReaders,
+                VK_ACCESS_2_MEMORY_READ_BIT);
+  submitter.submitAndWait();
+}
+
+void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
+                VkDeviceSize size) {
+  if (size == 0) return;
+  const VkBufferCopy region = {0, dstOffset, size};
+  vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region);
+}
+
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+  VkMemoryBarrier2 barrier = {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = srcStage;
+  barrier.srcAccessMask = srcAccess;
+  barrier.dstStageMask = dstStage;
+  barrier.dstAccessMask = dstAccess;
+  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+}  // namespace lookout::gpu

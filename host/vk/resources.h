@@ -1,0 +1,77 @@
+// Buffers, images and one-shot submission. Each is move-only through its owners (vk/owned.h);
+// nothing is sub-allocated yet (one VkDeviceMemory per resource).
+#pragma once
+
+#include "vk/context.h"
+#include "vk/memory_blocks.h"
+#include "vk/owned.h"
+
+#include <cstdint>
+#include <span>
+
+namespace lookout::gpu {
+
+// Memory kinds, chosen from the device's memory types (never assumed, as lavapipe's one
+// host-visible device-local heap would make easy).
+enum class MemoryUse {
+  DeviceLocal,  // GPU-only; uploads go through a staging buffer unless it is also host-visible
+  Upload,       // host-visible and coherent, written by the CPU
+  Readback,     // host-visible and coherent, preferably cached, read by the CPU
+};
+
+// A buffer and its memory (vk/memory_blocks.h), persistently mapped when host-visible.
+// Default: empty.
+struct Buffer {
+  Buffer() = default;
+  Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
+
+  DeviceAllocation memory;  // declared first: given back after the buffer bound to it
+  vk::Buffer handle;
+  VkDeviceSize size = 0;
+  void* mapped = nullptr;  // set when the memory is host-visible
+};
+
+// A 2D image, its memory and a view of all of it.
+struct Image {
+  Image() = default;
+  Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat format,
+        VkImageUsageFlags usage, VkImageAspectFlags aspect);
+
+  DeviceAllocation memory;
+  vk::Image handle;
+  vk::ImageView view;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  uint32_t width = 0, height = 0;
+};
+
+// A command buffer, from a pool of its own, and a fence, reused for each submission.
+class Submitter {
+ public:
+  explicit Submitter(const Context& ctx);
+
+  VkCommandBuffer begin();  // resets and begins the command buffer
+  // Ends, submits and waits at most `timeoutSeconds` (a hung GPU is an error, not a hang).
+  void submitAndWait(double timeoutSeconds = 60.0);
+
+ private:
+  const Context& ctx_;
+  vk::CommandPool pool_;  // frees the command buffer
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  vk::Fence fence_;
+};
+
+// Writes `bytes` into `dst` at offset 0: directly when it is mapped, else through a staging
+// buffer copied on the GPU (and waited for).
+void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
+            std::span<const std::byte> bytes);
+
+// Copies `size` bytes from the start of `src` to `dstOffset` in `dst`; nothing for 0 bytes (a
+// zero-size region is invalid).
+void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
+                VkDeviceSize size);
+
+// One global memory barrier (synchronization2): `src` writes made available and visible to `dst`.
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+}  // namespace lookout::gpu
