@@ -25,10 +25,10 @@ add_library(lookout_parsers STATIC
   ${PROJECT_SOURCE_DIR}/host/io/camera_json.cpp
   ${PROJECT_SOURCE_DIR}/host/io/json_out.cpp
   ${PROJECT_SOURCE_DIR}/host/io/atomic_file.cpp
-  ${PROJECT_SOURCE_DIR}/host/app/camera_options.cpp
-  ${PROJECT_SOURCE_DIR}/host/app/axes_options.cpp
+  ${PROJECT_SOURCE_DIR}/host/app/cli/camera_options.cpp
+  ${PROJECT_SOURCE_DIR}/host/app/cli/axes_options.cpp
   ${PROJECT_SOURCE_DIR}/host/scene/file_axes.cpp
-  ${PROJECT_SOURCE_DIR}/host/app/view_options.cpp)
+  ${PROJECT_SOURCE_DIR}/host/app/cli/view_options.cpp)
 target_include_directories(lookout_parsers PUBLIC ${PROJECT_SOURCE_DIR}/host
                            ${PROJECT_SOURCE_DIR}/shaders)
 target_compile_definitions(lookout_parsers PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE

@@ -1,5 +1,5 @@
-// The bench's render scene (app/bench/bench_scene.h): every point inside the camera's frustum, at the
-// stated depths, the same points every run.
+// The bench's render scene (app/bench/bench_scene.h): every point inside the camera's frustum, at
+// the stated depths, the same points every run.
 #include "app/bench/bench_scene.h"
 
 #include <gtest/gtest.h>

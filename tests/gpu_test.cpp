@@ -2,11 +2,11 @@
 // validation. work_split_test.cpp runs both stable kernels through the same cases.
 #include "cpu/cull.h"
 #include "cull_check.h"
-#include "vk/check.h"
-#include "vk/pipeline_cache.h"
 #include "gpu/point_renderer.h"
 #include "gpu_fixture.h"
 #include "test_data.h"
+#include "vk/check.h"
+#include "vk/pipeline_cache.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,9 +4,9 @@
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
 #include "gpu/point_renderer.h"
-#include "vk/srgb.h"
 #include "gpu_fixture.h"
 #include "test_views.h"
+#include "vk/srgb.h"
 
 #include <cstring>
 #include <random>

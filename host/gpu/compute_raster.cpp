@@ -1,7 +1,7 @@
 #include "gpu/compute_raster.h"
 
-#include "vk/check.h"
 #include "gpu/cull_pass.h"
+#include "vk/check.h"
 #include "vk/embedded_shaders.h"
 #include "vk/graphics_pipeline.h"
 #include "vk/srgb.h"

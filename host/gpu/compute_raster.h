@@ -9,8 +9,8 @@
 #pragma once
 
 #include "gpu/chunks.h"
-#include "vk/owned.h"
 #include "gpu/point_raster.h"
+#include "vk/owned.h"
 
 #include <span>
 #include <vector>

@@ -6,10 +6,10 @@
 
 #include "gpu/chunks.h"
 #include "gpu/frame.h"
-#include "vk/owned.h"
 #include "gpu/pass.h"
-#include "vk/resources.h"
 #include "shared.h"
+#include "vk/owned.h"
+#include "vk/resources.h"
 
 #include <map>
 #include <optional>

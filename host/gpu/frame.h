@@ -3,8 +3,8 @@
 // the stages come from a FrameClock whose marks are passes in the list.
 #pragma once
 
-#include "vk/owned.h"
 #include "gpu/pass.h"
+#include "vk/owned.h"
 #include "vk/resources.h"
 
 #include <cstdint>

@@ -1,10 +1,10 @@
 // The observer's draw of every object (ObjectRenderer::recordObserverDraw) and its pipeline:
 // set 0 the objects' (it reads the spheres), set 1 the main camera's ObjectCullParams (a
 // uniform: with the view-projection it would not fit 128 bytes of push constants).
+#include "gpu/object_renderer.h"
 #include "vk/check.h"
 #include "vk/embedded_shaders.h"
 #include "vk/graphics_pipeline.h"
-#include "gpu/object_renderer.h"
 #include "vk/vk_objects.h"
 
 #include <cstring>

@@ -19,12 +19,12 @@
 #include "gpu/camera_view.h"
 #include "gpu/cull_params.h"
 #include "gpu/frame.h"
-#include "vk/owned.h"
-#include "vk/resources.h"
 #include "gpu/view_settings.h"
 #include "math/camera.h"
 #include "scene/meshes.h"
 #include "shared.h"
+#include "vk/owned.h"
+#include "vk/resources.h"
 
 #include <cstdint>
 #include <memory>

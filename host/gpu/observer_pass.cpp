@@ -1,9 +1,9 @@
 #include "gpu/observer_pass.h"
 
+#include "gpu/object_renderer.h"
 #include "vk/check.h"
 #include "vk/embedded_shaders.h"
 #include "vk/graphics_pipeline.h"
-#include "gpu/object_renderer.h"
 #include "vk/vk_objects.h"
 
 #include <algorithm>

@@ -5,11 +5,11 @@
 
 #include "gpu/cull_params.h"
 #include "gpu/observer_view.h"
-#include "vk/owned.h"
 #include "gpu/pass.h"
 #include "gpu/render_target.h"
-#include "vk/resources.h"
 #include "shared.h"
+#include "vk/owned.h"
+#include "vk/resources.h"
 
 #include <cstdint>
 #include <optional>

@@ -4,8 +4,8 @@
 // index, through one descriptor set per chunk.
 #pragma once
 
-#include "vk/owned.h"
 #include "gpu/point_raster.h"
+#include "vk/owned.h"
 
 #include <vector>
 

@@ -7,8 +7,8 @@
 
 #include "gpu/camera_view.h"
 #include "gpu/chunks.h"
-#include "vk/resources.h"
 #include "shared.h"
+#include "vk/resources.h"
 
 #include <cstdint>
 #include <vector>

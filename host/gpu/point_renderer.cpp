@@ -1,9 +1,9 @@
 #include "gpu/point_renderer.h"
 
-#include "vk/check.h"
 #include "gpu/compute_raster.h"
 #include "gpu/object_renderer.h"
 #include "gpu/pipeline_raster.h"
+#include "vk/check.h"
 
 #include <algorithm>
 #include <cstring>

@@ -3,8 +3,8 @@
 // (ObserverPass) each own one. Dynamic rendering; no render pass objects, no swapchain.
 #pragma once
 
-#include "vk/resources.h"
 #include "shared.h"
+#include "vk/resources.h"
 
 #include <cstdint>
 #include <span>

@@ -7,9 +7,9 @@
 #pragma once
 
 #include "gpu/camera_view.h"
-#include "vk/owned.h"
 #include "gpu/pass.h"
 #include "gpu/point_raster.h"
+#include "vk/owned.h"
 #include "vk/resources.h"
 
 #include <cstdint>

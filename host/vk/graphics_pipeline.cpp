@@ -1,9 +1,9 @@
 #include "vk/graphics_pipeline.h"
 
-#include "vk/check.h"
 #include "gpu/render_target.h"
-#include "vk/vk_objects.h"
 #include "shared.h"
+#include "vk/check.h"
+#include "vk/vk_objects.h"
 
 namespace lookout::gpu {
 

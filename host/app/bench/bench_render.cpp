@@ -2,8 +2,8 @@
 #include "app/bench/bench_util.h"
 
 #include "app/bench/bench_scene.h"
-#include "app/render/render_path.h"
 #include "app/cli/stopwatch.h"
+#include "app/render/render_path.h"
 #include "gpu/point_renderer.h"
 #include "io/png_queue.h"
 #include "io/png_write.h"

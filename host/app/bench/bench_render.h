@@ -1,12 +1,12 @@
-// The render rows of `lookout bench`, on issue 9's scene (app/bench/bench_scene.h: 1M points uniform in
-// the article camera's frustum, 1920x1080, point size 1): per rasterizer (pipeline, compute,
-// compute32), frames/s and the stages' times, in interleaved rounds; and the end-to-end frames/s
-// of a camera path writing PNGs through io::PngQueue as `lookout render --path` does, pipeline
-// against compute in alternating sequences.
+// The render rows of `lookout bench`, on issue 9's scene (app/bench/bench_scene.h: 1M points
+// uniform in the article camera's frustum, 1920x1080, point size 1): per rasterizer (pipeline,
+// compute, compute32), frames/s and the stages' times, in interleaved rounds; and the end-to-end
+// frames/s of a camera path writing PNGs through io::PngQueue as `lookout render --path` does,
+// pipeline against compute in alternating sequences.
 #pragma once
 
-#include "vk/context.h"
 #include "io/json_out.h"
+#include "vk/context.h"
 
 #include <cstdint>
 #include <string>

@@ -2,10 +2,10 @@
 
 #include "app/cli/camera_options.h"
 #include "app/render/render_frame.h"
-#include "vk/memory_blocks.h"
-#include "vk/owned.h"
 #include "math/move.h"
 #include "scene/scene_source.h"
+#include "vk/memory_blocks.h"
+#include "vk/owned.h"
 
 #include <unistd.h>
 

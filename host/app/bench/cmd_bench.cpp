@@ -2,7 +2,8 @@
 // in the same run, interleaved. Sections: the point cull (the stable kernel against the
 // transform-only ceiling and the peers' atomic-append cull), the render rows and camera-path
 // sequences per rasterizer (app/bench/bench_render.h), start-up and the default run with warm and
-// disabled caches (app/bench/bench_startup.h), the PNG encoders (app/bench/bench_png.h). Optionally as JSON.
+// disabled caches (app/bench/bench_startup.h), the PNG encoders (app/bench/bench_png.h). Optionally
+// as JSON.
 #include "app/bench/bench_index.h"
 #include "app/bench/bench_kernels.h"
 #include "app/bench/bench_mesh.h"

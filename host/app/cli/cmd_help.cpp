@@ -1,8 +1,8 @@
 // `lookout help [COMMAND]` and `lookout --version`.
 #include "app/cli/commands.h"
 #include "app/cli/usage_error.h"
-#include "vk/context.h"
 #include "io/library_versions.h"
+#include "vk/context.h"
 
 #include <cstdio>
 

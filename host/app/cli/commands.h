@@ -15,8 +15,8 @@ void addCullCommand(CLI::App& app, int& exitCode);
 void addVerifyCommand(CLI::App& app, int& exitCode);
 void addGenPointsCommand(CLI::App& app, int& exitCode);
 void addFigureCommand(CLI::App& app, int& exitCode);
-void addHelpCommand(CLI::App& app);     // cmd_help.cpp: `lookout help [COMMAND]`
-void addVersionFlag(CLI::App& app);     // cmd_help.cpp: `lookout --version`
+void addHelpCommand(CLI::App& app);  // cmd_help.cpp: `lookout help [COMMAND]`
+void addVersionFlag(CLI::App& app);  // cmd_help.cpp: `lookout --version`
 void addIndexCommand(CLI::App& app, int& exitCode);
 
 // `lookout` with no arguments: render the default scene with every default.

@@ -5,8 +5,8 @@
 // the same frame: points and meshes in one image with one depth buffer.
 //
 // This file is the options and the order of the calls: the scene comes from scene/scene_source.h,
-// a frame's GPU work from app/render/render_frame.h, a sequence from app/render/render_path.h, the lines and
-// the --stats JSON from app/render/render_report.h.
+// a frame's GPU work from app/render/render_frame.h, a sequence from app/render/render_path.h, the
+// lines and the --stats JSON from app/render/render_report.h.
 //
 // A sequence reuses one Context and one PointRenderer: the device, pipelines, buffers and
 // command buffers are made once and the points uploaded once; each frame only rewrites the
@@ -16,20 +16,20 @@
 #include "app/cli/camera_options.h"
 #include "app/cli/commands.h"
 #include "app/cli/cull_options.h"
-#include "app/render/frame_outputs.h"
 #include "app/cli/gpu_session.h"
 #include "app/cli/interrupt.h"
+#include "app/cli/report.h"
+#include "app/cli/stopwatch.h"
+#include "app/cli/usage_error.h"
+#include "app/cli/view_options.h"
+#include "app/render/frame_outputs.h"
 #include "app/render/render_frame.h"
 #include "app/render/render_path.h"
 #include "app/render/render_report.h"
 #include "app/render/render_stream.h"
-#include "app/cli/report.h"
 #include "app/render/scene_view.h"
-#include "app/cli/stopwatch.h"
 #include "app/trace/trace.h"
 #include "app/trace/trace_render.h"
-#include "app/cli/usage_error.h"
-#include "app/cli/view_options.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
 #include "io/png_write.h"

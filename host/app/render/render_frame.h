@@ -4,12 +4,12 @@
 #pragma once
 
 #include "cull/cull_settings.h"
-#include "vk/context.h"
 #include "gpu/cull_params.h"
 #include "gpu/object_renderer.h"
 #include "gpu/observer_view.h"
 #include "gpu/point_renderer.h"
 #include "scene/scene_source.h"
+#include "vk/context.h"
 
 #include <cstdint>
 #include <optional>

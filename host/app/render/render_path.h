@@ -3,10 +3,10 @@
 // thread (io/png_queue.h) so that encoding frame k overlaps drawing frame k+1.
 #pragma once
 
+#include "app/cli/stopwatch.h"
 #include "app/render/frame_outputs.h"
 #include "app/render/render_frame.h"
 #include "app/render/render_report.h"
-#include "app/cli/stopwatch.h"
 #include "scene/camera_path.h"
 
 #include <cstdint>

@@ -1,13 +1,13 @@
 // `lookout render --scene FILE` for a point file streamed instead of loaded: read a chunk at a
-// time on a reader thread (app/render/point_stream.h), each chunk uploaded, culled and drawn over the
-// last (PointRenderer::drawOverLast) into one image, so peak memory is the ring's and the
+// time on a reader thread (app/render/point_stream.h), each chunk uploaded, culled and drawn over
+// the last (PointRenderer::drawOverLast) into one image, so peak memory is the ring's and the
 // device's chunk buffers, not the file's size. The first pass over the file (positions only)
 // gives the origin and, for a fitted camera, the bounds (scene/fit.h: scanBounds).
 #pragma once
 
 #include "app/cli/camera_options.h"
-#include "app/render/frame_outputs.h"
 #include "app/cli/gpu_session.h"
+#include "app/render/frame_outputs.h"
 #include "cull/cull_settings.h"
 #include "gpu/point_raster.h"
 #include "gpu/view_settings.h"

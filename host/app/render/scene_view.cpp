@@ -2,9 +2,9 @@
 
 #include "app/cli/axes_options.h"
 #include "app/cli/usage_error.h"
-#include "vk/srgb.h"
 #include "scene/fit.h"
 #include "scene/mesh_color.h"
+#include "vk/srgb.h"
 
 #include <algorithm>
 #include <cmath>
