@@ -132,6 +132,7 @@ add_library(lookout_core STATIC
   host/io/read_input.cpp
   host/io/png_queue.cpp
   host/io/compose.cpp
+  host/io/rgba_draw.cpp
   host/io/png_gray16.cpp
   host/image/depth_image.cpp
   host/image/eye_dome.cpp
@@ -146,7 +147,16 @@ add_library(lookout_core STATIC
   host/scene/camera_path.cpp
   host/scene/stroke_font.cpp
   host/scene/figure_builder.cpp
+  host/scene/figure_layout.cpp
+  host/scene/figure_parts.cpp
   host/scene/figures.cpp
+  host/scene/figures_rows.cpp
+  host/scene/figures_world_up.cpp
+  host/scene/figures_example.cpp
+  host/scene/figures_cull.cpp
+  host/scene/figures_moves.cpp
+  host/scene/figures_diagram.cpp
+  host/scene/observer_legend.cpp
 )
 target_include_directories(lookout_core PUBLIC host ${LOOKOUT_SHADER_DIR}
                            PRIVATE ${LOOKOUT_SPV_DIR})

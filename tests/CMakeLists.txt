@@ -122,6 +122,8 @@ lookout_test(ortho_cull_test GPU SOURCES ortho_cull_test.cpp cull_check.cpp gpu_
 lookout_test(cli_signals_test GPU SOURCES cli_signals_test.cpp)
 lookout_test(figures_test SOURCES figures_test.cpp)
 add_dependencies(figures_test lookout)
+lookout_test(observer_legend_test GPU SOURCES observer_legend_test.cpp)
+add_dependencies(observer_legend_test lookout)
 add_dependencies(cli_signals_test lookout)
 lookout_test(cli_hostile_test GPU SOURCES cli_hostile_test.cpp)
 add_dependencies(cli_hostile_test lookout)

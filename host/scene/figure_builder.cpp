@@ -1,10 +1,12 @@
 #include "scene/figure_builder.h"
 
 #include "math/angles.h"
+#include "scene/figure_layout.h"
 #include "scene/stroke_font.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace lookout::scene {
 
@@ -91,14 +93,89 @@ double FigureBuilder::widthOf(std::string_view text) const {
   return strokeTextWidth(text) / kGlyphHeight;
 }
 
-void FigureBuilder::label(std::string_view text, const glm::dvec3& at, unsigned kind, double dx,
-                          double dy) {
+FigureLabel FigureBuilder::boxOf(std::string_view text, const glm::dvec3& at, double dx,
+                                 double dy) const {
   const double unit = unitAt(at);
   const glm::dvec3 r = right(observer_.R) * unit, u = up(observer_.R) * unit;
-  const glm::dvec3 corner = at + kGlyphHeight * (dx * r + dy * u);
+  FigureLabel box;
+  box.text = text;
+  box.corner = at + kGlyphHeight * (dx * r + dy * u);
+  box.across = strokeTextWidth(text) * r;
+  box.upward = kGlyphHeight * u;
+  return box;
+}
+
+void FigureBuilder::label(std::string_view text, const glm::dvec3& at, unsigned kind, double dx,
+                          double dy) {
+  FigureLabel box = boxOf(text, at, dx, dy);
+  const double unit = unitAt(at);
+  const glm::dvec3 r = right(observer_.R) * unit, u = up(observer_.R) * unit;
   std::vector<glm::dvec3> strokes;
-  strokeText(strokes, text, corner, r, u);
+  strokeText(strokes, text, box.corner, r, u);
+  box.first = lines_.size();
   for (size_t i = 0; i + 1 < strokes.size(); i += 2) line(strokes[i], strokes[i + 1], kind);
+  box.count = lines_.size() - box.first;
+  labels_.push_back(std::move(box));
+}
+
+void FigureBuilder::labelCentred(std::string_view text, const glm::dvec3& at, unsigned kind,
+                                 double dy) {
+  label(text, at, kind, -0.5 * widthOf(text), dy);
+}
+
+size_t FigureBuilder::labelClear(std::span<const std::string> lines, unsigned kind,
+                                 std::span<const Spot> spots, double aspect) {
+  double width = 0;
+  for (const std::string& l : lines) width = std::max(width, widthOf(l));
+  const double height = blockHeight(lines.size());
+  size_t best = 0, fewest = SIZE_MAX;
+  for (size_t i = 0; i < spots.size() && fewest > 0; ++i) {
+    // The block's box: a label of its width whose capitals are `height` label heights tall.
+    FigureLabel box = boxOf("", spots[i].at, spots[i].dx, spots[i].dy);
+    box.across = right(observer_.R) * (unitAt(spots[i].at) * kGlyphHeight * width);
+    box.upward *= height;
+    const ImageRect rect = onImagePlane(observer_, box, kPlacementMargin / height);
+    size_t n = insideView(rect, tanHalfFov_, aspect) ? 0 : SIZE_MAX / 2;
+    for (size_t v = 0; v + 1 < lines_.size(); v += 2)
+      n += segmentCrossesRect(observer_, lines_[v], lines_[v + 1], rect);
+    if (n < fewest) {
+      fewest = n;
+      best = i;
+    }
+  }
+  const Spot& s = spots[best];
+  for (size_t l = 0; l < lines.size(); ++l)
+    label(lines[l], s.at, kind, s.dx + 0.5 * (width - widthOf(lines[l])),
+          s.dy + kLineStep * double(lines.size() - 1 - l));
+  return best;
+}
+
+size_t FigureBuilder::labelClear(const std::string& text, unsigned kind,
+                                 std::span<const Spot> spots, double aspect) {
+  return labelClear(std::span<const std::string>(&text, 1), kind, spots, aspect);
+}
+
+std::vector<FigureBuilder::Spot> FigureBuilder::spotsAround(const glm::dvec3& centre, double radius,
+                                                            double width, double height) const {
+  const glm::dvec3 r = right(observer_.R), u = up(observer_.R);
+  const double label = unitAt(centre) * kGlyphHeight;  // one label height at the centre
+  const double degrees[16] = {-90,   90,     0,    180,   -45,   -135,   45,   135,
+                              -67.5, -112.5, 67.5, 112.5, -22.5, -157.5, 22.5, 157.5};
+  std::vector<Spot> spots;
+  for (const double gap : {0.3, 1.0, 2.0, 3.0, 4.5})
+    for (const double a : degrees) {
+      const double c = std::cos(a * kPi / 180), s = std::sin(a * kPi / 180);
+      // The block's nearest edge faces the shape: left of it when it is to the left, etc.
+      const double cx = std::abs(c) < 1e-9 ? 0 : c, sy = std::abs(s) < 1e-9 ? 0 : s;
+      spots.push_back({centre + (radius + gap * label) * (cx * r + sy * u), -0.5 * width * (1 - cx),
+                       -0.5 * height * (1 - sy)});
+    }
+  return spots;
+}
+
+void FigureBuilder::finish(FigureScene& f) {
+  f.lines = std::move(lines_);
+  f.labels = std::move(labels_);
 }
 
 }  // namespace lookout::scene

@@ -17,14 +17,23 @@
 
 namespace lookout::scene {
 
+// A label's box: the rectangle facing the observer at `corner`, spanned by `across` (the text's
+// width) and `upward` (a capital's height); its strokes are lines[first, first + count).
+struct FigureLabel {
+  std::string text;
+  glm::dvec3 corner, across, upward;
+  size_t first = 0, count = 0;
+};
+
 struct FigureScene {
   std::string name;
-  std::string caption;            // one line: what is drawn, and the colours
-  Camera observer;                // world-fixed, looks at the figure
-  double fovYDegrees = 30;        // the observer's
-  Camera camera;                  // the article's camera: its cull colours the points
-  std::vector<glm::vec4> points;  // world xyz, w = 1
-  std::vector<glm::vec4> lines;   // LINE_LIST vertices: world xyz, w = a kObserverLine* colour
+  std::string caption;              // one line: what is drawn, and the colours
+  Camera observer;                  // world-fixed, looks at the figure
+  double fovYDegrees = 30;          // the observer's
+  Camera camera;                    // the article's camera: its cull colours the points
+  std::vector<glm::vec4> points;    // world xyz, w = 1
+  std::vector<glm::vec4> lines;     // LINE_LIST vertices: world xyz, w = a kObserverLine* colour
+  std::vector<FigureLabel> labels;  // every label's box, in the order drawn
 };
 
 // The names `makeFigure` knows, in the article's order.

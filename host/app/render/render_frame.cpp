@@ -1,6 +1,7 @@
 #include "app/render/render_frame.h"
 
 #include "io/compose.h"
+#include "scene/observer_legend.h"
 
 namespace lookout::app {
 
@@ -41,11 +42,14 @@ OutImage outImage(ObserverMode observer, const gpu::PointRenderer& renderer,
     case ObserverMode::None:
       return {renderer.pixels(), view.width, view.height};
     case ObserverMode::Only:
-      return {renderer.observerPixels(), view.width, view.height};
+      return {
+          scene::withObserverLegend(renderer.observerPixels(), view.width, view.height, scratch),
+          view.width, view.height};
     case ObserverMode::SideBySide:
       break;
   }
   io::sideBySide(renderer.pixels(), renderer.observerPixels(), view.width, view.height, scratch);
+  scene::drawObserverLegend({scratch, 2 * view.width, view.height}, view.width, view.width);
   return {scratch, 2 * view.width, view.height};
 }
 
