@@ -100,9 +100,10 @@ void addFigureCommand(CLI::App& app, int& exitCode) {
       "Draw a figure with lookout's renderer: vectors, planes and labels as lines, built with\n"
       "lookout's own math from the article's camera (eye -1,0,1, target -2,0,2; axes, views,\n"
       "rotations and example before its pitch 45, the others after it), seen by a world-fixed\n"
-      "observer. The article's Figs 1-2 and 5 (axes), 3 (look-up), 4 (views), 6-7 (up), 8-9\n"
-      "(distance), 10 (example), 11 (verified); rotations and sphere are lookout's own, and\n"
-      "buffers is a diagram of a frame. The camera options replace the article's camera, to\n"
+      "observer. The article's Figs 1-2 (axes), 3 (look-up), 4 (views), 5 (new-axes), 6-7\n"
+      "(up), 8-9 (distance), 10 (example), 11 (verified); rotations and sphere are lookout's\n"
+      "own, and buffers is a diagram of a frame. The camera options replace the article's camera, "
+      "to\n"
       "turn a figure around (not the diagram). Names: " +
           names + ".\nThe walkthrough (docs/walkthrough.md) shows each beside its text.");
   cmd->add_option("name", args.name, "Which figure: " + names)->required();
