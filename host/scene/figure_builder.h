@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
