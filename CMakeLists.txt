@@ -164,55 +164,63 @@ set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu
 set_source_files_properties(host/app/cli/cmd_help.cpp PROPERTIES COMPILE_DEFINITIONS
                             LOOKOUT_VERSION="${PROJECT_VERSION}")
 
-# --- the CLI ---------------------------------------------------------------------------------
-add_executable(lookout
-  host/app/main.cpp
+# --- the commands, as a library: main.cpp and the tests link it ----------------------------------
+# A folder per command (render/, cull/, verify/, explain/, trace/, index/, bench/) and cli/ for
+# what they share. CLI11 stays private: only the headers that register options include it, and
+# whoever includes those (main.cpp) links CLI11 itself.
+add_library(lookout_app STATIC
   host/app/cli/axes_options.cpp
-  host/app/bench/bench_mesh.cpp
-  host/app/cli/cmd_help.cpp
-  host/app/cli/camera_options.cpp
   host/app/cli/camera_file.cpp
-  host/app/render/cmd_render.cpp
-  host/app/render/render_frame.cpp
-  host/app/render/render_path.cpp
-  host/app/render/render_stream.cpp
-  host/app/render/frame_outputs.cpp
-  host/app/render/point_stream.cpp
-  host/app/render/render_report.cpp
-  host/app/render/scene_view.cpp
-  host/app/cli/cmd_gen_points.cpp
-  host/app/cli/progress.cpp
-  host/app/cli/interrupt.cpp
-  host/app/cli/view_options.cpp
-  host/app/explain/cmd_explain.cpp
-  host/app/explain/explain_print.cpp
-  host/app/explain/explain_errata.cpp
-  host/app/explain/explain_sphere.cpp
-  host/app/explain/explain_right_handed.cpp
-  host/app/trace/trace.cpp
-  host/app/trace/trace_buffers.cpp
-  host/app/trace/trace_render.cpp
+  host/app/cli/camera_options.cpp
   host/app/cli/cmd_devices.cpp
-  host/app/explain/cmd_figure.cpp
-  host/app/index/cmd_index.cpp
-  host/app/cli/report.cpp
+  host/app/cli/cmd_gen_points.cpp
+  host/app/cli/cmd_help.cpp
   host/app/cli/cull_options.cpp
   host/app/cli/gpu_session.cpp
-  host/app/bench/cmd_bench.cpp
-  host/app/bench/bench_render.cpp
-  host/app/bench/bench_scene.cpp
-  host/app/bench/bench_stream.cpp
-  host/app/bench/bench_index.cpp
-  host/app/bench/bench_startup.cpp
-  host/app/bench/bench_soak.cpp
-  host/app/bench/bench_kernels.cpp
-  host/app/bench/bench_png.cpp
+  host/app/cli/interrupt.cpp
+  host/app/cli/progress.cpp
+  host/app/cli/report.cpp
+  host/app/cli/view_options.cpp
+  host/app/render/cmd_render.cpp
+  host/app/render/frame_files.cpp
+  host/app/render/frame_outputs.cpp
+  host/app/render/point_stream.cpp
+  host/app/render/render_frame.cpp
+  host/app/render/render_options.cpp
+  host/app/render/render_path.cpp
+  host/app/render/render_report.cpp
+  host/app/render/render_stream.cpp
+  host/app/render/scene_view.cpp
   host/app/cull/cmd_cull.cpp
   host/app/verify/cmd_verify.cpp
   host/app/verify/verify_raster.cpp
   host/app/verify/verify_raster_scenes.cpp
+  host/app/explain/cmd_explain.cpp
+  host/app/explain/cmd_figure.cpp
+  host/app/explain/explain_errata.cpp
+  host/app/explain/explain_print.cpp
+  host/app/explain/explain_right_handed.cpp
+  host/app/explain/explain_sphere.cpp
+  host/app/trace/trace.cpp
+  host/app/trace/trace_buffers.cpp
+  host/app/trace/trace_render.cpp
+  host/app/index/cmd_index.cpp
+  host/app/bench/bench_index.cpp
+  host/app/bench/bench_kernels.cpp
+  host/app/bench/bench_mesh.cpp
+  host/app/bench/bench_png.cpp
+  host/app/bench/bench_render.cpp
+  host/app/bench/bench_scene.cpp
+  host/app/bench/bench_soak.cpp
+  host/app/bench/bench_startup.cpp
+  host/app/bench/bench_stream.cpp
+  host/app/bench/cmd_bench.cpp
 )
-target_link_libraries(lookout PRIVATE lookout_core CLI11::CLI11 lookout_warnings)
+target_link_libraries(lookout_app PUBLIC lookout_core PRIVATE CLI11::CLI11 lookout_warnings)
+
+# --- the CLI ---------------------------------------------------------------------------------
+add_executable(lookout host/app/main.cpp)
+target_link_libraries(lookout PRIVATE lookout_app CLI11::CLI11 lookout_warnings)
 
 # --- fuzz harnesses ----------------------------------------------------------------------------
 if(LOOKOUT_FUZZ)

@@ -17,10 +17,10 @@ int main(int argc, char** argv) {
 #ifdef __GLIBC__
   // llvmpipe allocates and frees large blocks every frame. With glibc's defaults free() hands
   // them back to the kernel (blocks above the mmap threshold are unmapped; free memory at the
-  // heap top beyond 128 KiB is trimmed) and the next frame faults them in again. Measured on a
-  // 20-frame 640x360 path of 100k points (2 cores): 56-84 ms a frame and ~60k page faults
-  // without these, 33-47 ms and ~20k with them. Large thresholds keep the memory in the process
-  // across frames. (32 MiB is the largest mmap threshold glibc accepts on 64-bit.)
+  // heap top beyond 128 KiB is trimmed) and the next frame faults them in again. Large
+  // thresholds keep the memory in the process across frames (measured in docs/performance.md,
+  // "glibc's trim and mmap thresholds"). 32 MiB is the largest mmap threshold glibc accepts on
+  // 64-bit.
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif

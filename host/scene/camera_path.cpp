@@ -59,6 +59,83 @@ std::optional<double> number(const std::string& word) {
   return v;
 }
 
+// One line of a path, as its commands read their arguments: an error names "FILE:LINE".
+struct PathLine {
+  const std::string& file;
+  size_t line;  // 1-based
+  std::vector<std::string> words;  // words[0] the command
+
+  const std::string& command() const { return words[0]; }
+  size_t args() const { return words.size() - 1; }
+
+  CameraPathError fail(const std::string& reason) const {
+    return CameraPathError(file + ":" + std::to_string(line) + ": " + reason);
+  }
+  void wantArgs(size_t n, const char* usage) const {
+    if (args() != n)
+      throw fail(command() + ": expected " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") +
+                 " ('" + usage + "'), got " + std::to_string(args()));
+  }
+  double finite(const std::string& word, const char* what) const {
+    const auto v = number(word);
+    if (!v)
+      throw fail(command() + ": " + what + " " + parse::quoteValue(word) + " is not a number");
+    if (!std::isfinite(*v))
+      throw fail(command() + ": " + what + " " + parse::quoteValue(word) + " is not finite");
+    return *v;
+  }
+  glm::dvec3 vec3(const std::string& word, const char* what) const {
+    glm::dvec3 v(0.0);
+    size_t from = 0;
+    for (int i = 0; i < 3; ++i) {
+      const size_t comma = word.find(',', from);
+      if ((i == 2) != (comma == std::string::npos))
+        throw fail(command() + ": " + what + " expected x,y,z, got " + parse::quoteValue(word));
+      v[i] = finite(word.substr(from, i == 2 ? std::string::npos : comma - from), what);
+      from = comma + 1;
+    }
+    return v;
+  }
+};
+
+// "frames N": the previous step again, N times.
+PathStep repeatStep(const PathLine& l, const std::vector<PathStep>& steps) {
+  l.wantArgs(1, "frames N");
+  if (steps.empty()) throw l.fail("frames: no previous command to repeat");
+  const auto n = number(l.words[1]);
+  if (!n || !std::isfinite(*n) || *n != std::floor(*n))
+    throw l.fail("frames: N '" + l.words[1] + "' is not a whole number");
+  if (!(*n >= 1 && *n <= kMaxPathRepeat))
+    throw l.fail("frames: N " + l.words[1] + " is out of range 1.." +
+                 std::to_string(kMaxPathRepeat));
+  PathStep repeat = steps.back();
+  repeat.frames = uint32_t(*n);
+  repeat.line = l.line;
+  return repeat;
+}
+
+// "lookat e t", or one of the command-line moves: one frame.
+PathStep commandStep(const PathLine& l) {
+  const std::optional<Move::Kind> kind = moveKindOf(l.command());
+  if (l.command() != "lookat" && !kind)
+    throw l.fail("unknown command " + parse::quoteValue(l.command()) +
+                 " (expected lookat, yaw, pitch, roll, forward, strafe, rise or frames)");
+  PathStep step;
+  step.lookAt = !kind;
+  step.line = l.line;
+  if (step.lookAt) {
+    l.wantArgs(2, "lookat ex,ey,ez tx,ty,tz");
+    step.eye = l.vec3(l.words[1], "eye");
+    step.target = l.vec3(l.words[2], "target");
+    if (step.eye == step.target) throw l.fail("lookat: eye equals target (no line of sight)");
+  } else {
+    const bool rotation = isRotation(*kind);
+    l.wantArgs(1, rotation ? "D degrees" : "N units");
+    step.move = moveFrom(*kind, l.finite(l.words[1], rotation ? "angle" : "distance"));
+  }
+  return step;
+}
+
 }  // namespace
 
 std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& nameForErrors) {
@@ -74,86 +151,17 @@ std::vector<PathStep> parseCameraPath(std::string_view text, const std::string& 
     ++lineNo;
     if (lineNo == 1 && line.starts_with("\xEF\xBB\xBF")) line.remove_prefix(3);  // UTF-8 BOM
 
-    const std::vector<std::string> words = wordsOf(line);
-    if (words.empty()) {
+    const PathLine l{nameForErrors, lineNo, wordsOf(line)};
+    if (l.words.empty()) {
       if (end == text.size()) break;
       continue;
     }
-    auto fail = [&](const std::string& reason) -> CameraPathError {
-      return CameraPathError(nameForErrors + ":" + std::to_string(lineNo) + ": " + reason);
-    };
-    const std::string& command = words[0];
-    const size_t args = words.size() - 1;
-    auto wantArgs = [&](size_t n, const char* usage) {
-      if (args != n)
-        throw fail(command + ": expected " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") +
-                   " ('" + usage + "'), got " + std::to_string(args));
-    };
-    auto finite = [&](const std::string& word, const char* what) {
-      const auto v = number(word);
-      if (!v)
-        throw fail(command + ": " + what + " " + parse::quoteValue(word) + " is not a number");
-      if (!std::isfinite(*v))
-        throw fail(command + ": " + what + " " + parse::quoteValue(word) + " is not finite");
-      return *v;
-    };
-    auto vec3 = [&](const std::string& word, const char* what) {
-      glm::dvec3 v(0.0);
-      size_t from = 0;
-      for (int i = 0; i < 3; ++i) {
-        const size_t comma = word.find(',', from);
-        if ((i == 2) != (comma == std::string::npos))
-          throw fail(command + ": " + what + " expected x,y,z, got " + parse::quoteValue(word));
-        v[i] = finite(word.substr(from, i == 2 ? std::string::npos : comma - from), what);
-        from = comma + 1;
-      }
-      return v;
-    };
-
-    if (command == "frames") {
-      wantArgs(1, "frames N");
-      if (steps.empty()) throw fail("frames: no previous command to repeat");
-      const auto n = number(words[1]);
-      if (!n || !std::isfinite(*n) || *n != std::floor(*n))
-        throw fail("frames: N '" + words[1] + "' is not a whole number");
-      if (!(*n >= 1 && *n <= kMaxPathRepeat))
-        throw fail("frames: N " + words[1] + " is out of range 1.." +
-                   std::to_string(kMaxPathRepeat));
-      PathStep repeat = steps.back();
-      repeat.frames = uint32_t(*n);
-      repeat.line = lineNo;
-      steps.push_back(repeat);
-      total += repeat.frames;
-      if (total > kMaxPathFrames)
-        throw fail("the path reaches " + std::to_string(total) +
-                   " frames here; one run renders at "
-                   "most " +
-                   std::to_string(kMaxPathFrames) + " (split the path)");
-      continue;
-    }
-    const std::optional<Move::Kind> kind = moveKindOf(command);
-    if (command != "lookat" && !kind)
-      throw fail("unknown command " + parse::quoteValue(command) +
-                 " (expected lookat, yaw, pitch, roll, forward, strafe, rise or frames)");
-    PathStep step;
-    step.lookAt = !kind;
-    step.line = lineNo;
-    if (step.lookAt) {
-      wantArgs(2, "lookat ex,ey,ez tx,ty,tz");
-      step.eye = vec3(words[1], "eye");
-      step.target = vec3(words[2], "target");
-      if (step.eye == step.target) throw fail("lookat: eye equals target (no line of sight)");
-    } else {
-      const bool rotation = isRotation(*kind);
-      wantArgs(1, rotation ? "D degrees" : "N units");
-      step.move = moveFrom(*kind, finite(words[1], rotation ? "angle" : "distance"));
-    }
-    steps.push_back(step);
-    if (++total > kMaxPathFrames)
-      throw fail("the path reaches " + std::to_string(total) +
-                 " frames here; one run renders at "
-                 "most " +
-                 std::to_string(kMaxPathFrames) + " (split the path)");
+    steps.push_back(l.command() == "frames" ? repeatStep(l, steps) : commandStep(l));
+    total += steps.back().frames;
+    if (total > kMaxPathFrames)
+      throw l.fail("the path reaches " + std::to_string(total) +
+                   " frames here; one run renders at most " + std::to_string(kMaxPathFrames) +
+                   " (split the path)");
   }
   if (steps.empty()) throw CameraPathError(nameForErrors + ": no commands (nothing to render)");
   return steps;

@@ -199,6 +199,67 @@ int cullPointsStreamed(const CullCmdArgs& args, const CameraSetup& cam) {
   return validationExitCode(ctx, 0);
 }
 
+// What a backend's cull gives the outputs: the survivors, in input order, and the stats.
+struct CullRun {
+  std::vector<uint32_t> indices;
+  std::vector<glm::vec4> view;
+  CullStats stats;
+  io::Json statsJson;
+  int code = 0;
+};
+
+CullRun cullOnCpu(const std::vector<glm::vec4>& points, const gpu::CullParams& params) {
+  cpu::CullResult r = cpu::cullPoints(points, params);
+  CullRun run{std::move(r.keptIndices), std::move(r.survivors), r.stats, {}, 0};
+  std::printf("backend cpu (the reference: the shader's decision, term by term)\n");
+  printCullStats(stdout, run.stats);
+  run.statsJson = {{"backend", "cpu"}, {"stats", cullStatsJson(run.stats)}};
+  return run;
+}
+
+// The indirect commands as the draw would read them: one per segment, in input order.
+void printDrawCmds(const std::vector<gpu::DrawCmd>& drawCmds, uint64_t kept) {
+  std::printf(
+      "draw    vkCmdDrawIndirect of %zu VkDrawIndirectCommands (one per %u-point "
+      "segment); vertexCount sums to %" PRIu64 "\n",
+      drawCmds.size(), gpu::kPointsPerSegment, kept);
+  for (size_t i = 0; i < std::min<size_t>(drawCmds.size(), 4); ++i) {
+    const gpu::DrawCmd& c = drawCmds[i];
+    std::printf(
+        "        [%zu] {vertexCount %u, instanceCount %u, firstVertex %u, firstInstance %u}\n", i,
+        c.vertexCount, c.instanceCount, c.firstVertex, c.firstInstance);
+  }
+  if (drawCmds.size() > 4) std::printf("        ...\n");
+}
+
+CullRun cullOnGpu(const CullCmdArgs& args, const CameraSetup& cam,
+                  const std::vector<glm::vec4>& points, const gpu::CullParams& params) {
+  gpu::Context ctx(contextOptions(args.device));
+  gpu::PointRenderer renderer(ctx);
+  renderer.setPoints(points);
+  gpu::CullOutput out;
+  const gpu::FrameResult f = renderer.cull(params, &out);
+  if (!args.trace.empty()) {  // one output, complete before the CSV is written
+    TraceOutput trace(args.trace);
+    writeTraceCamera(trace.dir(), cam, cam.final, params);
+    writeTracePoints(trace.dir(), points, out);
+    trace.commit();
+  }
+  CullRun run{std::move(out.indices), std::move(out.survivors), f.stats, {}, 0};
+  std::printf("backend gpu, device %s\n", ctx.info().name.c_str());
+  printCullStats(stdout, run.stats);
+  printDrawCmds(out.drawCmds, run.stats.kept);
+  printGpuTimes(stdout, f, false);
+  run.statsJson = {{"backend", "gpu"},
+                   {"stats", cullStatsJson(run.stats)},
+                   {"segments", f.segments},
+                   {"dispatches", f.chunks},
+                   {"compute_invocations", f.computeInvocations},
+                   {"gpu_ms", {{"cull", f.gpu.cullMs}, {"copy", f.gpu.copyMs}}}};
+  run.code = validationExitCode(ctx, 0);
+  return run;
+}
+
 int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   if (args.backend != "gpu" && args.backend != "cpu")
     throw UsageError("--backend: expected gpu or cpu, got '" + args.backend + "'");
@@ -227,66 +288,18 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
         "origin  (%.17g, %.17g, %.17g): the file's large coordinates are kept relative to it\n",
         fileOrigin.x, fileOrigin.y, fileOrigin.z);
 
-  std::vector<uint32_t> indices;
-  std::vector<glm::vec4> view;
-  CullStats stats;
-  io::Json statsJson;
-  int code = 0;
   t = Clock::now();
-  if (args.backend == "cpu") {
-    cpu::CullResult r = cpu::cullPoints(points, params);
-    indices = std::move(r.keptIndices);
-    view = std::move(r.survivors);
-    stats = r.stats;
-    std::printf("backend cpu (the reference: the shader's decision, term by term)\n");
-    printCullStats(stdout, stats);
-    statsJson = {{"backend", "cpu"}, {"stats", cullStatsJson(stats)}};
-  } else {
-    gpu::Context ctx(contextOptions(args.device));
-    gpu::PointRenderer renderer(ctx);
-    renderer.setPoints(points);
-    gpu::CullOutput out;
-    const gpu::FrameResult f = renderer.cull(params, &out);
-    if (!args.trace.empty()) {  // one output, complete before the CSV is written
-      TraceOutput trace(args.trace);
-      writeTraceCamera(trace.dir(), cam, cam.final, params);
-      writeTracePoints(trace.dir(), points, out);
-      trace.commit();
-    }
-    indices = std::move(out.indices);
-    view = std::move(out.survivors);
-    stats = f.stats;
-    std::printf("backend gpu, device %s\n", ctx.info().name.c_str());
-    printCullStats(stdout, stats);
-    // The indirect commands as the draw would read them: one per segment, in input order.
-    std::printf(
-        "draw    vkCmdDrawIndirect of %zu VkDrawIndirectCommands (one per %u-point "
-        "segment); vertexCount sums to %" PRIu64 "\n",
-        out.drawCmds.size(), gpu::kPointsPerSegment, stats.kept);
-    for (size_t i = 0; i < std::min<size_t>(out.drawCmds.size(), 4); ++i) {
-      const gpu::DrawCmd& c = out.drawCmds[i];
-      std::printf(
-          "        [%zu] {vertexCount %u, instanceCount %u, firstVertex %u, firstInstance %u}\n", i,
-          c.vertexCount, c.instanceCount, c.firstVertex, c.firstInstance);
-    }
-    if (out.drawCmds.size() > 4) std::printf("        ...\n");
-    printGpuTimes(stdout, f, false);
-    statsJson = {{"backend", "gpu"},
-                 {"stats", cullStatsJson(stats)},
-                 {"segments", f.segments},
-                 {"dispatches", f.chunks},
-                 {"compute_invocations", f.computeInvocations},
-                 {"gpu_ms", {{"cull", f.gpu.cullMs}, {"copy", f.gpu.copyMs}}}};
-    code = validationExitCode(ctx, 0);
-  }
+  const CullRun run =
+      args.backend == "cpu" ? cullOnCpu(points, params) : cullOnGpu(args, cam, points, params);
   const double cullMs = msSince(t);
   std::printf("time    load %.1f ms  cull %.1f ms\n", loadMs, cullMs);
-  writeOutputs(args, indices, view, statsJson, args.attributes ? &loaded.scene : nullptr);
+  writeOutputs(args, run.indices, run.view, run.statsJson,
+               args.attributes ? &loaded.scene : nullptr);
   if (!args.out.empty())
     std::printf("wrote   %s (%zu rows: %s; x,y,z in view space; input order)\n", args.out.c_str(),
-                indices.size(), csvColumns(loaded.scene, args.attributes).c_str());
+                run.indices.size(), csvColumns(loaded.scene, args.attributes).c_str());
   if (!args.stats.empty()) std::printf("wrote   %s\n", args.stats.c_str());
-  return code;
+  return run.code;
 }
 
 // --objects: rows are bounding spheres; the objects cull keeps (c - eye).Out > t - r.

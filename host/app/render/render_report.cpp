@@ -88,4 +88,11 @@ void addFrameJson(io::Json& j, const Camera& camera, const Frame& frame) {
   j["raster"] = f.raster;
 }
 
+io::Json frameStatsJson(const Camera& camera, const Frame& frame, const Stages& stages) {
+  io::Json j = io::Json::object();
+  addFrameJson(j, camera, frame);
+  j["stages_ms"] = stagesJson(stages);
+  return j;
+}
+
 }  // namespace lookout::app

@@ -33,5 +33,8 @@ io::Json stagesJson(const Stages& stages);
 // "frames": eye, out, stats, objects (with objects), gpu_ms (with timestamps),
 // compute_invocations.
 void addFrameJson(io::Json& j, const Camera& camera, const Frame& frame);
+// A single frame's --stats: addFrameJson's keys (the camera in the file's coordinates, as
+// `camera` is) and "stages_ms".
+io::Json frameStatsJson(const Camera& camera, const Frame& frame, const Stages& stages);
 
 }  // namespace lookout::app

@@ -7,6 +7,7 @@
 #include "app/cli/report.h"
 #include "app/cli/stopwatch.h"
 #include "app/cli/usage_error.h"
+#include "app/render/frame_files.h"
 #include "app/render/point_stream.h"
 #include "app/render/render_frame.h"
 #include "app/render/render_report.h"
@@ -83,6 +84,117 @@ void checkReadWhole(const std::string& file, std::uintmax_t sizeBefore, uint64_t
                              std::to_string(pointsDrawn) + " points drawn); wrote nothing");
 }
 
+// What the first pass over the file (positions only) gives the draw: the file as it was
+// (checked again after the draw), its colour mode, bounds and origin, and the scene as the
+// frame sees it (no points; its bounds).
+struct FirstPass {
+  std::uintmax_t fileSize = 0;
+  scene::PointFileInfo info;
+  scene::ColorMode mode;
+  scene::FileBounds bounds;
+  glm::dvec3 fileOrigin{0.0};
+  scene::SceneSource source;
+};
+
+FirstPass readFirstPass(const StreamRender& r) {
+  FirstPass p;
+  std::error_code ec;
+  p.fileSize = std::filesystem::file_size(r.file, ec);
+  scene::PointReader first = scene::PointReader::open(r.file);
+  for (const std::string& w : first.warnings())
+    std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
+  p.info = first.info();
+  p.mode = streamColorMode(r.sceneView.color, p.info.hasColors);
+  p.bounds = scene::scanBounds(first);
+
+  scene::SceneSource& source = p.source;
+  source.fromFile = true;
+  source.fileFormat = p.info.description;
+  source.scene.name = r.file;
+  source.axes = r.cam.axes;
+  p.fileOrigin = scene::chooseOrigin(p.bounds.all);
+  source.scene.origin = scene::toWorld(source.axes, p.fileOrigin);
+  const scene::Bounds all = scene::toWorld(source.axes, p.bounds.all);
+  source.scene.boundsMin = glm::vec3(all.min - source.scene.origin);
+  source.scene.boundsMax = glm::vec3(all.max - source.scene.origin);
+  return p;
+}
+
+void printFirstPass(const StreamRender& r, const FirstPass& p) {
+  std::printf("points  %s: %s, %llu points, streamed in chunks of %zu\n", r.file.c_str(),
+              p.info.description.c_str(), (unsigned long long)p.bounds.points, r.chunkPoints);
+  printAxes(p.source.axes);
+  std::printf("color   %s\n", scene::colorModeName(p.mode).c_str());
+}
+
+// The camera options' camera, or the one that frames the first pass's 1st-99th percentile box.
+Camera streamCamera(const StreamRender& r, const FirstPass& p, gpu::ViewSettings& view) {
+  if (!fitsCamera(r.sceneView, r.cam, true) || p.bounds.finite == 0) return r.cam.final;
+  const scene::Fit fit =
+      scene::fitCamera(scene::toWorld(p.source.axes, p.bounds.robust), r.cam.final,
+                       view.fovYRadians, double(view.width) / double(view.height));
+  return fitView(fit, r.sceneView, p.source.axes, view);
+}
+
+uint64_t chunkCount(const StreamRender& r, const FirstPass& p) {
+  return (p.bounds.points + r.chunkPoints - 1) / r.chunkPoints;
+}
+
+// The chunks drawn so far, as one frame.
+struct StreamedFrame {
+  Frame total;
+  uint64_t chunks = 0;      // drawn
+  uint64_t points = 0;      // read, the next chunk's first input index
+  StreamedIndices indices;  // --index-out: global input indices across the chunks
+};
+
+// Every chunk of the file in turn uploaded, culled and drawn over the last one, until the file
+// ends or a stop signal comes (StopOnSignal, made by the caller).
+StreamedFrame drawChunks(const StreamRender& r, const FirstPass& p, const Gpu& g,
+                         const FrameInputs& in) {
+  scene::PointReader reader = scene::PointReader::open(r.file);
+  reader.setOrigin(p.fileOrigin);
+  PointStream stream(std::move(reader), r.chunkPoints, p.source.axes);
+  Progress progress(std::max<uint64_t>(chunkCount(r, p), 1), "chunk");
+  StreamedFrame s;
+  std::vector<uint32_t> solid;
+  gpu::PointRenderer& renderer = g.renderer;
+  const bool unorm24 = renderer.depthFormat() != VK_FORMAT_D32_SFLOAT;
+  for (const scene::PointChunk* c; (c = stream.next()) != nullptr;) {
+    if (StopOnSignal::received()) break;
+    const auto chunkStart = Clock::now();
+    renderer.setPoints(c->points);
+    if (p.mode.kind == scene::ColorKind::File) {
+      renderer.setColors(c->colors);
+    } else if (p.mode.kind == scene::ColorKind::Solid) {
+      solid.assign(c->size(), p.mode.solid);
+      renderer.setColors(solid);
+    }
+    renderer.drawOverLast(s.chunks > 0);
+    addStats(s.total.points, renderFrame(g, in).points);
+    if (r.outputs.request().index)
+      s.indices.add(renderer.pixelIndices(), renderer.depthTexels(), unorm24, s.points);
+    s.points += c->size();
+    ++s.chunks;
+    progress.item(s.chunks, std::to_string(s.total.points.stats.pointsIn) + " points",
+                  msSince(chunkStart));
+  }
+  progress.end();
+  return s;
+}
+
+void printStreamReport(const Camera& camera, const FirstPass& p, const gpu::Context& ctx,
+                       const StreamedFrame& s, const Stages& stages, double streamMs) {
+  printCamera("camera", camera, p.source.axes);
+  printDevice(ctx);
+  printFrameStats(p.source, s.total);
+  printStages(stages);
+  printGpuTimes(stdout, s.total.points, true);
+  std::printf("stream  %llu chunks, %.3g M points/s, peak RSS %.0f MiB\n",
+              (unsigned long long)s.chunks,
+              double(s.total.points.stats.pointsIn) / (streamMs * 1e3), peakRssMib());
+}
+
 }  // namespace
 
 void addStreamOption(CLI::App& cmd, StreamChoice& choice, const std::string& help) {
@@ -139,46 +251,12 @@ int renderStreamed(const StreamRender& r) {
   const auto start = Clock::now();
   Stages stages;
   auto t = Clock::now();
-  // The first pass: positions only, for the origin and the fitted camera's bounds.
-  std::error_code ec;
-  const std::uintmax_t fileSize = std::filesystem::file_size(r.file, ec);
-  scene::PointReader first = scene::PointReader::open(r.file);
-  for (const std::string& w : first.warnings())
-    std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
-  const scene::PointFileInfo info = first.info();
-  const scene::ColorMode mode = streamColorMode(r.color, info.hasColors);
-  const scene::FileBounds bounds = scene::scanBounds(first);
+  const FirstPass first = readFirstPass(r);
   stages.emplace_back("bounds_pass", msSince(t));
-
-  scene::SceneSource source;  // what the frame needs of the scene: no points, its bounds
-  source.fromFile = true;
-  source.fileFormat = info.description;
-  source.scene.name = r.file;
-  source.axes = r.cam.axes;
-  const glm::dvec3 fileOrigin = scene::chooseOrigin(bounds.all);
-  source.scene.origin = scene::toWorld(source.axes, fileOrigin);
-  const scene::Bounds all = scene::toWorld(source.axes, bounds.all);
-  source.scene.boundsMin = glm::vec3(all.min - source.scene.origin);
-  source.scene.boundsMax = glm::vec3(all.max - source.scene.origin);
-  std::printf("points  %s: %s, %llu points, streamed in chunks of %zu\n", r.file.c_str(),
-              info.description.c_str(), (unsigned long long)bounds.points, r.chunkPoints);
-  printAxes(source.axes);
-  std::printf("color   %s\n", scene::colorModeName(mode).c_str());
-
+  printFirstPass(r, first);
+  const scene::SceneSource& source = first.source;
   gpu::ViewSettings view = r.view;
-  Camera camera = r.cam.final;
-  if (r.fit && bounds.finite > 0) {
-    scene::Fit fit = scene::fitCamera(scene::toWorld(source.axes, bounds.robust), r.cam.final,
-                                      view.fovYRadians, double(view.width) / double(view.height));
-    const double reach = 1.05 * (fit.distance + fit.radius);
-    if ((!r.farOption || r.farOption->count() == 0) && !(reach < 3.4e38))
-      throw std::runtime_error("the scene is too large to frame: its far plane would be past " +
-                               std::string("3.4e38, where float ends; give --far"));
-    if ((!r.farOption || r.farOption->count() == 0) && reach > view.farPlane)
-      view.farPlane = float(reach);
-    camera = fit.camera;
-    printFit(fit, source.axes, view);
-  }
+  const Camera camera = streamCamera(r, first, view);
 
   t = Clock::now();
   gpu::Context ctx(contextOptions(r.device));
@@ -192,91 +270,43 @@ int renderStreamed(const StreamRender& r) {
 
   const Gpu g{ctx, renderer, nullptr, gpu::DrawPath::PerObjectFallback};
   const FrameInputs in = frameInputs(camera, r.cull, view, ObserverMode::None, source);
-  scene::PointReader reader = scene::PointReader::open(r.file);
-  reader.setOrigin(fileOrigin);
-  PointStream stream(std::move(reader), r.chunkPoints, source.axes);
-  const uint64_t chunks = (bounds.points + r.chunkPoints - 1) / r.chunkPoints;
-  Progress progress(std::max<uint64_t>(chunks, 1), "chunk");
-  Frame total;
-  std::vector<uint32_t> solid;
   t = Clock::now();
-  uint64_t k = 0, base = 0;
-  StreamedIndices indices;  // --index-out: global input indices across the chunks
-  const bool unorm24 = renderer.depthFormat() != VK_FORMAT_D32_SFLOAT;
   // Until here a signal ends the process with nothing written; from here the chunk in flight
   // finishes and the run stops with nothing written either.
   const StopOnSignal stopOnSignal;
-  for (const scene::PointChunk* c; (c = stream.next()) != nullptr;) {
-    if (StopOnSignal::received()) break;
-    const auto chunkStart = Clock::now();
-    renderer.setPoints(c->points);
-    if (mode.kind == scene::ColorKind::File) {
-      renderer.setColors(c->colors);
-    } else if (mode.kind == scene::ColorKind::Solid) {
-      solid.assign(c->size(), mode.solid);
-      renderer.setColors(solid);
-    }
-    renderer.drawOverLast(k > 0);
-    addStats(total.points, renderFrame(g, in).points);
-    if (r.outputs.request().index)
-      indices.add(renderer.pixelIndices(), renderer.depthTexels(), unorm24, base);
-    base += c->size();
-    ++k;
-    progress.item(k, std::to_string(total.points.stats.pointsIn) + " points", msSince(chunkStart));
-  }
-  progress.end();
+  const StreamedFrame streamed = drawChunks(r, first, g, in);
   if (const int signal = StopOnSignal::received()) {
     std::fprintf(stderr, "lookout: stopped by %s after %llu of %llu chunks; wrote nothing\n",
-                 signalName(signal), (unsigned long long)k, (unsigned long long)chunks);
+                 signalName(signal), (unsigned long long)streamed.chunks,
+                 (unsigned long long)chunkCount(r, first));
     return 128 + signal;
   }
-  checkReadWhole(r.file, fileSize, bounds.points, base);
+  checkReadWhole(r.file, first.fileSize, first.bounds.points, streamed.points);
   const double streamMs = msSince(t);
   stages.emplace_back("stream", streamMs);
-  if (k == 0) renderFrame(g, in);  // an empty file: the background
+  if (streamed.chunks == 0) renderFrame(g, in);  // an empty file: the background
 
-  // The PNG and --stats succeed or fail together, as a whole-file render's do.
   t = Clock::now();
   FrameData data = frameData(r.outputs, renderer, view);
-  if (!indices.indices.empty()) data.indices = indices.indices;
+  if (!streamed.indices.indices.empty()) data.indices = streamed.indices.indices;
   std::vector<uint8_t> shaded;
   const OutImage image =
       shadeImage(r.outputs, data, {renderer.pixels(), view.width, view.height}, shaded);
-  const std::vector<uint8_t> png = io::encodePng(image.pixels, image.width, image.height);
-  io::OutputFile pngFile(r.out);
-  std::fwrite(png.data(), 1, png.size(), pngFile.file());
-  pngFile.close();
-  PendingOutputs extras = writeOutputs(r.outputs, data, 0, 0);
+  FrameFiles files;
+  files.writeImages(r.out, image, r.outputs, data);
   stages.emplace_back("png", msSince(t));
 
-  printCamera("camera", camera, source.axes);
-  printDevice(ctx);
-  printFrameStats(source, total);
-  printStages(stages);
-  printGpuTimes(stdout, total.points, true);
-  std::printf("stream  %llu chunks, %.3g M points/s, peak RSS %.0f MiB\n", (unsigned long long)k,
-              double(total.points.stats.pointsIn) / (streamMs * 1e3), peakRssMib());
+  printStreamReport(camera, first, ctx, streamed, stages, streamMs);
   stages.emplace_back("total", msSince(start));
-  std::optional<io::OutputFile> statsFile;
-  if (!r.stats.empty()) {
-    io::Json j = io::Json::object();
-    addFrameJson(j, fileCamera(camera, source.axes), total);
-    j["stages_ms"] = stagesJson(stages);
-    j["stream"] = {{"chunks", k}, {"chunk_points", r.chunkPoints}, {"peak_rss_mib", peakRssMib()}};
-    statsFile.emplace(r.stats);
-    const std::string text = io::jsonText(j, io::JsonLayout::Pretty, io::JsonDigits::Shortest);
-    std::fprintf(statsFile->file(), "%s\n", text.c_str());
-    statsFile->close();
-  }
-  const std::unique_ptr<io::OutputFile> cameraFile = writeCameraOut(
-      r.cameraOut, cameraRecord(fileCamera(camera, source.axes), view, r.fovDegrees));
-  pngFile.commit();
-  extras.commit();
-  if (statsFile) statsFile->commit();
-  if (cameraFile) cameraFile->commit();
+  io::Json stats = frameStatsJson(fileCamera(camera, source.axes), streamed.total, stages);
+  stats["stream"] = {
+      {"chunks", streamed.chunks}, {"chunk_points", r.chunkPoints}, {"peak_rss_mib", peakRssMib()}};
+  files.writeStats(r.stats, stats);
+  files.writeCamera(r.cameraOut, cameraRecord(fileCamera(camera, source.axes), view, r.fovDegrees));
+  files.commit();
   std::printf("wrote   %s (%ux%u) in %.0f ms\n", r.out.c_str(), view.width, view.height,
               msSince(start));
-  for (const std::string& line : extras.lines) std::printf("%s\n", line.c_str());
+  for (const std::string& line : files.lines()) std::printf("%s\n", line.c_str());
   return validationExitCode(ctx, 0);
 }
 

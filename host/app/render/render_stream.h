@@ -8,6 +8,7 @@
 #include "app/cli/camera_options.h"
 #include "app/cli/gpu_session.h"
 #include "app/render/frame_outputs.h"
+#include "app/render/scene_view.h"
 #include "cull/cull_settings.h"
 #include "gpu/point_raster.h"
 #include "gpu/view_settings.h"
@@ -44,10 +45,8 @@ struct StreamRender {
   std::string file, out, stats;
   CullSettings cull;
   gpu::ViewSettings view;
-  CameraSetup cam;    // the camera options (file coordinates)
-  bool fit = false;   // --fit, or none of the camera options given
-  std::string color;  // --color as given; "" = file where the file has colours, else depth
-  const CLI::Option* farOption = nullptr;
+  CameraSetup cam;          // the camera options (file coordinates)
+  SceneViewArgs sceneView;  // --color, --fit and whether --near, --far were given
   gpu::RasterKind raster = gpu::RasterKind::Auto;
   DeviceArgs device;
   size_t chunkPoints = kStreamChunkPoints;

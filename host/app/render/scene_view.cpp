@@ -74,6 +74,17 @@ void widenPlanes(const SceneViewArgs& args, const scene::Fit& fit, gpu::ViewSett
     view.nearPlane = float(view.farPlane * 1e-6);
 }
 
+void printFit(const scene::Fit& fit, const scene::FileAxes& axes, const gpu::ViewSettings& view,
+              const char* what) {
+  const glm::dvec3 eye = scene::fromWorld(axes, fit.camera.eye);
+  const glm::dvec3 target = scene::fromWorld(axes, fit.target);
+  char radius[96];
+  std::snprintf(radius, sizeof radius, what, fit.radius);
+  std::printf(
+      "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): %s fills the fov; far %.4g\n",
+      eye.x, eye.y, eye.z, target.x, target.y, target.z, radius, double(view.farPlane));
+}
+
 Camera fitted(const scene::SceneSource& source, const CameraSetup& cam, gpu::ViewSettings& view,
               const SceneViewArgs& args) {
   const double aspect = double(view.width) / double(view.height);
@@ -110,9 +121,7 @@ Camera fitted(const scene::SceneSource& source, const CameraSetup& cam, gpu::Vie
   const glm::dvec3 origin = source.scene.origin;
   fit.camera.eye += origin;
   fit.target += origin;
-  widenPlanes(args, fit, view);
-  printFit(fit, source.axes, view, what);
-  return fit.camera;
+  return fitView(fit, args, source.axes, view, what);
 }
 
 // A scene that would come out nearly invisible: a handful of small points, or points coloured
@@ -146,17 +155,6 @@ void hintIfFaint(const scene::PointScene& s, const gpu::ViewSettings& view) {
 }
 
 }  // namespace
-
-void printFit(const scene::Fit& fit, const scene::FileAxes& axes, const gpu::ViewSettings& view,
-              const char* what) {
-  const glm::dvec3 eye = scene::fromWorld(axes, fit.camera.eye);
-  const glm::dvec3 target = scene::fromWorld(axes, fit.target);
-  char radius[96];
-  std::snprintf(radius, sizeof radius, what, fit.radius);
-  std::printf(
-      "fit     eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g): %s fills the fov; far %.4g\n",
-      eye.x, eye.y, eye.z, target.x, target.y, target.z, radius, double(view.farPlane));
-}
 
 void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args) {
   args.nearOption = cmd.get_option("--near");
@@ -219,9 +217,19 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
                                     ? "file (the file's vertex or material colours)"
                                     : scene::colorModeName(shown).c_str());
   }
-  if (args.fit || cam.fitView || (source.fromFile && cam.articleDefault))
-    return fitted(source, cam, view, args);
+  if (fitsCamera(args, cam, source.fromFile)) return fitted(source, cam, view, args);
   return cam.final;
+}
+
+bool fitsCamera(const SceneViewArgs& args, const CameraSetup& cam, bool fromFile) {
+  return args.fit || cam.fitView || (fromFile && cam.articleDefault);
+}
+
+Camera fitView(const scene::Fit& fit, const SceneViewArgs& args, const scene::FileAxes& axes,
+               gpu::ViewSettings& view, const char* what) {
+  widenPlanes(args, fit, view);
+  printFit(fit, axes, view, what);
+  return fit.camera;
 }
 
 }  // namespace lookout::app

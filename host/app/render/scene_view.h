@@ -28,17 +28,22 @@ struct SceneViewArgs {
 void addSceneViewOptions(CLI::App& cmd, SceneViewArgs& args);
 
 // Fills the scene's colours, prints the warnings of the file (stderr) and the scene's lines,
-// and returns the camera to render from: cam.final, or the fitted one. A fitted camera widens
-// `view`'s far plane (and near with it) unless --far (--near) was given, so the whole bounding
-// sphere is drawn. Throws std::invalid_argument for a --color the scene has no attribute for.
-// "fit     eye (...) target (...): ..." in the file's coordinates.
-// `what` names what the fit framed, a printf format of its radius.
-inline constexpr const char* kFitWhatBox =
-    "the bounding sphere (radius %.4g) of the 1st-99th percentile box";
-void printFit(const scene::Fit& fit, const scene::FileAxes& axes, const gpu::ViewSettings& view,
-              const char* what = kFitWhatBox);
-
+// and returns the camera to render from: cam.final, or the fitted one (fitView). Throws
+// std::invalid_argument for a --color the scene has no attribute for.
 Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
                         const CameraSetup& cam, gpu::ViewSettings& view);
+
+// Whether the camera is fitted to the scene: --fit, --view, or a file given no camera option.
+bool fitsCamera(const SceneViewArgs& args, const CameraSetup& cam, bool fromFile);
+
+// What `what` the fit framed, a printf format of its radius, for the fit line.
+inline constexpr const char* kFitWhatBox =
+    "the bounding sphere (radius %.4g) of the 1st-99th percentile box";
+// A fitted camera (`fit`, in world coordinates) and the view it needs: far widened to reach the
+// whole bounding sphere unless --far was given (a far past float's range is refused), and near
+// with it unless --near was given. Prints "fit     eye (...) target (...): ..." in the file's
+// coordinates and returns fit.camera.
+Camera fitView(const scene::Fit& fit, const SceneViewArgs& args, const scene::FileAxes& axes,
+               gpu::ViewSettings& view, const char* what = kFitWhatBox);
 
 }  // namespace lookout::app
