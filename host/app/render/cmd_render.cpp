@@ -34,8 +34,6 @@
 #include "app/trace/trace.h"
 #include "app/trace/trace_render.h"
 #include "io/atomic_file.h"
-#include "io/json_out.h"
-#include "io/png_write.h"
 #include "scene/camera_path.h"
 #include "scene/scene_source.h"
 
@@ -44,7 +42,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <optional>
 #include <stdexcept>
 

@@ -12,9 +12,7 @@
 #include "app/render/render_frame.h"
 #include "app/render/render_report.h"
 #include "app/render/scene_view.h"
-#include "io/atomic_file.h"
 #include "io/json_out.h"
-#include "io/png_write.h"
 #include "scene/color_mode.h"
 #include "scene/fit.h"
 #include "scene/mesh_file.h"
@@ -27,7 +25,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <optional>
 #include <stdexcept>
 
 namespace lookout::app {
