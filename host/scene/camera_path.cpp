@@ -62,7 +62,7 @@ std::optional<double> number(const std::string& word) {
 // One line of a path, as its commands read their arguments: an error names "FILE:LINE".
 struct PathLine {
   const std::string& file;
-  size_t line;  // 1-based
+  size_t line;                     // 1-based
   std::vector<std::string> words;  // words[0] the command
 
   const std::string& command() const { return words[0]; }
