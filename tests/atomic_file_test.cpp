@@ -1,6 +1,9 @@
 // io/atomic_file: each kind of output target is written as its kind asks, and nothing else is
 // replaced (regular files and links atomically, FIFOs and devices in place, the rest refused).
 #include "io/atomic_file.h"
+#include "support/errors.h"
+#include "support/files.h"
+#include "support/scratch.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -25,31 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "atomic" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string readAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void writeText(const fs::path& path, const std::string& text) {
   io::writeAtomically(path.string(), [&](std::FILE* f) { std::fputs(text.c_str(), f); });
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // Only the named entries are in dir: no temp file was left.
@@ -70,10 +50,10 @@ long deadPid() {
 TEST(AtomicFile, NewAndExistingRegularFilesAreReplacedWholeKeepingTheirMode) {
   const fs::path dir = scratchDir("regular");
   writeText(dir / "a.txt", "first\n");
-  EXPECT_EQ(readAll(dir / "a.txt"), "first\n");
+  EXPECT_EQ(readText(dir / "a.txt"), "first\n");
   chmod((dir / "a.txt").c_str(), 0640);
   writeText(dir / "a.txt", "second\n");
-  EXPECT_EQ(readAll(dir / "a.txt"), "second\n");
+  EXPECT_EQ(readText(dir / "a.txt"), "second\n");
   struct stat st;
   ASSERT_EQ(stat((dir / "a.txt").c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0640u);
@@ -89,7 +69,7 @@ TEST(AtomicFile, AFailedWriteLeavesTheOldFileAndNoTemp) {
                                      throw std::runtime_error("stop");
                                    }),
                std::runtime_error);
-  EXPECT_EQ(readAll(dir / "a.txt"), "old\n");
+  EXPECT_EQ(readText(dir / "a.txt"), "old\n");
   expectOnly(dir, {"a.txt"});
 }
 
@@ -112,7 +92,7 @@ TEST(AtomicFile, ASymlinkIsFollowedAndStaysALink) {
   writeText(dir / "chain.png", "new");
   EXPECT_TRUE(fs::is_symlink(dir / "chain.png"));
   EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
-  EXPECT_EQ(readAll(dir / "real" / "t.png"), "new");
+  EXPECT_EQ(readText(dir / "real" / "t.png"), "new");
   expectOnly(dir / "real", {"t.png"});
   expectOnly(dir, {"real", "link.png", "chain.png"});
 }
@@ -122,14 +102,14 @@ TEST(AtomicFile, ADanglingSymlinkCreatesItsTarget) {
   fs::create_symlink("made.txt", dir / "link.txt");
   writeText(dir / "link.txt", "made");
   EXPECT_TRUE(fs::is_symlink(dir / "link.txt"));
-  EXPECT_EQ(readAll(dir / "made.txt"), "made");
+  EXPECT_EQ(readText(dir / "made.txt"), "made");
 }
 
 TEST(AtomicFile, AFifoIsWrittenInPlaceAndStaysAFifo) {
   const fs::path dir = scratchDir("fifo");
   const fs::path fifo = dir / "pipe";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-  auto reader = std::async(std::launch::async, [&] { return readAll(fifo); });
+  auto reader = std::async(std::launch::async, [&] { return readText(fifo); });
   writeText(fifo, "streamed through\n");
   EXPECT_EQ(reader.get(), "streamed through\n");
   EXPECT_TRUE(fs::is_fifo(fifo));
@@ -157,7 +137,7 @@ TEST(AtomicFile, DescriptorsOfThisProcessAreWrittenToTheDescriptor) {
   EXPECT_EQ(io::resolveOutput(name).kind, io::OutputKind::Descriptor);
   writeText(name, "via the descriptor");
   close(fd);
-  EXPECT_EQ(readAll(dir / "opened"), "via the descriptor");
+  EXPECT_EQ(readText(dir / "opened"), "via the descriptor");
   expectOnly(dir, {"opened"});
   EXPECT_NE(errorOf([] { io::checkWritable("/dev/fd/987"); }).find("not open for writing"),
             std::string::npos);

@@ -1,5 +1,6 @@
 // The camera path format (scene/camera_path.h): what each command means, and one test per error.
 #include "scene/camera_path.h"
+#include "support/errors.h"
 
 #include <gtest/gtest.h>
 
@@ -13,12 +14,7 @@ using scene::parseCameraPath;
 
 // The message of the error parsing `text` throws ("" if it parses).
 std::string errorOf(const std::string& text) {
-  try {
-    parseCameraPath(text, "walk.path");
-  } catch (const CameraPathError& e) {
-    return e.what();
-  }
-  return "";
+  return test::errorOf<CameraPathError>([&] { parseCameraPath(text, "walk.path"); });
 }
 
 TEST(CameraPath, ParsesEveryCommandWithItsLine) {

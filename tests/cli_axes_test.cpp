@@ -1,9 +1,11 @@
 // A file's axes (docs/conventions.md, "A file's axes"): each format drawn the way its own
 // convention says, from files written here byte by byte from the format's specification; the
 // views a user names; view matrices from OpenGL and OpenCV against their own projections.
-#include "bytes.h"
 #include "io/png_write.h"
-#include "run_command.h"
+#include "support/bytes.h"
+#include "support/files.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
 
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
@@ -19,28 +21,6 @@ namespace lookout::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli_axes" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void writeText(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 // --- reading the image --------------------------------------------------------------------
 

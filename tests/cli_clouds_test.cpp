@@ -1,8 +1,10 @@
 // Real clouds through the CLI: gen-points, render --color and --fit (and the fitted default
 // for files), cameras in the file's coordinates, cull --attributes, PLY warnings and .laz.
 #include "io/png_write.h"
-#include "run_command.h"
 #include "scene/point_cloud.h"
+#include "support/files.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -14,24 +16,6 @@ namespace lookout::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli_clouds" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 // Pixels that are not the background's.
 size_t drawnPixels(const fs::path& png) {

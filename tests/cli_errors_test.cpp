@@ -3,8 +3,10 @@
 // exits 2 with one line; neither leaves an output file behind, and a run that fails after some
 // work leaves only whole outputs and says which.
 #include "io/png_write.h"
-#include "run_command.h"
-#include "spawn_lookout.h"
+#include "support/files.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
+#include "support/spawn_lookout.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -23,19 +25,6 @@ namespace lookout::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli_errors" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::set<std::string> filesIn(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
 
 size_t lines(const std::string& s) {
   return size_t(std::count(s.begin(), s.end(), '\n'));

@@ -9,9 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "run_command.h"
+#include "support/run_command.h"
 
 namespace {
+
+using lookout::test::CommandResult;
+using lookout::test::runCommand;
 
 using Json = nlohmann::json;
 const double kS = 1.0 / std::sqrt(2.0);

@@ -11,9 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "run_command.h"
+#include "support/run_command.h"
 
 namespace {
+
+using lookout::test::CommandResult;
+using lookout::test::runCommand;
 
 const double kS = 1.0 / std::sqrt(2.0);
 const double kTol = 1e-12;

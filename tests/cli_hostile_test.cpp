@@ -3,6 +3,8 @@
 // another output or an input; a file-size limit, a long name or a full disk must leave nothing;
 // and no run may exit 0 having drawn less than it was given without saying so.
 #include "io/png_write.h"
+#include "support/files.h"
+#include "support/scratch.h"
 
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -26,6 +28,9 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using lookout::test::readText;
+using lookout::test::scratchDir;
+using lookout::test::writeBytes;
 
 namespace {
 
@@ -38,17 +43,6 @@ struct Limits {
   std::optional<rlim_t> addressSpace, fileSize, stack;
   int timeoutSeconds = 60;
 };
-
-std::string readText(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-void writeBytes(const fs::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary) << bytes;
-}
 
 // `lookout args...` in `dir` (no shell), stdin /dev/null, under the limits; killed (SIGKILL,
 // reported as 137) if it outlives the timeout.
@@ -97,13 +91,6 @@ Outcome runLookout(const fs::path& dir, const std::vector<std::string>& args,
   fs::remove(outPath);
   fs::remove(errPath);
   return r;
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::path(LOOKOUT_TEST_OUT) / "hostile" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
 }
 
 // Every file under `dir` with its bytes (the run's own stdout/stderr files excluded).
@@ -165,7 +152,7 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
 // --- crashes and hangs ---------------------------------------------------------------------------
 
 TEST(Hostile, DeepCameraJsonIsRefusedNotAStackOverflow) {
-  const fs::path d = freshDir("deep_json");
+  const fs::path d = scratchDir("deep_json");
   writeBytes(d / "deep.json", std::string(80000, '[') + std::string(80000, ']'));
   writeBytes(d / "deep_field.json",
              "{\"format\": " + std::string(80000, '[') + std::string(80000, ']') + "}");
@@ -188,7 +175,7 @@ TEST(Hostile, AddressSpaceLimitEndsInAMessageNotACrash) {
   GTEST_SKIP() << "AddressSanitizer reserves terabytes of shadow memory: under an address-space "
                   "limit the sanitized binary cannot start (the plain pass runs this)";
 #endif
-  const fs::path d = freshDir("address_space");
+  const fs::path d = scratchDir("address_space");
   // 10M points: 152 MiB of positions on the host, then more device memory than the limit leaves
   // (lavapipe's memory is the process's): a message naming the option that sized it.
   const Outcome big =
@@ -206,7 +193,7 @@ TEST(Hostile, AddressSpaceLimitEndsInAMessageNotACrash) {
 }
 
 TEST(Hostile, PipelineCacheReplacedByAFifoDoesNotHang) {
-  const fs::path d = freshDir("cache_fifo");
+  const fs::path d = scratchDir("cache_fifo");
   const std::vector<std::pair<std::string, std::string>> env = {
       {"XDG_CACHE_HOME", (d / "cache").string()}};
   ASSERT_EQ(runLookout(d, std::vector<std::string>{"render", "--out", "a.png"} + kSmall, {}, env)
@@ -230,7 +217,7 @@ TEST(Hostile, PipelineCacheReplacedByAFifoDoesNotHang) {
 // --- outputs that destroy or leave ---------------------------------------------------------------
 
 TEST(Hostile, OutputsNamingOneFileAreAUsageErrorBeforeAnyWork) {
-  const fs::path d = freshDir("collisions");
+  const fs::path d = scratchDir("collisions");
   fs::create_directories(d / "sub");
   writeBytes(d / "o.png", "old");
   writeBytes(d / "k.csv", "old");
@@ -264,7 +251,7 @@ TEST(Hostile, OutputsNamingOneFileAreAUsageErrorBeforeAnyWork) {
 }
 
 TEST(Hostile, FileSizeLimitIsAWriteErrorThatLeavesNothing) {
-  const fs::path d = freshDir("file_size");
+  const fs::path d = scratchDir("file_size");
   writeBytes(d / "o.png", "old");
   const Outcome r =
       runLookout(d, {"render", "--size", "320x240", "--out", "o.png", "--stats", "s.json"},
@@ -278,7 +265,7 @@ TEST(Hostile, FileSizeLimitIsAWriteErrorThatLeavesNothing) {
 }
 
 TEST(Hostile, TraceOnAFullDiskLeavesNothing) {
-  const fs::path d = freshDir("trace_full");
+  const fs::path d = scratchDir("trace_full");
   const Outcome r = runLookout(d,
                                std::vector<std::string>{"render", "--scene", "objects:300",
                                                         "--trace", "t", "--out", "a.png"} +
@@ -299,7 +286,7 @@ TEST(Hostile, TraceOnAFullDiskLeavesNothing) {
 }
 
 TEST(Hostile, TheLongestLegalOutputNameIsWritten) {
-  const fs::path d = freshDir("long_name");
+  const fs::path d = scratchDir("long_name");
   const long max = pathconf(d.c_str(), _PC_NAME_MAX);
   const std::string name = std::string(size_t(max) - 4, 'a') + ".png";
   const Outcome r = runLookout(d, std::vector<std::string>{"render", "--out", name, "--stats",
@@ -318,7 +305,7 @@ TEST(Hostile, TheLongestLegalOutputNameIsWritten) {
 // --- silent partial or wrong results -------------------------------------------------------------
 
 TEST(Hostile, StreamedFileCutWhileItIsReadIsAnError) {
-  const fs::path d = freshDir("cut_stream");
+  const fs::path d = scratchDir("cut_stream");
   ASSERT_EQ(runLookout(d, {"gen-points", "--count", "200000", "--out", "s.f32"}).exitCode, 0);
   int pipeFds[2];
   ASSERT_EQ(pipe(pipeFds), 0);
@@ -354,7 +341,7 @@ TEST(Hostile, StreamedFileCutWhileItIsReadIsAnError) {
 }
 
 TEST(Hostile, LasHeaderBoundsThatLieGiveWayToThePoints) {
-  const fs::path d = freshDir("las_bounds");
+  const fs::path d = scratchDir("las_bounds");
   const std::array<double, 6> huge = {1e308, 1e308, 1e308, 1e308, 1e308, 1e308};
   writeBytes(d / "liar.las", lasFile(kScale, kZero, huge, kSmallRecords));
   // Bounds the records can reach but do not hold: used, with a warning.
@@ -399,7 +386,7 @@ TEST(Hostile, LasHeaderBoundsThatLieGiveWayToThePoints) {
 }
 
 TEST(Hostile, LookoutReadsBackItsOwnLasAtTheEndOfDouble) {
-  const fs::path d = freshDir("las_offset");
+  const fs::path d = scratchDir("las_offset");
   const Outcome g =
       runLookout(d, {"gen-points", "--count", "100", "--offset", "1e308,0,0", "--out", "big.las"});
   ASSERT_EQ(g.exitCode, 0) << g.err;
@@ -412,7 +399,7 @@ TEST(Hostile, LookoutReadsBackItsOwnLasAtTheEndOfDouble) {
 }
 
 TEST(Hostile, FarBeyondFloatIsRefusedAndNoUnreadableCameraFileIsWritten) {
-  const fs::path d = freshDir("far");
+  const fs::path d = scratchDir("far");
   for (const char* far : {"inf", "1e308", "3.5e38", "nan"}) {
     const Outcome r = runLookout(d, std::vector<std::string>{"render", "--far", far} + kSmall);
     EXPECT_EQ(r.exitCode, 64) << far << r.err;
@@ -436,7 +423,7 @@ TEST(Hostile, FarBeyondFloatIsRefusedAndNoUnreadableCameraFileIsWritten) {
 }
 
 TEST(Hostile, StreamAlwaysLetsTheReadersErrorThrough) {
-  const fs::path d = freshDir("stream_errors");
+  const fs::path d = scratchDir("stream_errors");
   ASSERT_EQ(runLookout(d, {"gen-points", "--count", "100", "--out", "ok.las"}).exitCode, 0);
   writeBytes(d / "trunc.las", readText(d / "ok.las").substr(0, 500));
   writeBytes(d / "nox.ply",
@@ -460,7 +447,7 @@ TEST(Hostile, StreamAlwaysLetsTheReadersErrorThrough) {
 // --- messages ------------------------------------------------------------------------------------
 
 TEST(Hostile, MessagesQuoteALineAtMostWithControlBytesEscaped) {
-  const fs::path d = freshDir("messages");
+  const fs::path d = scratchDir("messages");
   writeBytes(d / "long.path", "lookat 1" + std::string(2000000, '1') + ",0,0 0,0,1\n");
   writeBytes(d / "ctl.path", "forward 1\x1b[31m\n");
   writeBytes(d / "ctlcmd.path", "jump\x07\x1b[2J 1\n");
@@ -480,7 +467,7 @@ TEST(Hostile, MessagesQuoteALineAtMostWithControlBytesEscaped) {
 // no signal, no hang, nothing changed but the run's declared outputs, and no exit 0 with an
 // empty image and no warning. Declared outputs: o.png, k.csv.
 TEST(Hostile, SweepEveryCommandOverHostileFiles) {
-  const fs::path d = freshDir("sweep");
+  const fs::path d = scratchDir("sweep");
   const double inf = std::numeric_limits<double>::infinity();
   std::map<std::string, std::string> corpus = {
       {"deep.json", std::string(20000, '[') + std::string(20000, ']')},

@@ -2,7 +2,9 @@
 // (/usr/share/assimp/models, third-party files) and small files written here, checked in pixels:
 // colours from the file, faces drawn, the ring's hole, the fit, both sides, --color on meshes.
 #include "io/png_write.h"
-#include "run_command.h"
+#include "support/files.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -16,17 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kModels = "/usr/share/assimp/models";
-
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli_meshes" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 // What the drawn (not background) pixels of an image are: how many, their box, the sum of their
 // colours.

@@ -1,7 +1,9 @@
 // The command line a newcomer guesses: `lookout FILE`, `lookout render FILE`, `lookout help`,
 // `lookout --version`, the messages for a missing, unsupported or unknown file, plain option
 // values in --help, and the hint for a scene that would come out nearly invisible.
-#include "run_command.h"
+#include "support/files.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -12,17 +14,6 @@ namespace lookout::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli_newcomer" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 TEST(CliNewcomer, AFileAloneOrAfterRenderIsTheScene) {
   const fs::path dir = scratchDir("positional");

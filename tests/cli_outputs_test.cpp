@@ -1,9 +1,11 @@
 // `lookout render`'s outputs beside the colour PNG, end to end: --background transparent,
 // --depth-out, --index-out and --shade edl on a point file whose points land on known pixels,
 // for one frame, a --path and a streamed file.
-#include "gray16_read.h"
 #include "io/png_write.h"
-#include "run_command.h"
+#include "support/files.h"
+#include "support/gray16_read.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -25,13 +27,6 @@ constexpr uint32_t kEmpty = 0xFFFFFFFFu;
 const std::string kCamera = "--size 64x48 --eye 0,0,0 --target 0,0,1 --fov 60";
 const std::string kView = kCamera + " --point-size 1";
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli_outputs" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 struct Known {
   uint32_t col, row;
   double z;
@@ -52,13 +47,8 @@ void writePoints(const fs::path& file, const std::vector<Known>& points) {
         << -((k.row + 0.5) / kH * 2 - 1) * k.z * t << " " << k.z << "\n";
 }
 
-std::vector<uint8_t> bytesOf(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 std::vector<uint32_t> indicesOf(const fs::path& file) {
-  const std::vector<uint8_t> b = bytesOf(file);
+  const std::vector<uint8_t> b = readBytes(file);
   std::vector<uint32_t> v(b.size() / 4);
   for (size_t i = 0; i < v.size(); ++i)
     v[i] = uint32_t(b[4 * i]) | uint32_t(b[4 * i + 1]) << 8 | uint32_t(b[4 * i + 2]) << 16 |
@@ -73,7 +63,7 @@ size_t at(uint32_t col, uint32_t row) {
 TEST(CliOutputs, DepthAndIndexOfKnownPointsWithEitherRasterizer) {
   for (const std::string raster : {"pipeline", "compute"}) {
     SCOPED_TRACE(raster);
-    const fs::path dir = freshDir("known_" + raster);
+    const fs::path dir = scratchDir("known_" + raster);
     writePoints(dir / "p.xyz", kKnown);
     const CommandResult r = runCommand("render --scene p.xyz " + kView + " --raster " + raster +
                                            " --out c.png --depth-out d.png --index-out i.u32",
@@ -86,7 +76,7 @@ TEST(CliOutputs, DepthAndIndexOfKnownPointsWithEitherRasterizer) {
       if (i != 3) expected[at(kKnown[i].col, kKnown[i].row)] = i;
     EXPECT_EQ(indices, expected);
 
-    const Gray16 d = readGray16(bytesOf(dir / "d.png"));
+    const Gray16 d = readGray16(readBytes(dir / "d.png"));
     ASSERT_EQ(d.width, kW);
     ASSERT_EQ(d.bitDepth, 16);
     const double nearZ = std::stod(d.texts.at("depth_near"));
@@ -117,7 +107,7 @@ TEST(CliOutputs, DepthAndIndexOfKnownPointsWithEitherRasterizer) {
 TEST(CliOutputs, TransparentBackgroundKeepsTheColoursAndClearsOnlyTheEmptyPixels) {
   for (const std::string raster : {"pipeline", "compute"}) {
     SCOPED_TRACE(raster);
-    const fs::path dir = freshDir("transparent_" + raster);
+    const fs::path dir = scratchDir("transparent_" + raster);
     writePoints(dir / "p.xyz", kKnown);
     const std::string base = "render --scene p.xyz " + kView + " --raster " + raster;
     ASSERT_EQ(runCommand(base + " --out o.png", dir.string()).exitCode, 0);
@@ -126,7 +116,7 @@ TEST(CliOutputs, TransparentBackgroundKeepsTheColoursAndClearsOnlyTheEmptyPixels
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const io::PngImage opaque = io::readPng((dir / "o.png").string());
     const io::PngImage clear = io::readPng((dir / "t.png").string());
-    const Gray16 d = readGray16(bytesOf(dir / "d.png"));
+    const Gray16 d = readGray16(readBytes(dir / "d.png"));
     ASSERT_EQ(clear.rgba.size(), opaque.rgba.size());
     for (size_t p = 0; p < size_t(kW) * kH; ++p) {
       ASSERT_EQ(clear.rgba[4 * p + 3], d.values[p] ? 255 : 0) << "pixel " << p;
@@ -137,7 +127,7 @@ TEST(CliOutputs, TransparentBackgroundKeepsTheColoursAndClearsOnlyTheEmptyPixels
 }
 
 TEST(CliOutputs, AMeshSceneIsOpaqueWhereTheMeshIs) {
-  const fs::path dir = freshDir("mesh");
+  const fs::path dir = scratchDir("mesh");
   const std::string scene = shellQuote(std::string(LOOKOUT_TEST_DATA) + "/tetra.obj");
   const CommandResult r = runCommand("render --scene " + scene +
                                          " --size 64x48 --background transparent --out t.png "
@@ -145,7 +135,7 @@ TEST(CliOutputs, AMeshSceneIsOpaqueWhereTheMeshIs) {
                                      dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const io::PngImage clear = io::readPng((dir / "t.png").string());
-  const Gray16 d = readGray16(bytesOf(dir / "d.png"));
+  const Gray16 d = readGray16(readBytes(dir / "d.png"));
   size_t drawn = 0;
   for (size_t p = 0; p < size_t(kW) * kH; ++p) {
     ASSERT_EQ(clear.rgba[4 * p + 3], d.values[p] ? 255 : 0) << "pixel " << p;
@@ -156,7 +146,7 @@ TEST(CliOutputs, AMeshSceneIsOpaqueWhereTheMeshIs) {
 }
 
 TEST(CliOutputs, APathWritesNumberedDepthAndIndexFiles) {
-  const fs::path dir = freshDir("path");
+  const fs::path dir = scratchDir("path");
   writePoints(dir / "p.xyz", kKnown);
   std::ofstream(dir / "walk.txt") << "forward 0\nforward 0.5\n";
   const CommandResult r = runCommand("render --scene p.xyz " + kView +
@@ -169,14 +159,14 @@ TEST(CliOutputs, APathWritesNumberedDepthAndIndexFiles) {
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   EXPECT_FALSE(fs::exists(dir / "d_0003.png"));
   // The second frame is half a unit ahead: the farthest point (9.5) half a unit nearer.
-  const Gray16 a = readGray16(bytesOf(dir / "d_0001.png"));
-  const Gray16 b = readGray16(bytesOf(dir / "d_0002.png"));
+  const Gray16 a = readGray16(readBytes(dir / "d_0001.png"));
+  const Gray16 b = readGray16(readBytes(dir / "d_0002.png"));
   EXPECT_NEAR(std::stod(a.texts.at("depth_far")) - std::stod(b.texts.at("depth_far")), 0.5, 1e-4);
   EXPECT_EQ(indicesOf(dir / "i_0001.u32")[at(10, 10)], 0u);
 }
 
 TEST(CliOutputs, StreamedChunksGiveGlobalIndices) {
-  const fs::path dir = freshDir("stream");
+  const fs::path dir = scratchDir("stream");
   // Enough points for several chunks of 2, each on its own pixel, the later ones nearer where
   // they share one.
   std::vector<Known> points = kKnown;
@@ -198,7 +188,7 @@ TEST(CliOutputs, StreamedChunksGiveGlobalIndices) {
 }
 
 TEST(CliOutputs, EyeDomeLightingDarkensOnlyBesideANearerPoint) {
-  const fs::path dir = freshDir("edl");
+  const fs::path dir = scratchDir("edl");
   // Two 3x3 squares side by side: A (z 4) covering columns 19..21, B (z 8) 21..23 (A in front at
   // 21). B's column 22 has A's pixels as neighbours; its column 23 and A do not.
   writePoints(dir / "p.xyz", {{20, 20, 4.0}, {22, 20, 8.0}});
@@ -220,7 +210,7 @@ TEST(CliOutputs, EyeDomeLightingDarkensOnlyBesideANearerPoint) {
 }
 
 TEST(CliOutputs, BadValuesAreUsageErrors) {
-  const fs::path dir = freshDir("errors");
+  const fs::path dir = scratchDir("errors");
   const CommandResult shade = runCommand("render --shade phong --out x.png", dir.string());
   EXPECT_EQ(shade.exitCode, 64);
   EXPECT_EQ(shade.err,

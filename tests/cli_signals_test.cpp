@@ -2,8 +2,10 @@
 // command stops at its next check, leaves no output and no temp file, says where it stopped and
 // exits 128 + the signal. Each test waits for a point the process cannot pass before the signal
 // is sent (a FIFO it reads or writes, or its handlers shown in /proc), so none depends on timing.
-#include "run_command.h"
-#include "spawn_lookout.h"
+#include "support/files.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
+#include "support/spawn_lookout.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -24,24 +26,6 @@ namespace lookout::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli_signals" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::set<std::string> filesIn(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // Whether `pid` has a handler for `sig` (the SigCgt mask of /proc/PID/status).
 bool catches(pid_t pid, int sig) {

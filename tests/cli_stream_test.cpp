@@ -1,8 +1,10 @@
 // render --stream: a point file streamed chunk by chunk gives the PNG of the file loaded whole
 // (with its colours, with the depth ramp, across chunk seams), and what cannot be streamed is
 // refused with a line naming the option.
-#include "run_command.h"
-#include "spawn_lookout.h"
+#include "support/files.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
+#include "support/spawn_lookout.h"
 
 #include <gtest/gtest.h>
 
@@ -20,20 +22,6 @@ namespace lookout::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli_stream" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string readBytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const char* kCamera = "--eye 37,-52,-37 --target 0,0,0 --size 160x90 --validate";
 
@@ -56,7 +44,7 @@ TEST(CliStream, AStreamedFileGivesThePngOfTheWholeFile) {
     ASSERT_EQ(streamed.exitCode, 0) << streamed.err;
     EXPECT_NE(streamed.out.find("stream  7 chunks"), std::string::npos) << streamed.out;
     EXPECT_NE(streamed.out.find("33333 in, 33333 kept"), std::string::npos) << streamed.out;
-    EXPECT_EQ(readBytes(dir / "whole.png"), readBytes(dir / "streamed.png")) << name;
+    EXPECT_EQ(readText(dir / "whole.png"), readText(dir / "streamed.png")) << name;
   }
 }
 
@@ -72,10 +60,10 @@ TEST(CliStream, AStreamedCullWritesTheRowsOfTheWholeFile) {
   unsetenv("LOOKOUT_STREAM_CHUNK_POINTS");
   ASSERT_EQ(streamed.exitCode, 0) << streamed.err;
   EXPECT_NE(streamed.out.find("streamed in 7 chunks"), std::string::npos) << streamed.out;
-  const std::string rows = readBytes(dir / "whole.csv");
+  const std::string rows = readText(dir / "whole.csv");
   EXPECT_GT(std::count(rows.begin(), rows.end(), '\n'), 1000);
   EXPECT_EQ(rows.substr(0, rows.find('\n')), "index,x,y,z,r,g,b,intensity,classification");
-  EXPECT_EQ(rows, readBytes(dir / "streamed.csv"));
+  EXPECT_EQ(rows, readText(dir / "streamed.csv"));
   EXPECT_TRUE(fs::exists(dir / "s.json"));
 }
 
@@ -107,7 +95,7 @@ TEST(CliStream, ASignalDuringTheStreamStopsWithNothingWritten) {
   unsetenv("LOOKOUT_STREAM_CHUNK_POINTS");
   // The progress lines are flushed one by one: the stream is under way at "chunk   3/".
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (readBytes(dir / "out.txt").find("chunk   3/4000") == std::string::npos &&
+  while (readText(dir / "out.txt").find("chunk   3/4000") == std::string::npos &&
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, SIGINT);
@@ -115,7 +103,7 @@ TEST(CliStream, ASignalDuringTheStreamStopsWithNothingWritten) {
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  const std::string err = readBytes(dir / "err.txt");
+  const std::string err = readText(dir / "err.txt");
   EXPECT_NE(err.find("lookout: stopped by SIGINT after "), std::string::npos) << err;
   EXPECT_NE(err.find(" of 4000 chunks; wrote nothing"), std::string::npos) << err;
   for (const auto& e : fs::directory_iterator(dir)) {

@@ -1,7 +1,10 @@
 // The CLI as a user meets it: the binary run in a scratch directory.
 #include "io/png_write.h"
 #include "math/angles.h"
-#include "run_command.h"
+#include "support/files.h"
+#include "support/json.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -18,19 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "cli" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 using Json = nlohmann::ordered_json;
-
-Json readJson(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return Json::parse(in);  // throws (and fails the test) unless the file is one JSON document
-}
 
 TEST(Cli, NoArgumentsRendersTheDefaultSceneToLookoutPng) {
   const fs::path dir = scratchDir("default");
@@ -100,11 +91,6 @@ TEST(Cli, HelpTeachesTheCommands) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
 }
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 TEST(Cli, CullWritesTheSameCsvOnGpuAndCpu) {
   const fs::path dir = scratchDir("cull");
   std::ofstream(dir / "p.xyz")
@@ -113,8 +99,8 @@ TEST(Cli, CullWritesTheSameCsvOnGpuAndCpu) {
   ASSERT_EQ(g.exitCode, 0) << g.err;
   const CommandResult c = runCommand("cull --points p.xyz --backend cpu --out c.csv", dir.string());
   ASSERT_EQ(c.exitCode, 0) << c.err;
-  const std::string csv = readFile(dir / "g.csv");
-  EXPECT_EQ(csv, readFile(dir / "c.csv"));
+  const std::string csv = readText(dir / "g.csv");
+  EXPECT_EQ(csv, readText(dir / "c.csv"));
   // Header, then the kept points in input order: 0, 1 and the article's point 4 (at z = 2).
   EXPECT_EQ(csv.substr(0, 12), "index,x,y,z\n");
   EXPECT_NE(csv.find("\n0,"), std::string::npos);
@@ -143,7 +129,7 @@ TEST(Cli, CullObjectsKeepsSpheresStraddlingThePlane) {
         std::string("cull --objects --points s.txt --out o.csv --backend ") + backend + camera,
         dir.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(readFile(dir / "o.csv"), "index,x,y,z\n0,0,0,5\n1,0,0,-0.5\n") << backend;
+    EXPECT_EQ(readText(dir / "o.csv"), "index,x,y,z\n0,0,0,5\n1,0,0,-0.5\n") << backend;
   }
 }
 

@@ -3,12 +3,14 @@
 // the --color ramps and the fitted camera.
 #include <gtest/gtest.h>
 
-#include "bytes.h"
 #include "math/camera.h"
 #include "scene/color_mode.h"
 #include "scene/fit.h"
 #include "scene/point_cloud.h"
 #include "scene/point_reader.h"
+#include "support/bytes.h"
+#include "support/errors.h"
+#include "support/scratch.h"
 
 #include <cmath>
 
@@ -17,16 +19,7 @@ namespace {
 
 using test::Bytes;
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "nothing thrown";
-  return "";
-}
+using test::errorOf;
 
 PointChunk readText(const std::string& text) {
   const Bytes bytes = Bytes().text(text);

@@ -2,7 +2,7 @@
 #include "cpu/cull.h"
 #include "gpu/point_renderer.h"
 #include "math/camera.h"
-#include "test_data.h"
+#include "support/test_data.h"
 
 #include <gtest/gtest.h>
 

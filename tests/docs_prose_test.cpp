@@ -6,7 +6,8 @@
 // one that command gives, with the `lookout: ...` line it quotes. So a renamed function, a
 // removed option or a wrong "exits 2" fails here, not in a learner's terminal.
 #include "doc_prose.h"
-#include "run_command.h"
+#include "support/files.h"
+#include "support/run_command.h"
 
 #include <fnmatch.h>
 #include <gtest/gtest.h>
@@ -25,13 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kSource = LOOKOUT_SOURCE_DIR;
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> pages() {
   std::vector<std::string> out = {"README.md"};

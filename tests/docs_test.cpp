@@ -4,9 +4,10 @@
 // that writes a figure (`--out docs/NAME.png`) must draw the committed docs/NAME.png again, within
 // the golden images' tolerance. So a stale figure, a moved example file or a drifted excerpt fails.
 #include "doc_commands.h"
-#include "image_compare.h"
 #include "io/png_write.h"
-#include "run_command.h"
+#include "support/files.h"
+#include "support/image_compare.h"
+#include "support/run_command.h"
 
 #include <gtest/gtest.h>
 
@@ -35,13 +36,6 @@ std::vector<std::string> pages() {
     if (e.path().extension() == ".md") out.push_back("docs/" + e.path().filename().string());
   std::sort(out.begin() + 1, out.end());
   return out;
-}
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::vector<DocCommand> commandsOf(const std::string& page) {

@@ -2,8 +2,8 @@
 // the last frame. The image equals the one of all the points at once, for both rasterizers (the
 // compute words exactly: their tie rule does not depend on the order points come in).
 #include "gpu/point_renderer.h"
-#include "gpu_fixture.h"
-#include "test_views.h"
+#include "support/gpu_fixture.h"
+#include "support/test_views.h"
 
 #include <random>
 

@@ -5,9 +5,9 @@
 #include "scene/figures.h"
 #include "gpu/observer_pass.h"
 #include "math/rotation.h"
-#include "run_command.h"
 #include "scene/stroke_font.h"
 #include "shared.h"
+#include "support/run_command.h"
 
 #include <gtest/gtest.h>
 

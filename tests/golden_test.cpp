@@ -14,12 +14,13 @@
 #include "cpu/cull.h"
 #include "gpu/object_renderer.h"
 #include "gpu/point_renderer.h"
-#include "gpu_fixture.h"
-#include "image_compare.h"
 #include "io/png_write.h"
 #include "scene/default_scene.h"
 #include "scene/meshes.h"
-#include "test_data.h"
+#include "support/article_camera.h"
+#include "support/gpu_fixture.h"
+#include "support/image_compare.h"
+#include "support/test_data.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,17 +33,6 @@ namespace lookout::test {
 namespace {
 
 constexpr double kDegree = kPi / 180;
-
-Camera articleCamera() {
-  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, 45 * kDegree);
-  return cam;
-}
-
-// World point whose view-space position is (x, y, z): eye + x Right + y Up + z Out.
-glm::dvec3 worldFromView(const Camera& cam, glm::dvec3 v) {
-  return cam.eye + v.x * right(cam.R) + v.y * up(cam.R) + v.z * out(cam.R);
-}
 
 // ---- golden images ----------------------------------------------------------------------------
 

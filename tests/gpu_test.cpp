@@ -1,10 +1,10 @@
 // The GPU cull, the device's stable kernel, against the CPU reference (host/cpu), under
 // validation. work_split_test.cpp runs both stable kernels through the same cases.
 #include "cpu/cull.h"
-#include "cull_check.h"
 #include "gpu/point_renderer.h"
-#include "gpu_fixture.h"
-#include "test_data.h"
+#include "support/cull_check.h"
+#include "support/gpu_fixture.h"
+#include "support/test_data.h"
 #include "vk/check.h"
 #include "vk/pipeline_cache.h"
 

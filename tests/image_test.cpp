@@ -1,12 +1,13 @@
 // The host's image passes of `lookout render`'s outputs: eye-dome lighting (image/eye_dome.h),
 // depth texels to view z and the 16-bit mapping (image/depth_image.h), and the 16-bit greyscale
 // PNG (io/png_gray16.h), read back with libpng.
-#include "gray16_read.h"
 #include "image/depth_image.h"
 #include "image/eye_dome.h"
 #include "io/png_gray16.h"
+#include "support/gray16_read.h"
 
 #include <gtest/gtest.h>
+#include <png.h>
 #include <glm/ext/matrix_clip_space.hpp>
 
 #include <cmath>

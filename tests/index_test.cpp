@@ -1,13 +1,15 @@
 // lookout index (index/): an index written by lookout read back by an independent reader written
 // here from Potree 2.0's layout (OctreeLoader.js's hierarchy records, the DEFAULT encoding); a
 // tiny index written byte by byte read by lookout's reader; the errors.
-#include "bytes.h"
 #include "index/octree_build.h"
 #include "index/potree_read.h"
 #include "index/potree_write.h"
-#include "run_command.h"
 #include "scene/point_reader.h"
-#include "spawn_lookout.h"
+#include "support/bytes.h"
+#include "support/files.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
+#include "support/spawn_lookout.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -29,13 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 uint64_t le(const std::string& b, size_t at, int bytes) {
   uint64_t v = 0;
@@ -59,8 +54,8 @@ struct ReadBack {
 
 ReadBack readBack(const fs::path& dir) {
   ReadBack r;
-  r.meta = json::parse(slurp(dir / "metadata.json"));
-  const std::string h = slurp(dir / "hierarchy.bin"), o = slurp(dir / "octree.bin");
+  r.meta = json::parse(readText(dir / "metadata.json"));
+  const std::string h = readText(dir / "hierarchy.bin"), o = readText(dir / "octree.bin");
   const json& m = r.meta;
   const double scale[3] = {m["scale"][0], m["scale"][1], m["scale"][2]};
   const double offset[3] = {m["offset"][0], m["offset"][1], m["offset"][2]};
@@ -347,7 +342,7 @@ TEST(Index, ReaderNamesWhatIsWrong) {
 
   const auto editMeta = [&](const std::string& from, const std::string& to) {
     writeTinyIndex(dir);
-    std::string m = slurp(dir / "metadata.json");
+    std::string m = readText(dir / "metadata.json");
     m.replace(m.find(from), from.size(), to);
     std::ofstream(dir / "metadata.json") << m;
     return openError(dir);
@@ -361,7 +356,7 @@ TEST(Index, ReaderNamesWhatIsWrong) {
 
   // A child mask naming a node the chunk does not hold.
   writeTinyIndex(dir);
-  std::string h = slurp(dir / "hierarchy.bin");
+  std::string h = readText(dir / "hierarchy.bin");
   h[1] = char(0b00100011);
   std::ofstream(dir / "hierarchy.bin", std::ios::binary) << h;
   EXPECT_NE(openError(dir).find("hierarchy.bin: the chunk at byte 0 holds 3 records but its child "

@@ -4,9 +4,11 @@
 // the byte where they go wrong.
 #include <gtest/gtest.h>
 
-#include "bytes.h"
 #include "scene/point_cloud.h"
 #include "scene/point_reader.h"
+#include "support/bytes.h"
+#include "support/errors.h"
+#include "support/scratch.h"
 
 #include <cmath>
 
@@ -104,16 +106,7 @@ Bytes lasFile(LasSpec s, const std::vector<Rec>& records) {
   return b;
 }
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const PointFileError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no PointFileError thrown";
-  return "";
-}
+constexpr auto& errorOf = test::errorOf<PointFileError>;
 
 std::vector<PointChunk> readAll(std::span<const std::byte> bytes, const std::string& name,
                                 size_t chunk = 1000) {

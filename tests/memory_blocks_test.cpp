@@ -1,6 +1,6 @@
 // gpu/memory_blocks: small buffers share a few blocks without overlapping, each slice holds its
 // own bytes, a slice given back is reused, and a large request gets memory of its own.
-#include "gpu_fixture.h"
+#include "support/gpu_fixture.h"
 #include "vk/resources.h"
 
 #include <algorithm>

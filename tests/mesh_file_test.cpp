@@ -3,6 +3,8 @@
 // files here independently (the MTL's Kd, the OBJ's vertex colours, the glTF's JSON), not from
 // Assimp.
 #include "scene/mesh_file.h"
+#include "support/errors.h"
+#include "support/files.h"
 
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
@@ -23,25 +25,13 @@ namespace {
 
 const std::string kModels = "/usr/share/assimp/models";
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 uint32_t rgb8(double r, double g, double b) {
   const auto c = [](double v) { return uint32_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
   return c(r) | c(g) << 8 | c(b) << 16;
 }
 
 std::string errorOf(const std::string& path) {
-  try {
-    scene::readMeshFile(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::errorOf<std::runtime_error>([&] { scene::readMeshFile(path); });
 }
 
 TEST(MeshFile, ObjWithMtlTakesEachMaterialsDiffuseColour) {

@@ -1,10 +1,10 @@
 // Mixed frames (points and objects in one image and one depth buffer) and OBJ meshes.
 #include "gpu/object_renderer.h"
 #include "gpu/point_renderer.h"
-#include "gpu_fixture.h"
 #include "math/camera.h"
 #include "scene/mesh_file.h"
 #include "scene/object_scenes.h"
+#include "support/gpu_fixture.h"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // (host/cpu/cull_objects), its stable compaction, and the two draw paths, under validation.
 #include "cpu/cull_objects.h"
 #include "gpu/object_renderer.h"
-#include "gpu_fixture.h"
 #include "io/png_write.h"
 #include "scene/meshes.h"
+#include "support/gpu_fixture.h"
 
 #include <glm/gtc/matrix_access.hpp>
 

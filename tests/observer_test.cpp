@@ -3,9 +3,10 @@
 #include "gpu/object_renderer.h"
 #include "gpu/observer_view.h"
 #include "gpu/point_renderer.h"
-#include "gpu_fixture.h"
 #include "scene/default_scene.h"
 #include "scene/meshes.h"
+#include "support/article_camera.h"
+#include "support/gpu_fixture.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,12 +26,6 @@ const uint8_t* at(std::span<const uint8_t> rgba, uint32_t width, Pixel p) {
 }
 bool lit(const uint8_t* px) {
   return px[0] > 40 || px[1] > 40 || px[2] > 40;  // the clear colour is near black
-}
-
-Camera articleCamera() {
-  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, kPi / 4);
-  return cam;
 }
 
 gpu::ViewSettings smallView() {

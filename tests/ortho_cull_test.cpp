@@ -1,11 +1,11 @@
 // Frustum mode for an orthographic view (--ortho W): parallel side planes (n, c), kept iff
 // (p - eye).n >= -c, decided by the GPU exactly as by the CPU reference.
 #include "cpu/cull.h"
-#include "cull_check.h"
 #include "gpu/cull_params.h"
 #include "gpu/observer_view.h"
-#include "gpu_fixture.h"
-#include "test_data.h"
+#include "support/cull_check.h"
+#include "support/gpu_fixture.h"
+#include "support/test_data.h"
 
 #include <gtest/gtest.h>
 

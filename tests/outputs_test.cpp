@@ -3,11 +3,11 @@
 // by its input index, with both rasterizers and with a mesh in front of points.
 #include "gpu/object_renderer.h"
 #include "gpu/point_renderer.h"
-#include "gpu_fixture.h"
 #include "image/depth_image.h"
 #include "math/angles.h"
 #include "math/camera.h"
 #include "scene/meshes.h"
+#include "support/gpu_fixture.h"
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 // read with their colours and intensity, and culled (`lookout cull --attributes`) to the same
 // rows as the same points written as PLY; rendered with their colours.
 #include "io/png_write.h"
-#include "run_command.h"
 #include "scene/point_cloud.h"
 #include "scene/point_reader.h"
+#include "support/run_command.h"
 
 #include <gtest/gtest.h>
 

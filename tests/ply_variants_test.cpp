@@ -4,8 +4,9 @@
 // order, obj_info and unknown header lines.
 #include <gtest/gtest.h>
 
-#include "bytes.h"
 #include "scene/point_reader.h"
+#include "support/bytes.h"
+#include "support/errors.h"
 
 namespace lookout::scene {
 namespace {
@@ -26,16 +27,7 @@ PointChunk readAll(std::span<const std::byte> bytes, std::vector<std::string>* w
   return all;
 }
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const PointFileError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no PointFileError thrown";
-  return "";
-}
+constexpr auto& errorOf = test::errorOf<PointFileError>;
 
 class ByteOrder : public ::testing::TestWithParam<bool> {};
 

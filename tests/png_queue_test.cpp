@@ -1,5 +1,6 @@
 // The PNG writer thread (io/png_queue.h): files in push order, whole; a failure stops it.
 #include "io/png_queue.h"
+#include "support/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -10,13 +11,6 @@ namespace lookout::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "png_queue" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // snprintf, not "f" + std::to_string(i): GCC 12 warns -Wrestrict on that (a false positive).
 std::string frameFile(const fs::path& dir, int i) {

@@ -4,8 +4,8 @@
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
 #include "gpu/point_renderer.h"
-#include "gpu_fixture.h"
-#include "test_views.h"
+#include "support/gpu_fixture.h"
+#include "support/test_views.h"
 #include "vk/srgb.h"
 
 #include <cstring>

@@ -14,6 +14,9 @@
 #include <vector>
 
 #include "scene/point_file.h"
+#include "support/bytes.h"
+#include "support/errors.h"
+#include "support/scratch.h"
 
 namespace lookout::scene {
 namespace {
@@ -22,60 +25,14 @@ namespace fs = std::filesystem;
 
 const std::string kData = LOOKOUT_TEST_DATA;
 
-// Builds binary inputs byte by byte, little-endian whatever the host.
-struct Bytes {
-  std::vector<std::byte> data;
-
-  Bytes& text(std::string_view s) {
-    for (char c : s) data.push_back(std::byte(static_cast<unsigned char>(c)));
-    return *this;
-  }
-  template <class T>
-  Bytes& le(T value) {
-    using U = std::conditional_t<
-        sizeof(T) == 1, uint8_t,
-        std::conditional_t<sizeof(T) == 2, uint16_t,
-                           std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>>;
-    const U u = std::bit_cast<U>(value);
-    for (size_t i = 0; i < sizeof(T); ++i) data.push_back(std::byte((u >> (8 * i)) & 0xff));
-    return *this;
-  }
-  Bytes& xyz(float x, float y, float z) { return le(x).le(y).le(z); }
-  std::span<const std::byte> span() const { return data; }
-  std::span<const std::byte> first(size_t n) const { return span().first(n); }
-};
-
 std::span<const std::byte> bytesOf(std::string_view s) {
   return {reinterpret_cast<const std::byte*>(s.data()), s.size()};
 }
 
-// The message of the PointFileError that `f` throws ("" and a test failure if none).
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const PointFileError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no PointFileError thrown";
-  return "";
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "point_file";
-  fs::create_directories(dir);
-  return dir / name;
-}
-
-void writeFile(const fs::path& path, std::span<const std::byte> bytes) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  ASSERT_NE(f, nullptr) << path;
-  // fwrite(nullptr, ...) is UB even for 0 bytes, and an empty span's data() may be null.
-  if (!bytes.empty()) {
-    ASSERT_EQ(std::fwrite(bytes.data(), 1, bytes.size(), f), bytes.size());
-  }
-  ASSERT_EQ(std::fclose(f), 0);
-}
+using test::Bytes;
+using test::scratchFile;
+using test::writeBytes;
+constexpr auto& errorOf = test::errorOf<PointFileError>;
 
 void expectPoint(const glm::vec4& p, float x, float y, float z, float w = 1.0f) {
   EXPECT_EQ(p.x, x);
@@ -513,8 +470,8 @@ TEST(Ply, HeaderErrorsNameTheLine) {
 TEST(Ply, AutoDetectsPlyByMagicWhateverTheExtension) {
   Bytes b;
   b.text(kBinaryHeader).xyz(1, 2, 3).xyz(4, 5, 6);
-  const fs::path path = scratch("binary_ply_named.txt");
-  writeFile(path, b.span());
+  const fs::path path = scratchFile("point_file", "binary_ply_named.txt");
+  writeBytes(path, b.span());
   const auto p = loadPoints(path.string());
   ASSERT_EQ(p.size(), 2u);
   expectPoint(p[1], 4, 5, 6);
@@ -525,8 +482,9 @@ TEST(Ply, AutoDetectsPlyByMagicWhateverTheExtension) {
 TEST(F32, RawTriplesLoadByExtension) {
   Bytes b;
   b.xyz(1, 2, 3).xyz(-1, std::numeric_limits<float>::quiet_NaN(), 1e-3f);
-  const fs::path path = scratch("points.F32");  // the extension is matched case-insensitively
-  writeFile(path, b.span());
+  // The extension is matched case-insensitively.
+  const fs::path path = scratchFile("point_file", "points.F32");
+  writeBytes(path, b.span());
   const auto p = loadPoints(path.string());
   ASSERT_EQ(p.size(), 2u);
   expectPoint(p[0], 1, 2, 3);
@@ -565,8 +523,8 @@ TEST(PointFile, ExplicitFormatOverridesExtension) {
 }
 
 TEST(PointFile, EmptyTextFileGivesZeroPoints) {
-  const fs::path path = scratch("empty.xyz");
-  writeFile(path, {});
+  const fs::path path = scratchFile("point_file", "empty.xyz");
+  writeBytes(path, "");
   EXPECT_TRUE(loadPoints(path.string()).empty());
 }
 

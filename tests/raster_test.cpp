@@ -4,11 +4,11 @@
 #include "gpu/compute_raster.h"
 #include "gpu/object_renderer.h"
 #include "gpu/point_renderer.h"
-#include "gpu_fixture.h"
-#include "image_compare.h"
 #include "scene/default_scene.h"
 #include "scene/meshes.h"
-#include "test_views.h"
+#include "support/gpu_fixture.h"
+#include "support/image_compare.h"
+#include "support/test_views.h"
 
 #include <cmath>
 #include <random>

@@ -1,6 +1,8 @@
 // io/read_input: a regular file by its size, streams to their end with a limit and a bounded
 // wait, and the inputs that cannot be read named for what they are.
 #include "io/read_input.h"
+#include "support/errors.h"
+#include "support/scratch.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -17,21 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "read_input" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const io::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+constexpr auto& errorOf = test::errorOf<io::InputError>;
 
 TEST(ReadInput, ARegularFileIsReadWhole) {
   const fs::path dir = scratchDir("regular");

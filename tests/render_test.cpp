@@ -1,9 +1,10 @@
 // The draw pass: points land on the pixels the projection formula of docs/conventions.md predicts,
 // with each rasterizer (the pipeline's fixed-function points and both compute kernels).
 #include "gpu/point_renderer.h"
-#include "gpu_fixture.h"
 #include "io/png_write.h"
 #include "scene/default_scene.h"
+#include "support/article_camera.h"
+#include "support/gpu_fixture.h"
 
 #include <cmath>
 #include <memory>
@@ -41,11 +42,6 @@ bool lit(std::span<const uint8_t> rgba, uint32_t width, Pixel p) {
   return px[0] > 40 || px[1] > 40 || px[2] > 40;  // the clear colour is near black
 }
 
-// World point whose view-space position is (x, y, z) for this camera: eye + x Right + y Up + z Out.
-glm::dvec3 worldFromView(const Camera& cam, glm::dvec3 v) {
-  return cam.eye + v.x * right(cam.R) + v.y * up(cam.R) + v.z * out(cam.R);
-}
-
 // View-space point at depth z whose projection is the centre of pixel (col, row), by the formula
 // of docs/conventions.md:
 //   col = (x / (z tan(fov/2) aspect) + 1) / 2 * W,  row = (1 - y / (z tan(fov/2))) / 2 * H.
@@ -62,12 +58,6 @@ std::vector<Pixel> litPixels(std::span<const uint8_t> rgba, uint32_t w, uint32_t
     for (int c = 0; c < int(w); ++c)
       if (lit(rgba, w, {c, r})) out.push_back({c, r});
   return out;
-}
-
-Camera articleCamera() {
-  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, kPi / 4);
-  return cam;
 }
 
 gpu::ViewSettings smallView() {

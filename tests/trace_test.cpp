@@ -2,7 +2,8 @@
 // what the input makes them by hand: a point file written here whose segments are all behind,
 // mixed, and a short kept tail; and a small object scene's stages against each other.
 #include "io/png_write.h"
-#include "run_command.h"
+#include "support/run_command.h"
+#include "support/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -18,13 +19,6 @@ namespace lookout::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratchDir(const std::string& name) {
-  fs::path dir = fs::path(LOOKOUT_TEST_OUT) / "trace" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // The rows of a CSV file after its header, each split at the commas.
 std::vector<std::vector<std::string>> csvRows(const fs::path& path) {

@@ -3,9 +3,9 @@
 // on the cases that break a compaction (sizes around a segment, planes, NaN, seams, strides),
 // and each against the other, byte for byte. Whichever the device picks, both are tested here.
 #include "cpu/cull.h"
-#include "cull_check.h"
-#include "gpu_fixture.h"
-#include "test_data.h"
+#include "support/cull_check.h"
+#include "support/gpu_fixture.h"
+#include "support/test_data.h"
 
 #include <cmath>
 #include <cstring>

@@ -1,23 +1,15 @@
-// Starts the built lookout binary in the background, for the tests that signal a run in flight.
-// LOOKOUT_BINARY (a compile definition set by CMake) is its absolute path.
-#pragma once
+#include "support/spawn_lookout.h"
 
 #include <fcntl.h>
 #include <spawn.h>
-#include <sys/types.h>
 
-#include <filesystem>
 #include <stdexcept>
-#include <string>
-#include <vector>
 
 extern char** environ;
 
 namespace lookout::test {
 
-// `lookout <args>` (no shell) in `dir`, stdin from /dev/null, stdout to dir/out.txt and stderr
-// to dir/err.txt; the caller waits for the pid.
-inline pid_t spawnLookout(const std::vector<std::string>& args, const std::filesystem::path& dir) {
+pid_t spawnLookout(const std::vector<std::string>& args, const std::filesystem::path& dir) {
   std::vector<std::string> argv = {LOOKOUT_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargv;

@@ -1,25 +1,13 @@
-// Reads a 16-bit greyscale PNG and its tEXt chunks with libpng, for the tests of --depth-out.
-#pragma once
+#include "support/gray16_read.h"
 
 #include <gtest/gtest.h>
 #include <png.h>
 
-#include <cstdint>
 #include <cstring>
-#include <map>
-#include <string>
-#include <vector>
 
 namespace lookout::test {
 
-struct Gray16 {
-  uint32_t width = 0, height = 0;
-  int bitDepth = 0, colorType = -1;
-  std::vector<uint16_t> values;
-  std::map<std::string, std::string> texts;
-};
-
-inline Gray16 readGray16(const std::vector<uint8_t>& png) {
+Gray16 readGray16(const std::vector<uint8_t>& png) {
   Gray16 g;
   // libpng's simplified API does not give tEXt: its reader with callbacks does.
   png_structp p = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);

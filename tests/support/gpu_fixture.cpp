@@ -1,4 +1,4 @@
-#include "gpu_fixture.h"
+#include "support/gpu_fixture.h"
 
 #include <cstdlib>
 

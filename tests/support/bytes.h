@@ -2,13 +2,12 @@
 // whatever the host's: the readers are tested against these, never against lookout's writers.
 #pragma once
 
+#include "support/files.h"
+
 #include <bit>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <filesystem>
 #include <span>
-#include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
@@ -49,6 +48,8 @@ struct Bytes {
   Bytes& be(T value) {
     return put(value, true);
   }
+  // A point as three little-endian floats.
+  Bytes& xyz(float x, float y, float z) { return le(x).le(y).le(z); }
   Bytes& zeros(size_t n) {
     data.insert(data.end(), n, std::byte(0));
     return *this;
@@ -64,18 +65,5 @@ struct Bytes {
   std::span<const std::byte> span() const { return data; }
   std::span<const std::byte> first(size_t n) const { return span().first(n); }
 };
-
-inline std::filesystem::path scratchFile(const std::string& dir, const std::string& name) {
-  const std::filesystem::path d = std::filesystem::path(LOOKOUT_TEST_OUT) / dir;
-  std::filesystem::create_directories(d);
-  return d / name;
-}
-
-inline void writeBytes(const std::filesystem::path& path, std::span<const std::byte> bytes) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  if (!bytes.empty()) std::fwrite(bytes.data(), 1, bytes.size(), f);
-  std::fclose(f);
-}
 
 }  // namespace lookout::test

@@ -1,7 +1,4 @@
-// Runs the built lookout binary with arguments and captures what it did, for the CLI tests.
-// LOOKOUT_BINARY (a compile definition set by CMake) is its absolute path. The arguments go
-// through /bin/sh, so they may be quoted as on a command line.
-#pragma once
+#include "support/run_command.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,27 +8,20 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <string>
 
 #ifndef LOOKOUT_BINARY
 #error "LOOKOUT_BINARY must be defined as the absolute path of the lookout binary"
 #endif
 
-struct CommandResult {
-  int exitCode;  // the exit status; 128 + the signal number if it was killed by one
-  std::string out, err;
-};
+namespace lookout::test {
 
-// 'text' for /bin/sh, with any ' inside closed, escaped and reopened.
-inline std::string shellQuote(const std::string& text) {
+std::string shellQuote(const std::string& text) {
   std::string q = "'";
   for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
 
-// Runs `lookout <args>` (args are shell words, quoted as on a command line), in `workDir` if it
-// is not empty, with stdin from /dev/null.
-inline CommandResult runCommand(const std::string& args, const std::string& workDir = "") {
+CommandResult runCommand(const std::string& args, const std::string& workDir) {
   // stdout through the pipe, stderr to a temp file: both whole, neither interleaved.
   const char* tmp = std::getenv("TMPDIR");
   std::string errPath = std::string(tmp && *tmp ? tmp : "/tmp") + "/lookout_stderr_XXXXXX";
@@ -60,3 +50,5 @@ inline CommandResult runCommand(const std::string& args, const std::string& work
   if (WIFSIGNALED(status)) result.exitCode = 128 + WTERMSIG(status);
   return result;
 }
+
+}  // namespace lookout::test

@@ -1,24 +1,17 @@
-// The camera and view of the GPU raster tests: the article's camera (eye (-1, 0, 1) toward
-// (-2, 0, 2), pitched up 45 degrees) and a small view with a fixed depth ramp.
+// The camera and view of the GPU raster tests: the article's camera (support/article_camera.h)
+// and a small view with a fixed depth ramp.
 #pragma once
+
+#include "support/article_camera.h"
 
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
 #include "gpu/point_renderer.h"
 #include "gpu/view_settings.h"
-#include "math/angles.h"
-#include "math/camera.h"
-#include "math/move.h"
 
 #include <cstdint>
 
 namespace lookout::test {
-
-inline Camera articleCamera() {
-  Camera cam = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  pitch(cam, kPi / 4);
-  return cam;
-}
 
 inline gpu::ViewSettings rasterView(uint32_t w, uint32_t h, float pointSize, float depthFar = 12) {
   gpu::ViewSettings v;

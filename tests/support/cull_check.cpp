@@ -1,4 +1,4 @@
-#include "cull_check.h"
+#include "support/cull_check.h"
 
 #include "cpu/cull.h"
 
