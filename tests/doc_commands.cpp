@@ -214,4 +214,12 @@ std::string figureOf(std::string_view command) {
   return "";
 }
 
+std::vector<std::string> docPages(const std::filesystem::path& root) {
+  std::vector<std::string> out = {"README.md"};
+  for (const auto& e : std::filesystem::directory_iterator(root / "docs"))
+    if (e.path().extension() == ".md") out.push_back("docs/" + e.path().filename().string());
+  std::sort(out.begin() + 1, out.end());
+  return out;
+}
+
 }  // namespace lookout::test

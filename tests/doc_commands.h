@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,5 +40,9 @@ std::string compareShown(const DocCommand& command, std::string_view output);
 
 // "docs/NAME.png" when `command` has `--out docs/NAME.png` (a figure of the docs), else "".
 std::string figureOf(std::string_view command);
+
+// The pages of the docs below the repository root `root`: README.md, then docs/*.md by name, as
+// paths from the root.
+std::vector<std::string> docPages(const std::filesystem::path& root);
 
 }  // namespace lookout::test

@@ -5,6 +5,7 @@
 // relative link leads to a file, and every exit code a sentence states beside a command is the
 // one that command gives, with the `lookout: ...` line it quotes. So a renamed function, a
 // removed option or a wrong "exits 2" fails here, not in a learner's terminal.
+#include "doc_commands.h"
 #include "doc_prose.h"
 #include "support/files.h"
 #include "support/run_command.h"
@@ -26,14 +27,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kSource = LOOKOUT_SOURCE_DIR;
-
-std::vector<std::string> pages() {
-  std::vector<std::string> out = {"README.md"};
-  for (const auto& e : fs::directory_iterator(kSource / "docs"))
-    if (e.path().extension() == ".md") out.push_back("docs/" + e.path().filename().string());
-  std::sort(out.begin() + 1, out.end());
-  return out;
-}
 
 // Source text without its comments, so a name that survives only in a comment does not count.
 std::string withoutComments(const std::string& text) {
@@ -301,7 +294,7 @@ TEST(DocProseHelp, NoStatementFoundFalseReturnsInAnyHelp) {
     expectNoRetracted("lookout " + sub + " --help", runCommand(sub + " --help").out);
 }
 
-INSTANTIATE_TEST_SUITE_P(Docs, DocProse, ::testing::ValuesIn(pages()),
+INSTANTIATE_TEST_SUITE_P(Docs, DocProse, ::testing::ValuesIn(docPages(kSource)),
                          [](const ::testing::TestParamInfo<std::string>& page) {
                            std::string name = page.param;
                            for (char& ch : name)

@@ -30,14 +30,6 @@ const fs::path kSource = LOOKOUT_SOURCE_DIR;
 constexpr int kFigureLevels = 2;
 constexpr double kFigurePixelShare = 24.0 / (128 * 128);
 
-std::vector<std::string> pages() {
-  std::vector<std::string> out = {"README.md"};
-  for (const auto& e : fs::directory_iterator(kSource / "docs"))
-    if (e.path().extension() == ".md") out.push_back("docs/" + e.path().filename().string());
-  std::sort(out.begin() + 1, out.end());
-  return out;
-}
-
 std::vector<DocCommand> commandsOf(const std::string& page) {
   return extractCommands(page, readText(kSource / page));
 }
@@ -121,7 +113,7 @@ TEST_P(DocPage, EveryCommandRunsAsWritten) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Docs, DocPage, ::testing::ValuesIn(pages()),
+INSTANTIATE_TEST_SUITE_P(Docs, DocPage, ::testing::ValuesIn(docPages(kSource)),
                          [](const ::testing::TestParamInfo<std::string>& page) {
                            std::string name = page.param;
                            for (char& ch : name)
@@ -133,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(Docs, DocPage, ::testing::ValuesIn(pages()),
 // again and the test above compares it.
 TEST(DocFigures, EveryPictureInDocsHasItsCommand) {
   std::set<std::string> drawn;
-  for (const std::string& page : pages()) {
+  for (const std::string& page : docPages(kSource)) {
     for (const DocCommand& c : commandsOf(page)) {
       if (c.figure.empty()) continue;
       EXPECT_EQ(c.skipReason, "") << c.figure << " is drawn by a command that is not run";
