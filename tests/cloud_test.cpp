@@ -10,6 +10,7 @@
 #include "scene/point_reader.h"
 #include "support/bytes.h"
 #include "support/errors.h"
+#include "support/point_chunks.h"
 #include "support/scratch.h"
 
 #include <cmath>
@@ -24,15 +25,7 @@ using test::errorOf;
 PointChunk readText(const std::string& text) {
   const Bytes bytes = Bytes().text(text);
   PointReader r = PointReader::fromMemory(bytes.span(), "t.xyz", PointFileFormat::Text);
-  PointChunk all, c;
-  while (r.next(c, 3)) {
-    all.points.insert(all.points.end(), c.points.begin(), c.points.end());
-    all.colors.insert(all.colors.end(), c.colors.begin(), c.colors.end());
-    all.intensity.insert(all.intensity.end(), c.intensity.begin(), c.intensity.end());
-    all.classification.insert(all.classification.end(), c.classification.begin(),
-                              c.classification.end());
-  }
-  return all;
+  return test::readEveryChunk(r, 3);
 }
 
 // --- text ----------------------------------------------------------------------------------

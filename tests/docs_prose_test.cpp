@@ -193,16 +193,7 @@ CommandResult runProse(const std::string& span) {
   const std::string command =
       std::regex_replace(span, lookout, "$1" + shellQuote(LOOKOUT_BINARY) + "$3",
                          std::regex_constants::format_first_only);
-  const std::string sh = "cd " + shellQuote(root.string()) + " && timeout 120 sh -c " +
-                         shellQuote(command) + " 2>&1 </dev/null";
-  CommandResult r{-1, "", ""};
-  FILE* pipe = popen(sh.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
-  return r;
+  return runShell(command, root.string(), 120);
 }
 
 TEST_P(DocProse, EveryExitCodeBesideACommandIsTheOneItGives) {

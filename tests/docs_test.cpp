@@ -55,20 +55,6 @@ fs::path scratchRoot(const std::string& page) {
   return dir;
 }
 
-// Runs one command as a user would type it at the root, stdout and stderr together.
-CommandResult runShell(const std::string& command, const fs::path& root) {
-  const std::string sh = "cd " + shellQuote(root.string()) + " && timeout 300 sh -c " +
-                         shellQuote(command) + " 2>&1 </dev/null";
-  CommandResult r{-1, "", ""};
-  FILE* pipe = popen(sh.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
-  return r;
-}
-
 // "" when the figure the command wrote matches the committed one, else why not.
 std::string checkFigure(const std::string& figure, const fs::path& root) {
   const fs::path drawn = root / figure;

@@ -7,6 +7,7 @@
 #include "scene/point_reader.h"
 #include "support/bytes.h"
 #include "support/errors.h"
+#include "support/point_chunks.h"
 
 namespace lookout::scene {
 namespace {
@@ -15,14 +16,7 @@ using test::Bytes;
 
 PointChunk readAll(std::span<const std::byte> bytes, std::vector<std::string>* warnings = nullptr) {
   PointReader r = PointReader::fromMemory(bytes, "v.ply");
-  PointChunk all, c;
-  while (r.next(c, 2)) {
-    all.points.insert(all.points.end(), c.points.begin(), c.points.end());
-    all.colors.insert(all.colors.end(), c.colors.begin(), c.colors.end());
-    all.intensity.insert(all.intensity.end(), c.intensity.begin(), c.intensity.end());
-    all.classification.insert(all.classification.end(), c.classification.begin(),
-                              c.classification.end());
-  }
+  PointChunk all = test::readEveryChunk(r, 2);
   if (warnings) *warnings = r.warnings();
   return all;
 }

@@ -6,6 +6,7 @@ add_library(lookout_test_support STATIC
   gray16_read.cpp
   image_compare.cpp
   json.cpp
+  point_chunks.cpp
   run_command.cpp
   scratch.cpp
   spawn_lookout.cpp)

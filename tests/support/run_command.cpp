@@ -51,4 +51,17 @@ CommandResult runCommand(const std::string& args, const std::string& workDir) {
   return result;
 }
 
+CommandResult runShell(const std::string& command, const std::string& dir, int timeoutSeconds) {
+  const std::string sh = "cd " + shellQuote(dir) + " && timeout " + std::to_string(timeoutSeconds) +
+                         " sh -c " + shellQuote(command) + " 2>&1 </dev/null";
+  CommandResult r{-1, "", ""};
+  FILE* pipe = popen(sh.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
+  const int status = pclose(pipe);
+  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
+  return r;
+}
+
 }  // namespace lookout::test

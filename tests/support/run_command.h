@@ -19,4 +19,9 @@ std::string shellQuote(const std::string& text);
 // is not empty, with stdin from /dev/null.
 CommandResult runCommand(const std::string& args, const std::string& workDir = "");
 
+// Runs `command` as a user would type it at a shell in `dir` (so it may run anything), stdout and
+// stderr together in `out`, stdin from /dev/null; killed by timeout(1) after `timeoutSeconds`.
+CommandResult runShell(const std::string& command, const std::string& dir,
+                       int timeoutSeconds = 300);
+
 }  // namespace lookout::test
