@@ -174,11 +174,6 @@ TEST(CliErrors, StdoutAsTheOutputGetsThePngAndTheReportGoesToStderr) {
 
 // --- signals ---------------------------------------------------------------------------------
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // SIGINT and SIGTERM in the middle of a path: the frame in flight is finished, no temp file is
 // left, what was written is said, and the exit code is 128 + the signal.
 TEST(CliErrors, ASignalDuringAPathStopsCleanly) {
