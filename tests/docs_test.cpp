@@ -4,9 +4,10 @@
 // that writes a figure (`--out docs/NAME.png`) must draw the committed docs/NAME.png again, within
 // the golden images' tolerance. So a stale figure, a moved example file or a drifted excerpt fails.
 #include "doc_commands.h"
-#include "image_compare.h"
 #include "io/png_write.h"
-#include "run_command.h"
+#include "support/files.h"
+#include "support/image_compare.h"
+#include "support/run_command.h"
 
 #include <gtest/gtest.h>
 
@@ -28,21 +29,6 @@ const fs::path kSource = LOOKOUT_SOURCE_DIR;
 // budget as the same share of the figure.
 constexpr int kFigureLevels = 2;
 constexpr double kFigurePixelShare = 24.0 / (128 * 128);
-
-std::vector<std::string> pages() {
-  std::vector<std::string> out = {"README.md"};
-  for (const auto& e : fs::directory_iterator(kSource / "docs"))
-    if (e.path().extension() == ".md") out.push_back("docs/" + e.path().filename().string());
-  std::sort(out.begin() + 1, out.end());
-  return out;
-}
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<DocCommand> commandsOf(const std::string& page) {
   return extractCommands(page, readText(kSource / page));
@@ -67,20 +53,6 @@ fs::path scratchRoot(const std::string& page) {
   run.close();
   fs::permissions(dir / "scripts" / "run", fs::perms::owner_all, fs::perm_options::add);
   return dir;
-}
-
-// Runs one command as a user would type it at the root, stdout and stderr together.
-CommandResult runShell(const std::string& command, const fs::path& root) {
-  const std::string sh = "cd " + shellQuote(root.string()) + " && timeout 300 sh -c " +
-                         shellQuote(command) + " 2>&1 </dev/null";
-  CommandResult r{-1, "", ""};
-  FILE* pipe = popen(sh.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
-  return r;
 }
 
 // "" when the figure the command wrote matches the committed one, else why not.
@@ -127,7 +99,7 @@ TEST_P(DocPage, EveryCommandRunsAsWritten) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Docs, DocPage, ::testing::ValuesIn(pages()),
+INSTANTIATE_TEST_SUITE_P(Docs, DocPage, ::testing::ValuesIn(docPages(kSource)),
                          [](const ::testing::TestParamInfo<std::string>& page) {
                            std::string name = page.param;
                            for (char& ch : name)
@@ -139,7 +111,7 @@ INSTANTIATE_TEST_SUITE_P(Docs, DocPage, ::testing::ValuesIn(pages()),
 // again and the test above compares it.
 TEST(DocFigures, EveryPictureInDocsHasItsCommand) {
   std::set<std::string> drawn;
-  for (const std::string& page : pages()) {
+  for (const std::string& page : docPages(kSource)) {
     for (const DocCommand& c : commandsOf(page)) {
       if (c.figure.empty()) continue;
       EXPECT_EQ(c.skipReason, "") << c.figure << " is drawn by a command that is not run";

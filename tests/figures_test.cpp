@@ -5,10 +5,10 @@
 #include "scene/figures.h"
 #include "gpu/observer_pass.h"
 #include "math/rotation.h"
-#include "run_command.h"
 #include "scene/figure_layout.h"
 #include "scene/stroke_font.h"
 #include "shared.h"
+#include "support/run_command.h"
 
 #include <gtest/gtest.h>
 

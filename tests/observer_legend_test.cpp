@@ -4,7 +4,7 @@
 // corner that hides the least, and the command's observer views carry it.
 #include "scene/observer_legend.h"
 #include "io/png_write.h"
-#include "run_command.h"
+#include "support/run_command.h"
 
 #include <gtest/gtest.h>
 
