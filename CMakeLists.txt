@@ -12,6 +12,7 @@ option(LOOKOUT_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(LOOKOUT_TESTS "Build the tests" ON)
 option(LOOKOUT_FUZZ "Build the libFuzzer harnesses (clang; scripts/fuzz)" OFF)
 option(LOOKOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LOOKOUT_PYTHON "Build the Python module (pybind11, numpy) when they are installed" ON)
 
 find_package(Vulkan REQUIRED COMPONENTS glslc)
 find_package(glm REQUIRED)
@@ -155,6 +156,8 @@ target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
                       nlohmann_json::nlohmann_json PRIVATE assimp::assimp liblzf::liblzf ZLIB::ZLIB
                       PkgConfig::LIBDEFLATE lookout_warnings)
+# Linked into liblookout.so and the Python module, both shared objects.
+set_target_properties(lookout_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
 set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu/raster.cpp
@@ -213,6 +216,58 @@ add_executable(lookout
   host/app/verify/verify_raster_scenes.cpp
 )
 target_link_libraries(lookout PRIVATE lookout_core CLI11::CLI11 lookout_warnings)
+
+# --- the library: the public API (include/lookout/) over one layer (host/api/) ------------------
+# liblookout.so exports the API alone (hidden visibility, the static core's symbols excluded), so
+# a program links it without lookout's own dependencies. Named lookout_api here: the CLI has the
+# target name lookout; installed and exported as lookout::lookout.
+add_library(lookout_api SHARED
+  host/api/camera_api.cpp
+  host/api/scene_api.cpp
+  host/api/cull_api.cpp
+  host/api/renderer_api.cpp
+)
+add_library(lookout::lookout ALIAS lookout_api)
+set_target_properties(lookout_api PROPERTIES OUTPUT_NAME lookout EXPORT_NAME lookout
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(lookout_api PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(lookout_api PUBLIC cxx_std_20)
+target_link_libraries(lookout_api PRIVATE lookout_core lookout_warnings)
+target_link_options(lookout_api PRIVATE -Wl,--exclude-libs,ALL)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(LOOKOUT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/lookout)
+install(TARGETS lookout RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lookout_api EXPORT lookoutTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/lookout DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT lookoutTargets NAMESPACE lookout:: DESTINATION ${LOOKOUT_CMAKE_DIR})
+configure_package_config_file(cmake/lookoutConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/lookoutConfig.cmake
+                              INSTALL_DESTINATION ${LOOKOUT_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lookoutConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lookoutConfig.cmake
+        ${CMAKE_CURRENT_BINARY_DIR}/lookoutConfigVersion.cmake DESTINATION ${LOOKOUT_CMAKE_DIR})
+
+# --- the Python module -------------------------------------------------------------------------
+# Debian's pybind11-dev and python3-numpy are Debian's Python's: use it unless told otherwise
+# (a python3 first on PATH, e.g. pyenv's, cannot import them).
+if(LOOKOUT_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(LOOKOUT_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+    add_subdirectory(python)
+  else()
+    message(STATUS "lookout: no Python module (needs pybind11-dev, python3-dev; scripts/setup)")
+  endif()
+endif()
 
 # --- fuzz harnesses ----------------------------------------------------------------------------
 if(LOOKOUT_FUZZ)

@@ -99,7 +99,8 @@ lookout_test(doc_commands_test SOURCES doc_commands_test.cpp doc_prose_test.cpp)
 target_link_libraries(doc_commands_test PRIVATE lookout_doc_commands)
 lookout_test(docs_test GPU SOURCES docs_test.cpp image_compare.cpp)
 target_link_libraries(docs_test PRIVATE lookout_doc_commands)
-target_compile_definitions(docs_test PRIVATE LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(docs_test PRIVATE LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LOOKOUT_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
 add_dependencies(docs_test lookout)
 lookout_test(docs_prose_test GPU SOURCES docs_prose_test.cpp)
 target_link_libraries(docs_prose_test PRIVATE lookout_doc_commands)
@@ -125,3 +126,36 @@ add_dependencies(figures_test lookout)
 add_dependencies(cli_signals_test lookout)
 lookout_test(cli_hostile_test GPU SOURCES cli_hostile_test.cpp)
 add_dependencies(cli_hostile_test lookout)
+
+# --- lookout as a library, from outside (include/lookout/) --------------------------------------
+# The GPU environment of gpu_environment.cpp, for tests that are not GoogleTest binaries.
+set(LOOKOUT_TEST_GPU_ENV "VK_DRIVER_FILES=${LOOKOUT_TEST_ICD}" "VK_ICD_FILENAMES=${LOOKOUT_TEST_ICD}"
+    "LOOKOUT_DEVICE=${LOOKOUT_TEST_DEVICE}" "LOOKOUT_VALIDATION=1"
+    "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache")
+add_executable(png_same png_same.cpp)
+target_link_libraries(png_same PRIVATE lookout_core lookout_warnings)
+# An installed prefix, a project of its own that finds it, its PNG against the CLI's.
+add_test(NAME Consumer.BuildsAgainstAnInstalledPrefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER}
+                 -DLOOKOUT=$<TARGET_FILE:lookout> -DPNG_SAME=$<TARGET_FILE:png_same>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
+set_tests_properties(Consumer.BuildsAgainstAnInstalledPrefix PROPERTIES
+                     ENVIRONMENT "${LOOKOUT_TEST_GPU_ENV}" RUN_SERIAL ON)
+# The Python module's pytest tests (tests/python), one ctest test per file.
+if(TARGET lookout_python)
+  add_dependencies(docs_test lookout_python)  # README runs docs/examples/from_python.py
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy"
+                  RESULT_VARIABLE _no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(_no_pytest)
+    message(STATUS "lookout: no pytest tests (needs python3-pytest, python3-numpy; scripts/setup)")
+  else()
+    foreach(file render cull errors threads)
+      add_test(NAME Python.${file}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py)
+      set_tests_properties(Python.${file} PROPERTIES ENVIRONMENT
+        "${LOOKOUT_TEST_GPU_ENV};PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${PROJECT_BINARY_DIR}/python;LOOKOUT_BINARY=$<TARGET_FILE:lookout>;LOOKOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    endforeach()
+  endif()
+endif()

@@ -49,8 +49,8 @@ std::vector<DocCommand> commandsOf(const std::string& page) {
 }
 
 // The repository root as the docs see it after scripts/run: the example inputs, build/lookout
-// (the binary under test) and a scripts/run that runs it; nothing else, so a command that reads
-// a file the repository does not ship fails.
+// (the binary under test), build/python (the module) and a scripts/run that runs it; nothing else,
+// so a command that reads a file the repository does not ship fails.
 fs::path scratchRoot(const std::string& page) {
   std::string name = page;
   std::replace(name.begin(), name.end(), '/', '_');
@@ -61,6 +61,9 @@ fs::path scratchRoot(const std::string& page) {
   fs::create_directories(dir / "docs");
   fs::copy(kSource / "docs" / "examples", dir / "docs" / "examples", fs::copy_options::recursive);
   fs::create_symlink(LOOKOUT_BINARY, dir / "build" / "lookout");
+  // The Python module where README says it is (PYTHONPATH=build/python), when it was built.
+  if (fs::exists(LOOKOUT_PYTHON_DIR))
+    fs::create_symlink(LOOKOUT_PYTHON_DIR, dir / "build" / "python");
   std::ofstream run(dir / "scripts" / "run");
   run << "#!/bin/sh\n# The doc test's scripts/run: setup and the build are done; run lookout.\n"
       << "exec " << shellQuote(LOOKOUT_BINARY) << " \"$@\"\n";
