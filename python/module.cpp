@@ -10,6 +10,10 @@
 #include <optional>
 #include <string>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 namespace lookout::py {
 
 namespace {
@@ -155,7 +159,9 @@ Returns (indices, positions): the kept points' input indices (uint32, in input o
 view-space positions (K, 3) float32 (x Right, y Up, z Out); with stats=True also a dict of the
 counts (points_in, kept, culled and why). mode "behind" is the article's test (keep iff
 (p - eye).Out > tolerance); "frustum" also culls beyond far and outside the camera's view at
-this aspect (width / height). lookout.cpu.cull is the CPU reference: the same points, bit for bit.)";
+this aspect (width / height). lookout.cpu.cull is the CPU reference: the same points in the same
+order (the keep decisions are bit-identical; positions agree to a few float ulps, as the GPU may
+fuse Tr p's multiply-adds).)";
 
 }  // namespace
 
@@ -165,6 +171,13 @@ PYBIND11_MODULE(lookout, m) {
   using namespace lookout;
   using namespace lookout::py;
   namespace pb = pybind11;
+#ifdef __GLIBC__
+  // As the command line's main does (host/app/main.cpp, docs/performance.md "glibc's trim and
+  // mmap thresholds"): llvmpipe allocates and frees large blocks every frame, and with glibc's
+  // defaults each frame faults them in again. A renderer in Python would pay that per frame.
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+#endif
   m.doc() =
       "lookout: point clouds and meshes drawn headlessly on a Vulkan device (a CPU one is fine),\n"
       "with the camera of the article \"The Mathematics of the 3D Rotation Matrix\".";
@@ -351,6 +364,25 @@ PYBIND11_MODULE(lookout, m) {
       pb::arg("mode") = "behind", pb::arg("far") = 500.0f, pb::arg("aspect") = 16.0 / 9.0,
       pb::arg("stats") = false, kCullDoc);
 
+  m.def(
+      "write_png",
+      [](const std::string& path, const pb::array& image) {
+        if (!image.dtype().is(pb::dtype::of<uint8_t>()) || image.ndim() != 3 ||
+            image.shape(2) != 4 || !(image.flags() & pb::array::c_style))
+          throw Error(ErrorKind::Usage,
+                      "image: expected an (H, W, 4) uint8 C-contiguous array (as render returns)");
+        Image copy;
+        copy.height = uint32_t(image.shape(0));
+        copy.width = uint32_t(image.shape(1));
+        const auto* bytes = static_cast<const uint8_t*>(image.data());
+        copy.rgba.assign(bytes, bytes + image.size());
+        pb::gil_scoped_release release;
+        writePng(path, copy);
+      },
+      pb::arg("path"), pb::arg("image"),
+      "Write an (H, W, 4) uint8 RGBA image as a PNG (the command line's encoder), whole or not at "
+      "all.");
+
   pb::module_ cpu = m.def_submodule("cpu", "The CPU reference of the GPU's cull.");
   cpu.def(
       "cull",
@@ -368,7 +400,7 @@ PYBIND11_MODULE(lookout, m) {
       pb::arg("points"), pb::arg("camera"), pb::kw_only(), pb::arg("tolerance") = 0.0f,
       pb::arg("mode") = "behind", pb::arg("far") = 500.0f, pb::arg("aspect") = 16.0 / 9.0,
       pb::arg("stats") = false,
-      "The CPU reference of lookout.cull: the same arguments, the same points kept, the same "
-      "positions bit for bit.");
+      "The CPU reference of lookout.cull: the same arguments, the same points kept in the same "
+      "order, the positions to a few float ulps.");
   pb::module_::import("sys").attr("modules")["lookout.cpu"] = cpu;
 }

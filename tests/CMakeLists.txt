@@ -132,6 +132,13 @@ add_dependencies(cli_hostile_test lookout)
 set(LOOKOUT_TEST_GPU_ENV "VK_DRIVER_FILES=${LOOKOUT_TEST_ICD}" "VK_ICD_FILENAMES=${LOOKOUT_TEST_ICD}"
     "LOOKOUT_DEVICE=${LOOKOUT_TEST_DEVICE}" "LOOKOUT_VALIDATION=1"
     "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache")
+# The C++ API through its public headers only, as a program links it (not lookout_core).
+add_executable(api_test api_test.cpp gpu_environment.cpp)
+target_link_libraries(api_test PRIVATE lookout_api GTest::gtest_main lookout_warnings)
+target_compile_definitions(api_test PRIVATE LOOKOUT_TEST_ICD="${LOOKOUT_TEST_ICD}"
+                           LOOKOUT_TEST_DEVICE="${LOOKOUT_TEST_DEVICE}"
+                           LOOKOUT_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(api_test DISCOVERY_TIMEOUT 30)
 add_executable(png_same png_same.cpp)
 target_link_libraries(png_same PRIVATE lookout_core lookout_warnings)
 # An installed prefix, a project of its own that finds it, its PNG against the CLI's.
@@ -139,6 +146,7 @@ add_test(NAME Consumer.BuildsAgainstAnInstalledPrefix
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER}
                  -DLOOKOUT=$<TARGET_FILE:lookout> -DPNG_SAME=$<TARGET_FILE:png_same>
+                 -DPYTHON=$<$<TARGET_EXISTS:lookout_python>:${Python3_EXECUTABLE}>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(Consumer.BuildsAgainstAnInstalledPrefix PROPERTIES
                      ENVIRONMENT "${LOOKOUT_TEST_GPU_ENV}" RUN_SERIAL ON)

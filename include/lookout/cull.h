@@ -1,7 +1,8 @@
 // The cull on its own: which points a camera keeps, by the article's test ("An Optimization":
 // keep iff (p - eye).Out > t) or by the whole view frustum, with each survivor's view-space
 // position. The GPU's (Renderer::cull) and the CPU reference's (cpu::cull) keep exactly the same
-// points in the same order, so a user's test can compare them.
+// points in the same order, so a user's test can compare them; the positions agree to a few
+// float ulps (the GPU may fuse Tr p's multiply-adds).
 #pragma once
 
 #include "lookout/camera.h"

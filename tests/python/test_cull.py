@@ -19,15 +19,16 @@ def test_the_articles_verified_point_lands_straight_ahead():
     np.testing.assert_allclose(view[0], (0, 0, 2), atol=1e-6)
 
 
-def test_gpu_cull_keeps_what_the_cpu_reference_keeps_bit_for_bit(renderer):
+def test_gpu_cull_keeps_what_the_cpu_reference_keeps(renderer):
     points = cloud()
     camera = lookout.Camera((0.5, 0.25, -1), (3, 1, 4))
     for mode in ("behind", "frustum"):
         gi, gv, gs = renderer.cull(points, camera, mode=mode, tolerance=0.5, stats=True)
         ci, cv, cs = lookout.cpu.cull(points, camera, mode=mode, tolerance=0.5, stats=True)
         assert 0 < len(gi) < len(points)
-        np.testing.assert_array_equal(gi, ci)
-        assert gv.tobytes() == cv.tobytes()
+        np.testing.assert_array_equal(gi, ci)  # the decisions are bit-identical
+        # The GPU may fuse Tr p's multiply-adds: a few ulps of the largest term (as gpu_test).
+        np.testing.assert_allclose(gv, cv, rtol=0, atol=1e-5 * 64)
         assert gs == cs and gs["points_in"] == len(points) and gs["kept"] == len(gi)
     assert cs["outside_sides"] > 0  # the frustum's sides culled something
 

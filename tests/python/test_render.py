@@ -96,3 +96,10 @@ def test_the_view_matrix_round_trips_in_each_convention():
                                atol=1e-12)
     gl = lookout.Camera.article().view_matrix("opengl")
     np.testing.assert_allclose(gl[2], -lookout.Camera.article().view_matrix()[2], atol=1e-12)
+
+
+def test_write_png_writes_the_pixels_rendered(renderer, tmp_path):
+    img = renderer.render(sphere_points(), background=(1, 1, 1))
+    lookout.write_png(str(tmp_path / "a.png"), img)
+    np.testing.assert_array_equal(read_png(tmp_path / "a.png"), img)
+    assert (img[0, 0] == (255, 255, 255, 255)).all()  # the background as given, sRGB
