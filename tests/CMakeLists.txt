@@ -146,12 +146,15 @@ add_test(NAME Consumer.BuildsAgainstAnInstalledPrefix
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER}
                  -DLOOKOUT=$<TARGET_FILE:lookout> -DPNG_SAME=$<TARGET_FILE:png_same>
-                 -DPYTHON=$<$<TARGET_EXISTS:lookout_python>:${Python3_EXECUTABLE}>
+                 -DPYTHON=$<$<AND:$<TARGET_EXISTS:lookout_python>,$<NOT:$<BOOL:${LOOKOUT_SANITIZE}>>>:${Python3_EXECUTABLE}>
+                 -DSANITIZE=${LOOKOUT_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(Consumer.BuildsAgainstAnInstalledPrefix PROPERTIES
-                     ENVIRONMENT "${LOOKOUT_TEST_GPU_ENV}" RUN_SERIAL ON)
-# The Python module's pytest tests (tests/python), one ctest test per file.
-if(TARGET lookout_python)
+                     ENVIRONMENT "${LOOKOUT_TEST_GPU_ENV}")
+# The Python module's pytest tests (tests/python), one ctest test per file. Not in the sanitizer
+# build: a Python that is not built with ASan cannot load a module that is (the ASan runtime must
+# come first); the API under the module is tested there by api_test and the consumer.
+if(TARGET lookout_python AND NOT LOOKOUT_SANITIZE)
   add_dependencies(docs_test lookout_python)  # README runs docs/examples/from_python.py
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy"
                   RESULT_VARIABLE _no_pytest OUTPUT_QUIET ERROR_QUIET)

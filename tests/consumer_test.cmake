@@ -2,7 +2,7 @@
 # configures and builds tests/consumer against it (find_package(lookout CONFIG REQUIRED)), runs
 # it on docs/examples/cloud.ply, and compares its PNG with the CLI's of the same scene and camera
 # (decoded pixels, by png_same); with PYTHON, imports the installed module from the prefix.
-# -D BUILD, SOURCE, WORK, CXX, LOOKOUT, PNG_SAME [PYTHON].
+# -D BUILD, SOURCE, WORK, CXX, LOOKOUT, PNG_SAME [PYTHON] [SANITIZE].
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
   if(NOT rc EQUAL 0)
@@ -13,8 +13,13 @@ endfunction()
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
+# In the sanitizer build the library needs the ASan runtime first: the program is built with it.
+set(flags "")
+if(SANITIZE)
+  set(flags -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined)
+endif()
 run(${CMAKE_COMMAND} -S ${SOURCE}/tests/consumer -B ${WORK}/build -DCMAKE_PREFIX_PATH=${prefix}
-    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release ${flags})
 run(${CMAKE_COMMAND} --build ${WORK}/build)
 set(scene ${SOURCE}/docs/examples/cloud.ply)
 run(${WORK}/build/consumer ${scene} ${WORK}/api.png)
