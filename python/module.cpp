@@ -141,8 +141,9 @@ PyRenderer& defaultRenderer() {
 
 const char* const kRenderDoc = R"(Cull and draw points (or a Scene) into an image.
 
-points: an (N, 3) float32 or float64 array (C-contiguous: read in place, not copied), or a
-    lookout.Scene (uploaded once, then reused by later frames).
+points: an (N, 3) float32 or float64 array (C-contiguous: read in place, with no numpy copy,
+    straight into the GPU's layout), or a lookout.Scene (uploaded once, then reused by later
+    frames: the way to draw one cloud from many cameras).
 colors: None (a colour ramp over depth) or an (N, 3) / (N, 4) uint8 array, sRGB as in a PNG.
 camera: a lookout.Camera; else eye and target (and world_up) make a look-at; else the
     article's camera. fov (radians) and ortho_width override the camera's lens.

@@ -125,8 +125,8 @@ def main():
                 print("         open3d  not installed (python3-open3d, xvfb), skipped")
             else:
                 print("         open3d  %6.2f frames/s (%.1f ms a frame), whole run %.2f s: "
-                      "the cli's frames/s is %.2fx its" %
-                      (1 / o3d[1], 1000 * o3d[1], o3d[0], o3d[1] / cli_frame))
+                      "the cli's frames/s is %.2fx its, python's %.2fx" %
+                      (1 / o3d[1], 1000 * o3d[1], o3d[0], o3d[1] / cli_frame, o3d[1] / py_frame))
 
 
 if __name__ == "__main__":
