@@ -5,7 +5,7 @@ import os
 import numpy as np
 
 import lookout
-from conftest import EXAMPLES, read_png, run_cli
+from conftest import EXAMPLES, SOURCE_DIR, read_png, run_cli
 
 ARTICLE = ["--eye", "-1,0,1", "--target", "-2,0,2", "--pitch", "45"]
 
@@ -103,3 +103,16 @@ def test_write_png_writes_the_pixels_rendered(renderer, tmp_path):
     lookout.write_png(str(tmp_path / "a.png"), img)
     np.testing.assert_array_equal(read_png(tmp_path / "a.png"), img)
     assert (img[0, 0] == (255, 255, 255, 255)).all()  # the background as given, sRGB
+
+
+def test_a_mesh_file_is_drawn_as_the_cli_draws_it(renderer, tmp_path):
+    # OBJ is right-handed, y up: the CLI's --eye 0,1,-4 (the file's coordinates) is the world's
+    # (0, 1, 4), where the API's cameras are.
+    path = os.path.join(SOURCE_DIR, "tests", "data", "tetra.obj")
+    run_cli("render", "--scene", path, "--eye", "0,1,-4", "--target", "0,0,0",
+            "--size", "160x90", "--out", str(tmp_path / "cli.png"))
+    scene = lookout.read(path)
+    assert (len(scene), scene.object_count, scene.format) == (0, 1, "OBJ")
+    img = renderer.render(scene, eye=(0, 1, 4), target=(0, 0, 0))
+    np.testing.assert_array_equal(img, read_png(tmp_path / "cli.png"))
+    assert len(np.unique(img.reshape(-1, 4), axis=0)) > 20  # the lit faces, not a clear
