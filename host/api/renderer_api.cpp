@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-namespace lookout::v1 {
+namespace lookout::inline v1 {
 
 struct Renderer::Impl {
   explicit Impl(const RendererOptions& o);
@@ -249,4 +249,4 @@ void writePng(const std::string& path, const Image& image) {
   });
 }
 
-}  // namespace lookout::v1
+}  // namespace lookout::inline v1
