@@ -86,7 +86,8 @@ lookout_test(doc_commands_test SOURCES doc_commands_test.cpp doc_prose_test.cpp)
 target_link_libraries(doc_commands_test PRIVATE lookout_doc_commands)
 lookout_test(docs_test GPU SOURCES docs_test.cpp)
 target_link_libraries(docs_test PRIVATE lookout_doc_commands)
-target_compile_definitions(docs_test PRIVATE LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(docs_test PRIVATE LOOKOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LOOKOUT_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
 lookout_test(docs_prose_test GPU SOURCES docs_prose_test.cpp)
 target_link_libraries(docs_prose_test PRIVATE lookout_doc_commands)
 # It uses <regex> too: the same GCC 12 false positive as lookout_doc_commands under the sanitizers.
@@ -101,3 +102,48 @@ lookout_test(cli_signals_test GPU SOURCES cli_signals_test.cpp)
 lookout_test(figures_test SOURCES figures_test.cpp)
 lookout_test(observer_legend_test GPU SOURCES observer_legend_test.cpp)
 lookout_test(cli_hostile_test GPU SOURCES cli_hostile_test.cpp)
+
+# --- lookout as a library, from outside (include/lookout/) --------------------------------------
+# The GPU environment of gpu_environment.cpp, for tests that are not GoogleTest binaries.
+set(LOOKOUT_TEST_GPU_ENV "VK_DRIVER_FILES=${LOOKOUT_TEST_ICD}" "VK_ICD_FILENAMES=${LOOKOUT_TEST_ICD}"
+    "LOOKOUT_DEVICE=${LOOKOUT_TEST_DEVICE}" "LOOKOUT_VALIDATION=1"
+    "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache")
+# The C++ API through its public headers only, as a program links it (not lookout_core).
+add_executable(api_test api_test.cpp support/gpu_environment.cpp)
+target_link_libraries(api_test PRIVATE lookout_api GTest::gtest_main lookout_warnings)
+target_compile_definitions(api_test PRIVATE LOOKOUT_TEST_ICD="${LOOKOUT_TEST_ICD}"
+                           LOOKOUT_TEST_DEVICE="${LOOKOUT_TEST_DEVICE}"
+                           LOOKOUT_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(api_test DISCOVERY_TIMEOUT 30)
+add_executable(png_same png_same.cpp)
+target_link_libraries(png_same PRIVATE lookout_core lookout_warnings)
+# An installed prefix, a project of its own that finds it, its PNG against the CLI's.
+add_test(NAME Consumer.BuildsAgainstAnInstalledPrefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER}
+                 -DLOOKOUT=$<TARGET_FILE:lookout> -DPNG_SAME=$<TARGET_FILE:png_same>
+                 -DPYTHON=$<$<AND:$<TARGET_EXISTS:lookout_python>,$<NOT:$<BOOL:${LOOKOUT_SANITIZE}>>>:${Python3_EXECUTABLE}>
+                 -DSANITIZE=${LOOKOUT_SANITIZE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
+set_tests_properties(Consumer.BuildsAgainstAnInstalledPrefix PROPERTIES
+                     ENVIRONMENT "${LOOKOUT_TEST_GPU_ENV}")
+# The Python module's pytest tests (tests/python), one ctest test per file. Not in the sanitizer
+# build: a Python that is not built with ASan cannot load a module that is (the ASan runtime must
+# come first); the API under the module is tested there by api_test and the consumer.
+if(TARGET lookout_python AND NOT LOOKOUT_SANITIZE)
+  add_dependencies(docs_test lookout_python)  # README runs docs/examples/from_python.py
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy"
+                  RESULT_VARIABLE _no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(_no_pytest)
+    message(FATAL_ERROR "lookout: the Python tests need python3-pytest and python3-numpy "
+                        "(scripts/setup installs them); -DLOOKOUT_PYTHON=OFF builds without the module")
+  else()
+    foreach(file render cull errors threads)
+      add_test(NAME Python.${file}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py)
+      set_tests_properties(Python.${file} PROPERTIES ENVIRONMENT
+        "${LOOKOUT_TEST_GPU_ENV};PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${PROJECT_BINARY_DIR}/python;LOOKOUT_BINARY=$<TARGET_FILE:lookout>;LOOKOUT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    endforeach()
+  endif()
+endif()
