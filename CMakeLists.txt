@@ -139,6 +139,10 @@ add_library(lookout_core STATIC
   host/io/camera_json.cpp
   host/index/potree_format.cpp
   host/index/quantize.cpp
+  host/index/node_build.cpp
+  host/index/chunk_plan.cpp
+  host/index/chunk_files.cpp
+  host/index/index_axes.cpp
   host/index/octree_build.cpp
   host/index/potree_write.cpp
   host/index/potree_read.cpp

@@ -46,12 +46,13 @@ uint64_t le(const std::string& b, size_t at, int bytes) {
 // A point as the test's own reader decodes it: the stored integers and the attributes.
 using Decoded = std::tuple<int32_t, int32_t, int32_t, int, int, int, int, int>;
 
-// The test's reader: the whole hierarchy breadth first from the first chunk (lookout writes no
-// proxies), each node's box halved from its parent's as Potree's loader does, each node's points
-// decoded by the metadata's attribute list.
+// The test's reader: the hierarchy chunk by chunk from the first (a proxy record names a later
+// chunk whose first record is that node's own), each node's box halved from its parent's as
+// Potree's loader does, each node's points decoded by the metadata's attribute list; the nodes'
+// byte ranges must tile octree.bin.
 struct ReadBack {
   json meta;
-  size_t nodes = 0, leaves = 0;
+  size_t nodes = 0, leaves = 0, chunks = 0, proxies = 0;
   uint64_t points = 0;
   std::vector<Decoded> decoded;
   std::vector<std::string> problems;
@@ -70,81 +71,109 @@ ReadBack readBack(const fs::path& dir) {
     double min[3], max[3];
     int level;
   };
-  std::vector<Pending> queue;
+  struct Chunk {
+    uint64_t at, size;
+    Pending first;
+  };
   Pending root;
   for (int a = 0; a < 3; ++a) {
     root.min[a] = m["boundingBox"]["min"][a];
     root.max[a] = m["boundingBox"]["max"][a];
   }
   root.level = 0;
-  queue.push_back(root);
-  const size_t records = h.size() / 22;
-  EXPECT_EQ(h.size() % 22, 0u);
-  EXPECT_EQ(m["hierarchy"]["firstChunkSize"].get<size_t>(), h.size());
-  uint64_t nextByte = 0;
-  for (size_t i = 0; i < records; ++i) {
-    if (i >= queue.size()) {
-      r.problems.push_back("record " + std::to_string(i) + " has no node");
+  std::vector<Chunk> chunks{{0, m["hierarchy"]["firstChunkSize"].get<uint64_t>(), root}};
+  std::vector<std::pair<uint64_t, uint64_t>> ranges;
+  uint64_t recordsRead = 0;
+  for (size_t k = 0; k < chunks.size(); ++k) {
+    const Chunk chunk = chunks[k];
+    ++r.chunks;
+    if (chunk.size % 22 != 0 || chunk.at + chunk.size > h.size()) {
+      r.problems.push_back("chunk " + std::to_string(k) + " outside hierarchy.bin");
       break;
     }
-    const Pending n = queue[i];
-    const int type = uint8_t(h[22 * i]);
-    const int mask = uint8_t(h[22 * i + 1]);
-    const uint64_t count = le(h, 22 * i + 2, 4), at = le(h, 22 * i + 6, 8),
-                   size = le(h, 22 * i + 14, 8);
-    ++r.nodes;
-    if (type == 1) ++r.leaves;
-    if ((type == 1) != (mask == 0))
-      r.problems.push_back("type/mask mismatch at " + std::to_string(i));
-    if (size != count * bytesPerPoint) r.problems.push_back("size at " + std::to_string(i));
-    if (at != nextByte) r.problems.push_back("not packed at " + std::to_string(i));
-    nextByte = at + size;
-    if (at + size > o.size()) {
-      r.problems.push_back("past the end at " + std::to_string(i));
-      break;
-    }
-    r.points += count;
-    for (uint64_t k = 0; k < count; ++k) {
-      size_t p = at + k * bytesPerPoint;
-      Decoded d{};
-      int32_t q[3];
-      int intensity = -1, cls = -1, rgb[3] = {-1, -1, -1};
-      for (const json& a : m["attributes"]) {
-        const std::string name = a["name"];
-        if (name == "position")
-          for (int c = 0; c < 3; ++c) q[c] = int32_t(uint32_t(le(o, p + 4 * c, 4)));
-        else if (name == "intensity")
-          intensity = int(le(o, p, 2));
-        else if (name == "classification")
-          cls = int(le(o, p, 1));
-        else if (name == "rgb")
-          for (int c = 0; c < 3; ++c) rgb[c] = int(le(o, p + 2 * c, 2)) >> 8;
-        p += a["size"].get<size_t>();
+    std::vector<Pending> queue{chunk.first};
+    const size_t records = chunk.size / 22;
+    recordsRead += records;
+    for (size_t i = 0; i < records; ++i) {
+      if (i >= queue.size()) {
+        r.problems.push_back("record " + std::to_string(i) + " has no node");
+        break;
       }
-      for (int c = 0; c < 3; ++c) {
-        const double v = q[c] * scale[c] + offset[c];
-        if (!(v >= n.min[c] && v <= n.max[c]))
-          r.problems.push_back("a point outside node " + std::to_string(i) + "'s box");
+      const Pending n = queue[i];
+      const size_t at22 = chunk.at + 22 * i;
+      const int type = uint8_t(h[at22]);
+      const int mask = uint8_t(h[at22 + 1]);
+      const uint64_t count = le(h, at22 + 2, 4), at = le(h, at22 + 6, 8),
+                     size = le(h, at22 + 14, 8);
+      if (type == 2) {
+        ++r.proxies;
+        if (i == 0) r.problems.push_back("a chunk whose first record is a proxy");
+        chunks.push_back({at, size, n});
+        continue;
       }
-      d = Decoded{q[0], q[1], q[2], intensity, cls, rgb[0], rgb[1], rgb[2]};
-      r.decoded.push_back(d);
-    }
-    for (int c = 0; c < 8; ++c) {
-      if (!(mask >> c & 1)) continue;
-      Pending child = n;
-      child.level = n.level + 1;
-      for (int a = 0; a < 3; ++a) {
-        const double half = (n.max[a] - n.min[a]) / 2;
-        if (c >> (2 - a) & 1)
-          child.min[a] = n.min[a] + half;
-        else
-          child.max[a] = n.min[a] + half;
+      ++r.nodes;
+      if (type == 1) ++r.leaves;
+      if ((type == 1) != (mask == 0))
+        r.problems.push_back("type/mask mismatch at " + std::to_string(i));
+      if (size != count * bytesPerPoint) r.problems.push_back("size at " + std::to_string(i));
+      if (at + size > o.size()) {
+        r.problems.push_back("past the end at " + std::to_string(i));
+        break;
       }
-      queue.push_back(child);
+      if (size) ranges.push_back({at, size});
+      r.points += count;
+      for (uint64_t q = 0; q < count; ++q) {
+        size_t p = at + q * bytesPerPoint;
+        int32_t xyz[3];
+        int intensity = -1, cls = -1, rgb[3] = {-1, -1, -1};
+        for (const json& a : m["attributes"]) {
+          const std::string name = a["name"];
+          if (name == "position")
+            for (int c = 0; c < 3; ++c) xyz[c] = int32_t(uint32_t(le(o, p + 4 * c, 4)));
+          else if (name == "intensity")
+            intensity = int(le(o, p, 2));
+          else if (name == "classification")
+            cls = int(le(o, p, 1));
+          else if (name == "rgb")
+            for (int c = 0; c < 3; ++c) rgb[c] = int(le(o, p + 2 * c, 2)) >> 8;
+          p += a["size"].get<size_t>();
+        }
+        for (int c = 0; c < 3; ++c) {
+          const double v = xyz[c] * scale[c] + offset[c];
+          if (!(v >= n.min[c] && v <= n.max[c]))
+            r.problems.push_back("a point outside a level-" + std::to_string(n.level) +
+                                 " node's box");
+        }
+        r.decoded.push_back(
+            Decoded{xyz[0], xyz[1], xyz[2], intensity, cls, rgb[0], rgb[1], rgb[2]});
+      }
+      for (int c = 0; c < 8; ++c) {
+        if (!(mask >> c & 1)) continue;
+        Pending child = n;
+        child.level = n.level + 1;
+        for (int a = 0; a < 3; ++a) {
+          const double half = (n.max[a] - n.min[a]) / 2;
+          if (c >> (2 - a) & 1)
+            child.min[a] = n.min[a] + half;
+          else
+            child.max[a] = n.min[a] + half;
+        }
+        queue.push_back(child);
+      }
     }
+    if (queue.size() != records)
+      r.problems.push_back("masks name " + std::to_string(queue.size()) + " of " +
+                           std::to_string(records));
   }
-  if (queue.size() != records) r.problems.push_back("masks name " + std::to_string(queue.size()));
-  if (nextByte != o.size()) r.problems.push_back("octree.bin has bytes no node names");
+  if (recordsRead * 22 != h.size()) r.problems.push_back("hierarchy.bin has records no chunk has");
+  std::sort(ranges.begin(), ranges.end());
+  uint64_t next = 0;
+  for (const auto& [at, size] : ranges) {
+    if (at != next)
+      r.problems.push_back("octree.bin: a gap or an overlap at " + std::to_string(at));
+    next = at + size;
+  }
+  if (next != o.size()) r.problems.push_back("octree.bin has bytes no node names");
   return r;
 }
 
@@ -175,35 +204,21 @@ std::string cloudText(int n, std::vector<std::array<double, 8>>& rows) {
   return s.str();
 }
 
-TEST(Index, WrittenIndexReadBackByAnIndependentReader) {
-  std::vector<std::array<double, 8>> rows;
-  const std::string text = cloudText(6000, rows);
-  const fs::path dir = scratchFile("index_scratch", "cloud.idx");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  index::BuildOptions options;
-  options.maxLeafPoints = 300;
-  options.chunkPoints = 1000;
-  index::Octree t = index::buildOctree(
-      [&] {
-        return scene::PointReader::fromMemory(std::as_bytes(std::span(text.data(), text.size())),
-                                              "cloud.txt", scene::PointFileFormat::Text);
-      },
-      options);
-  t.axes = scene::FileAxes{2, 1, true, "text"};
-  index::assignByteRanges(t);
-  index::writePotree(t, dir.string());
+scene::PointReader textReader(const std::string& text) {
+  return scene::PointReader::fromMemory(std::as_bytes(std::span(text.data(), text.size())),
+                                        "cloud.txt", scene::PointFileFormat::Text);
+}
 
+// What the independent reader must find in an index of cloudText's `rows`.
+ReadBack expectIndexOf(const fs::path& dir, const std::vector<std::array<double, 8>>& rows) {
   const ReadBack r = readBack(dir);
   for (const std::string& p : r.problems) ADD_FAILURE() << p;
-  EXPECT_EQ(r.points, 6000u);
-  EXPECT_EQ(r.meta["points"], 6000);
+  EXPECT_EQ(r.points, rows.size());
+  EXPECT_EQ(r.meta["points"], rows.size());
   EXPECT_EQ(r.meta["version"], "2.0");
   EXPECT_EQ(r.meta["encoding"], "DEFAULT");
-  EXPECT_EQ(r.nodes, t.nodes.size());
   EXPECT_GT(r.nodes, 9u);  // more than a root and its children
-  EXPECT_GE(t.depth, 3);
-  EXPECT_EQ(r.meta["hierarchy"]["depth"], t.depth);
+  EXPECT_GE(r.meta["hierarchy"]["depth"], 3);
   EXPECT_GT(r.leaves, 0u);
   // The spacing rule: the root's is its cube's side / 128.
   const double side =
@@ -226,21 +241,94 @@ TEST(Index, WrittenIndexReadBackByAnIndependentReader) {
   EXPECT_TRUE(got == expected);
   // How far a point moved: at most half a step.
   EXPECT_LE(s, 1e-6);
-  // The axes recorded: text is right-handed, z up.
+  // Text is right-handed, z up: the index's own axes, the coordinates kept.
   EXPECT_EQ(r.meta["lookout"]["axes"]["up"], "z");
+  EXPECT_EQ(r.meta["lookout"]["axes"]["handedness"], "right");
+  return r;
 }
 
-TEST(Index, InnerNodesHoldOnePointPerGridCell) {
+TEST(Index, WrittenIndexReadBackByAnIndependentReader) {
   std::vector<std::array<double, 8>> rows;
-  const std::string text = cloudText(4000, rows);
+  const std::string text = cloudText(6000, rows);
+  const fs::path dir = scratchFile("index_scratch", "cloud.idx");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
   index::BuildOptions options;
-  options.maxLeafPoints = 200;
-  index::Octree t = index::buildOctree(
-      [&] {
-        return scene::PointReader::fromMemory(std::as_bytes(std::span(text.data(), text.size())),
-                                              "c.txt", scene::PointFileFormat::Text);
-      },
-      options);
+  options.maxLeafPoints = 300;
+  options.chunkPoints = 1000;
+  index::Octree t = index::buildOctree([&] { return textReader(text); }, options);
+  index::writePotree(t, dir.string());
+  const ReadBack r = expectIndexOf(dir, rows);
+  EXPECT_EQ(r.nodes, t.nodes.size());
+  EXPECT_EQ(r.meta["hierarchy"]["depth"], t.depth);
+}
+
+// Out of core: 6000 points in chunks of at most 700, through the chunk files; the same checks.
+TEST(Index, ChunkedBuildReadBackByAnIndependentReader) {
+  std::vector<std::array<double, 8>> rows;
+  const std::string text = cloudText(6000, rows);
+  const fs::path dir = scratchFile("index_scratch", "chunked.idx");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  index::BuildOptions options;
+  options.maxLeafPoints = 300;
+  options.chunkPoints = 1000;
+  options.maxChunkPoints = 700;
+  options.scratchDir = (dir / "chunks").string();
+  std::vector<index::BuildPhase> phases;
+  index::NodeWriter writer(dir.string());
+  index::Octree t =
+      index::buildOctree([&] { return textReader(text); }, options,
+                         [&](const index::Octree& tree, index::OctreeNode& n,
+                             std::span<const index::IndexPoint> p) { writer.write(tree, n, p); },
+                         [&](index::BuildPhase phase, uint64_t, uint64_t) {
+                           if (phases.empty() || phases.back() != phase) phases.push_back(phase);
+                         });
+  writer.close();
+  EXPECT_FALSE(fs::exists(dir / "chunks"));  // the chunk files are gone with their directory
+  index::writeMetadata(t, dir.string(), index::writeHierarchy(t, dir.string(), 4));
+  const ReadBack r = expectIndexOf(dir, rows);
+  EXPECT_EQ(r.nodes, t.nodes.size());
+  const std::vector<index::BuildPhase> all{index::BuildPhase::Counting, index::BuildPhase::Cells,
+                                           index::BuildPhase::Storing, index::BuildPhase::Nodes};
+  EXPECT_EQ(phases, all);
+}
+
+// A hierarchy of step 2: the nodes two levels below a chunk's root with children are proxies
+// there and roots of chunks of their own; both readers find the tree the writer had.
+TEST(Index, HierarchyInChunksOfTwoLevels) {
+  std::vector<std::array<double, 8>> rows;
+  const std::string text = cloudText(6000, rows);
+  const fs::path dir = scratchFile("index_scratch", "step2.idx");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  index::BuildOptions options;
+  options.maxLeafPoints = 100;
+  index::Octree t = index::buildOctree([&] { return textReader(text); }, options);
+  ASSERT_GE(t.depth, 5);
+  index::writePotree(t, dir.string(), 2);
+  const ReadBack r = expectIndexOf(dir, rows);
+  EXPECT_EQ(r.nodes, t.nodes.size());
+  EXPECT_GT(r.chunks, 2u);
+  EXPECT_EQ(r.proxies, r.chunks - 1);
+  EXPECT_EQ(r.meta["hierarchy"]["stepSize"], 2);
+  // The first chunk: the root, then every node of levels 1 and 2, no deeper one.
+  size_t upToTwo = 0;
+  for (const index::OctreeNode& n : t.nodes) upToTwo += n.level <= 2;
+  EXPECT_EQ(r.meta["hierarchy"]["firstChunkSize"], 22 * upToTwo);
+  index::PotreeIndex ix = index::openPotree(dir.string());
+  ASSERT_EQ(ix.tree.nodes.size(), t.nodes.size());
+  for (size_t i = 0; i < t.nodes.size(); ++i) {
+    EXPECT_EQ(ix.tree.nodes[i].name, t.nodes[i].name);
+    EXPECT_EQ(ix.tree.nodes[i].childMask, t.nodes[i].childMask);
+    EXPECT_EQ(ix.tree.nodes[i].count, t.nodes[i].count);
+    EXPECT_EQ(ix.tree.nodes[i].byteOffset, t.nodes[i].byteOffset);
+    EXPECT_EQ(ix.tree.nodes[i].type, t.nodes[i].type) << t.nodes[i].name;
+  }
+}
+
+// The grid rule: an inner node holds at most one point in each of its box's 128³ cells.
+void expectOnePointPerCell(const index::Octree& t) {
   size_t inner = 0;
   for (const index::OctreeNode& n : t.nodes) {
     if (n.type != index::NodeType::Normal) continue;
@@ -257,6 +345,18 @@ TEST(Index, InnerNodesHoldOnePointPerGridCell) {
     EXPECT_TRUE(std::adjacent_find(cells.begin(), cells.end()) == cells.end()) << n.name;
   }
   EXPECT_GT(inner, 0u);
+}
+
+TEST(Index, InnerNodesHoldOnePointPerGridCell) {
+  std::vector<std::array<double, 8>> rows;
+  const std::string text = cloudText(4000, rows);
+  index::BuildOptions options;
+  options.maxLeafPoints = 200;
+  expectOnePointPerCell(index::buildOctree([&] { return textReader(text); }, options));
+  // Chunked: the upper nodes sample as the points stream past, by the same rule.
+  options.maxChunkPoints = 500;
+  options.scratchDir = scratchFile("index_scratch", "cells.chunks").string();
+  expectOnePointPerCell(index::buildOctree([&] { return textReader(text); }, options));
 }
 
 // A tiny index by hand: the root (1 point) with children 0 and 5; child 5 a proxy whose chunk
@@ -443,6 +543,51 @@ TEST(Index, CommandErrors) {
   // No failed build left an index or a temp directory.
   for (const auto& e : fs::directory_iterator(work))
     EXPECT_EQ(e.path().filename().string().find(".idx"), std::string::npos) << e.path();
+}
+
+// A file of more points than a chunk, by the command: the index is whole, the progress of every
+// phase is on stderr (stdout stays the report), and no chunk file is left.
+TEST(Index, CommandBuildsOutOfCoreWithProgress) {
+  const fs::path work = scratchFile("index_scratch", "ooc");
+  fs::remove_all(work);
+  fs::create_directories(work);
+  ASSERT_EQ(runCommand("gen-points --count 20000 --out t.f32", work.string()).exitCode, 0);
+  const CommandResult r = runCommand(
+      "index t.f32 --out t.idx --chunk-points 3000 --max-leaf-points 1000", work.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* phase : {"counting", "cells", "storing", "nodes"})
+    EXPECT_NE(r.err.find(std::string("index   ") + phase), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("index   "), std::string::npos) << r.out;
+  const ReadBack back = readBack(work / "t.idx");
+  for (const std::string& p : back.problems) ADD_FAILURE() << p;
+  EXPECT_EQ(back.points, 20000u);
+  EXPECT_GT(back.nodes, 20u);
+  size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::recursive_directory_iterator(work)) ++entries;
+  EXPECT_EQ(entries, 5u);  // t.f32, t.idx and its three files
+}
+
+// A chunk file on a full disk: one line naming it.
+TEST(Index, ChunkFileOnAFullDiskIsOneLine) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  std::vector<std::array<double, 8>> rows;
+  const std::string text = cloudText(3000, rows);
+  const fs::path chunks = scratchFile("index_scratch", "full.chunks");
+  fs::remove_all(chunks);
+  fs::create_directories(chunks);
+  for (int c = 0; c < 64; ++c)
+    fs::create_symlink("/dev/full", chunks / (std::to_string(c) + ".points"));
+  index::BuildOptions options;
+  options.maxChunkPoints = 500;
+  options.scratchDir = chunks.string();
+  try {
+    index::buildOctree([&] { return textReader(text); }, options);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(".points': No space left on device"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(chunks));
 }
 
 // Starts `index t.f32 --out t.idx` in `work`, sends `signal` once its temp directory exists;

@@ -43,19 +43,37 @@ struct OctreeNode {
   uint64_t byteOffset = 0, byteSize = 0;  // in octree.bin
 };
 
+// The attributes' ranges over every point (metadata.json's "min" and "max").
+struct AttributeRanges {
+  uint16_t intensityMin = 65535, intensityMax = 0;
+  uint8_t classMin = 255, classMax = 0;
+  glm::uvec3 rgbMin{255}, rgbMax{0};  // 8-bit
+};
+void widen(AttributeRanges& r, const IndexPoint& p);
+
 struct Octree {
   Quantization quantization;
   Box cube;              // the root's box (metadata boundingBox)
   Box tight;             // the points' bounds (metadata: position's min and max)
   double spacing = 0.0;  // the root's; a level's is this / 2^level
   bool hasColors = false, hasIntensity = false, hasClassification = false;
-  scene::FileAxes axes;  // the source's (scene/file_axes.h): how to map the index into the world
-  std::string name;      // the source's file name
+  AttributeRanges ranges;
+  // The index's axes: right-handed, z up (what Potree's viewers expect), whatever the source's.
+  scene::FileAxes axes;
+  // The source's axes and the signed permutation that took its coordinates into the index's
+  // (index/index_axes.h); the identity for a right-handed z-up source (LAS, text).
+  scene::FileAxes sourceAxes;
+  std::string name;  // the source's file name
   uint64_t totalPoints = 0;
-  int depth = 0;                   // the deepest level
-  std::vector<OctreeNode> nodes;   // breadth first, children in index order, root first
+  int depth = 0;  // the deepest level
+  // Breadth first, children in index order, root first (sortBreadthFirst): a node's children
+  // are consecutive.
+  std::vector<OctreeNode> nodes;
   std::vector<IndexPoint> points;  // each node's points together (empty if not loaded)
 };
+
+// Potree's order: by level, then by name; a node's children then follow one another.
+void sortBreadthFirst(std::vector<OctreeNode>& nodes);
 
 // Bytes a point takes in octree.bin (DEFAULT): position 12, intensity 2, classification 1, rgb 6.
 size_t bytesPerPoint(const Octree& t);

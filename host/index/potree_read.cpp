@@ -220,6 +220,7 @@ PotreeIndex openPotree(const std::string& dir) {
   root.box = ix.tree.cube;
   ix.tree.nodes.push_back(root);
   parseChunk(ix.tree, bytes, 0, uint64_t(firstChunk), 0, hierFail, 0);
+  sortBreadthFirst(ix.tree.nodes);  // the proxies' chunks were appended after their parents'
   // Byte ranges against octree.bin's size, before any point is read.
   const Failure octFail{dir, kOctreeFile};
   std::error_code ec;

@@ -5,6 +5,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/stopwatch.h"
+#include "index/index_axes.h"
 #include "index/index_dir.h"
 #include "index/octree_build.h"
 #include "index/potree_write.h"
@@ -12,8 +13,10 @@
 #include <unistd.h>
 #include <algorithm>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <span>
 #include <string>
 
 namespace lookout::app {
@@ -24,38 +27,52 @@ struct IndexArgs {
   std::string file, out;
   AxesArgs axes;
   uint32_t maxLeafPoints = 20000;
+  uint64_t maxChunkPoints = 0;  // 0: from the memory available
 };
 
-// A line per pass every 5 s in a log or a pipe; on a terminal, one line redrawn.
-class PassProgress {
+// On a terminal, stderr's bar redrawn per phase (as app/cli/progress.h draws a path's frames);
+// in a log or a pipe, a line per phase every 5 s. On stderr, so stdout stays the report.
+class PhaseProgress {
  public:
-  void operator()(int pass, uint64_t done, uint64_t total) {
+  void operator()(index::BuildPhase phase, uint64_t done, uint64_t total) {
     throwIfStopped();
-    if (msSince(last_) < (tty_ ? 200.0 : 5000.0)) return;
+    const bool newPhase = phase != phase_;
+    if (!newPhase && msSince(last_) < (tty_ ? 200.0 : 5000.0)) return;
+    if (newPhase && tty_ && shown_) std::fprintf(stderr, "\n");
+    phase_ = phase;
     last_ = Clock::now();
-    const char* what = pass == 1 ? "counting" : "storing";
-    if (total)
-      std::printf("%sindex   %s %llu / %llu points (%.0f%%)%s", tty_ ? "\r" : "", what,
-                  (unsigned long long)done, (unsigned long long)total,
-                  100.0 * double(done) / double(total), tty_ ? "  " : "\n");
-    else
-      std::printf("%sindex   %s %llu points%s", tty_ ? "\r" : "", what, (unsigned long long)done,
-                  tty_ ? "  " : "\n");
-    std::fflush(stdout);
+    static const char* const names[] = {"counting", "cells", "storing", "nodes"};
+    const char* what = names[int(phase)];
+    const int width = 30;
+    if (total && tty_) {
+      const int filled = int(width * std::min(done, total) / total);
+      std::fprintf(stderr, "\r%-8s [%s%s] %llu/%llu points  ", what,
+                   std::string(size_t(filled), '#').c_str(),
+                   std::string(size_t(width - filled), '.').c_str(), (unsigned long long)done,
+                   (unsigned long long)total);
+    } else if (total) {
+      std::fprintf(stderr, "index   %s %llu/%llu points (%.0f%%)\n", what, (unsigned long long)done,
+                   (unsigned long long)total, 100.0 * double(done) / double(total));
+    } else {
+      std::fprintf(stderr, "%sindex   %s %llu points%s", tty_ ? "\r" : "", what,
+                   (unsigned long long)done, tty_ ? "  " : "\n");
+    }
     shown_ = true;
   }
   void end() {
-    if (tty_ && shown_) std::printf("\n");
+    if (tty_ && shown_) std::fprintf(stderr, "\n");
+    shown_ = false;
   }
 
  private:
-  bool tty_ = ::isatty(STDOUT_FILENO) == 1;
+  bool tty_ = ::isatty(STDERR_FILENO) == 1;
   bool shown_ = false;
-  Clock::time_point last_ = Clock::now();
+  index::BuildPhase phase_ = index::BuildPhase::Counting;
+  Clock::time_point last_ = Clock::now() - std::chrono::seconds(10);
 };
 
-// 80% of MemAvailable (/proc/meminfo), or 0 (no limit) where it is not known.
-uint64_t memoryBudget() {
+// MemAvailable (/proc/meminfo) in bytes, or 0 where it is not known.
+uint64_t memoryAvailable() {
   std::FILE* f = std::fopen("/proc/meminfo", "r");
   if (!f) return 0;
   char line[256];
@@ -63,7 +80,15 @@ uint64_t memoryBudget() {
   while (std::fgets(line, sizeof line, f))
     if (std::sscanf(line, "MemAvailable: %llu kB", &kib) == 1) break;
   std::fclose(f);
-  return uint64_t(kib) * 1024 / 5 * 4;
+  return uint64_t(kib) * 1024;
+}
+
+// A chunk of 2^24 points (320 MiB in memory), fewer if a quarter of the available memory is less.
+uint64_t chunkPoints() {
+  const uint64_t available = memoryAvailable();
+  const uint64_t most = uint64_t(1) << 24;
+  if (available == 0) return most;
+  return std::clamp<uint64_t>(available / 4 / sizeof(index::IndexPoint), 1u << 20, most);
 }
 
 std::string describeScale(const index::Quantization& q) {
@@ -81,22 +106,34 @@ int indexCommand(const IndexArgs& args) {
   index::IndexDirectory out(args.out);  // refuses a bad DIR before the file is read
   index::BuildOptions options;
   options.maxLeafPoints = args.maxLeafPoints;
-  options.memoryBudgetBytes = memoryBudget();
-  PassProgress progress;
-  index::Octree tree = index::buildOctree(
-      [&] { return scene::PointReader::open(args.file); }, options,
-      [&](int pass, uint64_t done, uint64_t total) { progress(pass, done, total); });
+  options.maxChunkPoints = args.maxChunkPoints ? args.maxChunkPoints : chunkPoints();
+  options.scratchDir = out.temp() + "/chunks";
+  options.sourceAxes = axes;
+  PhaseProgress progress;
+  index::NodeWriter nodes(out.temp());
+  index::Octree tree =
+      index::buildOctree([&] { return scene::PointReader::open(args.file); }, options,
+                         [&](const index::Octree& t, index::OctreeNode& n,
+                             std::span<const index::IndexPoint> p) { nodes.write(t, n, p); },
+                         [&](index::BuildPhase phase, uint64_t done, uint64_t total) {
+                           progress(phase, done, total);
+                         });
   progress.end();
-  tree.axes = axes;
+  nodes.close();
   tree.name = std::filesystem::path(args.file).stem().string();
-  index::assignByteRanges(tree);
   throwIfStopped();
-  index::writePotree(tree, out.temp());
+  index::writeMetadata(tree, out.temp(),
+                       index::writeHierarchy(tree, out.temp(), index::kHierarchyStepSize));
   out.commit();
   const index::Quantization& q = tree.quantization;
   std::printf("read    %s: %llu points\n", args.file.c_str(), (unsigned long long)tree.totalPoints);
-  std::printf("axes    %s (recorded in the index; the index keeps the file's coordinates)\n",
-              scene::describe(axes).c_str());
+  const index::AxisMap map = index::axisMap(axes);
+  if (map.identity)
+    std::printf("axes    %s: the index keeps the file's coordinates\n",
+                scene::describe(axes).c_str());
+  else
+    std::printf("axes    %s, into the index's right-handed z up: %s\n",
+                scene::describe(axes).c_str(), index::describe(map).c_str());
   if (q.exact)
     std::printf("scale   %s, the LAS's own: every point exact\n", describeScale(q).c_str());
   else
@@ -116,8 +153,10 @@ void addIndexCommand(CLI::App& app, int& exitCode) {
       "index",
       "Build an octree of any point file lookout reads as a Potree 2.0 index\n"
       "(metadata.json, hierarchy.bin, octree.bin; DEFAULT encoding) in DIR, written atomically.\n"
-      "The index keeps the file's coordinates and attributes and records its axes. lookout\n"
-      "does not render an index yet; Potree's viewers open it.");
+      "The index is right-handed with z up, as Potree's viewers expect: a LAS or text file\n"
+      "keeps its coordinates, another's axes are permuted into these (exactly) and recorded.\n"
+      "Out of core: a file larger than memory is cut into chunks built one at a time.\n"
+      "lookout does not render an index yet; Potree's viewers open it.");
   cmd->add_option("FILE", args.file, "The point file")->required();
   cmd->add_option("--out", args.out, "The index directory (replaced if it holds an index)")
       ->required();
@@ -125,6 +164,11 @@ void addIndexCommand(CLI::App& app, int& exitCode) {
                   "A node of at most this many points is a leaf")
       ->capture_default_str()
       ->check(CLI::Range(uint32_t(1), uint32_t(10000000)));
+  cmd->add_option("--chunk-points", args.maxChunkPoints,
+                  "Points built in memory at once (default: 2^24, fewer on a small machine);\n"
+                  "a larger file is cut into chunks through temp files in the index's temp\n"
+                  "directory")
+      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 32));
   addAxesOptions(*cmd, args.axes);
   cmd->callback([&exitCode] {
     const StopOnSignal stopOnSignal;
