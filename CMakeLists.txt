@@ -21,6 +21,8 @@ find_package(ZLIB REQUIRED)
 # libdeflate (Debian's 1.14 ships a pkg-config file, no CMake package): the PNG encoder.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+# libbrotli-dev: the decoder of BROTLI-encoded Potree indexes (PotreeConverter's default).
+pkg_check_modules(BROTLIDEC REQUIRED IMPORTED_TARGET libbrotlidec)
 find_package(Threads REQUIRED)
 find_package(assimp REQUIRED)
 find_package(liblzf REQUIRED)
@@ -158,7 +160,7 @@ target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH
                            GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
                       nlohmann_json::nlohmann_json PRIVATE assimp::assimp liblzf::liblzf ZLIB::ZLIB
-                      PkgConfig::LIBDEFLATE lookout_warnings)
+                      PkgConfig::LIBDEFLATE PkgConfig::BROTLIDEC lookout_warnings)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
 set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu/raster.cpp

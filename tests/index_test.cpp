@@ -2,6 +2,8 @@
 // here from Potree 2.0's layout (OctreeLoader.js's hierarchy records, the DEFAULT encoding); a
 // tiny index written byte by byte read by lookout's reader; the errors.
 #include "bytes.h"
+#include "index/chunk_plan.h"
+#include "index/node_build.h"
 #include "index/octree_build.h"
 #include "index/potree_read.h"
 #include "index/potree_write.h"
@@ -347,6 +349,35 @@ void expectOnePointPerCell(const index::Octree& t) {
   EXPECT_GT(inner, 0u);
 }
 
+// The chunk plan's cell of a point is the level-7 node the octree's descent reaches (childBox's
+// middles), also for points exactly on a boundary.
+TEST(Index, CellCountsAgreeWithTheDescent) {
+  const index::Box cube{glm::dvec3(-3.7, 0.1, 1e5), glm::dvec3(-3.7, 0.1, 1e5) + glm::dvec3(9.3)};
+  const index::CellCounts cells(cube);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 3000; ++i) {
+    glm::dvec3 p = cube.min + glm::dvec3(u(rng), u(rng), u(rng)) * 9.3;
+    index::Box box = cube;
+    uint32_t x = 0, y = 0, z = 0;
+    if (i % 2) {  // on a boundary: a level-k middle along each axis
+      for (int a = 0; a < 3; ++a) {
+        index::Box b = cube;
+        for (int k = 0; k < 1 + i % 7; ++k) b = index::childBox(b, (i >> k & 1) ? 7 : 0);
+        p[a] = index::childBox(b, 7).min[a];
+      }
+    }
+    for (int level = 0; level < 7; ++level) {
+      const int c = index::childIndex(box, p);
+      x = 2 * x + (c >> 2 & 1);
+      y = 2 * y + (c >> 1 & 1);
+      z = 2 * z + (c & 1);
+      box = index::childBox(box, c);
+    }
+    EXPECT_EQ(cells.cellOf(p), (x * 128 + y) * 128 + z) << i;
+  }
+}
+
 TEST(Index, InnerNodesHoldOnePointPerGridCell) {
   std::vector<std::array<double, 8>> rows;
   const std::string text = cloudText(4000, rows);
@@ -429,6 +460,78 @@ TEST(Index, ReadsAHandMadeIndexWithAProxyAndAnAttributeItSkips) {
   EXPECT_TRUE(t.axes.rightHanded);
 }
 
+// A BROTLI index of one node of two points, by hand. The node's bytes once decompressed (52,
+// PotreeConverter's layout: each attribute for every point, in metadata order):
+//   position, 16 bytes a point: u64 Morton code of the coordinates' upper 16 bits, then of the
+//     lower 16 bits (x bit i at code bit 3i, y at 3i + 1, z at 3i + 2):
+//     point 0 (1, 2, 3):          upper 0,  lower 2^0 (x0) + 2^2 (z0) + 2^4 (y1) + 2^5 (z1) = 53
+//     point 1 (65541, 7, 131072): upper 2^0 (x16) + 2^5 (z17) = 33,
+//                                 lower 2^0 + 2^6 (x = 5) + 2^1 + 2^4 + 2^7 (y = 7) = 211
+//   intensity, u16: 1000, 7
+//   rgb, 8 bytes a point: u64 Morton code of the 16-bit r, g, b (r bit i at 3i, g 3i+1, b 3i+2):
+//     point 0 (0x0100, 0x0300, 0x8000): 2^24 + 2^25 + 2^28 + 2^47;  point 1 (0, 0, 0x0100): 2^26
+// compressed by Debian's brotli 1.0.9 CLI when this test was written (brotli -q 6 -c raw.bin |
+// xxd -i), not by the library the reader uses.
+constexpr unsigned char kBrotliNode[] = {
+    0xa1, 0x98, 0x01, 0x00, 0x20, 0x50, 0x93, 0xbb, 0xed, 0x7f, 0xfb, 0x79, 0x40, 0x09,
+    0xe4, 0x1e, 0x80, 0x27, 0x12, 0x6c, 0xc0, 0x01, 0x05, 0x12, 0x20, 0x6c, 0x03, 0x0d,
+    0x76, 0x0e, 0xce, 0x97, 0xdd, 0x3b, 0xd1, 0x9c, 0xaf, 0xac, 0x58, 0x37, 0x00};
+
+void writeBrotliIndex(const fs::path& dir, size_t bytes = sizeof kBrotliNode) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Bytes octree;
+  for (size_t i = 0; i < bytes; ++i) octree.le(kBrotliNode[i]);
+  Bytes h;
+  h.le(uint8_t(1)).le(uint8_t(0)).le(uint32_t(2)).le(uint64_t(0)).le(uint64_t(bytes));
+  writeBytes(dir / "octree.bin", octree.span());
+  writeBytes(dir / "hierarchy.bin", h.span());
+  std::ofstream(dir / "metadata.json") << R"({
+  "version": "2.0", "name": "brotli", "description": "", "points": 2, "projection": "",
+  "hierarchy": {"firstChunkSize": 22, "stepSize": 4, "depth": 0},
+  "offset": [10, 20, 30], "scale": [0.001, 0.001, 0.001], "spacing": 2,
+  "boundingBox": {"min": [10, 20, 30], "max": [266, 276, 286]},
+  "encoding": "BROTLI",
+  "attributes": [
+    {"name": "position", "description": "", "size": 12, "numElements": 3, "elementSize": 4,
+     "type": "int32", "min": [10.001, 20.002, 30.003], "max": [75.541, 20.007, 161.072]},
+    {"name": "intensity", "description": "", "size": 2, "numElements": 1, "elementSize": 2,
+     "type": "uint16", "min": [7], "max": [1000]},
+    {"name": "rgb", "description": "", "size": 6, "numElements": 3, "elementSize": 2,
+     "type": "uint16", "min": [0, 0, 256], "max": [256, 768, 32768]}
+  ]
+})";
+}
+
+TEST(Index, ReadsAHandMadeBrotliNode) {
+  const fs::path dir = scratchFile("index_scratch", "brotli.idx");
+  writeBrotliIndex(dir);
+  index::PotreeIndex ix = index::openPotree(dir.string());
+  EXPECT_EQ(ix.encoding, "BROTLI");
+  const std::vector<index::IndexPoint> p = index::readNodePoints(ix, 0);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(std::tie(p[0].x, p[0].y, p[0].z), std::make_tuple(1, 2, 3));
+  EXPECT_EQ(std::tie(p[1].x, p[1].y, p[1].z), std::make_tuple(65541, 7, 131072));
+  EXPECT_EQ(p[0].intensity, 1000);
+  EXPECT_EQ(p[1].intensity, 7);
+  EXPECT_EQ(p[0].color, scene::packRgba(0x01, 0x03, 0x80));  // 16-bit colours, the upper byte
+  EXPECT_EQ(p[1].color, scene::packRgba(0x00, 0x00, 0x01));
+  EXPECT_EQ(index::decode(ix.tree.quantization, p[1]),
+            glm::dvec3(10, 20, 30) + glm::dvec3(65541, 7, 131072) * 0.001);
+  // A cut stream is one line naming the node, never points made up.
+  writeBrotliIndex(dir, 30);
+  ix = index::openPotree(dir.string());
+  try {
+    index::readNodePoints(ix, 0);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("octree.bin: node r's 30 BROTLI bytes do not decode to 2 "
+                                         "points of 26 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 std::string openError(const fs::path& dir) {
   try {
     index::openPotree(dir.string());
@@ -452,8 +555,9 @@ TEST(Index, ReaderNamesWhatIsWrong) {
     std::ofstream(dir / "metadata.json") << m;
     return openError(dir);
   };
-  EXPECT_NE(editMeta("\"DEFAULT\"", "\"BROTLI\"").find("BROTLI is not read yet"),
-            std::string::npos);
+  EXPECT_NE(
+      editMeta("\"DEFAULT\"", "\"LAZ\"").find("encoding \"LAZ\" is neither DEFAULT nor BROTLI"),
+      std::string::npos);
   EXPECT_NE(editMeta("\"2.0\"", "\"1.8\"").find("version \"1.8\" is not 2.0"), std::string::npos);
   EXPECT_NE(editMeta("\"points\": 4", "\"points\": 5").find("the nodes hold 4 points"),
             std::string::npos);

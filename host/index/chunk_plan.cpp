@@ -66,8 +66,13 @@ uint32_t CellCounts::cellOf(const glm::dvec3& p) const {
   uint32_t cell = 0;
   for (int a = 0; a < 3; ++a) {
     const std::vector<double>& s = splits_[a];
-    // The descent goes to the upper half when p >= the middle: the count of boundaries <= p.
-    const uint32_t i = uint32_t(std::upper_bound(s.begin(), s.end(), p[a]) - s.begin());
+    // The descent goes to the upper half when p >= the middle: the cell is the count of
+    // boundaries <= p. Guessed by arithmetic, then moved to agree with the boundaries (a binary
+    // search mispredicts its every branch).
+    const double f = (p[a] - cube_.min[a]) / (cube_.max[a] - cube_.min[a]) * double(kCells);
+    uint32_t i = f <= 0.0 ? 0 : f >= double(kCells - 1) ? kCells - 1 : uint32_t(f);
+    while (i < kCells - 1 && p[a] >= s[i]) ++i;
+    while (i > 0 && p[a] < s[i - 1]) --i;
     cell = cell * kCells + i;
   }
   return cell;

@@ -1,5 +1,7 @@
 #include "index/potree_read.h"
 
+#include <brotli/decode.h>
+
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
@@ -72,9 +74,8 @@ void readMetadata(PotreeIndex& ix, const json& j, const Failure& fail) {
   const json& encoding = member(j, "encoding", fail);
   if (!encoding.is_string()) fail("\"encoding\" is not a string");
   ix.encoding = encoding.get<std::string>();
-  if (ix.encoding == "BROTLI")
-    fail("encoding BROTLI is not read yet; convert with PotreeConverter --encoding DEFAULT");
-  if (ix.encoding != "DEFAULT") fail("encoding \"" + ix.encoding + "\" is not DEFAULT");
+  if (ix.encoding != "DEFAULT" && ix.encoding != "BROTLI")
+    fail("encoding \"" + ix.encoding + "\" is neither DEFAULT nor BROTLI");
   const double points = number(j, "points", fail);
   if (!(points >= 0 && points < 1e15)) fail("\"points\" is out of range");
   t.totalPoints = uint64_t(points);
@@ -232,7 +233,7 @@ PotreeIndex openPotree(const std::string& dir) {
       octFail("node " + n.name + "'s bytes " + std::to_string(n.byteOffset) + "+" +
               std::to_string(n.byteSize) + " pass the end (" + std::to_string(octreeBytes) +
               " bytes)");
-    if (n.byteSize != n.count * ix.pointBytes)
+    if (ix.encoding == "DEFAULT" && n.byteSize != n.count * ix.pointBytes)
       octFail("node " + n.name + " has " + std::to_string(n.byteSize) + " bytes for " +
               std::to_string(n.count) + " points of " + std::to_string(ix.pointBytes) + " bytes");
     total += n.count;
@@ -242,6 +243,93 @@ PotreeIndex openPotree(const std::string& dir) {
              std::to_string(ix.tree.totalPoints));
   return ix;
 }
+
+namespace {
+
+void decodeAttribute(const AttributeLayout& a, const unsigned char* v, IndexPoint& p) {
+  if (a.name == "position") {
+    p.x = get32(v);
+    p.y = get32(v + 4);
+    p.z = get32(v + 8);
+  } else if (a.name == "rgb") {
+    uint32_t c = 0xff000000u;
+    for (int ch = 0; ch < 3; ++ch) {
+      const uint16_t s = get16(v + 2 * ch);
+      c |= uint32_t(a.eightBit ? s & 0xff : s >> 8) << (8 * ch);
+    }
+    p.color = c;
+  } else if (a.name == "intensity") {
+    p.intensity = get16(v);
+  } else if (a.name == "classification") {
+    p.classification = *v;
+  }
+}
+
+// Every third bit of `code` from bit `first` on: one coordinate of a Morton code.
+uint32_t everyThirdBit(uint64_t code, int first) {
+  uint32_t v = 0;
+  for (int k = 0; 3 * k + first < 64; ++k) v |= uint32_t(code >> (3 * k + first) & 1) << k;
+  return v;
+}
+
+uint64_t get64(const unsigned char* p) {
+  uint64_t v = 0;
+  for (int i = 0; i < 8; ++i) v |= uint64_t(p[i]) << (8 * i);
+  return v;
+}
+
+// A BROTLI node once decompressed (PotreeConverter's compress(), Potree's DecoderWorker_brotli):
+// the attributes one after another in metadata order, each for every point; the points in
+// Morton order. Position: 16 bytes a point, a u64 Morton code of the coordinates' upper 16 bits
+// then one of their lower 16 bits (x in bit 0, y in bit 1, z in bit 2, then every third bit on).
+// rgb: 8 bytes, a u64 Morton code of the three 16-bit values. Any other: its size, as DEFAULT's.
+uint32_t brotliBytes(const AttributeLayout& a) {
+  return a.name == "position" ? 16 : a.name == "rgb" ? 8 : a.size;
+}
+
+std::vector<IndexPoint> decodeBrotliNode(const PotreeIndex& ix, const OctreeNode& n,
+                                         const std::vector<unsigned char>& packed,
+                                         const Failure& fail) {
+  uint64_t perPoint = 0;
+  for (const AttributeLayout& a : ix.attributes) perPoint += brotliBytes(a);
+  std::vector<IndexPoint> points(n.count);
+  if (n.count == 0) return points;
+  // One byte more than expected: a node that decodes to more is an error, not a truncation.
+  std::vector<unsigned char> bytes(n.count * perPoint + 1);
+  size_t size = bytes.size();
+  if (BrotliDecoderDecompress(packed.size(), packed.data(), &size, bytes.data()) !=
+          BROTLI_DECODER_RESULT_SUCCESS ||
+      size != n.count * perPoint)
+    fail("node " + n.name + "'s " + std::to_string(packed.size()) +
+         " BROTLI bytes do not decode to " + std::to_string(n.count) + " points of " +
+         std::to_string(perPoint) + " bytes");
+  for (IndexPoint& p : points) p.color = 0xffffffffu;
+  const unsigned char* at = bytes.data();
+  for (const AttributeLayout& a : ix.attributes) {
+    for (uint64_t i = 0; i < n.count; ++i, at += brotliBytes(a)) {
+      IndexPoint& p = points[i];
+      if (a.name == "position") {
+        const uint64_t upper = get64(at), lower = get64(at + 8);
+        p.x = int32_t(everyThirdBit(lower, 0) | everyThirdBit(upper, 0) << 16);
+        p.y = int32_t(everyThirdBit(lower, 1) | everyThirdBit(upper, 1) << 16);
+        p.z = int32_t(everyThirdBit(lower, 2) | everyThirdBit(upper, 2) << 16);
+      } else if (a.name == "rgb") {
+        const uint64_t code = get64(at);
+        uint32_t c = 0xff000000u;
+        for (int ch = 0; ch < 3; ++ch) {
+          const uint32_t s = everyThirdBit(code, ch) & 0xffff;
+          c |= (a.eightBit ? s & 0xff : s >> 8) << (8 * ch);
+        }
+        p.color = c;
+      } else {
+        decodeAttribute(a, at, p);
+      }
+    }
+  }
+  return points;
+}
+
+}  // namespace
 
 std::vector<IndexPoint> readNodePoints(const PotreeIndex& ix, size_t node) {
   const OctreeNode& n = ix.tree.nodes.at(node);
@@ -253,30 +341,13 @@ std::vector<IndexPoint> readNodePoints(const PotreeIndex& ix, size_t node) {
                   std::fread(bytes.data(), 1, bytes.size(), f) == bytes.size();
   std::fclose(f);
   if (!ok) fail("cannot read node " + n.name + "'s bytes");
+  if (ix.encoding == "BROTLI") return decodeBrotliNode(ix, n, bytes, fail);
   std::vector<IndexPoint> points(n.count);
   for (uint64_t i = 0; i < n.count; ++i) {
     const unsigned char* r = bytes.data() + i * ix.pointBytes;
     IndexPoint& p = points[i];
     p.color = 0xffffffffu;
-    for (const AttributeLayout& a : ix.attributes) {
-      const unsigned char* v = r + a.offset;
-      if (a.name == "position") {
-        p.x = get32(v);
-        p.y = get32(v + 4);
-        p.z = get32(v + 8);
-      } else if (a.name == "rgb") {
-        uint32_t c = 0xff000000u;
-        for (int ch = 0; ch < 3; ++ch) {
-          const uint16_t s = get16(v + 2 * ch);
-          c |= uint32_t(a.eightBit ? s & 0xff : s >> 8) << (8 * ch);
-        }
-        p.color = c;
-      } else if (a.name == "intensity") {
-        p.intensity = get16(v);
-      } else if (a.name == "classification") {
-        p.classification = *v;
-      }
-    }
+    for (const AttributeLayout& a : ix.attributes) decodeAttribute(a, r + a.offset, p);
   }
   return points;
 }

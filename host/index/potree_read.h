@@ -1,8 +1,11 @@
 // Reads a Potree 2.0 index (index/potree_format.h): lookout's own or PotreeConverter 2.x's.
 // metadata.json and the whole hierarchy (its proxies followed into later chunks) are read at
-// once, a node's points on request. Encoding DEFAULT; position (int32 x 3) is required, rgb
-// (uint16 x 3), intensity (uint16) and classification (uint8) are decoded, any other attribute
-// is skipped by its size. BROTLI is refused by name (not yet read).
+// once, a node's points on request. Encodings DEFAULT and BROTLI (libbrotli; its layout in
+// potree_read.cpp); position (int32 x 3) is required, rgb (uint16 x 3), intensity (uint16) and
+// classification (uint8) are decoded, any other attribute is skipped by its size. A BROTLI
+// position decodes as Potree's loader decodes it (the integer x scale + offset);
+// PotreeConverter 2.1's writer stores each coordinate one step above its DEFAULT integer (its
+// minimum starts at int32(INT64_MAX) = -1), a shift of one scale step a viewer cannot see.
 //
 // Every error is a std::runtime_error of one line: "index '<dir>': <file>: <reason>". A node's
 // byte range outside octree.bin, a child mask naming more nodes than the chunk holds, a size that
