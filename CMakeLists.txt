@@ -148,6 +148,8 @@ add_library(lookout_core STATIC
   host/index/octree_build.cpp
   host/index/potree_write.cpp
   host/index/potree_read.cpp
+  host/index/node_select.cpp
+  host/index/node_cache.cpp
   host/index/index_dir.cpp
   host/scene/camera_path.cpp
   host/scene/stroke_font.cpp
@@ -164,7 +166,7 @@ target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threa
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
 set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu/raster.cpp
-                            PROPERTIES COMPILE_OPTIONS
+                            host/index/node_select.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 
 set_source_files_properties(host/app/cli/cmd_help.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -616,6 +617,50 @@ TEST(Index, CommandKeepsALasExactAndWritesAtomically) {
   size_t entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(work)) ++entries;
   EXPECT_EQ(entries, 2u);  // t.las, t.idx
+}
+
+// lookout's .f32 is the article's world (left-handed, y up): its index is right-handed, z up
+// like every other, each point (x, y, z) stored as (x, z, y), so Potree shows it upright.
+TEST(Index, AnF32IndexIsZUp) {
+  const fs::path work = scratchFile("index_scratch", "f32");
+  fs::remove_all(work);
+  fs::create_directories(work);
+  ASSERT_EQ(runCommand("gen-points --count 3000 --out t.f32", work.string()).exitCode, 0);
+  const CommandResult r = runCommand("index t.f32 --out t.idx", work.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("axes    left-handed, y up (lookout's .f32), into the index's right-handed "
+                       "z up: index x = x, index y = z, index z = y"),
+            std::string::npos)
+      << r.out;
+  const json meta = json::parse(slurp(work / "t.idx" / "metadata.json"));
+  EXPECT_EQ(meta["lookout"]["axes"]["up"], "z");
+  EXPECT_EQ(meta["lookout"]["axes"]["handedness"], "right");
+  EXPECT_EQ(meta["lookout"]["axes"]["source"], "left-handed, y up (lookout's .f32)");
+  index::PotreeIndex ix = index::openPotree((work / "t.idx").string());
+  EXPECT_EQ(ix.tree.axes.up, 2);
+  EXPECT_TRUE(ix.tree.axes.rightHanded);
+  index::readAllPoints(ix);
+  std::vector<std::array<double, 3>> got, want;
+  for (const index::IndexPoint& p : ix.tree.points) {
+    const glm::dvec3 v = index::decode(ix.tree.quantization, p);
+    got.push_back({v.x, v.y, v.z});
+  }
+  // The .f32's floats read here as raw little-endian triples; each within half a step.
+  const std::string raw = slurp(work / "t.f32");
+  ASSERT_EQ(raw.size(), 3000u * 12);
+  for (size_t i = 0; i < 3000; ++i) {
+    float f[3];
+    std::memcpy(f, raw.data() + 12 * i, 12);
+    want.push_back({f[0], f[2], f[1]});
+  }
+  std::sort(got.begin(), got.end());
+  std::sort(want.begin(), want.end());
+  ASSERT_EQ(got.size(), want.size());
+  const double half = ix.tree.quantization.scale.x / 2 * 1.000001;
+  double worst = 0;
+  for (size_t i = 0; i < got.size(); ++i)
+    for (int a = 0; a < 3; ++a) worst = std::max(worst, std::fabs(got[i][a] - want[i][a]));
+  EXPECT_LE(worst, half);
 }
 
 TEST(Index, CommandErrors) {
