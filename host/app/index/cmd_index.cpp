@@ -38,36 +38,45 @@ class PhaseProgress {
     throwIfStopped();
     const bool newPhase = phase != phase_;
     if (!newPhase && msSince(last_) < (tty_ ? 200.0 : 5000.0)) return;
-    if (newPhase && tty_ && shown_) std::fprintf(stderr, "\n");
+    if (newPhase) finish();
     phase_ = phase;
+    total_ = total;
     last_ = Clock::now();
+    draw(done);
+  }
+  // The bar of the last phase drawn full, its line ended (a terminal only).
+  void end() { finish(); }
+
+ private:
+  void draw(uint64_t done) {
     static const char* const names[] = {"counting", "cells", "storing", "nodes"};
-    const char* what = names[int(phase)];
+    const char* what = names[int(phase_)];
     const int width = 30;
-    if (total && tty_) {
-      const int filled = int(width * std::min(done, total) / total);
+    if (total_ && tty_) {
+      const int filled = int(width * std::min(done, total_) / total_);
       std::fprintf(stderr, "\r%-8s [%s%s] %llu/%llu points  ", what,
                    std::string(size_t(filled), '#').c_str(),
                    std::string(size_t(width - filled), '.').c_str(), (unsigned long long)done,
-                   (unsigned long long)total);
-    } else if (total) {
+                   (unsigned long long)total_);
+    } else if (total_) {
       std::fprintf(stderr, "index   %s %llu/%llu points (%.0f%%)\n", what, (unsigned long long)done,
-                   (unsigned long long)total, 100.0 * double(done) / double(total));
+                   (unsigned long long)total_, 100.0 * double(done) / double(total_));
     } else {
       std::fprintf(stderr, "%sindex   %s %llu points%s", tty_ ? "\r" : "", what,
                    (unsigned long long)done, tty_ ? "  " : "\n");
     }
     shown_ = true;
   }
-  void end() {
-    if (tty_ && shown_) std::fprintf(stderr, "\n");
+  void finish() {
+    if (!tty_ || !shown_) return;
+    if (total_) draw(total_);
+    std::fprintf(stderr, "\n");
     shown_ = false;
   }
-
- private:
   bool tty_ = ::isatty(STDERR_FILENO) == 1;
   bool shown_ = false;
   index::BuildPhase phase_ = index::BuildPhase::Counting;
+  uint64_t total_ = 0;
   Clock::time_point last_ = Clock::now() - std::chrono::seconds(10);
 };
 
