@@ -22,6 +22,8 @@ find_package(ZLIB REQUIRED)
 # libdeflate (Debian's 1.14 ships a pkg-config file, no CMake package): the PNG encoder.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+# libbrotli-dev: the decoder of BROTLI-encoded Potree indexes (PotreeConverter's default).
+pkg_check_modules(BROTLIDEC REQUIRED IMPORTED_TARGET libbrotlidec)
 find_package(Threads REQUIRED)
 find_package(assimp REQUIRED)
 find_package(liblzf REQUIRED)
@@ -141,9 +143,15 @@ add_library(lookout_core STATIC
   host/io/camera_json.cpp
   host/index/potree_format.cpp
   host/index/quantize.cpp
+  host/index/node_build.cpp
+  host/index/chunk_plan.cpp
+  host/index/chunk_files.cpp
+  host/index/index_axes.cpp
   host/index/octree_build.cpp
   host/index/potree_write.cpp
   host/index/potree_read.cpp
+  host/index/node_select.cpp
+  host/index/node_cache.cpp
   host/index/index_dir.cpp
   host/scene/camera_path.cpp
   host/scene/stroke_font.cpp
@@ -165,13 +173,13 @@ target_compile_definitions(lookout_core PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH
                            GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lookout_core PUBLIC Vulkan::Vulkan glm::glm PNG::PNG Threads::Threads
                       nlohmann_json::nlohmann_json PRIVATE assimp::assimp liblzf::liblzf ZLIB::ZLIB
-                      PkgConfig::LIBDEFLATE lookout_warnings)
+                      PkgConfig::LIBDEFLATE PkgConfig::BROTLIDEC lookout_warnings)
 # Linked into liblookout.so and the Python module, both shared objects.
 set_target_properties(lookout_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The CPU reference must decide keep/cull exactly as the shader does (which is `precise`): no
 # FMA contraction in the code that computes d.
 set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu/raster.cpp
-                            PROPERTIES COMPILE_OPTIONS
+                            host/index/node_select.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 
 set_source_files_properties(host/app/cli/cmd_help.cpp PROPERTIES COMPILE_DEFINITIONS

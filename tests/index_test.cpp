@@ -1,6 +1,8 @@
 // lookout index (index/): an index written by lookout read back by an independent reader written
 // here from Potree 2.0's layout (OctreeLoader.js's hierarchy records, the DEFAULT encoding); a
 // tiny index written byte by byte read by lookout's reader; the errors.
+#include "index/chunk_plan.h"
+#include "index/node_build.h"
 #include "index/octree_build.h"
 #include "index/potree_read.h"
 #include "index/potree_write.h"
@@ -19,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -41,12 +44,13 @@ uint64_t le(const std::string& b, size_t at, int bytes) {
 // A point as the test's own reader decodes it: the stored integers and the attributes.
 using Decoded = std::tuple<int32_t, int32_t, int32_t, int, int, int, int, int>;
 
-// The test's reader: the whole hierarchy breadth first from the first chunk (lookout writes no
-// proxies), each node's box halved from its parent's as Potree's loader does, each node's points
-// decoded by the metadata's attribute list.
+// The test's reader: the hierarchy chunk by chunk from the first (a proxy record names a later
+// chunk whose first record is that node's own), each node's box halved from its parent's as
+// Potree's loader does, each node's points decoded by the metadata's attribute list; the nodes'
+// byte ranges must tile octree.bin.
 struct ReadBack {
   json meta;
-  size_t nodes = 0, leaves = 0;
+  size_t nodes = 0, leaves = 0, chunks = 0, proxies = 0;
   uint64_t points = 0;
   std::vector<Decoded> decoded;
   std::vector<std::string> problems;
@@ -65,81 +69,109 @@ ReadBack readBack(const fs::path& dir) {
     double min[3], max[3];
     int level;
   };
-  std::vector<Pending> queue;
+  struct Chunk {
+    uint64_t at, size;
+    Pending first;
+  };
   Pending root;
   for (int a = 0; a < 3; ++a) {
     root.min[a] = m["boundingBox"]["min"][a];
     root.max[a] = m["boundingBox"]["max"][a];
   }
   root.level = 0;
-  queue.push_back(root);
-  const size_t records = h.size() / 22;
-  EXPECT_EQ(h.size() % 22, 0u);
-  EXPECT_EQ(m["hierarchy"]["firstChunkSize"].get<size_t>(), h.size());
-  uint64_t nextByte = 0;
-  for (size_t i = 0; i < records; ++i) {
-    if (i >= queue.size()) {
-      r.problems.push_back("record " + std::to_string(i) + " has no node");
+  std::vector<Chunk> chunks{{0, m["hierarchy"]["firstChunkSize"].get<uint64_t>(), root}};
+  std::vector<std::pair<uint64_t, uint64_t>> ranges;
+  uint64_t recordsRead = 0;
+  for (size_t k = 0; k < chunks.size(); ++k) {
+    const Chunk chunk = chunks[k];
+    ++r.chunks;
+    if (chunk.size % 22 != 0 || chunk.at + chunk.size > h.size()) {
+      r.problems.push_back("chunk " + std::to_string(k) + " outside hierarchy.bin");
       break;
     }
-    const Pending n = queue[i];
-    const int type = uint8_t(h[22 * i]);
-    const int mask = uint8_t(h[22 * i + 1]);
-    const uint64_t count = le(h, 22 * i + 2, 4), at = le(h, 22 * i + 6, 8),
-                   size = le(h, 22 * i + 14, 8);
-    ++r.nodes;
-    if (type == 1) ++r.leaves;
-    if ((type == 1) != (mask == 0))
-      r.problems.push_back("type/mask mismatch at " + std::to_string(i));
-    if (size != count * bytesPerPoint) r.problems.push_back("size at " + std::to_string(i));
-    if (at != nextByte) r.problems.push_back("not packed at " + std::to_string(i));
-    nextByte = at + size;
-    if (at + size > o.size()) {
-      r.problems.push_back("past the end at " + std::to_string(i));
-      break;
-    }
-    r.points += count;
-    for (uint64_t k = 0; k < count; ++k) {
-      size_t p = at + k * bytesPerPoint;
-      Decoded d{};
-      int32_t q[3];
-      int intensity = -1, cls = -1, rgb[3] = {-1, -1, -1};
-      for (const json& a : m["attributes"]) {
-        const std::string name = a["name"];
-        if (name == "position")
-          for (int c = 0; c < 3; ++c) q[c] = int32_t(uint32_t(le(o, p + 4 * c, 4)));
-        else if (name == "intensity")
-          intensity = int(le(o, p, 2));
-        else if (name == "classification")
-          cls = int(le(o, p, 1));
-        else if (name == "rgb")
-          for (int c = 0; c < 3; ++c) rgb[c] = int(le(o, p + 2 * c, 2)) >> 8;
-        p += a["size"].get<size_t>();
+    std::vector<Pending> queue{chunk.first};
+    const size_t records = chunk.size / 22;
+    recordsRead += records;
+    for (size_t i = 0; i < records; ++i) {
+      if (i >= queue.size()) {
+        r.problems.push_back("record " + std::to_string(i) + " has no node");
+        break;
       }
-      for (int c = 0; c < 3; ++c) {
-        const double v = q[c] * scale[c] + offset[c];
-        if (!(v >= n.min[c] && v <= n.max[c]))
-          r.problems.push_back("a point outside node " + std::to_string(i) + "'s box");
+      const Pending n = queue[i];
+      const size_t at22 = chunk.at + 22 * i;
+      const int type = uint8_t(h[at22]);
+      const int mask = uint8_t(h[at22 + 1]);
+      const uint64_t count = le(h, at22 + 2, 4), at = le(h, at22 + 6, 8),
+                     size = le(h, at22 + 14, 8);
+      if (type == 2) {
+        ++r.proxies;
+        if (i == 0) r.problems.push_back("a chunk whose first record is a proxy");
+        chunks.push_back({at, size, n});
+        continue;
       }
-      d = Decoded{q[0], q[1], q[2], intensity, cls, rgb[0], rgb[1], rgb[2]};
-      r.decoded.push_back(d);
-    }
-    for (int c = 0; c < 8; ++c) {
-      if (!(mask >> c & 1)) continue;
-      Pending child = n;
-      child.level = n.level + 1;
-      for (int a = 0; a < 3; ++a) {
-        const double half = (n.max[a] - n.min[a]) / 2;
-        if (c >> (2 - a) & 1)
-          child.min[a] = n.min[a] + half;
-        else
-          child.max[a] = n.min[a] + half;
+      ++r.nodes;
+      if (type == 1) ++r.leaves;
+      if ((type == 1) != (mask == 0))
+        r.problems.push_back("type/mask mismatch at " + std::to_string(i));
+      if (size != count * bytesPerPoint) r.problems.push_back("size at " + std::to_string(i));
+      if (at + size > o.size()) {
+        r.problems.push_back("past the end at " + std::to_string(i));
+        break;
       }
-      queue.push_back(child);
+      if (size) ranges.push_back({at, size});
+      r.points += count;
+      for (uint64_t q = 0; q < count; ++q) {
+        size_t p = at + q * bytesPerPoint;
+        int32_t xyz[3];
+        int intensity = -1, cls = -1, rgb[3] = {-1, -1, -1};
+        for (const json& a : m["attributes"]) {
+          const std::string name = a["name"];
+          if (name == "position")
+            for (int c = 0; c < 3; ++c) xyz[c] = int32_t(uint32_t(le(o, p + 4 * c, 4)));
+          else if (name == "intensity")
+            intensity = int(le(o, p, 2));
+          else if (name == "classification")
+            cls = int(le(o, p, 1));
+          else if (name == "rgb")
+            for (int c = 0; c < 3; ++c) rgb[c] = int(le(o, p + 2 * c, 2)) >> 8;
+          p += a["size"].get<size_t>();
+        }
+        for (int c = 0; c < 3; ++c) {
+          const double v = xyz[c] * scale[c] + offset[c];
+          if (!(v >= n.min[c] && v <= n.max[c]))
+            r.problems.push_back("a point outside a level-" + std::to_string(n.level) +
+                                 " node's box");
+        }
+        r.decoded.push_back(
+            Decoded{xyz[0], xyz[1], xyz[2], intensity, cls, rgb[0], rgb[1], rgb[2]});
+      }
+      for (int c = 0; c < 8; ++c) {
+        if (!(mask >> c & 1)) continue;
+        Pending child = n;
+        child.level = n.level + 1;
+        for (int a = 0; a < 3; ++a) {
+          const double half = (n.max[a] - n.min[a]) / 2;
+          if (c >> (2 - a) & 1)
+            child.min[a] = n.min[a] + half;
+          else
+            child.max[a] = n.min[a] + half;
+        }
+        queue.push_back(child);
+      }
     }
+    if (queue.size() != records)
+      r.problems.push_back("masks name " + std::to_string(queue.size()) + " of " +
+                           std::to_string(records));
   }
-  if (queue.size() != records) r.problems.push_back("masks name " + std::to_string(queue.size()));
-  if (nextByte != o.size()) r.problems.push_back("octree.bin has bytes no node names");
+  if (recordsRead * 22 != h.size()) r.problems.push_back("hierarchy.bin has records no chunk has");
+  std::sort(ranges.begin(), ranges.end());
+  uint64_t next = 0;
+  for (const auto& [at, size] : ranges) {
+    if (at != next)
+      r.problems.push_back("octree.bin: a gap or an overlap at " + std::to_string(at));
+    next = at + size;
+  }
+  if (next != o.size()) r.problems.push_back("octree.bin has bytes no node names");
   return r;
 }
 
@@ -170,35 +202,21 @@ std::string cloudText(int n, std::vector<std::array<double, 8>>& rows) {
   return s.str();
 }
 
-TEST(Index, WrittenIndexReadBackByAnIndependentReader) {
-  std::vector<std::array<double, 8>> rows;
-  const std::string text = cloudText(6000, rows);
-  const fs::path dir = scratchFile("index_scratch", "cloud.idx");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  index::BuildOptions options;
-  options.maxLeafPoints = 300;
-  options.chunkPoints = 1000;
-  index::Octree t = index::buildOctree(
-      [&] {
-        return scene::PointReader::fromMemory(std::as_bytes(std::span(text.data(), text.size())),
-                                              "cloud.txt", scene::PointFileFormat::Text);
-      },
-      options);
-  t.axes = scene::FileAxes{2, 1, true, "text"};
-  index::assignByteRanges(t);
-  index::writePotree(t, dir.string());
+scene::PointReader textReader(const std::string& text) {
+  return scene::PointReader::fromMemory(std::as_bytes(std::span(text.data(), text.size())),
+                                        "cloud.txt", scene::PointFileFormat::Text);
+}
 
+// What the independent reader must find in an index of cloudText's `rows`.
+ReadBack expectIndexOf(const fs::path& dir, const std::vector<std::array<double, 8>>& rows) {
   const ReadBack r = readBack(dir);
   for (const std::string& p : r.problems) ADD_FAILURE() << p;
-  EXPECT_EQ(r.points, 6000u);
-  EXPECT_EQ(r.meta["points"], 6000);
+  EXPECT_EQ(r.points, rows.size());
+  EXPECT_EQ(r.meta["points"], rows.size());
   EXPECT_EQ(r.meta["version"], "2.0");
   EXPECT_EQ(r.meta["encoding"], "DEFAULT");
-  EXPECT_EQ(r.nodes, t.nodes.size());
   EXPECT_GT(r.nodes, 9u);  // more than a root and its children
-  EXPECT_GE(t.depth, 3);
-  EXPECT_EQ(r.meta["hierarchy"]["depth"], t.depth);
+  EXPECT_GE(r.meta["hierarchy"]["depth"], 3);
   EXPECT_GT(r.leaves, 0u);
   // The spacing rule: the root's is its cube's side / 128.
   const double side =
@@ -221,21 +239,94 @@ TEST(Index, WrittenIndexReadBackByAnIndependentReader) {
   EXPECT_TRUE(got == expected);
   // How far a point moved: at most half a step.
   EXPECT_LE(s, 1e-6);
-  // The axes recorded: text is right-handed, z up.
+  // Text is right-handed, z up: the index's own axes, the coordinates kept.
   EXPECT_EQ(r.meta["lookout"]["axes"]["up"], "z");
+  EXPECT_EQ(r.meta["lookout"]["axes"]["handedness"], "right");
+  return r;
 }
 
-TEST(Index, InnerNodesHoldOnePointPerGridCell) {
+TEST(Index, WrittenIndexReadBackByAnIndependentReader) {
   std::vector<std::array<double, 8>> rows;
-  const std::string text = cloudText(4000, rows);
+  const std::string text = cloudText(6000, rows);
+  const fs::path dir = scratchFile("index_scratch", "cloud.idx");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
   index::BuildOptions options;
-  options.maxLeafPoints = 200;
-  index::Octree t = index::buildOctree(
-      [&] {
-        return scene::PointReader::fromMemory(std::as_bytes(std::span(text.data(), text.size())),
-                                              "c.txt", scene::PointFileFormat::Text);
-      },
-      options);
+  options.maxLeafPoints = 300;
+  options.chunkPoints = 1000;
+  index::Octree t = index::buildOctree([&] { return textReader(text); }, options);
+  index::writePotree(t, dir.string());
+  const ReadBack r = expectIndexOf(dir, rows);
+  EXPECT_EQ(r.nodes, t.nodes.size());
+  EXPECT_EQ(r.meta["hierarchy"]["depth"], t.depth);
+}
+
+// Out of core: 6000 points in chunks of at most 700, through the chunk files; the same checks.
+TEST(Index, ChunkedBuildReadBackByAnIndependentReader) {
+  std::vector<std::array<double, 8>> rows;
+  const std::string text = cloudText(6000, rows);
+  const fs::path dir = scratchFile("index_scratch", "chunked.idx");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  index::BuildOptions options;
+  options.maxLeafPoints = 300;
+  options.chunkPoints = 1000;
+  options.maxChunkPoints = 700;
+  options.scratchDir = (dir / "chunks").string();
+  std::vector<index::BuildPhase> phases;
+  index::NodeWriter writer(dir.string());
+  index::Octree t =
+      index::buildOctree([&] { return textReader(text); }, options,
+                         [&](const index::Octree& tree, index::OctreeNode& n,
+                             std::span<const index::IndexPoint> p) { writer.write(tree, n, p); },
+                         [&](index::BuildPhase phase, uint64_t, uint64_t) {
+                           if (phases.empty() || phases.back() != phase) phases.push_back(phase);
+                         });
+  writer.close();
+  EXPECT_FALSE(fs::exists(dir / "chunks"));  // the chunk files are gone with their directory
+  index::writeMetadata(t, dir.string(), index::writeHierarchy(t, dir.string(), 4));
+  const ReadBack r = expectIndexOf(dir, rows);
+  EXPECT_EQ(r.nodes, t.nodes.size());
+  const std::vector<index::BuildPhase> all{index::BuildPhase::Counting, index::BuildPhase::Cells,
+                                           index::BuildPhase::Storing, index::BuildPhase::Nodes};
+  EXPECT_EQ(phases, all);
+}
+
+// A hierarchy of step 2: the nodes two levels below a chunk's root with children are proxies
+// there and roots of chunks of their own; both readers find the tree the writer had.
+TEST(Index, HierarchyInChunksOfTwoLevels) {
+  std::vector<std::array<double, 8>> rows;
+  const std::string text = cloudText(6000, rows);
+  const fs::path dir = scratchFile("index_scratch", "step2.idx");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  index::BuildOptions options;
+  options.maxLeafPoints = 100;
+  index::Octree t = index::buildOctree([&] { return textReader(text); }, options);
+  ASSERT_GE(t.depth, 5);
+  index::writePotree(t, dir.string(), 2);
+  const ReadBack r = expectIndexOf(dir, rows);
+  EXPECT_EQ(r.nodes, t.nodes.size());
+  EXPECT_GT(r.chunks, 2u);
+  EXPECT_EQ(r.proxies, r.chunks - 1);
+  EXPECT_EQ(r.meta["hierarchy"]["stepSize"], 2);
+  // The first chunk: the root, then every node of levels 1 and 2, no deeper one.
+  size_t upToTwo = 0;
+  for (const index::OctreeNode& n : t.nodes) upToTwo += n.level <= 2;
+  EXPECT_EQ(r.meta["hierarchy"]["firstChunkSize"], 22 * upToTwo);
+  index::PotreeIndex ix = index::openPotree(dir.string());
+  ASSERT_EQ(ix.tree.nodes.size(), t.nodes.size());
+  for (size_t i = 0; i < t.nodes.size(); ++i) {
+    EXPECT_EQ(ix.tree.nodes[i].name, t.nodes[i].name);
+    EXPECT_EQ(ix.tree.nodes[i].childMask, t.nodes[i].childMask);
+    EXPECT_EQ(ix.tree.nodes[i].count, t.nodes[i].count);
+    EXPECT_EQ(ix.tree.nodes[i].byteOffset, t.nodes[i].byteOffset);
+    EXPECT_EQ(ix.tree.nodes[i].type, t.nodes[i].type) << t.nodes[i].name;
+  }
+}
+
+// The grid rule: an inner node holds at most one point in each of its box's 128³ cells.
+void expectOnePointPerCell(const index::Octree& t) {
   size_t inner = 0;
   for (const index::OctreeNode& n : t.nodes) {
     if (n.type != index::NodeType::Normal) continue;
@@ -252,6 +343,47 @@ TEST(Index, InnerNodesHoldOnePointPerGridCell) {
     EXPECT_TRUE(std::adjacent_find(cells.begin(), cells.end()) == cells.end()) << n.name;
   }
   EXPECT_GT(inner, 0u);
+}
+
+// The chunk plan's cell of a point is the level-7 node the octree's descent reaches (childBox's
+// middles), also for points exactly on a boundary.
+TEST(Index, CellCountsAgreeWithTheDescent) {
+  const index::Box cube{glm::dvec3(-3.7, 0.1, 1e5), glm::dvec3(-3.7, 0.1, 1e5) + glm::dvec3(9.3)};
+  const index::CellCounts cells(cube);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 3000; ++i) {
+    glm::dvec3 p = cube.min + glm::dvec3(u(rng), u(rng), u(rng)) * 9.3;
+    index::Box box = cube;
+    uint32_t x = 0, y = 0, z = 0;
+    if (i % 2) {  // on a boundary: a level-k middle along each axis
+      for (int a = 0; a < 3; ++a) {
+        index::Box b = cube;
+        for (int k = 0; k < 1 + i % 7; ++k) b = index::childBox(b, (i >> k & 1) ? 7 : 0);
+        p[a] = index::childBox(b, 7).min[a];
+      }
+    }
+    for (int level = 0; level < 7; ++level) {
+      const int c = index::childIndex(box, p);
+      x = 2 * x + (c >> 2 & 1);
+      y = 2 * y + (c >> 1 & 1);
+      z = 2 * z + (c & 1);
+      box = index::childBox(box, c);
+    }
+    EXPECT_EQ(cells.cellOf(p), (x * 128 + y) * 128 + z) << i;
+  }
+}
+
+TEST(Index, InnerNodesHoldOnePointPerGridCell) {
+  std::vector<std::array<double, 8>> rows;
+  const std::string text = cloudText(4000, rows);
+  index::BuildOptions options;
+  options.maxLeafPoints = 200;
+  expectOnePointPerCell(index::buildOctree([&] { return textReader(text); }, options));
+  // Chunked: the upper nodes sample as the points stream past, by the same rule.
+  options.maxChunkPoints = 500;
+  options.scratchDir = scratchFile("index_scratch", "cells.chunks").string();
+  expectOnePointPerCell(index::buildOctree([&] { return textReader(text); }, options));
 }
 
 // A tiny index by hand: the root (1 point) with children 0 and 5; child 5 a proxy whose chunk
@@ -324,6 +456,78 @@ TEST(Index, ReadsAHandMadeIndexWithAProxyAndAnAttributeItSkips) {
   EXPECT_TRUE(t.axes.rightHanded);
 }
 
+// A BROTLI index of one node of two points, by hand. The node's bytes once decompressed (52,
+// PotreeConverter's layout: each attribute for every point, in metadata order):
+//   position, 16 bytes a point: u64 Morton code of the coordinates' upper 16 bits, then of the
+//     lower 16 bits (x bit i at code bit 3i, y at 3i + 1, z at 3i + 2):
+//     point 0 (1, 2, 3):          upper 0,  lower 2^0 (x0) + 2^2 (z0) + 2^4 (y1) + 2^5 (z1) = 53
+//     point 1 (65541, 7, 131072): upper 2^0 (x16) + 2^5 (z17) = 33,
+//                                 lower 2^0 + 2^6 (x = 5) + 2^1 + 2^4 + 2^7 (y = 7) = 211
+//   intensity, u16: 1000, 7
+//   rgb, 8 bytes a point: u64 Morton code of the 16-bit r, g, b (r bit i at 3i, g 3i+1, b 3i+2):
+//     point 0 (0x0100, 0x0300, 0x8000): 2^24 + 2^25 + 2^28 + 2^47;  point 1 (0, 0, 0x0100): 2^26
+// compressed by Debian's brotli 1.0.9 CLI when this test was written (brotli -q 6 -c raw.bin |
+// xxd -i), not by the library the reader uses.
+constexpr unsigned char kBrotliNode[] = {
+    0xa1, 0x98, 0x01, 0x00, 0x20, 0x50, 0x93, 0xbb, 0xed, 0x7f, 0xfb, 0x79, 0x40, 0x09,
+    0xe4, 0x1e, 0x80, 0x27, 0x12, 0x6c, 0xc0, 0x01, 0x05, 0x12, 0x20, 0x6c, 0x03, 0x0d,
+    0x76, 0x0e, 0xce, 0x97, 0xdd, 0x3b, 0xd1, 0x9c, 0xaf, 0xac, 0x58, 0x37, 0x00};
+
+void writeBrotliIndex(const fs::path& dir, size_t bytes = sizeof kBrotliNode) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Bytes octree;
+  for (size_t i = 0; i < bytes; ++i) octree.le(kBrotliNode[i]);
+  Bytes h;
+  h.le(uint8_t(1)).le(uint8_t(0)).le(uint32_t(2)).le(uint64_t(0)).le(uint64_t(bytes));
+  writeBytes(dir / "octree.bin", octree.span());
+  writeBytes(dir / "hierarchy.bin", h.span());
+  std::ofstream(dir / "metadata.json") << R"({
+  "version": "2.0", "name": "brotli", "description": "", "points": 2, "projection": "",
+  "hierarchy": {"firstChunkSize": 22, "stepSize": 4, "depth": 0},
+  "offset": [10, 20, 30], "scale": [0.001, 0.001, 0.001], "spacing": 2,
+  "boundingBox": {"min": [10, 20, 30], "max": [266, 276, 286]},
+  "encoding": "BROTLI",
+  "attributes": [
+    {"name": "position", "description": "", "size": 12, "numElements": 3, "elementSize": 4,
+     "type": "int32", "min": [10.001, 20.002, 30.003], "max": [75.541, 20.007, 161.072]},
+    {"name": "intensity", "description": "", "size": 2, "numElements": 1, "elementSize": 2,
+     "type": "uint16", "min": [7], "max": [1000]},
+    {"name": "rgb", "description": "", "size": 6, "numElements": 3, "elementSize": 2,
+     "type": "uint16", "min": [0, 0, 256], "max": [256, 768, 32768]}
+  ]
+})";
+}
+
+TEST(Index, ReadsAHandMadeBrotliNode) {
+  const fs::path dir = scratchFile("index_scratch", "brotli.idx");
+  writeBrotliIndex(dir);
+  index::PotreeIndex ix = index::openPotree(dir.string());
+  EXPECT_EQ(ix.encoding, "BROTLI");
+  const std::vector<index::IndexPoint> p = index::readNodePoints(ix, 0);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(std::tie(p[0].x, p[0].y, p[0].z), std::make_tuple(1, 2, 3));
+  EXPECT_EQ(std::tie(p[1].x, p[1].y, p[1].z), std::make_tuple(65541, 7, 131072));
+  EXPECT_EQ(p[0].intensity, 1000);
+  EXPECT_EQ(p[1].intensity, 7);
+  EXPECT_EQ(p[0].color, scene::packRgba(0x01, 0x03, 0x80));  // 16-bit colours, the upper byte
+  EXPECT_EQ(p[1].color, scene::packRgba(0x00, 0x00, 0x01));
+  EXPECT_EQ(index::decode(ix.tree.quantization, p[1]),
+            glm::dvec3(10, 20, 30) + glm::dvec3(65541, 7, 131072) * 0.001);
+  // A cut stream is one line naming the node, never points made up.
+  writeBrotliIndex(dir, 30);
+  ix = index::openPotree(dir.string());
+  try {
+    index::readNodePoints(ix, 0);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("octree.bin: node r's 30 BROTLI bytes do not decode to 2 "
+                                         "points of 26 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 std::string openError(const fs::path& dir) {
   try {
     index::openPotree(dir.string());
@@ -347,8 +551,9 @@ TEST(Index, ReaderNamesWhatIsWrong) {
     std::ofstream(dir / "metadata.json") << m;
     return openError(dir);
   };
-  EXPECT_NE(editMeta("\"DEFAULT\"", "\"BROTLI\"").find("BROTLI is not read yet"),
-            std::string::npos);
+  EXPECT_NE(
+      editMeta("\"DEFAULT\"", "\"LAZ\"").find("encoding \"LAZ\" is neither DEFAULT nor BROTLI"),
+      std::string::npos);
   EXPECT_NE(editMeta("\"2.0\"", "\"1.8\"").find("version \"1.8\" is not 2.0"), std::string::npos);
   EXPECT_NE(editMeta("\"points\": 4", "\"points\": 5").find("the nodes hold 4 points"),
             std::string::npos);
@@ -409,6 +614,50 @@ TEST(Index, CommandKeepsALasExactAndWritesAtomically) {
   EXPECT_EQ(entries, 2u);  // t.las, t.idx
 }
 
+// lookout's .f32 is the article's world (left-handed, y up): its index is right-handed, z up
+// like every other, each point (x, y, z) stored as (x, z, y), so Potree shows it upright.
+TEST(Index, AnF32IndexIsZUp) {
+  const fs::path work = scratchFile("index_scratch", "f32");
+  fs::remove_all(work);
+  fs::create_directories(work);
+  ASSERT_EQ(runCommand("gen-points --count 3000 --out t.f32", work.string()).exitCode, 0);
+  const CommandResult r = runCommand("index t.f32 --out t.idx", work.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("axes    left-handed, y up (lookout's .f32), into the index's right-handed "
+                       "z up: index x = x, index y = z, index z = y"),
+            std::string::npos)
+      << r.out;
+  const json meta = json::parse(readText(work / "t.idx" / "metadata.json"));
+  EXPECT_EQ(meta["lookout"]["axes"]["up"], "z");
+  EXPECT_EQ(meta["lookout"]["axes"]["handedness"], "right");
+  EXPECT_EQ(meta["lookout"]["axes"]["source"], "left-handed, y up (lookout's .f32)");
+  index::PotreeIndex ix = index::openPotree((work / "t.idx").string());
+  EXPECT_EQ(ix.tree.axes.up, 2);
+  EXPECT_TRUE(ix.tree.axes.rightHanded);
+  index::readAllPoints(ix);
+  std::vector<std::array<double, 3>> got, want;
+  for (const index::IndexPoint& p : ix.tree.points) {
+    const glm::dvec3 v = index::decode(ix.tree.quantization, p);
+    got.push_back({v.x, v.y, v.z});
+  }
+  // The .f32's floats read here as raw little-endian triples; each within half a step.
+  const std::string raw = readText(work / "t.f32");
+  ASSERT_EQ(raw.size(), 3000u * 12);
+  for (size_t i = 0; i < 3000; ++i) {
+    float f[3];
+    std::memcpy(f, raw.data() + 12 * i, 12);
+    want.push_back({f[0], f[2], f[1]});
+  }
+  std::sort(got.begin(), got.end());
+  std::sort(want.begin(), want.end());
+  ASSERT_EQ(got.size(), want.size());
+  const double half = ix.tree.quantization.scale.x / 2 * 1.000001;
+  double worst = 0;
+  for (size_t i = 0; i < got.size(); ++i)
+    for (int a = 0; a < 3; ++a) worst = std::max(worst, std::fabs(got[i][a] - want[i][a]));
+  EXPECT_LE(worst, half);
+}
+
 TEST(Index, CommandErrors) {
   const fs::path work = scratchFile("index_scratch", "errors");
   fs::remove_all(work);
@@ -438,6 +687,51 @@ TEST(Index, CommandErrors) {
   // No failed build left an index or a temp directory.
   for (const auto& e : fs::directory_iterator(work))
     EXPECT_EQ(e.path().filename().string().find(".idx"), std::string::npos) << e.path();
+}
+
+// A file of more points than a chunk, by the command: the index is whole, the progress of every
+// phase is on stderr (stdout stays the report), and no chunk file is left.
+TEST(Index, CommandBuildsOutOfCoreWithProgress) {
+  const fs::path work = scratchFile("index_scratch", "ooc");
+  fs::remove_all(work);
+  fs::create_directories(work);
+  ASSERT_EQ(runCommand("gen-points --count 20000 --out t.f32", work.string()).exitCode, 0);
+  const CommandResult r = runCommand(
+      "index t.f32 --out t.idx --chunk-points 3000 --max-leaf-points 1000", work.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* phase : {"counting", "cells", "storing", "nodes"})
+    EXPECT_NE(r.err.find(std::string("index   ") + phase), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("index   "), std::string::npos) << r.out;
+  const ReadBack back = readBack(work / "t.idx");
+  for (const std::string& p : back.problems) ADD_FAILURE() << p;
+  EXPECT_EQ(back.points, 20000u);
+  EXPECT_GT(back.nodes, 20u);
+  size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::recursive_directory_iterator(work)) ++entries;
+  EXPECT_EQ(entries, 5u);  // t.f32, t.idx and its three files
+}
+
+// A chunk file on a full disk: one line naming it.
+TEST(Index, ChunkFileOnAFullDiskIsOneLine) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  std::vector<std::array<double, 8>> rows;
+  const std::string text = cloudText(3000, rows);
+  const fs::path chunks = scratchFile("index_scratch", "full.chunks");
+  fs::remove_all(chunks);
+  fs::create_directories(chunks);
+  for (int c = 0; c < 64; ++c)
+    fs::create_symlink("/dev/full", chunks / (std::to_string(c) + ".points"));
+  index::BuildOptions options;
+  options.maxChunkPoints = 500;
+  options.scratchDir = chunks.string();
+  try {
+    index::buildOctree([&] { return textReader(text); }, options);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(".points': No space left on device"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(chunks));
 }
 
 // Starts `index t.f32 --out t.idx` in `work`, sends `signal` once its temp directory exists;
