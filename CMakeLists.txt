@@ -207,6 +207,7 @@ add_executable(lookout
   host/app/bench/bench_soak.cpp
   host/app/bench/bench_kernels.cpp
   host/app/bench/bench_png.cpp
+  host/app/bench/bench_record.cpp
   host/app/cull/cmd_cull.cpp
   host/app/verify/cmd_verify.cpp
   host/app/verify/verify_raster.cpp

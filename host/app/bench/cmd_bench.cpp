@@ -8,6 +8,7 @@
 #include "app/bench/bench_kernels.h"
 #include "app/bench/bench_mesh.h"
 #include "app/bench/bench_png.h"
+#include "app/bench/bench_record.h"
 #include "app/bench/bench_render.h"
 #include "app/bench/bench_soak.h"
 #include "app/bench/bench_startup.h"
@@ -50,6 +51,7 @@ struct BenchArgs {
   uint64_t indexPoints = 2'000'000;  // the index row's cloud (0 skips it)
   int defaultRuns = 3;
   int pngRepeat = 5;
+  uint32_t recordChunks = 512;  // the record row (0 skips it)
   bool skipCull = false, skipRender = false, skipSequence = false, skipStartup = false,
        skipPng = false;
   uint64_t soak = 0;  // --soak N: only the soak, N frames
@@ -305,6 +307,11 @@ int bench(BenchArgs args) {
     j["results"] = cullRowsJson(c.rows);
     j["ratios"] = ratiosJson(c.ratios);
   }
+  if (args.recordChunks > 0) {
+    const RecordBench r = benchRecord(ctx, args.recordChunks, args.repeat);
+    printRecordBench(r);
+    addRecordJson(j, r);
+  }
   j["render"] = nullptr;  // null with --no-render
   j["raster_compute_over_pipeline"] = nullptr;
   j["raster_compute32_over_pipeline"] = nullptr;
@@ -391,6 +398,8 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
       "            RSS; then a --stream-big-points file streamed (0 skips it), its peak RSS.\n"
       "  mesh      a --mesh-triangles model (a generated grid) as OBJ and binary PLY, loaded as\n"
       "            render loads a mesh file (Assimp), against reading its bytes alone.\n"
+      "  record    the host cost of binding and recording a frame per chunk: --record-chunks\n"
+      "            chunks of one segment quantum each against the same points in one chunk.\n"
       "  png       the PNG encoders on generated frames against libpng level 1 (bytes, time).\n"
       "About 2-3 minutes at the defaults on a 2-core lavapipe machine, plus about 2 for the\n"
       "200M-point stream (a 2.4 GB scratch file in the temp directory).");
@@ -430,6 +439,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--no-mesh", args.skipMesh, "Skip the mesh rows");
   cmd->add_option("--index-points", args.indexPoints,
                   "Points of the cloud the index row indexes (0 skips the row)")
+      ->capture_default_str();
+  cmd->add_option("--record-chunks", args.recordChunks, "Chunks of the record row (0 skips it)")
+      ->check(CLI::Range(0, 65536))
       ->capture_default_str();
   cmd->add_option("--soak", args.soak,
                   "Instead of the sections: render N frames of the default scene along a path "
