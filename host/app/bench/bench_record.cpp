@@ -5,7 +5,6 @@
 #include "gpu/chunks.h"
 #include "gpu/cull_pass.h"
 #include "gpu/point_renderer.h"
-#include "math/camera.h"
 
 #include <cstdio>
 #include <vector>
@@ -19,21 +18,18 @@ double usSince(Clock::time_point t) {
 }
 
 double recordUs(gpu::Submitter& submitter, gpu::CullPass& pass) {
-  // Never submitted: the next begin() resets the pool, and with it this recording.
   VkCommandBuffer cmd = submitter.begin();
   const auto t = Clock::now();
   pass.record(cmd);
-  return usSince(t);
+  const double us = usSince(t);
+  submitter.submitAndWait();  // a recording left unsubmitted, reset, upsets lavapipe 22.3
+  return us;
 }
 
 }  // namespace
 
 double RecordBench::cullPerChunkUs() const {
   return chunks > 1 ? (cullUs - cullOneUs) / double(chunks - 1) : 0;
-}
-
-double RecordBench::framePerChunkUs() const {
-  return chunks > 1 ? (frameUs - frameOneUs) / double(chunks - 1) : 0;
 }
 
 RecordBench benchRecord(const gpu::Context& ctx, uint32_t chunks, int rounds) {
@@ -48,43 +44,30 @@ RecordBench benchRecord(const gpu::Context& ctx, uint32_t chunks, int rounds) {
                   1);
   gpu::PointRenderer renderer(ctx);
   renderer.setPoints(points);
-  Camera camera = makeCamera({-1, 0, 1}, {-2, 0, 2});
-  const gpu::CullParams params = gpu::makeCullParams(camera, 0.0f);
-  gpu::ViewSettings view;
-  view.width = view.height = 32;
   gpu::Submitter submitter(ctx);
   gpu::CullPass many(ctx), one(ctx);
   one.bind(renderer.cullBindings(), renderer.chunks(), renderer.maxGroups());
 
-  std::vector<double> cull, cullOne, frame, frameOne, bind;
-  const auto frameUs = [&] {
-    const auto t = Clock::now();
-    const gpu::FrameResult f = renderer.render(params, view);
-    return usSince(t) - f.submitToFenceMs * 1000.0;
-  };
+  std::vector<double> cull, cullOne, bind;
   std::fprintf(stderr, "bench: recording %u chunks...\n", chunks);
   for (int round = -1; round < rounds; ++round) {  // round -1 warms up (pipelines, memory)
     auto t = Clock::now();
     renderer.setLimits(small);
     const double b = usSince(t);
     many.bind(renderer.cullBindings(), renderer.chunks(), renderer.maxGroups());
-    const double c = recordUs(submitter, many), f = frameUs();
+    const double c = recordUs(submitter, many);
     renderer.setLimits(device);
-    const double c1 = recordUs(submitter, one), f1 = frameUs();
+    const double c1 = recordUs(submitter, one);
     if (round < 0) continue;
     bind.push_back(b);
     cull.push_back(c);
-    frame.push_back(f);
     cullOne.push_back(c1);
-    frameOne.push_back(f1);
   }
   RecordBench r;
   r.chunks = chunks;
   r.rounds = rounds;
   r.cullUs = median(cull);
   r.cullOneUs = median(cullOne);
-  r.frameUs = median(frame);
-  r.frameOneUs = median(frameOne);
   r.bindUs = median(bind);
   return r;
 }
@@ -94,20 +77,15 @@ void printRecordBench(const RecordBench& b) {
       "\nrecord  %u chunks against 1, host time, median of %d interleaved rounds:\n"
       "        cull recorded: %.1f us against %.1f us, %.3f us a chunk (%.3f of the 1-chunk "
       "frame)\n"
-      "        32x32 frame outside the fence: %.1f us against %.1f us, %.3f us a chunk (%.3f of "
-      "the 1-chunk frame)\n"
       "        rebinding the passes (setLimits): %.1f us, %.3f us a chunk\n",
       b.chunks, b.rounds, b.cullUs, b.cullOneUs, b.cullPerChunkUs(),
-      b.cullPerChunkUs() / b.cullOneUs, b.frameUs, b.frameOneUs, b.framePerChunkUs(),
-      b.framePerChunkUs() / b.frameOneUs, b.bindUs, b.bindUs / b.chunks);
+      b.cullPerChunkUs() / b.cullOneUs, b.bindUs, b.bindUs / b.chunks);
 }
 
 void addRecordJson(io::Json& j, const RecordBench& b) {
   j["record_chunks"] = b.chunks;
   j["record_cull_us_per_chunk"] = b.cullPerChunkUs();
   j["record_cull_chunk_over_frame"] = b.cullPerChunkUs() / b.cullOneUs;
-  j["record_frame_us_per_chunk"] = b.framePerChunkUs();
-  j["record_frame_chunk_over_frame"] = b.framePerChunkUs() / b.frameOneUs;
   j["record_bind_us_per_chunk"] = b.bindUs / b.chunks;
 }
 

@@ -51,7 +51,7 @@ struct BenchArgs {
   uint64_t indexPoints = 2'000'000;  // the index row's cloud (0 skips it)
   int defaultRuns = 3;
   int pngRepeat = 5;
-  uint32_t recordChunks = 512;  // the record row (0 skips it)
+  uint32_t recordChunks = 64;  // the record row (0 skips it); lavapipe 22.3 crashed at 128
   bool skipCull = false, skipRender = false, skipSequence = false, skipStartup = false,
        skipPng = false;
   uint64_t soak = 0;  // --soak N: only the soak, N frames
