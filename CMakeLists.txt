@@ -83,6 +83,9 @@ add_library(lookout_core STATIC
   host/vk/context.cpp
   host/vk/keep_libraries.cpp
   host/vk/resources.cpp
+  host/vk/barriers.cpp
+  host/vk/descriptors.cpp
+  host/vk/debug_utils.cpp
   host/vk/memory_blocks.cpp
   host/vk/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp

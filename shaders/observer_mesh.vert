@@ -11,7 +11,7 @@ layout(push_constant) uniform Draw { ObserverMeshParams draw; };
 layout(std430, set = 0, binding = kBindingObjectSpheres) readonly buffer Spheres {
   vec4 spheres[];
 };
-layout(std140, set = 1, binding = kBindingObserverObjectCull) uniform Cull {
+layout(std140, set = 0, binding = kBindingObserverObjectCull) uniform Cull {
   ObjectCullParams params;
 };
 

@@ -270,8 +270,8 @@ struct MeshDrawParams {
 
 // ---- Observer view of objects (observer_mesh.vert/.frag, ObjectRenderer::recordObserverDraw) --
 // Every object's mesh as the observer sees it, coloured by the main camera's objects cull
-// (cull_object_classify.glsl on the main camera's ObjectCullParams, a uniform in set 1).
-LOOKOUT_CONST uint kBindingObserverObjectCull = 0;  // set 1: uniform ObjectCullParams
+// (cull_object_classify.glsl on the main camera's ObjectCullParams, a uniform beside the spheres).
+LOOKOUT_CONST uint kBindingObserverObjectCull = 7;  // uniform ObjectCullParams
 
 // Push constants of observer_mesh.vert.
 struct ObserverMeshParams {

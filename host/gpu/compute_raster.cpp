@@ -26,9 +26,7 @@ uint64_t quadsOf(uint32_t width, uint32_t height) {
 // many groups keep its threads busy and leave each invocation a run of quads (docs/performance.md).
 constexpr uint64_t kResolveGroupsOnCpu = 1024;
 
-VkDescriptorSetLayoutBinding storageBinding(uint32_t binding, VkShaderStageFlags stages) {
-  return layoutBinding(binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stages);
-}
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 }  // namespace
 
@@ -41,7 +39,20 @@ bool ComputeRaster::fits(const Context& ctx, uint32_t width, uint32_t height) {
 }
 
 ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
-    : ctx_(ctx), packed_(packed) {
+    : ctx_(ctx),
+      packed_(packed),
+      splatBindings_(ctx, VK_PIPELINE_BIND_POINT_COMPUTE, VK_SHADER_STAGE_COMPUTE_BIT,
+                     {{kBindingRasterSurvivors, kStorage},
+                      {kBindingRasterDrawCmds, kStorage},
+                      {kBindingRasterPixels, kStorage},
+                      {kBindingSurvivorInputIndex, kStorage},
+                      {kBindingPointColors, kStorage}},
+                     sizeof(RasterParams)),
+      resolveBindings_(ctx, VK_PIPELINE_BIND_POINT_COMPUTE, VK_SHADER_STAGE_COMPUTE_BIT,
+                       {{kBindingRasterPixels, kStorage},
+                        {kBindingRasterColors, kStorage},
+                        {kBindingRasterDepths, kStorage}},
+                       sizeof(RasterParams)) {
   if (packed && !ctx.features.int64Atomics)
     throw std::runtime_error("device '" + ctx.info().name +
                              "' has no 64-bit storage-buffer atomics (shaderBufferInt64Atomics); "
@@ -57,22 +68,6 @@ ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
         "depth format of '" +
         ctx.info().name + "'");
   maxPointSize_ = ctx.features.largePoints ? ctx.properties.limits.pointSizeRange[1] : 1.0f;
-  const VkDescriptorSetLayoutBinding splat[5] = {
-      storageBinding(kBindingRasterSurvivors, VK_SHADER_STAGE_COMPUTE_BIT),
-      storageBinding(kBindingRasterDrawCmds, VK_SHADER_STAGE_COMPUTE_BIT),
-      storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_COMPUTE_BIT),
-      storageBinding(kBindingSurvivorInputIndex, VK_SHADER_STAGE_COMPUTE_BIT),
-      storageBinding(kBindingPointColors, VK_SHADER_STAGE_COMPUTE_BIT)};
-  splatLayout_ = makeSetLayout(ctx.device, splat);
-  const VkDescriptorSetLayoutBinding resolve[3] = {
-      storageBinding(kBindingRasterPixels, VK_SHADER_STAGE_COMPUTE_BIT),
-      storageBinding(kBindingRasterColors, VK_SHADER_STAGE_COMPUTE_BIT),
-      storageBinding(kBindingRasterDepths, VK_SHADER_STAGE_COMPUTE_BIT)};
-  resolveLayout_ = makeSetLayout(ctx.device, resolve);
-  splatPipelineLayout_ = makePipelineLayout(
-      ctx.device, {splatLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(RasterParams)}});
-  resolvePipelineLayout_ = makePipelineLayout(
-      ctx.device, {resolveLayout_}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(RasterParams)}});
   cpuDevice_ = ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   // The work split by the kind of device, as the cull's (stableKernelFor), unless forced.
   segmentPerInvocation_ = split == RasterSplit::Device
@@ -81,7 +76,7 @@ ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
   const VkBool32 perSegment = segmentPerInvocation_;
   const VkSpecializationMapEntry entry = {0, 0, sizeof(VkBool32)};
   const VkSpecializationInfo spec = {1, &entry, sizeof(perSegment), &perSegment};
-  splat_ = makeComputePipeline(ctx, splatPipelineLayout_,
+  splat_ = makeComputePipeline(ctx, splatBindings_.layout(),
                                packed ? spirv::rasterPoints64Comp() : spirv::rasterPoints32Comp(),
                                &spec);
   const uint32_t depthTexel =
@@ -89,45 +84,17 @@ ComputeRaster::ComputeRaster(const Context& ctx, bool packed, RasterSplit split)
   const VkSpecializationMapEntry texelEntry = {0, 0, sizeof(uint32_t)};
   const VkSpecializationInfo texelSpec = {1, &texelEntry, sizeof(depthTexel), &depthTexel};
   resolve_ =
-      makeComputePipeline(ctx, resolvePipelineLayout_, spirv::rasterResolveComp(), &texelSpec);
-  resolvePool_ = makeDescriptorPool(ctx.device, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}});
-  resolveSet_ = allocateSet(ctx.device, resolvePool_, resolveLayout_);
+      makeComputePipeline(ctx, resolveBindings_.layout(), spirv::rasterResolveComp(), &texelSpec);
 }
 
 void ComputeRaster::bindCull(const RasterBindings& b) {
-  survivors_ = b.survivors;
-  pointColors_ = b.colors != nullptr;
-  chunks_ = b.chunks;
+  cull_ = b;
   maxGroups_ = std::max(b.maxGroups, 1u);
-  chunkSets_.clear();
-  chunkPool_.reset();
-  width_ = height_ = 0;  // the sets are written with the words' buffer in prepareImage
-  if (chunks_.empty()) return;
-  const uint32_t n = uint32_t(chunks_.size());
-  chunkPool_ = makeDescriptorPool(ctx_.device, n, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5 * n}});
-  for (uint32_t c = 0; c < n; ++c) {
-    const Chunk& k = chunks_[c];
-    const VkDescriptorSet set = allocateSet(ctx_.device, chunkPool_, splatLayout_);
-    chunkSets_.push_back(set);
-    const auto bind = [&](uint32_t binding, const Buffer& buffer, VkDeviceSize offset,
-                          VkDeviceSize size) {
-      writeBufferDescriptor(ctx_.device, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                            buffer.handle, offset, size);
-    };
-    bind(kBindingRasterSurvivors, *b.survivors, VkDeviceSize(k.firstPoint) * sizeof(vec4),
-         VkDeviceSize(k.count) * sizeof(vec4));
-    bind(kBindingRasterDrawCmds, *b.drawCmds, VkDeviceSize(k.firstSegment) * sizeof(DrawCmd),
-         VkDeviceSize(k.segments) * sizeof(DrawCmd));
-    const VkDeviceSize first = VkDeviceSize(k.firstPoint) * 4, bytes = VkDeviceSize(k.count) * 4;
-    bind(kBindingSurvivorInputIndex, *b.survivorIndex, first, bytes);
-    // Without colours the binding is never read; it is bound to something valid all the same.
-    bind(kBindingPointColors, b.colors ? *b.colors : *b.survivorIndex, first, bytes);
-  }
 }
 
-// The words for this size, and every set that reads them (the previous frame has finished).
+// The words for this size (the previous frame has finished).
 void ComputeRaster::prepareImage() {
-  if (!survivors_) throw std::logic_error("ComputeRaster: bindCull before the first frame");
+  if (!cull_.survivors) throw std::logic_error("ComputeRaster: bindCull before the first frame");
   const uint32_t w = draw_.width, h = draw_.height;
   if (!fits(ctx_, w, h))
     throw std::runtime_error("a " + std::to_string(w) + "x" + std::to_string(h) +
@@ -147,17 +114,20 @@ void ComputeRaster::prepareImage() {
   }
   if (keepWords_ && pixelsReadback_.size != bytes)
     pixelsReadback_ = Buffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
-  for (VkDescriptorSet set : chunkSets_)
-    writeBufferDescriptor(ctx_.device, set, kBindingRasterPixels, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                          pixels_.handle, 0, bytes);
-  writeBufferDescriptor(ctx_.device, resolveSet_, kBindingRasterPixels,
-                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, pixels_.handle, 0, bytes);
-  writeBufferDescriptor(ctx_.device, resolveSet_, kBindingRasterColors,
-                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, colors_.handle, 0, VK_WHOLE_SIZE);
-  writeBufferDescriptor(ctx_.device, resolveSet_, kBindingRasterDepths,
-                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, depths_.handle, 0, VK_WHOLE_SIZE);
   width_ = w;
   height_ = h;
+}
+
+void ComputeRaster::bindSplat(VkCommandBuffer cmd, const Chunk& k) {
+  const VkDeviceSize first = VkDeviceSize(k.firstPoint) * 4, bytes = VkDeviceSize(k.count) * 4;
+  splatBindings_.bind(
+      cmd, {bufferRange(*cull_.survivors, VkDeviceSize(k.firstPoint) * sizeof(vec4),
+                        VkDeviceSize(k.count) * sizeof(vec4)),
+            bufferRange(*cull_.drawCmds, VkDeviceSize(k.firstSegment) * sizeof(DrawCmd),
+                        VkDeviceSize(k.segments) * sizeof(DrawCmd)),
+            bufferRange(pixels_, 0, pixels_.size), bufferRange(*cull_.survivorIndex, first, bytes),
+            // Without colours the binding is never read; it is bound to something valid.
+            bufferRange(cull_.colors ? *cull_.colors : *cull_.survivorIndex, first, bytes)});
 }
 
 RasterParams ComputeRaster::params(uint32_t pass, const Chunk* chunk) const {
@@ -176,7 +146,7 @@ RasterParams ComputeRaster::params(uint32_t pass, const Chunk* chunk) const {
   p.subpixels = subpixels(ctx_);
   p.clipXY = ctx_.pointsClippedAtSides ? 1u : 0u;
   p.background = packSrgb(draw_.background);
-  p.pointColors = pointColors_ ? 1u : 0u;
+  p.pointColors = cull_.colors ? 1u : 0u;
   return p;
 }
 
@@ -195,6 +165,7 @@ void ComputeRaster::set(const PointDraw& draw) {
 
 void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd, TargetFill* fill) {
   if (!fill) throw std::logic_error("ComputeRaster: it fills the target, so it draws first");
+  const DebugLabel label(ctx_, cmd, "compute raster");
   // The previous frame's splat writes, resolve reads and copy of the words -> this clear.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
@@ -214,13 +185,12 @@ void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd, TargetFill* fill) {
       memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    for (size_t c = 0; c < chunks_.size(); ++c) {
-      const RasterParams p = params(passes[k], &chunks_[c]);
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, splatPipelineLayout_, 0, 1,
-                              &chunkSets_[c], 0, nullptr);
-      vkCmdPushConstants(cmd, splatPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+    for (const Chunk& chunk : cull_.chunks) {
+      const RasterParams p = params(passes[k], &chunk);
+      bindSplat(cmd, chunk);
+      splatBindings_.pushConstants(cmd, &p, sizeof(p));
       const uint64_t items =
-          uint64_t(chunks_[c].segments) * (segmentPerInvocation_ ? 1 : kPointsPerSegment);
+          uint64_t(chunk.segments) * (segmentPerInvocation_ ? 1 : kPointsPerSegment);
       const uint64_t groups = (items + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
       vkCmdDispatch(cmd, uint32_t(std::min<uint64_t>(groups, maxGroups_)), 1, 1);
     }
@@ -233,11 +203,11 @@ void ComputeRaster::recordBeforeTarget(VkCommandBuffer cmd, TargetFill* fill) {
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
                     VK_ACCESS_2_TRANSFER_READ_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolve_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipelineLayout_, 0, 1,
-                          &resolveSet_, 0, nullptr);
+  resolveBindings_.bind(
+      cmd, {bufferRange(pixels_, 0, pixels_.size), bufferRange(colors_), bufferRange(depths_)});
   RasterParams p = params(kRasterPassPacked, nullptr);
   p.resolveDepth = fill->depthTestedLater ? 1u : 0u;
-  vkCmdPushConstants(cmd, resolvePipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+  resolveBindings_.pushConstants(cmd, &p, sizeof(p));
   const uint64_t groups =
       (quadsOf(width_, height_) + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
   const uint64_t most =

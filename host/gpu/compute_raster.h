@@ -10,6 +10,7 @@
 
 #include "gpu/chunks.h"
 #include "gpu/point_raster.h"
+#include "vk/descriptors.h"
 #include "vk/owned.h"
 
 #include <span>
@@ -44,6 +45,7 @@ class ComputeRaster : public PointRaster {
 
  private:
   RasterParams params(uint32_t pass, const Chunk* chunk) const;
+  void bindSplat(VkCommandBuffer cmd, const Chunk& chunk);
   void prepareImage();
 
   const Context& ctx_;
@@ -52,16 +54,9 @@ class ComputeRaster : public PointRaster {
   bool segmentPerInvocation_ = false;  // the splat's work split (raster_common.glsl)
   bool cpuDevice_ = false;             // the resolve's grid (kResolveGroupsOnCpu)
   float maxPointSize_ = 1.0f;
-  vk::DescriptorSetLayout splatLayout_, resolveLayout_;
-  vk::PipelineLayout splatPipelineLayout_, resolvePipelineLayout_;
+  PipelineBindings splatBindings_, resolveBindings_;
   vk::Pipeline splat_, resolve_;
-  vk::DescriptorPool chunkPool_;  // one splat set per chunk
-  std::vector<VkDescriptorSet> chunkSets_;
-  vk::DescriptorPool resolvePool_;
-  VkDescriptorSet resolveSet_ = VK_NULL_HANDLE;
-  const Buffer* survivors_ = nullptr;
-  bool pointColors_ = false;
-  std::vector<Chunk> chunks_;
+  RasterBindings cull_;
   uint32_t maxGroups_ = 1;
   uint32_t width_ = 0, height_ = 0;
   Buffer pixels_, pixelsReadback_;

@@ -10,15 +10,7 @@
 
 namespace lookout::gpu {
 
-namespace {
-
-constexpr uint32_t kBindingCount = 6;
-
-struct Range {
-  VkDeviceSize offset, size;
-};
-
-}  // namespace
+namespace {}  // namespace
 
 const char* kernelName(CullKernel k) {
   switch (k) {
@@ -76,17 +68,17 @@ CullKernelCode kernelCode(const Context& ctx, CullKernel kernel) {
 }
 
 CullPass::CullPass(const Context& ctx)
-    : ctx_(ctx), kernel_(kernelCode(ctx, CullKernel::Stable)), invocations_(ctx) {
-  VkDescriptorSetLayoutBinding bindings[kBindingCount];
-  for (uint32_t i = 0; i < kBindingCount; ++i)
-    bindings[i] = layoutBinding(i,
-                                i == kBindingCullParams ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                        : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                VK_SHADER_STAGE_COMPUTE_BIT);
-  setLayout_ = makeSetLayout(ctx.device, bindings);
-  layout_ = makePipelineLayout(ctx.device, {setLayout_},
-                               {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(CullChunk)}});
-}
+    : ctx_(ctx),
+      bindings_(ctx, VK_PIPELINE_BIND_POINT_COMPUTE, VK_SHADER_STAGE_COMPUTE_BIT,
+                {{kBindingCullParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                 {kBindingPointsIn, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                 {kBindingSurvivors, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                 {kBindingDrawCmds, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                 {kBindingSegmentStats, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                 {kBindingSurvivorIndex, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
+                sizeof(CullChunk)),
+      kernel_(kernelCode(ctx, CullKernel::Stable)),
+      invocations_(ctx) {}
 
 void CullPass::setKernel(const CullKernelCode& kernel, uint32_t cullMode, bool writeIndex) {
   writeIndex_ = writeIndex;
@@ -117,7 +109,7 @@ VkPipeline CullPass::pipeline(const CullKernelCode& kernel, uint32_t cullMode) {
                                      kernel.constant0 ? entries : entries + 1, sizeof(values),
                                      &values};
   // The subgroup kernel maps points to (subgroup, lane): every subgroup must be full.
-  p = makeComputePipeline(ctx_, layout_, kernel.spirv, &spec,
+  p = makeComputePipeline(ctx_, bindings_.layout(), kernel.spirv, &spec,
                           kernel.split == WorkSplit::SegmentPerSubgroup
                               ? VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT
                               : 0);
@@ -145,40 +137,13 @@ uint64_t CullPass::groupsFor(const CullKernelCode& kernel, const Chunk& k) const
 }
 
 void CullPass::bind(const CullBindings& b, const std::vector<Chunk>& chunks, uint32_t maxGroups) {
-  sets_.clear();
-  pool_.reset();  // frees the old sets
+  buffers_ = b;
   chunks_ = chunks;
   maxGroups_ = maxGroups;
-  if (chunks.empty()) return;
-
-  const uint32_t n = uint32_t(chunks.size());
-  pool_ = makeDescriptorPool(ctx_.device, n,
-                             {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, n},
-                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, n * (kBindingCount - 1)}});
-  for (uint32_t c = 0; c < n; ++c) {
-    const Chunk& k = chunks[c];
-    sets_.push_back(allocateSet(ctx_.device, pool_, setLayout_));
-    const Range ranges[kBindingCount] = {
-        {0, sizeof(CullParams)},
-        {VkDeviceSize(k.firstPoint) * sizeof(vec4), VkDeviceSize(k.count) * sizeof(vec4)},
-        {VkDeviceSize(k.firstPoint) * sizeof(vec4), VkDeviceSize(k.count) * sizeof(vec4)},
-        {VkDeviceSize(k.firstSegment) * sizeof(DrawCmd),
-         VkDeviceSize(k.segments) * sizeof(DrawCmd)},
-        {VkDeviceSize(k.firstSegment) * sizeof(SegmentStats),
-         VkDeviceSize(k.segments) * sizeof(SegmentStats)},
-        {VkDeviceSize(k.firstPoint) * sizeof(uint32_t), VkDeviceSize(k.count) * sizeof(uint32_t)},
-    };
-    const Buffer* buffers[kBindingCount] = {b.params,   b.points,       b.survivors,
-                                            b.drawCmds, b.segmentStats, b.survivorIndex};
-    for (uint32_t i = 0; i < kBindingCount; ++i)
-      writeBufferDescriptor(ctx_.device, sets_[c], i,
-                            i == kBindingCullParams ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                    : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                            buffers[i]->handle, ranges[i].offset, ranges[i].size);
-  }
 }
 
 void CullPass::record(VkCommandBuffer cmd) {
+  const DebugLabel label(ctx_, cmd, "point cull");
   // The previous frame's reads of the cull's outputs (indirect, vertex, copies, the compute
   // rasterizer's splat and resolve) -> this frame's writes of them (write-after-read: an
   // execution dependency is enough).
@@ -196,9 +161,19 @@ void CullPass::record(VkCommandBuffer cmd) {
       const Chunk& k = chunks_[c];
       const CullChunk push = {k.count, k.firstPoint, k.firstSegment,
                               writeIndex_ ? kChunkWriteIndex : 0u};
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &sets_[c], 0,
-                              nullptr);
-      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+      const CullBindings& b = buffers_;
+      const VkDeviceSize point = k.firstPoint, points = k.count;
+      const VkDeviceSize segment = k.firstSegment, segments = k.segments;
+      bindings_.bind(
+          cmd,
+          {bufferRange(*b.params, 0, sizeof(CullParams)),
+           bufferRange(*b.points, point * sizeof(vec4), points * sizeof(vec4)),
+           bufferRange(*b.survivors, point * sizeof(vec4), points * sizeof(vec4)),
+           bufferRange(*b.drawCmds, segment * sizeof(DrawCmd), segments * sizeof(DrawCmd)),
+           bufferRange(*b.segmentStats, segment * sizeof(SegmentStats),
+                       segments * sizeof(SegmentStats)),
+           bufferRange(*b.survivorIndex, point * sizeof(uint32_t), points * sizeof(uint32_t))});
+      bindings_.pushConstants(cmd, &push, sizeof(push));
       vkCmdDispatch(cmd, uint32_t(groupsFor(kernel_, k)), 1, 1);
     }
   }

@@ -1,13 +1,15 @@
-// The point cull as a pass of the frame: one descriptor set per chunk (gpu/chunks.h), one
-// dispatch per chunk, of a kernel of the cull interface (shaders/cull_common.glsl). lookout's
-// kernel is the stable cull, in the work split the device suits (stableKernelFor); the bench
-// builds its baselines on the same interface (host/app/bench/bench_kernels.h).
+// The point cull as a pass of the frame: one dispatch per chunk (gpu/chunks.h), each with the
+// chunk's ranges of the buffers bound (vk/descriptors.h), of a kernel of the cull interface
+// (shaders/cull_common.glsl). lookout's kernel is the stable cull, in the work split the device
+// suits (stableKernelFor); the bench builds its baselines on the same interface
+// (host/app/bench/bench_kernels.h).
 #pragma once
 
 #include "gpu/chunks.h"
 #include "gpu/frame.h"
 #include "gpu/pass.h"
 #include "shared.h"
+#include "vk/descriptors.h"
 #include "vk/owned.h"
 #include "vk/resources.h"
 
@@ -55,8 +57,8 @@ class CullPass : public Pass {
  public:
   explicit CullPass(const Context& ctx);
 
-  // Makes one descriptor set per chunk, each buffer bound at the chunk's range. No dispatch has
-  // more than maxGroups workgroups (the shaders stride over the rest).
+  // The buffers, bound at each chunk's ranges when recorded. No dispatch has more than maxGroups
+  // workgroups (the shaders stride over the rest).
   void bind(const CullBindings& buffers, const std::vector<Chunk>& chunks, uint32_t maxGroups);
   // The kernel the next frames run, its pipeline made for `cullMode` (kCullModeBehind or
   // kCullModeFrustum, the CullParams' mode) on first use: llvmpipe compiles a pipeline at its
@@ -75,11 +77,9 @@ class CullPass : public Pass {
   uint64_t groupsFor(const CullKernelCode& kernel, const Chunk& chunk) const;
 
   const Context& ctx_;
-  vk::DescriptorSetLayout setLayout_;
-  vk::PipelineLayout layout_;
+  PipelineBindings bindings_;
   std::map<std::string, vk::Pipeline> pipelines_;
-  vk::DescriptorPool pool_;  // frees the sets
-  std::vector<VkDescriptorSet> sets_;
+  CullBindings buffers_;
   std::vector<Chunk> chunks_;
   uint32_t maxGroups_ = 0;
   CullKernelCode kernel_;

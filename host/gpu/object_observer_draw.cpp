@@ -1,6 +1,6 @@
 // The observer's draw of every object (ObjectRenderer::recordObserverDraw) and its pipeline:
-// set 0 the objects' (it reads the spheres), set 1 the main camera's ObjectCullParams (a
-// uniform: with the view-projection it would not fit 128 bytes of push constants).
+// it reads the spheres and the main camera's ObjectCullParams (a uniform: with the
+// view-projection it would not fit 128 bytes of push constants).
 #include "gpu/object_renderer.h"
 #include "vk/check.h"
 #include "vk/embedded_shaders.h"
@@ -15,18 +15,7 @@ namespace lookout::gpu {
 void ObjectRenderer::makeObserverPipeline() {
   observerCull_ =
       Buffer(ctx_, sizeof(ObjectCullParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
-  const VkDescriptorSetLayoutBinding binding = layoutBinding(
-      kBindingObserverObjectCull, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT);
-  observerSetLayout_ = makeSetLayout(ctx_.device, {&binding, 1});
-  observerPool_ = makeDescriptorPool(ctx_.device, 1, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}});
-  observerSet_ = allocateSet(ctx_.device, observerPool_, observerSetLayout_);
-  writeBufferDescriptor(ctx_.device, observerSet_, kBindingObserverObjectCull,
-                        VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, observerCull_.handle, 0,
-                        sizeof(ObjectCullParams));
-  observerLayout_ =
-      makePipelineLayout(ctx_.device, {setLayout_, observerSetLayout_},
-                         {{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(ObserverMeshParams)}});
-  observerPipeline_ = createMeshPipeline(ctx_, observerLayout_, depthFormat_,
+  observerPipeline_ = createMeshPipeline(ctx_, observerBindings_.layout(), depthFormat_,
                                          spirv::observerMeshVert(), spirv::observerMeshFrag());
 }
 
@@ -45,16 +34,15 @@ uint32_t ObjectRenderer::recordObserverDraw(VkCommandBuffer cmd, const RenderTar
   if (runs_.empty()) return 0;
 
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, observerPipeline_);
-  const VkDescriptorSet sets[2] = {set_, observerSet_};
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, observerLayout_, 0, 2, sets, 0,
-                          nullptr);
+  observerBindings_.bind(
+      cmd, {bufferRange(spheres_), bufferRange(observerCull_, 0, sizeof(ObjectCullParams))});
   VkDeviceSize zero = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.handle.ptr(), &zero);
   vkCmdBindIndexBuffer(cmd, indices_.handle, 0, VK_INDEX_TYPE_UINT32);
   ObserverMeshParams p{};
   p.viewProjection = viewProjection;
   p.observerEye = glm::vec4(observerEye, 1.0f);
-  vkCmdPushConstants(cmd, observerLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(p), &p);
+  observerBindings_.pushConstants(cmd, &p, sizeof(p));
   for (const MeshRun& run : runs_) {
     const MeshRange& m = hostRanges_[run.mesh];
     vkCmdDrawIndexed(cmd, m.indexCount, run.count, m.firstIndex, m.vertexOffset, run.first);

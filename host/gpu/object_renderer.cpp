@@ -31,7 +31,7 @@ Buffer storage(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags extra,
 
 }  // namespace
 
-constexpr uint32_t kBindingCount = 7;
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 const char* drawPathName(DrawPath path) {
   return path == DrawPath::IndirectCount ? "IndirectCount" : "PerObjectFallback";
@@ -46,7 +46,25 @@ std::vector<MeshRange> meshRanges(const scene::MeshLibrary& meshes) {
 
 ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& meshes,
                                const ObjectRendererOptions& options)
-    : ctx_(ctx), submitter_(ctx), clock_(ctx) {
+    : ctx_(ctx),
+      submitter_(ctx),
+      clock_(ctx),
+      cullBindings_(ctx, VK_PIPELINE_BIND_POINT_COMPUTE, VK_SHADER_STAGE_COMPUTE_BIT,
+                    {{kBindingObjectSpheres, kStorage},
+                     {kBindingObjectMeshIds, kStorage},
+                     {kBindingMeshRanges, kStorage},
+                     {kBindingObjectTiles, kStorage},
+                     {kBindingObjectCmds, kStorage},
+                     {kBindingObjectDrawCounts, kStorage},
+                     {kBindingObjectStats, kStorage}},
+                    sizeof(ObjectCullParams)),
+      drawBindings_(ctx, VK_PIPELINE_BIND_POINT_GRAPHICS, VK_SHADER_STAGE_VERTEX_BIT,
+                    {{kBindingObjectSpheres, kStorage}, {kBindingObjectMeshIds, kStorage}},
+                    sizeof(MeshDrawParams)),
+      observerBindings_(ctx, VK_PIPELINE_BIND_POINT_GRAPHICS, VK_SHADER_STAGE_VERTEX_BIT,
+                        {{kBindingObjectSpheres, kStorage},
+                         {kBindingObserverObjectCull, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}},
+                        sizeof(ObserverMeshParams)) {
   cull_.r = this;
   draw_.r = this;
   readback_.r = this;
@@ -82,28 +100,9 @@ ObjectRenderer::ObjectRenderer(const Context& ctx, const scene::MeshLibrary& mes
   statsReadback_ =
       Buffer(ctx, sizeof(ObjectStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
 
-  // One set for both pipelines: the cull reads and writes everything, the vertex shader reads
-  // the spheres and mesh ids (read-only, so vertexPipelineStoresAndAtomics is not needed).
-  std::array<VkDescriptorSetLayoutBinding, kBindingCount> bindings{};
-  const uint32_t numbers[kBindingCount] = {
-      kBindingObjectSpheres, kBindingObjectMeshIds,    kBindingMeshRanges, kBindingObjectTiles,
-      kBindingObjectCmds,    kBindingObjectDrawCounts, kBindingObjectStats};
-  for (uint32_t i = 0; i < kBindingCount; ++i) {
-    const bool vertex = numbers[i] == kBindingObjectSpheres || numbers[i] == kBindingObjectMeshIds;
-    bindings[i] =
-        layoutBinding(numbers[i], VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                      VK_SHADER_STAGE_COMPUTE_BIT | (vertex ? VK_SHADER_STAGE_VERTEX_BIT : 0));
-  }
-  setLayout_ = makeSetLayout(ctx.device, bindings);
-  pool_ = makeDescriptorPool(ctx.device, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount}});
-  set_ = allocateSet(ctx.device, pool_, setLayout_);
-  cullLayout_ = makePipelineLayout(ctx.device, {setLayout_},
-                                   {{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(ObjectCullParams)}});
-  drawLayout_ = makePipelineLayout(ctx.device, {setLayout_},
-                                   {{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(MeshDrawParams)}});
-  cullPipeline_ = makeComputePipeline(ctx, cullLayout_, spirv::cullObjectsComp());
-  drawPipeline_ =
-      createMeshPipeline(ctx, drawLayout_, depthFormat_, spirv::meshVert(), spirv::meshFrag());
+  cullPipeline_ = makeComputePipeline(ctx, cullBindings_.layout(), spirv::cullObjectsComp());
+  drawPipeline_ = createMeshPipeline(ctx, drawBindings_.layout(), depthFormat_, spirv::meshVert(),
+                                     spirv::meshFrag());
   makeObserverPipeline();
   setObjects({}, {});
 }
@@ -165,7 +164,6 @@ void ObjectRenderer::setObjects(std::span<const glm::vec4> spheres,
   }
   upload(ctx_, submitter_, spheres_, std::as_bytes(spheres));
   upload(ctx_, submitter_, meshIds_, std::as_bytes(meshIds));
-  bindDescriptors();
   std::vector<MeshRun> runs;
   for (uint32_t i = 0; i < count; ++i) {
     if (runs.empty() || runs.back().mesh != meshIds[i])
@@ -175,26 +173,6 @@ void ObjectRenderer::setObjects(std::span<const glm::vec4> spheres,
   }
   runs_ = std::move(runs);
   count_ = count;
-}
-
-void ObjectRenderer::bindDescriptors() {
-  const Buffer* buffers[kBindingCount] = {&spheres_, &meshIds_,    &meshRanges_, &tiles_,
-                                          &cmds_,    &drawCounts_, &stats_};
-  const uint32_t numbers[kBindingCount] = {
-      kBindingObjectSpheres, kBindingObjectMeshIds,    kBindingMeshRanges, kBindingObjectTiles,
-      kBindingObjectCmds,    kBindingObjectDrawCounts, kBindingObjectStats};
-  std::array<VkDescriptorBufferInfo, kBindingCount> infos{};
-  std::array<VkWriteDescriptorSet, kBindingCount> writes{};
-  for (uint32_t i = 0; i < kBindingCount; ++i) {
-    infos[i] = {buffers[i]->handle, 0, VK_WHOLE_SIZE};
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = set_;
-    writes[i].dstBinding = numbers[i];
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
-  }
-  vkUpdateDescriptorSets(ctx_.device, kBindingCount, writes.data(), 0, nullptr);
 }
 
 void ObjectRenderer::setFrame(const ObjectFrameParams& params, DrawPath path,
@@ -235,10 +213,11 @@ void ObjectRenderer::recordCull(
   const uint32_t groups = uint32_t(std::min<uint64_t>(tiles, maxWorkGroups_));
 
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cullPipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cullLayout_, 0, 1, &set_, 0,
-                          nullptr);
+  cullBindings_.bind(cmd, {bufferRange(spheres_), bufferRange(meshIds_), bufferRange(meshRanges_),
+                           bufferRange(tiles_), bufferRange(cmds_), bufferRange(drawCounts_),
+                           bufferRange(stats_)});
   p.pass = kObjectPassCount;
-  vkCmdPushConstants(cmd, cullLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+  cullBindings_.pushConstants(cmd, &p, sizeof(p));
   if (groups > 0) vkCmdDispatch(cmd, groups, 1, 1);
   // Count's per-tile counts (shader write) -> Scan's reads of them and its writes of the offsets.
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
@@ -246,14 +225,14 @@ void ObjectRenderer::recordCull(
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   // Always runs, also for 0 objects: it writes the stats and the draw counts.
   p.pass = kObjectPassScan;
-  vkCmdPushConstants(cmd, cullLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+  cullBindings_.pushConstants(cmd, &p, sizeof(p));
   vkCmdDispatch(cmd, 1, 1, 1);
   if (groups > 0) {
     // Scan's tile offsets (shader write) -> Write's reads of them.
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     p.pass = kObjectPassWrite;
-    vkCmdPushConstants(cmd, cullLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+    cullBindings_.pushConstants(cmd, &p, sizeof(p));
     vkCmdDispatch(cmd, groups, 1, 1);
   }
   // The cull's writes of the commands, draw counts and stats -> the indirect draw's reads of the
@@ -270,8 +249,7 @@ void ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& target)
     throw std::runtime_error(
         "ObjectRenderer: the render target's formats differ from the mesh pipeline's");
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawLayout_, 0, 1, &set_, 0,
-                          nullptr);
+  drawBindings_.bind(cmd, {bufferRange(spheres_), bufferRange(meshIds_)});
   VkDeviceSize zero = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.handle.ptr(), &zero);
   vkCmdBindIndexBuffer(cmd, indices_.handle, 0, VK_INDEX_TYPE_UINT32);
@@ -289,7 +267,7 @@ void ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& target)
     const glm::vec4 c = glm::clamp(view_.background, 0.0f, 1.0f);
     d.fogColor = glm::packUnorm4x8(glm::vec4(glm::vec3(c), 1.0f));
   }
-  vkCmdPushConstants(cmd, drawLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(d), &d);
+  drawBindings_.pushConstants(cmd, &d, sizeof(d));
 
   uint32_t calls = 0;
   const uint32_t L = drawsPerCall_;
@@ -316,7 +294,7 @@ void ObjectRenderer::recordDraw(VkCommandBuffer cmd, const RenderTarget& target)
     for (uint32_t i = 0; i < count_; ++i, ++calls) {
       if (!firstInstance_) {
         d.objectBase = i;
-        vkCmdPushConstants(cmd, drawLayout_, VK_SHADER_STAGE_VERTEX_BIT,
+        vkCmdPushConstants(cmd, drawBindings_.layout(), VK_SHADER_STAGE_VERTEX_BIT,
                            offsetof(MeshDrawParams, objectBase), sizeof(uint32_t), &d.objectBase);
       }
       vkCmdDrawIndexedIndirect(cmd, cmds_.handle, i * kCmdSize, 1, stride);

@@ -1,7 +1,7 @@
 // The objects: every object's bounding sphere culled on the GPU with the article's tolerance
 // (cull_objects.comp: keep iff (c - eye).Out > t - r), the VkDrawIndexedIndirectCommands the draw
-// reads, and the kept objects' meshes (mesh.vert/.frag). Buffers, pipelines and the descriptor
-// set are made once and reused. The cull, the draw and the copies back are passes
+// reads, and the kept objects' meshes (mesh.vert/.frag). Buffers and pipelines are made once
+// and reused; the buffers are bound as each pass records (vk/descriptors.h). The cull, the draw and the copies back are passes
 // (cullPass(), draw(), readbackPass()): cull() and render() run them in a frame of their own,
 // PointRenderer puts them in a mixed frame (points and objects in one image).
 //
@@ -23,6 +23,7 @@
 #include "math/camera.h"
 #include "scene/meshes.h"
 #include "shared.h"
+#include "vk/descriptors.h"
 #include "vk/owned.h"
 #include "vk/resources.h"
 
@@ -139,7 +140,6 @@ class ObjectRenderer {
   void collect();
   ObjectFrame run(const ObjectFrameParams& params, const ViewSettings* view, DrawPath path,
                   std::vector<DrawIndexedCmd>* commands);
-  void bindDescriptors();
   uint32_t callCount() const;  // indirect calls for count_ draws of at most drawsPerCall_
   void makeObserverPipeline();
 
@@ -165,15 +165,11 @@ class ObjectRenderer {
   Buffer observerCull_;
   VkFormat depthFormat_ = VK_FORMAT_UNDEFINED;
 
-  vk::DescriptorSetLayout setLayout_;
-  vk::DescriptorPool pool_;  // frees set_
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
-  vk::PipelineLayout cullLayout_, drawLayout_;
+  // The cull reads and writes every buffer; the meshes' vertex shaders read the spheres and mesh
+  // ids (read-only, so vertexPipelineStoresAndAtomics is not needed), the observer's the spheres
+  // and the main camera's ObjectCullParams.
+  PipelineBindings cullBindings_, drawBindings_, observerBindings_;
   vk::Pipeline cullPipeline_, drawPipeline_;
-  vk::DescriptorSetLayout observerSetLayout_;  // set 1: the uniform
-  vk::DescriptorPool observerPool_;
-  VkDescriptorSet observerSet_ = VK_NULL_HANDLE;
-  vk::PipelineLayout observerLayout_;
   vk::Pipeline observerPipeline_;
 
   // This frame (setFrame) and what it produced.

@@ -12,32 +12,26 @@
 namespace lookout::gpu {
 
 ObserverPass::ObserverPass(const Context& ctx, uint32_t width, uint32_t height)
-    : target_(ctx, width, height) {
+    : target_(ctx, width, height),
+      // The lines shader does not read the uniform.
+      bindings_(ctx, VK_PIPELINE_BIND_POINT_GRAPHICS, VK_SHADER_STAGE_VERTEX_BIT,
+                {{kBindingCullParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}},
+                sizeof(ObserverDrawParams)) {
   maxPointSize_ = ctx.features.largePoints ? ctx.properties.limits.pointSizeRange[1] : 1.0f;
   params_ = Buffer(ctx, sizeof(CullParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
   lines_ = Buffer(ctx, kMaxLineVertices * sizeof(vec4), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                   MemoryUse::Upload);
-  const VkDescriptorSetLayoutBinding binding = layoutBinding(
-      kBindingCullParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT);
-  setLayout_ = makeSetLayout(ctx.device, {&binding, 1});
-  pool_ = makeDescriptorPool(ctx.device, 1, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}});
-  set_ = allocateSet(ctx.device, pool_, setLayout_);
-  writeBufferDescriptor(ctx.device, set_, kBindingCullParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                        params_.handle, 0, sizeof(CullParams));
-  // One layout for both pipelines: the lines shader does not read the uniform.
-  layout_ = makePipelineLayout(ctx.device, {setLayout_},
-                               {{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(ObserverDrawParams)}});
   GraphicsPipelineDesc desc;
   desc.vert = spirv::observerPointsVert();
   desc.frag = spirv::observerFrag();
   desc.colorFormat = target_.colorFormat();
   desc.depthFormat = target_.depthFormat();
-  pointsPipeline_ = createGraphicsPipeline(ctx, layout_, desc);
+  pointsPipeline_ = createGraphicsPipeline(ctx, bindings_.layout(), desc);
   // The lines are the diagram: drawn over the points, never hidden by them.
   desc.vert = spirv::observerLinesVert();
   desc.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
   desc.depthTest = false;
-  linesPipeline_ = createGraphicsPipeline(ctx, layout_, desc);
+  linesPipeline_ = createGraphicsPipeline(ctx, bindings_.layout(), desc);
 }
 
 void ObserverPass::set(const Buffer& points, uint32_t count, const CullParams& camera,
@@ -70,8 +64,8 @@ void ObserverPass::record(VkCommandBuffer cmd) {
   p.pixelY = 2.0f / float(target_.height());
 
   target_.begin(cmd, observer.view.background);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
-  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(p), &p);
+  bindings_.bind(cmd, {bufferRange(params_, 0, sizeof(CullParams))});
+  bindings_.pushConstants(cmd, &p, sizeof(p));
   const VkDeviceSize offset = 0;
   if (count > 0) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pointsPipeline_);
@@ -85,9 +79,8 @@ void ObserverPass::record(VkCommandBuffer cmd) {
                                           glm::vec3(observer.camera.eye), objects->params);
   if (lineVertices > 0) {
     if (objects) {
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0,
-                              nullptr);
-      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(p), &p);
+      bindings_.bind(cmd, {bufferRange(params_, 0, sizeof(CullParams))});
+      bindings_.pushConstants(cmd, &p, sizeof(p));
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, linesPipeline_);
     vkCmdBindVertexBuffers(cmd, 0, 1, lines_.handle.ptr(), &offset);

@@ -8,6 +8,7 @@
 #include "gpu/pass.h"
 #include "gpu/render_target.h"
 #include "shared.h"
+#include "vk/descriptors.h"
 #include "vk/owned.h"
 #include "vk/resources.h"
 
@@ -51,12 +52,9 @@ class ObserverPass : public Pass {
 
  private:
   RenderTarget target_;
-  Buffer params_;  // the main camera's CullParams (uniform)
-  Buffer lines_;   // line vertices
-  vk::DescriptorSetLayout setLayout_;
-  vk::DescriptorPool pool_;  // frees set_
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
-  vk::PipelineLayout layout_;
+  Buffer params_;              // the main camera's CullParams (uniform)
+  Buffer lines_;               // line vertices
+  PipelineBindings bindings_;  // the uniform; one layout for both pipelines
   vk::Pipeline pointsPipeline_, linesPipeline_;
   float maxPointSize_ = 1.0f;
 

@@ -1,10 +1,11 @@
 // The `pipeline` rasterizer: the survivors drawn as fixed-function points with
 // vkCmdDrawIndirect, one DrawCmd per segment, chunk by chunk in segment order (so in input
 // order). Points with their own colours read them in the vertex shader by the survivors' input
-// index, through one descriptor set per chunk.
+// index, bound at each chunk's range (vk/descriptors.h).
 #pragma once
 
 #include "gpu/point_raster.h"
+#include "vk/descriptors.h"
 #include "vk/owned.h"
 
 #include <vector>
@@ -23,13 +24,9 @@ class PipelineRaster : public PointRaster {
  private:
   const Context& ctx_;
   float maxPointSize_ = 1.0f;
-  vk::DescriptorSetLayout setLayout_;
-  vk::PipelineLayout layout_;
+  PipelineBindings bindings_;
   vk::Pipeline pipeline_;  // for the RenderTarget formats (render_target.h)
-  vk::DescriptorPool pool_;
-  std::vector<VkDescriptorSet> chunkSets_;
-  std::vector<Chunk> chunks_;
-  bool pointColors_ = false;
+  RasterBindings cull_;
 };
 
 }  // namespace lookout::gpu

@@ -11,9 +11,6 @@ namespace lookout::gpu {
 
 namespace {
 
-const VkImageSubresourceRange kColorRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-const VkImageSubresourceRange kDepthRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-
 bool supports(const Context& ctx, VkFormat format, VkFormatFeatureFlags need) {
   VkFormatProperties p;
   vkGetPhysicalDeviceFormatProperties(ctx.physical, format, &p);
@@ -60,22 +57,12 @@ RenderTarget::RenderTarget(const Context& ctx, uint32_t width, uint32_t height) 
 
 namespace {
 
-VkImageMemoryBarrier2 layoutBarrier(VkImage image, const VkImageSubresourceRange& range,
-                                    VkImageLayout from, VkImageLayout to) {
-  VkImageMemoryBarrier2 b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.image = image;
-  b.subresourceRange = range;
-  return b;
-}
-
-void pipelineBarrier(VkCommandBuffer cmd, std::span<const VkImageMemoryBarrier2> barriers) {
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = uint32_t(barriers.size());
-  dep.pImageMemoryBarriers = barriers.data();
-  vkCmdPipelineBarrier2(cmd, &dep);
-}
+constexpr VkPipelineStageFlags2 kFragmentTests =
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+constexpr VkAccessFlags2 kColorAccess =
+    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+constexpr VkAccessFlags2 kDepthAccess =
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
 
 void copyIn(VkCommandBuffer cmd, const Buffer& from, const Image& to, VkImageAspectFlags aspect) {
   VkBufferImageCopy region = {};
@@ -85,83 +72,72 @@ void copyIn(VkCommandBuffer cmd, const Buffer& from, const Image& to, VkImageAsp
                          &region);
 }
 
+VkRenderingAttachmentInfo attachment(const Image& image, VkImageLayout layout, bool load) {
+  VkRenderingAttachmentInfo a = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  a.imageView = image.view;
+  a.imageLayout = layout;
+  a.loadOp = load ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+  // Depth too is stored: the next frame may draw over this one (a streamed file).
+  a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  return a;
+}
+
 }  // namespace
+
+void RenderTarget::prepare(VkCommandBuffer cmd, const TargetFill& fill, bool keep) const {
+  const bool colorFilled = fill.color != nullptr;
+  const bool depthFilled = colorFilled && fill.depth != nullptr;
+  const VkImageMemoryBarrier2 before[2] = {
+      // Previous frame's copy read of the colour image -> this frame's clear, load or copy (WAR).
+      imageBarrier(
+          color_.handle, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+          keep && !colorFilled ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
+          colorFilled ? VK_PIPELINE_STAGE_2_COPY_BIT
+                      : VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+          colorFilled ? VK_ACCESS_2_TRANSFER_WRITE_BIT : kColorAccess,
+          colorFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
+                      : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
+      // Previous frame's depth test/writes -> this frame's depth clear or copy (WAW).
+      imageBarrier(depth_.handle, VK_IMAGE_ASPECT_DEPTH_BIT,
+                   VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                   keep && !depthFilled ? VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL
+                                        : VK_IMAGE_LAYOUT_UNDEFINED,
+                   depthFilled ? VK_PIPELINE_STAGE_2_COPY_BIT : kFragmentTests,
+                   depthFilled ? VK_ACCESS_2_TRANSFER_WRITE_BIT : kDepthAccess,
+                   depthFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
+                               : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)};
+  pipelineBarrier(cmd, before);
+  if (!colorFilled) return;
+  copyIn(cmd, *fill.color, color_, VK_IMAGE_ASPECT_COLOR_BIT);
+  if (depthFilled) copyIn(cmd, *fill.depth, depth_, VK_IMAGE_ASPECT_DEPTH_BIT);
+  // The copies' writes -> the attachments' loads, tests and writes.
+  const VkImageMemoryBarrier2 after[2] = {
+      imageBarrier(color_.handle, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, kColorAccess,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL),
+      imageBarrier(depth_.handle, VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   kFragmentTests, kDepthAccess, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL)};
+  pipelineBarrier(cmd, std::span(after, depthFilled ? 2 : 1));
+}
 
 void RenderTarget::begin(VkCommandBuffer cmd, const vec4& background,
                          const TargetFill& fill) const {
-  const bool colorFilled = fill.color != nullptr;
-  const bool depthFilled = colorFilled && fill.depth != nullptr;
   // The last frame's images are kept only when asked and there is a last frame; else old
   // contents are discarded (UNDEFINED).
   const bool keep = fill.keepLast && drawn_;
   drawn_ = true;
-  VkImageMemoryBarrier2 color = layoutBarrier(
-      color_.handle, kColorRange,
-      keep && !colorFilled ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
-      colorFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
-                  : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-  // Previous frame's copy read of the colour image -> this frame's clear, load or copy (WAR).
-  color.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  color.dstStageMask =
-      colorFilled ? VK_PIPELINE_STAGE_2_COPY_BIT : VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  color.dstAccessMask =
-      colorFilled ? VK_ACCESS_2_TRANSFER_WRITE_BIT
-                  : VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  VkImageMemoryBarrier2 depth = layoutBarrier(
-      depth_.handle, kDepthRange,
-      keep && !depthFilled ? VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
-      depthFilled ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
-                  : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-  // Previous frame's depth test/writes -> this frame's depth clear or copy (WAW).
-  depth.srcStageMask = VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  depth.srcAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  depth.dstStageMask = depthFilled ? VK_PIPELINE_STAGE_2_COPY_BIT
-                                   : VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
-                                         VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  depth.dstAccessMask = depthFilled ? VK_ACCESS_2_TRANSFER_WRITE_BIT
-                                    : VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  const VkImageMemoryBarrier2 before[2] = {color, depth};
-  pipelineBarrier(cmd, before);
-
-  if (colorFilled) {
-    copyIn(cmd, *fill.color, color_, VK_IMAGE_ASPECT_COLOR_BIT);
-    if (depthFilled) copyIn(cmd, *fill.depth, depth_, VK_IMAGE_ASPECT_DEPTH_BIT);
-    // The copies' writes -> the attachments' loads, tests and writes.
-    VkImageMemoryBarrier2 after[2];
-    after[0] = layoutBarrier(color_.handle, kColorRange, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-    after[0].srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    after[0].srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    after[0].dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    after[0].dstAccessMask =
-        VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-    after[1] = layoutBarrier(depth_.handle, kDepthRange, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                             VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-    after[1].srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    after[1].srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    after[1].dstStageMask =
-        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-    after[1].dstAccessMask = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    pipelineBarrier(cmd, std::span(after, depthFilled ? 2 : 1));
-  }
-
+  prepare(cmd, fill, keep);
+  const bool colorFilled = fill.color != nullptr;
+  const bool depthFilled = colorFilled && fill.depth != nullptr;
   const vec4 clear = unpackUnorm8(packSrgb(background));
-  VkRenderingAttachmentInfo colorAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  colorAttachment.imageView = color_.view;
-  colorAttachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  colorAttachment.loadOp =
-      colorFilled || keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
-  colorAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  VkRenderingAttachmentInfo colorAttachment =
+      attachment(color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, colorFilled || keep);
   colorAttachment.clearValue.color = {{clear.r, clear.g, clear.b, clear.a}};
-  VkRenderingAttachmentInfo depthAttachment = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depthAttachment.imageView = depth_.view;
-  depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depthAttachment.loadOp =
-      depthFilled || keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
-  // Stored: the next frame may draw over this one (a streamed file).
-  depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  VkRenderingAttachmentInfo depthAttachment =
+      attachment(depth_, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthFilled || keep);
   depthAttachment.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo rendering = {VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, {color_.width, color_.height}};
@@ -179,40 +155,21 @@ void RenderTarget::begin(VkCommandBuffer cmd, const vec4& background,
 
 void RenderTarget::end(VkCommandBuffer cmd) const {
   vkCmdEndRendering(cmd);
-
   // Colour attachment writes -> the copy's read of the image.
-  VkImageMemoryBarrier2 toCopy = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  toCopy.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  toCopy.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-  toCopy.oldLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  toCopy.image = color_.handle;
-  toCopy.subresourceRange = kColorRange;
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 1;
-  dep.pImageMemoryBarriers = &toCopy;
-  vkCmdPipelineBarrier2(cmd, &dep);
-
+  const VkImageMemoryBarrier2 toCopy = imageBarrier(
+      color_.handle, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  pipelineBarrier(cmd, {&toCopy, 1});
   VkBufferImageCopy region = {};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {color_.width, color_.height, 1};
   vkCmdCopyImageToBuffer(cmd, color_.handle, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle,
                          1, &region);
-
   // The copy's buffer write -> the host's read after the fence.
-  VkBufferMemoryBarrier2 toHost = {VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-  toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  toHost.buffer = readback_.handle;
-  toHost.size = VK_WHOLE_SIZE;
-  dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.bufferMemoryBarrierCount = 1;
-  dep.pBufferMemoryBarriers = &toHost;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
 std::span<const uint8_t> RenderTarget::pixels() const {

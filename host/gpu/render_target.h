@@ -5,16 +5,15 @@
 
 #include "shared.h"
 #include "vk/resources.h"
+#include "vk/target_format.h"
 
 #include <cstdint>
 #include <span>
 
 namespace lookout::gpu {
 
-// The formats of every target, known before one is made: pipelines are built against them.
-// UNORM, written sRGB-encoded by every shader (shaders/srgb.glsl), so that both rasterizers'
-// colours come from one encoder and a file's sRGB colours are stored as they are.
-inline constexpr VkFormat kTargetColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+// The formats of every target, known before one is made: pipelines are built against them. The
+// colour format is kTargetColorFormat (vk/target_format.h); the depth format the device's.
 VkFormat targetDepthFormat(const Context& ctx);  // throws if the device has no depth format
 // Whether a TargetFill can be copied into a target: its formats take transfer writes.
 bool targetFillable(const Context& ctx);
@@ -55,6 +54,9 @@ class RenderTarget {
   const Image& depthImage() const { return depth_; }
 
  private:
+  // The layout transitions before the rendering scope, and a fill's copies.
+  void prepare(VkCommandBuffer cmd, const TargetFill& fill, bool keep) const;
+
   Image color_, depth_;
   Buffer readback_;
   mutable bool drawn_ = false;  // a frame was recorded: there is a last image to keep

@@ -13,26 +13,6 @@ namespace lookout::gpu {
 
 namespace {
 
-const VkImageSubresourceRange kDepthRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-
-void depthLayout(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
-                 VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                 VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  VkImageMemoryBarrier2 b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = srcStage;
-  b.srcAccessMask = srcAccess;
-  b.dstStageMask = dstStage;
-  b.dstAccessMask = dstAccess;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.image = image;
-  b.subresourceRange = kDepthRange;
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 1;
-  dep.pImageMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cmd, &dep);
-}
-
 constexpr VkPipelineStageFlags2 kFragmentTests =
     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
 
@@ -49,21 +29,19 @@ ViewReadback::ViewReadback(const Context& ctx) : ctx_(ctx), depthFormat_(targetD
 
 void ViewReadback::bindCull(const RasterBindings& bindings) {
   cull_ = bindings;
-  setsStale_ = true;
 }
 
 void ViewReadback::makeIndexPass() {
-  const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  const VkDescriptorSetLayoutBinding bindings[6] = {
-      layoutBinding(kBindingRasterSurvivors, storage, compute),
-      layoutBinding(kBindingRasterDrawCmds, storage, compute),
-      layoutBinding(kBindingRasterDepths, storage, compute),
-      layoutBinding(kBindingSurvivorInputIndex, storage, compute),
-      layoutBinding(kBindingPointColors, storage, compute),
-      layoutBinding(kBindingRasterIndices, storage, compute)};
-  setLayout_ = makeSetLayout(ctx_.device, bindings);
-  layout_ = makePipelineLayout(ctx_.device, {setLayout_}, {{compute, 0, sizeof(RasterParams)}});
+  bindings_ = std::make_unique<PipelineBindings>(
+      ctx_, VK_PIPELINE_BIND_POINT_COMPUTE, VK_SHADER_STAGE_COMPUTE_BIT,
+      std::initializer_list<Binding>{{kBindingRasterSurvivors, storage},
+                                     {kBindingRasterDrawCmds, storage},
+                                     {kBindingRasterDepths, storage},
+                                     {kBindingSurvivorInputIndex, storage},
+                                     {kBindingPointColors, storage},
+                                     {kBindingRasterIndices, storage}},
+      uint32_t(sizeof(RasterParams)));
   // The compute rasterizer's work split for the kind of device (compute_raster.cpp).
   segmentPerInvocation_ = stableKernelFor(ctx_) == CullKernel::StableLanes;
   const uint32_t spec[2] = {segmentPerInvocation_ ? 1u : 0u, depthFormat_ == VK_FORMAT_D32_SFLOAT
@@ -72,7 +50,7 @@ void ViewReadback::makeIndexPass() {
   const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(VkBool32)},
                                                {1, sizeof(uint32_t), sizeof(uint32_t)}};
   const VkSpecializationInfo info = {2, entries, sizeof(spec), spec};
-  pipeline_ = makeComputePipeline(ctx_, layout_, spirv::rasterIndexComp(), &info);
+  pipeline_ = makeComputePipeline(ctx_, bindings_->layout(), spirv::rasterIndexComp(), &info);
 }
 
 void ViewReadback::set(const CameraView& view, const PointDraw& draw, ReadbackRequest request) {
@@ -83,42 +61,11 @@ void ViewReadback::set(const CameraView& view, const PointDraw& draw, ReadbackRe
   const VkDeviceSize bytes = VkDeviceSize(view.width()) * view.height() * 4;
   const VkBufferUsageFlags usage =
       VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  if (depths_.size != bytes) {
-    depths_ = Buffer(ctx_, bytes, usage, MemoryUse::Readback);
-    setsStale_ = true;
-  }
-  if (request.index && indices_.size != 2 * bytes) {
+  if (depths_.size != bytes) depths_ = Buffer(ctx_, bytes, usage, MemoryUse::Readback);
+  if (request.index && indices_.size != 2 * bytes)
     indices_ = Buffer(ctx_, 2 * bytes, usage, MemoryUse::Readback);
-    setsStale_ = true;
-  }
   width_ = view.width();
   height_ = view.height();
-  if (!request.index || !setsStale_) return;
-  // The previous frame has finished: its sets can be rewritten.
-  chunkSets_.clear();
-  pool_.reset();
-  setsStale_ = false;
-  if (cull_.chunks.empty()) return;
-  const uint32_t n = uint32_t(cull_.chunks.size());
-  pool_ = makeDescriptorPool(ctx_.device, n, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6 * n}});
-  for (const Chunk& k : cull_.chunks) {
-    const VkDescriptorSet set = allocateSet(ctx_.device, pool_, setLayout_);
-    chunkSets_.push_back(set);
-    const auto bind = [&](uint32_t binding, const Buffer& buffer, VkDeviceSize offset,
-                          VkDeviceSize size) {
-      writeBufferDescriptor(ctx_.device, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                            buffer.handle, offset, size);
-    };
-    bind(kBindingRasterSurvivors, *cull_.survivors, VkDeviceSize(k.firstPoint) * sizeof(vec4),
-         VkDeviceSize(k.count) * sizeof(vec4));
-    bind(kBindingRasterDrawCmds, *cull_.drawCmds, VkDeviceSize(k.firstSegment) * sizeof(DrawCmd),
-         VkDeviceSize(k.segments) * sizeof(DrawCmd));
-    const VkDeviceSize first = VkDeviceSize(k.firstPoint) * 4, count = VkDeviceSize(k.count) * 4;
-    bind(kBindingSurvivorInputIndex, *cull_.survivorIndex, first, count);
-    bind(kBindingPointColors, *cull_.survivorIndex, first, count);  // declared, never read
-    bind(kBindingRasterDepths, depths_, 0, VK_WHOLE_SIZE);
-    bind(kBindingRasterIndices, indices_, 0, VK_WHOLE_SIZE);
-  }
 }
 
 RasterParams ViewReadback::params(const Chunk& chunk, uint32_t pass) const {
@@ -138,13 +85,20 @@ RasterParams ViewReadback::params(const Chunk& chunk, uint32_t pass) const {
   return p;
 }
 
-void ViewReadback::recordIndexPass(VkCommandBuffer cmd, uint32_t pass) const {
-  for (size_t c = 0; c < chunkSets_.size(); ++c) {
-    const Chunk& chunk = cull_.chunks[c];
+void ViewReadback::recordIndexPass(VkCommandBuffer cmd, uint32_t pass) {
+  for (const Chunk& chunk : cull_.chunks) {
     const RasterParams p = params(chunk, pass);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &chunkSets_[c], 0,
-                            nullptr);
-    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+    const VkDeviceSize first = VkDeviceSize(chunk.firstPoint) * 4;
+    const VkDeviceSize count = VkDeviceSize(chunk.count) * 4;
+    bindings_->bind(
+        cmd, {bufferRange(*cull_.survivors, VkDeviceSize(chunk.firstPoint) * sizeof(vec4),
+                          VkDeviceSize(chunk.count) * sizeof(vec4)),
+              bufferRange(*cull_.drawCmds, VkDeviceSize(chunk.firstSegment) * sizeof(DrawCmd),
+                          VkDeviceSize(chunk.segments) * sizeof(DrawCmd)),
+              bufferRange(depths_), bufferRange(*cull_.survivorIndex, first, count),
+              bufferRange(*cull_.survivorIndex, first, count),  // colours: declared, never read
+              bufferRange(indices_)});
+    bindings_->pushConstants(cmd, &p, sizeof(p));
     const uint64_t items =
         uint64_t(chunk.segments) * (segmentPerInvocation_ ? 1 : kPointsPerSegment);
     const uint64_t groups = (items + kRasterWorkgroupSize - 1) / kRasterWorkgroupSize;
@@ -154,27 +108,32 @@ void ViewReadback::recordIndexPass(VkCommandBuffer cmd, uint32_t pass) const {
 
 void ViewReadback::record(VkCommandBuffer cmd) {
   if (!request_.any()) return;
+  const DebugLabel label(ctx_, cmd, "view readback");
   const Image& depth = view_->target().depthImage();
   // The previous frame's index pass and copies -> this frame's copy and fill (WAW).
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   // The frame's depth writes (the fill's load, the draws' tests) -> the copy's read.
-  depthLayout(cmd, depth.handle, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kFragmentTests,
-              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-              VK_ACCESS_2_TRANSFER_READ_BIT);
+  const VkImageMemoryBarrier2 toCopy =
+      imageBarrier(depth.handle, VK_IMAGE_ASPECT_DEPTH_BIT, kFragmentTests,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  pipelineBarrier(cmd, {&toCopy, 1});
   VkBufferImageCopy region = {};
   region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
   region.imageExtent = {width_, height_, 1};
   vkCmdCopyImageToBuffer(cmd, depth.handle, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depths_.handle, 1,
                          &region);
   // The copy's read -> the next frame's depth clear, load or tests, in the layout they expect.
-  depthLayout(cmd, depth.handle, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-              VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
-              kFragmentTests,
-              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  const VkImageMemoryBarrier2 toTests =
+      imageBarrier(depth.handle, VK_IMAGE_ASPECT_DEPTH_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kFragmentTests,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  pipelineBarrier(cmd, {&toTests, 1});
   if (request_.index) {
     vkCmdFillBuffer(cmd, indices_.handle, 0, indices_.size, kRasterEmpty);
     // The depth copy and the fill (transfer writes) and the cull's survivors, DrawCmds and

@@ -9,10 +9,12 @@
 #include "gpu/camera_view.h"
 #include "gpu/pass.h"
 #include "gpu/point_raster.h"
+#include "vk/descriptors.h"
 #include "vk/owned.h"
 #include "vk/resources.h"
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -44,7 +46,7 @@ class ViewReadback : public Pass {
  private:
   void makeIndexPass();
   RasterParams params(const Chunk& chunk, uint32_t pass) const;
-  void recordIndexPass(VkCommandBuffer cmd, uint32_t pass) const;
+  void recordIndexPass(VkCommandBuffer cmd, uint32_t pass);
 
   const Context& ctx_;
   VkFormat depthFormat_;
@@ -55,13 +57,9 @@ class ViewReadback : public Pass {
   Buffer depths_, indices_;  // host-visible: the copy's and the index pass's (uvec2 per pixel)
   std::vector<uint32_t> indexCopy_;  // the indices alone, after the fence
   bool segmentPerInvocation_ = false;
-  vk::DescriptorSetLayout setLayout_;  // made on the first --index-out frame
-  vk::PipelineLayout layout_;
+  std::unique_ptr<PipelineBindings> bindings_;  // made on the first --index-out frame
   vk::Pipeline pipeline_;
-  vk::DescriptorPool pool_;
-  std::vector<VkDescriptorSet> chunkSets_;
   RasterBindings cull_;
-  bool setsStale_ = true;  // the chunk sets do not yet point at this frame's buffers
 };
 
 }  // namespace lookout::gpu

@@ -268,6 +268,7 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
     VK_CHECK(create(instance, &info, nullptr, &messenger));
     messenger_ = vk::DebugMessenger(instance, messenger);
+    debug = loadDebugUtils(instance);
   }
   std::vector<VkPhysicalDevice> pds = physicalDevices(instance);
   for (VkPhysicalDevice pd : pds) devices.push_back(describe(pd));
@@ -275,8 +276,11 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
   physical = pds[chosen];
   readProperties();
   checkAddressSpace();
-  createDevice();
+  createDevice(options.pushDescriptors);
   createPipelineCache();
+  nameObject(*this, VK_OBJECT_TYPE_DEVICE, device.get(), "lookout device");
+  nameObject(*this, VK_OBJECT_TYPE_QUEUE, queue, "lookout queue");
+  nameObject(*this, VK_OBJECT_TYPE_PIPELINE_CACHE, pipelineCache.get(), "pipeline cache");
   memoryBlocks =
       std::make_unique<MemoryBlocks>(device, properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU);
 }
@@ -349,7 +353,31 @@ void Context::readProperties() {
   }
 }
 
-void Context::createDevice() {
+namespace {
+
+bool hasExtension(VkPhysicalDevice pd, const char* name) {
+  uint32_t n = 0;
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr));
+  std::vector<VkExtensionProperties> extensions(n);
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, extensions.data()));
+  return std::any_of(extensions.begin(), extensions.end(), [&](const VkExtensionProperties& e) {
+    return std::strcmp(e.extensionName, name) == 0;
+  });
+}
+
+}  // namespace
+
+void Context::createDevice(bool pushDescriptors) {
+  features.pushDescriptors =
+      pushDescriptors && hasExtension(physical, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
+  if (features.pushDescriptors) {
+    VkPhysicalDevicePushDescriptorPropertiesKHR push = {
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PUSH_DESCRIPTOR_PROPERTIES_KHR};
+    VkPhysicalDeviceProperties2 props = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props.pNext = &push;
+    vkGetPhysicalDeviceProperties2(physical, &props);
+    maxPushDescriptors = push.maxPushDescriptors;
+  }
   FeatureChain available;
   vkGetPhysicalDeviceFeatures2(physical, &available.core);
   features.largePoints = available.core.features.largePoints;
@@ -386,10 +414,19 @@ void Context::createDevice() {
   info.pNext = &enable.core;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queueInfo;
+  const char* pushExtension = VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME;
+  info.enabledExtensionCount = features.pushDescriptors ? 1 : 0;
+  info.ppEnabledExtensionNames = &pushExtension;
   VkDevice created = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDevice(physical, &info, nullptr, &created));
   device = vk::Device(nullptr, created);
   vkGetDeviceQueue(device, queueFamily, 0, &queue);
+  if (features.pushDescriptors) {
+    cmdPushDescriptorSetWithTemplate = reinterpret_cast<PFN_vkCmdPushDescriptorSetWithTemplateKHR>(
+        vkGetDeviceProcAddr(device, "vkCmdPushDescriptorSetWithTemplateKHR"));
+    if (!cmdPushDescriptorSetWithTemplate)
+      throw std::runtime_error("vkCmdPushDescriptorSetWithTemplateKHR is not available");
+  }
 }
 
 void Context::createPipelineCache() {

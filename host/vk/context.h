@@ -3,10 +3,12 @@
 // the pipeline cache. No surface, no window.
 #pragma once
 
+#include "vk/debug_utils.h"
 #include "vk/owned.h"
 
 #include <vulkan/vulkan.h>
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -21,6 +23,8 @@ struct ContextOptions {
   // Khronos validation (core + synchronization) with a messenger that counts every warning and
   // error. Default: on when LOOKOUT_VALIDATION=1.
   bool validation = false;
+  // VK_KHR_push_descriptor where the device has it; false: the descriptor-set fallback (tests).
+  bool pushDescriptors = true;
   // Case-insensitive substring of the device name; empty: LOOKOUT_DEVICE, else the best device.
   std::string device;
 };
@@ -53,6 +57,8 @@ struct OptionalFeatures {
   // 64-bit atomicMin on storage buffers (Vulkan 1.2 shaderBufferInt64Atomics, with shaderInt64):
   // the compute rasterizer's one-pass kernel; without it, its two-pass 32-bit fallback.
   bool int64Atomics = false;
+  // VK_KHR_push_descriptor (vk/descriptors.h): bindings pushed, no sets.
+  bool pushDescriptors = false;
 };
 
 // Validation and performance messages (warning or error) as the messenger received them. Shared,
@@ -78,8 +84,8 @@ class Context {
   void readProperties();           // properties, limits
   void checkAddressSpace() const;  // before createDevice: a CPU device's headroom under ulimit -v,
                                    // memory, the queue family
-  void createDevice();             // the features used, the device and its queue
-  void createPipelineCache();      // from the user's cache directory
+  void createDevice(bool pushDescriptors);  // the features used, the device and its queue
+  void createPipelineCache();               // from the user's cache directory
   std::shared_ptr<ValidationLog> log_;
 
  public:
@@ -113,6 +119,12 @@ class Context {
   vk::PipelineCache pipelineCache;
   std::string pipelineCacheFile;        // "" when not persisted
   size_t pipelineCacheBytesLoaded = 0;  // 0: started cold
+  DebugUtils debug;                     // names and labels: on when validating
+  uint32_t maxPushDescriptors = 0;      // with pushDescriptors
+  PFN_vkCmdPushDescriptorSetWithTemplateKHR cmdPushDescriptorSetWithTemplate = nullptr;
+  // Submitter::begin() calls so far: a recording's fallback descriptor sets are reused once the
+  // next has begun (vk/descriptors.h).
+  mutable std::atomic<uint64_t> recordings{0};
   // Where buffers and images get their memory (vk/memory_blocks.h); last, so it goes first.
   std::unique_ptr<MemoryBlocks> memoryBlocks;
 

@@ -1,8 +1,8 @@
 #include "vk/graphics_pipeline.h"
 
-#include "gpu/render_target.h"
 #include "shared.h"
 #include "vk/check.h"
+#include "vk/target_format.h"
 #include "vk/vk_objects.h"
 
 namespace lookout::gpu {
@@ -30,7 +30,7 @@ VkPipelineDepthStencilStateCreateInfo depthState(bool test) {
 }  // namespace
 
 vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
-                                    const GraphicsPipelineDesc& desc) {
+                                    const GraphicsPipelineDesc& desc, std::source_location where) {
   const vk::ShaderModule vert = makeShaderModule(ctx.device, desc.vert);
   const vk::ShaderModule frag = makeShaderModule(ctx.device, desc.frag);
   const VkPipelineShaderStageCreateInfo stages[2] = {stage(VK_SHADER_STAGE_VERTEX_BIT, vert),
@@ -100,13 +100,15 @@ vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
   VK_CHECK(vkCreateGraphicsPipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline));
+  nameObject(ctx, VK_OBJECT_TYPE_PIPELINE, pipeline, siteName("graphics pipeline", where));
   return vk::Pipeline(ctx.device, pipeline);
 }
 
 // The meshes' pipeline state; the camera's draw (mesh.vert/.frag) and the observer's
 // (observer_mesh.vert/.frag, the decision colour) differ only in their shaders.
 vk::Pipeline createMeshPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat depthFormat,
-                                std::span<const uint32_t> vert, std::span<const uint32_t> frag) {
+                                std::span<const uint32_t> vert, std::span<const uint32_t> frag,
+                                std::source_location where) {
   GraphicsPipelineDesc desc;
   desc.vert = vert;
   desc.frag = frag;
@@ -118,7 +120,7 @@ vk::Pipeline createMeshPipeline(const Context& ctx, VkPipelineLayout layout, VkF
   // Both sides are drawn: a file's mesh may be an open surface (a scan, a flat logo) seen from
   // behind, or wound either way; mesh.frag lights a back face as its front.
   desc.cullMode = VK_CULL_MODE_NONE;
-  return createGraphicsPipeline(ctx, layout, desc);
+  return createGraphicsPipeline(ctx, layout, desc, where);
 }
 
 }  // namespace lookout::gpu

@@ -7,6 +7,7 @@
 #include "vk/owned.h"
 
 #include <cstdint>
+#include <source_location>
 #include <span>
 
 namespace lookout::gpu {
@@ -24,12 +25,14 @@ struct GraphicsPipelineDesc {
 };
 
 vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
-                                    const GraphicsPipelineDesc& desc);
+                                    const GraphicsPipelineDesc& desc,
+                                    std::source_location where = std::source_location::current());
 
 // The meshes' pipeline (triangles, back faces culled, xyz of each vec4) for the render targets'
 // formats; the camera's draw (mesh.vert/.frag) and the observer's (observer_mesh.vert/.frag)
 // differ only in their shaders.
 vk::Pipeline createMeshPipeline(const Context& ctx, VkPipelineLayout layout, VkFormat depthFormat,
-                                std::span<const uint32_t> vert, std::span<const uint32_t> frag);
+                                std::span<const uint32_t> vert, std::span<const uint32_t> frag,
+                                std::source_location where = std::source_location::current());
 
 }  // namespace lookout::gpu

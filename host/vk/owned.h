@@ -91,6 +91,8 @@ using ShaderModule = Owned<VkShaderModule, VkDevice, vkDestroyShaderModule>;
 using DescriptorSetLayout = Owned<VkDescriptorSetLayout, VkDevice, vkDestroyDescriptorSetLayout>;
 using DescriptorPool = Owned<VkDescriptorPool, VkDevice, vkDestroyDescriptorPool>;
 using PipelineLayout = Owned<VkPipelineLayout, VkDevice, vkDestroyPipelineLayout>;
+using DescriptorUpdateTemplate =
+    Owned<VkDescriptorUpdateTemplate, VkDevice, vkDestroyDescriptorUpdateTemplate>;
 using Pipeline = Owned<VkPipeline, VkDevice, vkDestroyPipeline>;
 using QueryPool = Owned<VkQueryPool, VkDevice, vkDestroyQueryPool>;
 }  // namespace vk

@@ -48,7 +48,8 @@ DeviceAllocation allocate(const Context& ctx, const VkMemoryRequirements& req, M
 
 }  // namespace
 
-Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use)
+Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use,
+               std::source_location where)
     : size(bytes) {
   VkBufferCreateInfo info = {VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = bytes;
@@ -57,6 +58,7 @@ Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage,
   VkBuffer buffer = VK_NULL_HANDLE;
   VK_CHECK(vkCreateBuffer(ctx.device, &info, nullptr, &buffer));
   handle = vk::Buffer(ctx.device, buffer);
+  nameObject(ctx, VK_OBJECT_TYPE_BUFFER, buffer, siteName("buffer", where));
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(ctx.device, handle, &req);
   memory = allocate(ctx, req, use, false);
@@ -65,7 +67,7 @@ Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage,
 }
 
 Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUsageFlags usage,
-             VkImageAspectFlags aspect)
+             VkImageAspectFlags aspect, std::source_location where)
     : format(fmt), width(w), height(h) {
   VkImageCreateInfo info = {VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
@@ -81,6 +83,7 @@ Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUs
   VkImage image = VK_NULL_HANDLE;
   VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image));
   handle = vk::Image(ctx.device, image);
+  nameObject(ctx, VK_OBJECT_TYPE_IMAGE, image, siteName("image", where));
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(ctx.device, handle, &req);
   memory = allocate(ctx, req, MemoryUse::DeviceLocal, true);
@@ -93,6 +96,7 @@ Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUs
   VkImageView imageView = VK_NULL_HANDLE;
   VK_CHECK(vkCreateImageView(ctx.device, &viewInfo, nullptr, &imageView));
   view = vk::ImageView(ctx.device, imageView);
+  nameObject(ctx, VK_OBJECT_TYPE_IMAGE_VIEW, imageView, siteName("image view", where));
 }
 
 Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
@@ -112,9 +116,13 @@ Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
   VkFence fence = VK_NULL_HANDLE;
   VK_CHECK(vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence));
   fence_ = vk::Fence(ctx.device, fence);
+  nameObject(ctx, VK_OBJECT_TYPE_COMMAND_POOL, pool, "submitter's command pool");
+  nameObject(ctx, VK_OBJECT_TYPE_COMMAND_BUFFER, cmd_, "submitter's command buffer");
+  nameObject(ctx, VK_OBJECT_TYPE_FENCE, fence, "submitter's fence");
 }
 
 VkCommandBuffer Submitter::begin() {
+  ctx_.recordings.fetch_add(1, std::memory_order_relaxed);
   VK_CHECK(vkResetCommandPool(ctx_.device, pool_, 0));
   VkCommandBufferBeginInfo info = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -172,19 +180,6 @@ void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDev
   if (size == 0) return;
   const VkBufferCopy region = {0, dstOffset, size};
   vkCmdCopyBuffer(cmd, src.handle, dst.handle, 1, &region);
-}
-
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  VkMemoryBarrier2 barrier = {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = srcStage;
-  barrier.srcAccessMask = srcAccess;
-  barrier.dstStageMask = dstStage;
-  barrier.dstAccessMask = dstAccess;
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dep);
 }
 
 }  // namespace lookout::gpu

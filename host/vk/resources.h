@@ -1,12 +1,15 @@
 // Buffers, images and one-shot submission. Each is move-only through its owners (vk/owned.h);
-// nothing is sub-allocated yet (one VkDeviceMemory per resource).
+// their memory is a range of a shared block (vk/memory_blocks.h). Whoever records commands on
+// them records barriers too, so the barrier helpers (vk/barriers.h) come with this header.
 #pragma once
 
+#include "vk/barriers.h"
 #include "vk/context.h"
 #include "vk/memory_blocks.h"
 #include "vk/owned.h"
 
 #include <cstdint>
+#include <source_location>
 #include <span>
 
 namespace lookout::gpu {
@@ -23,7 +26,9 @@ enum class MemoryUse {
 // Default: empty.
 struct Buffer {
   Buffer() = default;
-  Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
+  // Named, when names are on, for the line that made it (vk/debug_utils.h).
+  Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use,
+         std::source_location where = std::source_location::current());
 
   DeviceAllocation memory;  // declared first: given back after the buffer bound to it
   vk::Buffer handle;
@@ -35,7 +40,8 @@ struct Buffer {
 struct Image {
   Image() = default;
   Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat format,
-        VkImageUsageFlags usage, VkImageAspectFlags aspect);
+        VkImageUsageFlags usage, VkImageAspectFlags aspect,
+        std::source_location where = std::source_location::current());
 
   DeviceAllocation memory;
   vk::Image handle;
@@ -69,9 +75,5 @@ void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
 // zero-size region is invalid).
 void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,
                 VkDeviceSize size);
-
-// One global memory barrier (synchronization2): `src` writes made available and visible to `dst`.
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
 }  // namespace lookout::gpu

@@ -24,8 +24,10 @@ VkDescriptorSetLayoutBinding layoutBinding(uint32_t binding, VkDescriptorType ty
 }
 
 vk::DescriptorSetLayout makeSetLayout(VkDevice device,
-                                      std::span<const VkDescriptorSetLayoutBinding> bindings) {
+                                      std::span<const VkDescriptorSetLayoutBinding> bindings,
+                                      VkDescriptorSetLayoutCreateFlags flags) {
   VkDescriptorSetLayoutCreateInfo info = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  info.flags = flags;
   info.bindingCount = uint32_t(bindings.size());
   info.pBindings = bindings.data();
   VkDescriptorSetLayout layout = VK_NULL_HANDLE;
@@ -47,11 +49,11 @@ vk::PipelineLayout makePipelineLayout(VkDevice device,
 }
 
 vk::DescriptorPool makeDescriptorPool(VkDevice device, uint32_t maxSets,
-                                      std::initializer_list<VkDescriptorPoolSize> sizes) {
+                                      std::span<const VkDescriptorPoolSize> sizes) {
   VkDescriptorPoolCreateInfo info = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   info.maxSets = maxSets;
   info.poolSizeCount = uint32_t(sizes.size());
-  info.pPoolSizes = sizes.begin();
+  info.pPoolSizes = sizes.data();
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
   return vk::DescriptorPool(device, pool);
@@ -67,23 +69,11 @@ VkDescriptorSet allocateSet(VkDevice device, VkDescriptorPool pool, VkDescriptor
   return set;
 }
 
-void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding,
-                           VkDescriptorType type, VkBuffer buffer, VkDeviceSize offset,
-                           VkDeviceSize range) {
-  const VkDescriptorBufferInfo info = {buffer, offset, range};
-  VkWriteDescriptorSet write = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = set;
-  write.dstBinding = binding;
-  write.descriptorCount = 1;
-  write.descriptorType = type;
-  write.pBufferInfo = &info;
-  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
-}
-
 vk::Pipeline makeComputePipeline(const Context& ctx, VkPipelineLayout layout,
                                  std::span<const uint32_t> spirv,
                                  const VkSpecializationInfo* specialization,
-                                 VkPipelineShaderStageCreateFlags flags) {
+                                 VkPipelineShaderStageCreateFlags flags,
+                                 std::source_location where) {
   const vk::ShaderModule module = makeShaderModule(ctx.device, spirv);
   VkComputePipelineCreateInfo info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -95,6 +85,7 @@ vk::Pipeline makeComputePipeline(const Context& ctx, VkPipelineLayout layout,
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
   VK_CHECK(vkCreateComputePipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline));
+  nameObject(ctx, VK_OBJECT_TYPE_PIPELINE, pipeline, siteName("compute pipeline", where));
   return vk::Pipeline(ctx.device, pipeline);
 }
 

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <source_location>
 #include <span>
 
 namespace lookout::gpu {
@@ -16,23 +17,22 @@ vk::ShaderModule makeShaderModule(VkDevice device, std::span<const uint32_t> spi
 VkDescriptorSetLayoutBinding layoutBinding(uint32_t binding, VkDescriptorType type,
                                            VkShaderStageFlags stages);
 vk::DescriptorSetLayout makeSetLayout(VkDevice device,
-                                      std::span<const VkDescriptorSetLayoutBinding> bindings);
+                                      std::span<const VkDescriptorSetLayoutBinding> bindings,
+                                      VkDescriptorSetLayoutCreateFlags flags = 0);
 vk::PipelineLayout makePipelineLayout(VkDevice device,
                                       std::initializer_list<VkDescriptorSetLayout> sets,
                                       std::initializer_list<VkPushConstantRange> pushes);
 vk::DescriptorPool makeDescriptorPool(VkDevice device, uint32_t maxSets,
-                                      std::initializer_list<VkDescriptorPoolSize> sizes);
+                                      std::span<const VkDescriptorPoolSize> sizes);
 // Sets are freed with their pool.
 VkDescriptorSet allocateSet(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
-void writeBufferDescriptor(VkDevice device, VkDescriptorSet set, uint32_t binding,
-                           VkDescriptorType type, VkBuffer buffer, VkDeviceSize offset,
-                           VkDeviceSize range);
 
 // "main" of `spirv`, through the context's pipeline cache.
 vk::Pipeline makeComputePipeline(const Context& ctx, VkPipelineLayout layout,
                                  std::span<const uint32_t> spirv,
                                  const VkSpecializationInfo* specialization = nullptr,
-                                 VkPipelineShaderStageCreateFlags flags = 0);
+                                 VkPipelineShaderStageCreateFlags flags = 0,
+                                 std::source_location where = std::source_location::current());
 
 vk::QueryPool makeQueryPool(VkDevice device, VkQueryType type, uint32_t count,
                             VkQueryPipelineStatisticFlags statistics = 0);
