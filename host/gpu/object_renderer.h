@@ -1,9 +1,10 @@
 // The objects: every object's bounding sphere culled on the GPU with the article's tolerance
 // (cull_objects.comp: keep iff (c - eye).Out > t - r), the VkDrawIndexedIndirectCommands the draw
 // reads, and the kept objects' meshes (mesh.vert/.frag). Buffers and pipelines are made once
-// and reused; the buffers are bound as each pass records (vk/descriptors.h). The cull, the draw and the copies back are passes
-// (cullPass(), draw(), readbackPass()): cull() and render() run them in a frame of their own,
-// PointRenderer puts them in a mixed frame (points and objects in one image).
+// and reused; the buffers are bound as each pass records (vk/descriptors.h). The cull, the draw
+// and the copies back are passes (cullPass(), draw(), readbackPass()): cull() and render() run
+// them in a frame of their own, PointRenderer puts them in a mixed frame (points and objects in
+// one image).
 //
 // Two draw paths, which draw the same image:
 // - IndirectCount: the kept objects' commands packed in input order plus a GPU-written draw
