@@ -86,6 +86,9 @@ add_library(lookout_core STATIC
   host/vk/context.cpp
   host/vk/keep_libraries.cpp
   host/vk/resources.cpp
+  host/vk/barriers.cpp
+  host/vk/descriptors.cpp
+  host/vk/debug_utils.cpp
   host/vk/memory_blocks.cpp
   host/vk/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp
@@ -230,6 +233,7 @@ add_library(lookout_app STATIC
   host/app/bench/bench_kernels.cpp
   host/app/bench/bench_mesh.cpp
   host/app/bench/bench_png.cpp
+  host/app/bench/bench_record.cpp
   host/app/bench/bench_render.cpp
   host/app/bench/bench_scene.cpp
   host/app/bench/bench_soak.cpp
