@@ -248,6 +248,8 @@ add_executable(lookout host/app/main.cpp)
 target_link_libraries(lookout PRIVATE lookout_app CLI11::CLI11 lookout_warnings)
 
 # --- the library: the public API (include/lookout/) over one layer (host/api/) ------------------
+# Before any use of CMAKE_INSTALL_*: a fresh configure would export an empty include directory.
+include(GNUInstallDirs)
 # liblookout.so exports the API alone (hidden visibility, the static core's symbols excluded), so
 # a program links it without lookout's own dependencies. Named lookout_api here: the CLI has the
 # target name lookout; installed and exported as lookout::lookout.
@@ -267,7 +269,6 @@ target_compile_features(lookout_api PUBLIC cxx_std_20)
 target_link_libraries(lookout_api PRIVATE lookout_core lookout_warnings)
 target_link_options(lookout_api PRIVATE -Wl,--exclude-libs,ALL)
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(LOOKOUT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/lookout)
 install(TARGETS lookout RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
