@@ -94,13 +94,16 @@ add_library(lookout_core STATIC
   host/gpu/render_target.cpp
   host/vk/graphics_pipeline.cpp
   host/gpu/view_settings.cpp
-  host/gpu/camera_view.cpp
+  host/gpu/camera_pass.cpp
   host/gpu/pipeline_raster.cpp
   host/gpu/compute_raster.cpp
   host/gpu/observer_view.cpp
   host/gpu/observer_pass.cpp
-  host/gpu/point_renderer.cpp
-  host/gpu/view_readback.cpp
+  host/gpu/points.cpp
+  host/gpu/point_readback.cpp
+  host/gpu/rasters.cpp
+  host/gpu/pixel_readback.cpp
+  host/gpu/renderer.cpp
   host/scene/default_scene.cpp
   host/scene/procedural.cpp
   host/scene/point_file.cpp
@@ -123,7 +126,10 @@ add_library(lookout_core STATIC
   host/scene/file_axes.cpp
   host/cpu/cull_objects.cpp
   host/cpu/raster.cpp
-  host/gpu/object_renderer.cpp
+  host/gpu/objects.cpp
+  host/gpu/object_cull_pass.cpp
+  host/gpu/object_draw.cpp
+  host/gpu/object_readback.cpp
   host/gpu/object_observer_draw.cpp
   host/io/png_write.cpp
   host/io/library_versions.cpp

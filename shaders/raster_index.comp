@@ -1,5 +1,5 @@
 #version 460
-// --index-out (gpu/view_readback.h): after every draw of the frame, each survivor is splatted
+// --index-out (gpu/pixel_readback.h): after every draw of the frame, each survivor is splatted
 // again by the compute rasterizer's rule and matched against the final depth of the pixels it
 // covers, in two passes over the survivors: the least distance (in depth texel steps, at most
 // kMatchSteps) of any point's depth to the pixel's, then the lowest input index of the points at

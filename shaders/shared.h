@@ -268,7 +268,7 @@ struct MeshDrawParams {
   uint fogColor;    // linear RGBA8 (unpackUnorm4x8) the far meshes fade to; 0: the default clear
 };
 
-// ---- Observer view of objects (observer_mesh.vert/.frag, ObjectRenderer::recordObserverDraw) --
+// ---- Observer view of objects (observer_mesh.vert/.frag, gpu/object_observer_draw.h) ---------
 // Every object's mesh as the observer sees it, coloured by the main camera's objects cull
 // (cull_object_classify.glsl on the main camera's ObjectCullParams, a uniform in set 1).
 LOOKOUT_CONST uint kBindingObserverObjectCull = 0;  // set 1: uniform ObjectCullParams

@@ -1,8 +1,7 @@
-// The camera's outputs beside its colour (gpu/view_readback.h, image/depth_image.h): a
+// The camera's outputs beside its colour (gpu/pixel_readback.h, image/depth_image.h): a
 // transparent background, the final depth back to distances along Out, and each pixel's point
 // by its input index, with both rasterizers and with a mesh in front of points.
-#include "gpu/object_renderer.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "image/depth_image.h"
 #include "math/angles.h"

@@ -1,7 +1,9 @@
-// The observer's draw of every object (ObjectRenderer::recordObserverDraw) and its pipeline:
-// set 0 the objects' (it reads the spheres), set 1 the main camera's ObjectCullParams (a
-// uniform: with the view-projection it would not fit 128 bytes of push constants).
-#include "gpu/object_renderer.h"
+// The observer's pipeline for the objects: set 0 the objects' (it reads the spheres), set 1 the
+// main camera's ObjectCullParams (a uniform: with the view-projection it would not fit 128 bytes
+// of push constants).
+#include "gpu/object_observer_draw.h"
+
+#include "gpu/render_target.h"
 #include "vk/check.h"
 #include "vk/embedded_shaders.h"
 #include "vk/graphics_pipeline.h"
@@ -12,7 +14,8 @@
 
 namespace lookout::gpu {
 
-void ObjectRenderer::makeObserverPipeline() {
+ObjectObserverDraw::ObjectObserverDraw(const Context& ctx, VkDescriptorSetLayout objects)
+    : ctx_(ctx), depthFormat_(targetDepthFormat(ctx)) {
   observerCull_ =
       Buffer(ctx_, sizeof(ObjectCullParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
   const VkDescriptorSetLayoutBinding binding = layoutBinding(
@@ -24,42 +27,41 @@ void ObjectRenderer::makeObserverPipeline() {
                         VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, observerCull_.handle, 0,
                         sizeof(ObjectCullParams));
   observerLayout_ =
-      makePipelineLayout(ctx_.device, {setLayout_, observerSetLayout_},
+      makePipelineLayout(ctx_.device, {objects, observerSetLayout_},
                          {{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(ObserverMeshParams)}});
   observerPipeline_ = createMeshPipeline(ctx_, observerLayout_, depthFormat_,
                                          spirv::observerMeshVert(), spirv::observerMeshFrag());
 }
 
-uint32_t ObjectRenderer::recordObserverDraw(VkCommandBuffer cmd, const RenderTarget& target,
-                                            const glm::mat4& viewProjection,
-                                            const glm::vec3& observerEye,
-                                            const ObjectFrameParams& mainParams) {
+uint32_t ObjectObserverDraw::record(VkCommandBuffer cmd, const RenderTarget& target,
+                                    const glm::mat4& viewProjection, const glm::vec3& observerEye,
+                                    const Objects& objects, const ObjectFrameParams& mainParams) {
   if (target.colorFormat() != kTargetColorFormat || target.depthFormat() != depthFormat_)
     throw std::runtime_error(
-        "ObjectRenderer: the render target's formats differ from the observer mesh pipeline's");
+        "ObjectObserverDraw: the render target's formats differ from the observer mesh pipeline's");
   // Host write before the submission: vkQueueSubmit makes it visible to the device.
   ObjectCullParams cull = objectCullParams(mainParams);
-  cull.count = count_;
-  cull.meshCount = meshCount_;
+  cull.count = objects.count();
+  cull.meshCount = objects.meshCount();
   std::memcpy(observerCull_.mapped, &cull, sizeof(cull));
-  if (runs_.empty()) return 0;
+  if (objects.runs().empty()) return 0;
 
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, observerPipeline_);
-  const VkDescriptorSet sets[2] = {set_, observerSet_};
+  const VkDescriptorSet sets[2] = {objects.set(), observerSet_};
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, observerLayout_, 0, 2, sets, 0,
                           nullptr);
   VkDeviceSize zero = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, vertices_.handle.ptr(), &zero);
-  vkCmdBindIndexBuffer(cmd, indices_.handle, 0, VK_INDEX_TYPE_UINT32);
+  vkCmdBindVertexBuffers(cmd, 0, 1, objects.vertices().handle.ptr(), &zero);
+  vkCmdBindIndexBuffer(cmd, objects.indices().handle, 0, VK_INDEX_TYPE_UINT32);
   ObserverMeshParams p{};
   p.viewProjection = viewProjection;
   p.observerEye = glm::vec4(observerEye, 1.0f);
   vkCmdPushConstants(cmd, observerLayout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(p), &p);
-  for (const MeshRun& run : runs_) {
-    const MeshRange& m = hostRanges_[run.mesh];
+  for (const Objects::MeshRun& run : objects.runs()) {
+    const MeshRange& m = objects.hostRanges()[run.mesh];
     vkCmdDrawIndexed(cmd, m.indexCount, run.count, m.firstIndex, m.vertexOffset, run.first);
   }
-  return uint32_t(runs_.size());
+  return uint32_t(objects.runs().size());
 }
 
 }  // namespace lookout::gpu

@@ -1,6 +1,6 @@
 #include "gpu/observer_pass.h"
 
-#include "gpu/object_renderer.h"
+#include "gpu/object_observer_draw.h"
 #include "vk/check.h"
 #include "vk/embedded_shaders.h"
 #include "vk/graphics_pipeline.h"
@@ -81,8 +81,8 @@ void ObserverPass::record(VkCommandBuffer cmd) {
   // The meshes bind their own pipeline, layout and sets; the lines rebind this pass's below.
   // Same rendering scope: attachment writes are ordered by rasterization order, no barrier.
   if (objects)
-    objects->renderer->recordObserverDraw(cmd, target_, p.viewProjection,
-                                          glm::vec3(observer.camera.eye), objects->params);
+    objects->draw->record(cmd, target_, p.viewProjection, glm::vec3(observer.camera.eye),
+                          *objects->objects, objects->params);
   if (lineVertices > 0) {
     if (objects) {
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0,

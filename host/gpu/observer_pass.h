@@ -17,12 +17,14 @@
 
 namespace lookout::gpu {
 
-class ObjectRenderer;
+class ObjectObserverDraw;
+class Objects;
 
-// The objects the observer also draws (a scene with objects): every one of them, coloured by the
-// main camera's objects cull on `params`.
+// The objects the observer also draws (a scene with objects): every one of them, drawn by `draw`
+// and coloured by the main camera's objects cull on `params`.
 struct ObserverObjects {
-  ObjectRenderer* renderer;
+  ObjectObserverDraw* draw;
+  const Objects* objects;
   ObjectFrameParams params;
 };
 
@@ -36,7 +38,7 @@ class ObserverPass : public Pass {
 
   // This frame: `count` points of `points` (a vertex buffer of world-space vec4s) coloured by
   // `camera` (the main camera's CullParams), with `objects` every object's mesh
-  // (ObjectRenderer::recordObserverDraw, depth-tested against the points), and the lines on top.
+  // (ObjectObserverDraw, depth-tested against the points), and the lines on top.
   // `points` and `observer` must outlive the frame.
   void set(const Buffer& points, uint32_t count, const CullParams& camera,
            const ObserverView& observer, const ObserverObjects* objects = nullptr);

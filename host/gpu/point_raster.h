@@ -5,7 +5,7 @@
 // vkCmdDrawIndirect; a second implementation fills the same two calls.
 #pragma once
 
-#include "gpu/camera_view.h"
+#include "gpu/camera_pass.h"
 #include "gpu/chunks.h"
 #include "shared.h"
 #include "vk/resources.h"
@@ -38,7 +38,7 @@ struct PointDraw {
   bool overLast = false;
 };
 
-// A rasterizer is a TargetDraw (gpu/camera_view.h) of this frame's PointDraw: work outside the
+// A rasterizer is a TargetDraw (gpu/camera_pass.h) of this frame's PointDraw: work outside the
 // rendering scope in recordBeforeTarget (none for `pipeline`; the cull's writes are already
 // visible to indirect, vertex and copy reads; `compute` draws everything there and fills the
 // target), the points' colour and depth in recordInTarget.

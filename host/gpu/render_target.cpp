@@ -47,7 +47,7 @@ RenderTarget::RenderTarget(const Context& ctx, uint32_t width, uint32_t height) 
   color_ = Image(ctx, width, height, kTargetColorFormat,
                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | fill,
                  VK_IMAGE_ASPECT_COLOR_BIT);
-  // Also a copy source where the format allows: the depth read back (gpu/view_readback.h).
+  // Also a copy source where the format allows: the depth read back (gpu/pixel_readback.h).
   const VkImageUsageFlags readable = supports(ctx, depthFormat, VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)
                                          ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT
                                          : 0;

@@ -1,5 +1,5 @@
 // An offscreen colour + depth target and its host-visible readback buffer: the part of a draw
-// pass that is not about what is drawn. The camera's view (DrawPass) and the observer's view
+// pass that is not about what is drawn. The camera's pass (CameraPass) and the observer's
 // (ObserverPass) each own one. Dynamic rendering; no render pass objects, no swapchain.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The camera's final depth (gpu/view_readback.h) as distances along Out, and the 16-bit image
+// The camera's final depth (gpu/pixel_readback.h) as distances along Out, and the 16-bit image
 // --depth-out writes of them (docs/conventions.md, "Depth and index images").
 #pragma once
 

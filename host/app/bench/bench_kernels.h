@@ -1,5 +1,5 @@
 // The bench's baselines, on the cull interface (shaders/cull_common.glsl) and the points and
-// buffers of a PointRenderer, timed like the renderer's own cull:
+// buffers of a gpu::Points, timed like the renderer's own cull:
 // - nocompact: the stable cull's loads, decision, transform and stores with no compaction (the
 //   device's ceiling for any stable cull), in the work split of the device's stable kernel;
 // - atomic: the peers' cull, one atomicAdd per survivor into each chunk's first DrawCmd.
@@ -7,7 +7,8 @@
 #pragma once
 
 #include "gpu/cull_pass.h"
-#include "gpu/point_renderer.h"
+#include "gpu/points.h"
+#include "gpu/renderer.h"
 
 namespace lookout::app {
 
@@ -16,8 +17,8 @@ const char* baselineName(Baseline b);  // "nocompact", "atomic"
 
 class BaselineCull {
  public:
-  // Binds to the renderer's points; call again after its setPoints.
-  BaselineCull(const gpu::Context& ctx, const gpu::PointRenderer& renderer);
+  // Binds to the points; make one again after their set().
+  BaselineCull(const gpu::Context& ctx, const gpu::Points& points);
   // One frame of the baseline's cull; only the times of the result are filled.
   gpu::FrameResult run(Baseline baseline, const gpu::CullParams& params);
 
@@ -30,7 +31,7 @@ class BaselineCull {
   gpu::CullKernelCode code(Baseline baseline) const;
 
   const gpu::Context& ctx_;
-  const gpu::PointRenderer& renderer_;
+  const gpu::Points& points_;
   gpu::Submitter submitter_;
   gpu::FrameClock clock_;
   gpu::Buffer params_;

@@ -4,7 +4,7 @@
 #include "app/bench/bench_scene.h"
 #include "app/cli/stopwatch.h"
 #include "app/render/render_path.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "io/png_queue.h"
 #include "io/png_write.h"
 
@@ -42,15 +42,20 @@ gpu::ViewSettings benchView(const RenderBenchArgs& args, const BenchFrustum& f) 
 // compute kind remakes its rasterizer, whose first frame would then be timed.
 struct Rasters {
   std::vector<gpu::RasterKind> kinds;
-  std::vector<std::unique_ptr<gpu::PointRenderer>> renderers;
-  Rasters(const gpu::Context& ctx, const std::vector<glm::vec4>& points,
+  std::vector<std::unique_ptr<gpu::Renderer>> renderers;
+  std::vector<std::unique_ptr<gpu::Points>> points;
+  Rasters(const gpu::Context& ctx, const std::vector<glm::vec4>& cloud,
           std::vector<gpu::RasterKind> list)
       : kinds(std::move(list)) {
-    for (const gpu::RasterKind k : kinds) {
-      renderers.push_back(std::make_unique<gpu::PointRenderer>(ctx));
-      renderers.back()->setPoints(points);
-      renderers.back()->setRaster(k);
+    for (size_t i = 0; i < kinds.size(); ++i) {
+      renderers.push_back(std::make_unique<gpu::Renderer>(ctx));
+      points.push_back(std::make_unique<gpu::Points>(ctx));
+      points.back()->set(cloud);
     }
+  }
+  gpu::FrameResult run(size_t i, const gpu::CullParams& params, const gpu::ViewSettings& view) {
+    return renderers[i]->run(
+        {.points = points[i].get(), .cull = params, .view = view, .raster = kinds[i]});
   }
 };
 
@@ -58,10 +63,10 @@ struct Rasters {
 // by the rasterizer asked for.
 gpu::FrameResult frame(Rasters& r, size_t i, const gpu::CullParams& params,
                        const gpu::ViewSettings& view) {
-  const gpu::FrameResult f = r.renderers[i]->render(params, view);
-  if (f.stats.kept != r.renderers[i]->pointCount())
+  const gpu::FrameResult f = r.run(i, params, view);
+  if (f.stats.kept != r.points[i]->count())
     throw std::runtime_error("bench: the cull kept " + std::to_string(f.stats.kept) + " of " +
-                             std::to_string(r.renderers[i]->pointCount()) +
+                             std::to_string(r.points[i]->count()) +
                              " frustum points; not benchmarking");
   if (std::strcmp(f.raster, gpu::rasterKindName(r.kinds[i])) != 0)
     throw std::runtime_error(std::string("bench: asked for the ") +
@@ -122,7 +127,7 @@ double sequenceFps(Rasters& r, size_t i, const gpu::ViewSettings& view, int fram
   for (int n = 1; n <= frames; ++n) {
     yaw(camera, kPathYawDegrees * kPi / 180);
     moveForward(camera, kPathForward);
-    r.renderers[i]->render(gpu::makeCullParams(camera, 0.0f), view);
+    r.run(i, gpu::makeCullParams(camera, 0.0f), view);
     if (!writer.push(frameName(out, uint64_t(n), digitsFor(uint64_t(frames))),
                      r.renderers[i]->pixels(), view.width, view.height))
       break;
@@ -179,10 +184,12 @@ RenderBench benchRender(const gpu::Context& ctx, const RenderBenchArgs& args) {
     out.computeSkipped = "the device has no 64-bit storage-buffer atomics";
   kinds.push_back(gpu::RasterKind::Compute32);
   {
-    gpu::PointRenderer probe(ctx);  // what auto picks for this frame
-    probe.setPoints(std::span(points).first(std::min<size_t>(points.size(), 1)));
-    probe.setRaster(gpu::RasterKind::Auto);
-    out.autoRaster = probe.render(params, view).raster;
+    gpu::Renderer probe(ctx);  // what auto picks for this frame
+    gpu::Points one(ctx);
+    one.set(std::span(points).first(std::min<size_t>(points.size(), 1)));
+    out.autoRaster =
+        probe.run({.points = &one, .cull = params, .view = view, .raster = gpu::RasterKind::Auto})
+            .raster;
   }
   Rasters rasters(ctx, points, kinds);
 

@@ -31,16 +31,18 @@ double residentMb() {
 SoakResult benchSoak(const DeviceArgs& device, uint64_t frames, uint32_t width, uint32_t height) {
   const scene::SceneSource source = scene::loadScene("default", "");
   gpu::Context ctx(contextOptions(device));
-  gpu::PointRenderer renderer(ctx);
-  std::optional<gpu::ObjectRenderer> objects;
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
+  std::optional<gpu::Objects> objects;
   gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
   if (source.hasObjects) {
     objects.emplace(ctx, source.meshes);
     if (objects->supports(gpu::DrawPath::IndirectCount)) path = gpu::DrawPath::IndirectCount;
   }
-  renderer.setPoints(source.scene.points);
-  if (objects) objects->setObjects(source.objects.spheres, source.objects.meshIds);
-  const Gpu g{ctx, renderer, objects ? &*objects : nullptr, path};
+  points.set(source.scene.points);
+  if (objects) objects->set(source.objects.spheres, source.objects.meshIds);
+  const Gpu g{ctx, renderer, points, objects ? &*objects : nullptr, path, gpu::RasterKind::Pipeline,
+              {}};
 
   gpu::ViewSettings view;
   view.width = width;

@@ -3,7 +3,7 @@
 
 #include "app/bench/bench_scene.h"
 #include "app/cli/stopwatch.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -31,9 +31,10 @@ double startup(const DeviceArgs& device, const std::vector<glm::vec4>& points) {
   view.height = 64;
   const auto t = Clock::now();
   gpu::Context ctx(contextOptions(device));
-  gpu::PointRenderer renderer(ctx);
-  renderer.setPoints(points);
-  renderer.render(gpu::makeCullParams(benchCamera(), 0.0f), view);
+  gpu::Renderer renderer(ctx);
+  gpu::Points cloud(ctx);
+  cloud.set(points);
+  renderer.run({.points = &cloud, .cull = gpu::makeCullParams(benchCamera(), 0.0f), .view = view});
   return msSince(t);
 }
 

@@ -17,7 +17,7 @@
 #include "app/cli/report.h"
 #include "app/cli/usage_error.h"
 #include "cpu/cull.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
 #include "scene/camera_path.h"
@@ -150,8 +150,9 @@ struct CullBench {
 CullBench benchCull(const gpu::Context& ctx, const BenchArgs& args) {
   std::fprintf(stderr, "bench: generating %" PRIu64 " points...\n", args.count);
   const std::vector<glm::vec4> points = benchPoints(args.count);
-  gpu::PointRenderer renderer(ctx);
-  renderer.setPoints(points);
+  gpu::Renderer renderer(ctx);
+  gpu::Points gpuPoints(ctx);
+  gpuPoints.set(points);
 
   Camera camera = makeCamera({-1, 0, 1}, {-2, 0, 2});
   pitch(camera, kPi / 4);
@@ -169,7 +170,9 @@ CullBench benchCull(const gpu::Context& ctx, const BenchArgs& args) {
     const cpu::CullResult ref = cpu::cullPoints(points, behind);
     for (const gpu::CullKernel kernel : {chosen, other}) {
       gpu::CullOutput out;
-      const CullStats gpuStats = renderer.cull(behind, &out, kernel).stats;
+      const CullStats gpuStats =
+          renderer.run({.points = &gpuPoints, .cull = behind, .kernel = kernel, .survivors = &out})
+              .stats;
       checkAgainstReference(gpu::kernelName(kernel), gpuStats, out, ref);
     }
     std::printf("check   %s and %s == CPU reference (%" PRIu64 " of %" PRIu64
@@ -178,10 +181,10 @@ CullBench benchCull(const gpu::Context& ctx, const BenchArgs& args) {
                 100.0 * double(ref.stats.culled) / double(ref.stats.pointsIn));
   }
 
-  BaselineCull baselines(ctx, renderer);
+  BaselineCull baselines(ctx, gpuPoints);
   const auto baseline = [&](Baseline b) { return [&, b] { return baselines.run(b, behind); }; };
   const auto stable = [&](gpu::CullKernel k, const gpu::CullParams& p) {
-    return [&, k] { return renderer.cull(p, nullptr, k); };
+    return [&, k] { return renderer.run({.points = &gpuPoints, .cull = p, .kernel = k}); };
   };
   const std::vector<Variant> variants = {{"nocompact", baseline(Baseline::NoCompact)},
                                          {"atomic", baseline(Baseline::Atomic)},
@@ -189,7 +192,7 @@ CullBench benchCull(const gpu::Context& ctx, const BenchArgs& args) {
                                          {"stable_frustum", stable(chosen, frustum)},
                                          {gpu::kernelName(other), stable(other, behind)}};
   CullBench b;
-  b.rows = measure(variants, renderer.pointCount(), args.repeat);
+  b.rows = measure(variants, gpuPoints.count(), args.repeat);
   std::printf("\n%-16s %12s %14s %10s %10s %10s\n", "kernel", "points", "points/s", "median ms",
               "min ms", "max ms");
   for (const Row& r : b.rows)
@@ -207,7 +210,7 @@ CullBench benchCull(const gpu::Context& ctx, const BenchArgs& args) {
   std::printf(
       "(GPU timestamps around the dispatches, median of %d interleaved rounds after a warm-up; %u "
       "dispatch%s of %u segments)\n",
-      args.repeat, uint32_t(renderer.chunks().size()), renderer.chunks().size() == 1 ? "" : "es",
+      args.repeat, uint32_t(gpuPoints.chunks().size()), gpuPoints.chunks().size() == 1 ? "" : "es",
       uint32_t((args.count + gpu::kPointsPerSegment - 1) / gpu::kPointsPerSegment));
   return b;
 }

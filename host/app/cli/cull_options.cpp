@@ -2,7 +2,7 @@
 #include "app/cli/usage_error.h"
 
 #include "app/cli/report.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 
 #include "cull/cull_settings.h"
 #include "cull/cull_stats.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "io/json_out.h"
 
 #include <cstdio>

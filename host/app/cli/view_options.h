@@ -3,7 +3,7 @@
 // its other options, in the order --help lists them.)
 #pragma once
 
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 
 #include <CLI/CLI.hpp>
 

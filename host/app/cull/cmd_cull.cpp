@@ -15,8 +15,7 @@
 #include "app/trace/trace.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
-#include "gpu/object_renderer.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "io/atomic_file.h"
 #include "io/json_out.h"
 #include "scene/fit.h"
@@ -152,7 +151,8 @@ int cullPointsStreamed(const CullCmdArgs& args, const CameraSetup& cam) {
   camera.eye -= scene::toWorld(cam.axes, origin);
   const gpu::CullParams params = makeParams(camera, args.cull);
   gpu::Context ctx(contextOptions(args.device));
-  gpu::PointRenderer renderer(ctx);
+  gpu::Renderer renderer(ctx);
+  gpu::Points gpuPoints(ctx);
   scene::PointReader reader = scene::PointReader::open(args.points);
   reader.setOrigin(origin);
   PointStream stream(std::move(reader), streamChunkPoints(), cam.axes);
@@ -163,9 +163,9 @@ int cullPointsStreamed(const CullCmdArgs& args, const CameraSetup& cam) {
   bool header = false;
   for (const scene::PointChunk* c; (c = stream.next()) != nullptr; ++chunks) {
     throwIfStopped();
-    renderer.setPoints(c->points);
+    gpuPoints.set(c->points);
     gpu::CullOutput out;
-    stats += renderer.cull(params, &out).stats;
+    stats += renderer.run({.points = &gpuPoints, .cull = params, .survivors = &out}).stats;
     if (csv) {
       const CsvAttributes a = args.attributes
                                   ? CsvAttributes{c->colors, c->intensity, c->classification}
@@ -243,10 +243,12 @@ int cullPointsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     statsJson = {{"backend", "cpu"}, {"stats", cullStatsJson(stats)}};
   } else {
     gpu::Context ctx(contextOptions(args.device));
-    gpu::PointRenderer renderer(ctx);
-    renderer.setPoints(points);
+    gpu::Renderer renderer(ctx);
+    gpu::Points gpuPoints(ctx);
+    gpuPoints.set(points);
     gpu::CullOutput out;
-    const gpu::FrameResult f = renderer.cull(params, &out);
+    const gpu::FrameResult f =
+        renderer.run({.points = &gpuPoints, .cull = params, .survivors = &out});
     if (!args.trace.empty()) {  // one output, complete before the CSV is written
       TraceOutput trace(args.trace);
       writeTraceCamera(trace.dir(), cam, cam.final, params);
@@ -314,14 +316,17 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
     std::printf("\n");
   } else {
     gpu::Context ctx(contextOptions(args.device));
-    gpu::ObjectRenderer renderer(ctx, scene::makeMeshLibrary());
+    gpu::Objects objects(ctx, scene::makeMeshLibrary());
+    gpu::Renderer renderer(ctx);
     const std::vector<uint32_t> meshIds(spheres.size(), 0);
-    renderer.setObjects(spheres, meshIds);
-    const gpu::DrawPath path = renderer.supports(gpu::DrawPath::IndirectCount)
+    objects.set(spheres, meshIds);
+    const gpu::DrawPath path = objects.supports(gpu::DrawPath::IndirectCount)
                                    ? gpu::DrawPath::IndirectCount
                                    : gpu::DrawPath::PerObjectFallback;
     std::vector<gpu::DrawIndexedCmd> commands;
-    const gpu::ObjectFrame f = renderer.cull(params, path, &commands);
+    const gpu::FrameResult frame = renderer.run(
+        {.objects = &objects, .objectCull = params, .path = path, .commands = &commands});
+    const gpu::ObjectResult& f = *frame.objects;
     if (!args.trace.empty()) {  // one output, complete before the CSV is written
       TraceOutput trace(args.trace);
       writeTraceCamera(trace.dir(), cam, cam.final, makeParams(cam.final, args.cull));
@@ -349,7 +354,7 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
           "firstInstance %u}\n",
           i, c.indexCount, c.instanceCount, c.firstIndex, c.vertexOffset, c.firstInstance);
     }
-    if (f.gpu.valid) std::printf("gpu     cull %.2f ms (timestamps)\n", f.gpu.cullMs);
+    if (frame.gpu.valid) std::printf("gpu     cull %.2f ms (timestamps)\n", frame.gpu.cullMs);
     code = validationExitCode(ctx, 0);
   }
   std::printf("time    load %.1f ms  cull %.1f ms\n", loadMs, msSince(t));

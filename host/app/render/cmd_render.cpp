@@ -1,14 +1,14 @@
 // `lookout render` (and `lookout` with no arguments): a scene (an embedded one, a point file or
 // an OBJ mesh) culled and drawn on the GPU from the camera, written as a PNG; with --path, a
 // numbered sequence of PNGs along a camera path (scene/camera_path.h). Scenes with objects
-// (objects, mix, a mesh file) add an ObjectRenderer whose cull and draw PointRenderer records into
-// the same frame: points and meshes in one image with one depth buffer.
+// (objects, mix, a mesh file) add their Objects, culled and drawn in the same frame as the
+// points: points and meshes in one image with one depth buffer.
 //
 // This file is the options and the order of the calls: the scene comes from scene/scene_source.h,
 // a frame's GPU work from app/render/render_frame.h, a sequence from app/render/render_path.h, the
 // lines and the --stats JSON from app/render/render_report.h.
 //
-// A sequence reuses one Context and one PointRenderer: the device, pipelines, buffers and
+// A sequence reuses one Context and one Renderer: the device, pipelines, buffers and
 // command buffers are made once and the points uploaded once; each frame only rewrites the
 // camera uniform and re-records the commands.
 #include "app/cli/axes_options.h"
@@ -107,7 +107,7 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
   const ObserverMode mode = observerMode(args.observer);
   const FrameInputs in = frameInputs(camera, cullSettings(args, view), view, mode, source);
   auto t = Clock::now();
-  const Frame frame = renderFrame(g, in);
+  const gpu::FrameResult frame = renderFrame(g, in);
   stages.emplace_back("gpu_frame", msSince(t));
   if (const int signal = StopOnSignal::received()) {
     std::fprintf(stderr, "lookout: stopped by %s; wrote nothing\n", signalName(signal));
@@ -144,7 +144,7 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
   printSceneNote(source);
   printFrameStats(source, frame);
   printStages(stages);
-  printGpuTimes(stdout, frame.points, true);
+  printGpuTimes(stdout, frame, true);
   stages.emplace_back("total", msSince(start));
   std::optional<io::OutputFile> statsFile;
   if (!args.stats.empty()) {
@@ -179,7 +179,7 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
 // --- the command -----------------------------------------------------------------------------
 
 // --draw-path: count when asked, or (auto) when the device has drawIndirectCount.
-gpu::DrawPath drawPathFor(const std::string& drawPath, const gpu::ObjectRenderer& objects) {
+gpu::DrawPath drawPathFor(const std::string& drawPath, const gpu::Objects& objects) {
   const gpu::DrawPath path =
       drawPath == "count" || (drawPath == "auto" && objects.supports(gpu::DrawPath::IndirectCount))
           ? gpu::DrawPath::IndirectCount
@@ -283,10 +283,9 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
 
   t = Clock::now();
   gpu::Context ctx(contextOptions(args.device));
-  gpu::PointRenderer renderer(ctx);
-  renderer.setRaster(args.raster);  // an explicit compute kind the device lacks fails here
-  renderer.setReadback(outputs.request());
-  std::optional<gpu::ObjectRenderer> objects;
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
+  std::optional<gpu::Objects> objects;
   gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
   if (source.hasObjects) {
     objects.emplace(ctx, source.meshes);
@@ -296,9 +295,9 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
 
   t = Clock::now();
   try {
-    renderer.setPoints(source.scene.points);  // once, also for a sequence: the scene is static
-    renderer.setColors(source.scene.colors);  // none: the depth ramp
-    if (objects) objects->setObjects(source.objects.spheres, source.objects.meshIds);
+    points.set(source.scene.points);        // once, also for a sequence: the scene is static
+    points.setColors(source.scene.colors);  // none: the depth ramp
+    if (objects) objects->set(source.objects.spheres, source.objects.meshIds);
   } catch (const std::runtime_error& e) {
     // Out of device (or host) memory: say what was being stored and which option sized it.
     throw std::runtime_error("--scene " + args.scene + ": cannot upload its " +
@@ -309,7 +308,8 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   }
   stages.emplace_back("upload", msSince(t));
 
-  const Gpu g{ctx, renderer, objects ? &*objects : nullptr, path};
+  const Gpu g{ctx,  renderer,    points,           objects ? &*objects : nullptr,
+              path, args.raster, outputs.request()};
   if (steps.empty()) return renderOne(args, cam, camera, view, source, g, stages, start);
   const PathRun run{
       args.path, args.out, args.stats, cullSettings(args, view), observerMode(args.observer),

@@ -119,7 +119,7 @@ void checkDistinctFiles(const std::vector<NamedPath>& outputs,
   }
 }
 
-FrameData frameData(const FrameOutputs& o, const gpu::PointRenderer& renderer,
+FrameData frameData(const FrameOutputs& o, const gpu::Renderer& renderer,
                     const gpu::ViewSettings& view) {
   FrameData f;
   f.width = view.width;

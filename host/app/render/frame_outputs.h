@@ -1,12 +1,12 @@
 // `lookout render`'s outputs beside the colour PNG: --depth-out (a 16-bit PNG of the distance
 // along Out), --index-out (each pixel's point as its input index) and --shade edl (eye-dome
-// lighting of the colour image), all from the camera's final depth (gpu/view_readback.h), for a
+// lighting of the colour image), all from the camera's final depth (gpu/pixel_readback.h), for a
 // single frame, every frame of a --path, or a streamed file (docs/conventions.md, "Depth and
 // index images").
 #pragma once
 
 #include "app/render/render_frame.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "image/eye_dome.h"
 #include "io/atomic_file.h"
 
@@ -62,7 +62,7 @@ struct FrameData {
   std::span<const uint32_t> indices;  // per pixel; empty: not asked
   uint32_t width = 0, height = 0;
 };
-FrameData frameData(const FrameOutputs& outputs, const gpu::PointRenderer& renderer,
+FrameData frameData(const FrameOutputs& outputs, const gpu::Renderer& renderer,
                     const gpu::ViewSettings& view);
 
 // --shade on the camera's image: a copy shaded in `scratch` (the image itself without --shade).

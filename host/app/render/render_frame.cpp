@@ -20,22 +20,24 @@ FrameInputs frameInputs(const Camera& fileCamera, const CullSettings& cull, gpu:
   return in;
 }
 
-Frame renderFrame(const Gpu& g, const FrameInputs& in) {
-  Frame f;
-  f.path = g.path;
-  gpu::FrameLayers layers;
-  if (in.observer) layers.observer = &*in.observer;
-  std::optional<gpu::ObjectLayer> objects;
-  if (g.objects) {
-    f.objects.emplace();
-    objects.emplace(gpu::ObjectLayer{*g.objects, in.objects, g.path, *f.objects});
-    layers.objects = &*objects;
-  }
-  f.points = g.renderer.render(in.cull, in.view, layers);
-  return f;
+gpu::FrameDesc frameDesc(const Gpu& g, const FrameInputs& in) {
+  return {.points = &g.points,
+          .objects = g.objects,
+          .cull = in.cull,
+          .objectCull = in.objects,
+          .path = g.path,
+          .view = in.view,
+          .raster = g.raster,
+          .readback = g.readback,
+          .observer = in.observer ? &*in.observer : nullptr,
+          .overLast = in.overLast};
 }
 
-OutImage outImage(ObserverMode observer, const gpu::PointRenderer& renderer,
+gpu::FrameResult renderFrame(const Gpu& g, const FrameInputs& in) {
+  return g.renderer.run(frameDesc(g, in));
+}
+
+OutImage outImage(ObserverMode observer, const gpu::Renderer& renderer,
                   const gpu::ViewSettings& view, std::vector<uint8_t>& scratch) {
   switch (observer) {
     case ObserverMode::None:

@@ -1,13 +1,14 @@
-// One frame of `lookout render` on the GPU: what it is drawn with, the one function that calls
-// PointRenderer::render, and the image --out receives. A single frame and every frame of a --path
+// One frame of `lookout render` on the GPU: what it is drawn with, the one function that runs
+// it (gpu::Renderer::run), and the image --out receives. A single frame and every frame of a --path
 // sequence go through here.
 #pragma once
 
 #include "cull/cull_settings.h"
 #include "gpu/cull_params.h"
-#include "gpu/object_renderer.h"
+#include "gpu/objects.h"
 #include "gpu/observer_view.h"
-#include "gpu/point_renderer.h"
+#include "gpu/points.h"
+#include "gpu/renderer.h"
 #include "scene/scene_source.h"
 #include "vk/context.h"
 
@@ -24,9 +25,12 @@ enum class ObserverMode { None, Only, SideBySide };
 // The GPU side of a run, made once and reused by every frame.
 struct Gpu {
   gpu::Context& ctx;
-  gpu::PointRenderer& renderer;
-  gpu::ObjectRenderer* objects;  // null for a scene of points only
+  gpu::Renderer& renderer;
+  gpu::Points& points;
+  gpu::Objects* objects;  // null for a scene of points only
   gpu::DrawPath path;
+  gpu::RasterKind raster;         // --raster
+  gpu::ReadbackRequest readback;  // --depth-out, --index-out, --shade
 };
 
 // What a frame from one camera is drawn with.
@@ -35,20 +39,17 @@ struct FrameInputs {
   gpu::CullParams cull;                       // the points'
   gpu::ObjectFrameParams objects;             // the objects' (unused for a scene of points)
   std::optional<gpu::ObserverView> observer;  // unless ObserverMode::None
+  bool overLast = false;                      // a streamed chunk: drawn over the last chunk's image
 };
 // The scene's depth ramp from `camera`, the points' and the objects' cull made from one
 // CullSettings, and the observer placed from that cull.
 FrameInputs frameInputs(const Camera& camera, const CullSettings& cull, gpu::ViewSettings view,
                         ObserverMode observer, const scene::SceneSource& source);
 
-// A frame of any scene: the points' counts and times, and the objects' counts when it has some.
-struct Frame {
-  gpu::FrameResult points;
-  std::optional<gpu::ObjectFrame> objects;
-  gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
-};
-// Cull and draw one frame (with the objects and the observer when there are), read back.
-Frame renderFrame(const Gpu& g, const FrameInputs& in);
+// The frame from one camera: the scene's points, its objects when it has some, the observer
+// when asked. Cull and draw it, read back (the points' counts and times, the objects' counts).
+gpu::FrameDesc frameDesc(const Gpu& g, const FrameInputs& in);
+gpu::FrameResult renderFrame(const Gpu& g, const FrameInputs& in);
 
 // What --out receives of the last frame: the camera's view; with --observer the observer's; with
 // --observer side-by-side both (left the camera's, right the observer's), composed in `scratch`.
@@ -56,7 +57,7 @@ struct OutImage {
   std::span<const uint8_t> pixels;
   uint32_t width, height;
 };
-OutImage outImage(ObserverMode observer, const gpu::PointRenderer& renderer,
+OutImage outImage(ObserverMode observer, const gpu::Renderer& renderer,
                   const gpu::ViewSettings& view, std::vector<uint8_t>& scratch);
 
 }  // namespace lookout::app

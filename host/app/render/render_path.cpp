@@ -59,8 +59,8 @@ struct FrameRecord {
   std::string file;
   size_t line = 0;
   Camera camera;
-  Frame result;
-  double renderMs = 0;   // host wall time of PointRenderer::render (cull, draw, readback)
+  gpu::FrameResult result;
+  double renderMs = 0;   // host wall time of Renderer::run (cull, draw, readback)
   double pngWaitMs = 0;  // blocked on the writer queue (the writer was behind)
 };
 
@@ -77,7 +77,7 @@ struct Frames {
 std::string progressLine(const FrameRecord& f) {
   char buf[96];
   std::string line = f.file;
-  std::snprintf(buf, sizeof buf, "  %llu kept", (unsigned long long)f.result.points.stats.kept);
+  std::snprintf(buf, sizeof buf, "  %llu kept", (unsigned long long)f.result.stats.kept);
   line += buf;
   if (f.result.objects) {
     std::snprintf(buf, sizeof buf, ", %u objects kept", f.result.objects->stats.kept);

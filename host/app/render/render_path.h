@@ -1,5 +1,5 @@
 // `lookout render --path FILE`: a numbered sequence of PNGs along a camera path
-// (scene/camera_path.h), on one Context and one PointRenderer, with PNG encoding on a writer
+// (scene/camera_path.h), on one Context and one Renderer, with PNG encoding on a writer
 // thread (io/png_queue.h) so that encoding frame k overlaps drawing frame k+1.
 #pragma once
 

@@ -41,10 +41,10 @@ void printSceneNote(const scene::SceneSource& s) {
 
 // "objects 10000 in, 5120 kept, 4880 culled (48.8%, ...): ..., 0 non-finite; draw path
 // IndirectCount, 1 indirect call"
-void printFrameStats(const scene::SceneSource& source, const Frame& f) {
-  if (!source.hasObjects || !source.scene.points.empty()) printCullStats(stdout, f.points.stats);
+void printFrameStats(const scene::SceneSource& source, const gpu::FrameResult& f) {
+  if (!source.hasObjects || !source.scene.points.empty()) printCullStats(stdout, f.stats);
   // An image of the background alone is said so on stderr, where a script looks for trouble.
-  const CullStats& p = f.points.stats;
+  const CullStats& p = f.stats;
   if (p.kept == 0 && (!f.objects || f.objects->stats.kept == 0)) {
     const std::string why = p.pointsIn == 0 && !f.objects ? "the scene has no points"
                             : p.nonFinite == p.pointsIn && !f.objects
@@ -54,7 +54,7 @@ void printFrameStats(const scene::SceneSource& source, const Frame& f) {
   }
   if (!f.objects) return;
   printObjectCounts(stdout, f.objects->stats);
-  std::printf("; draw path %s, %u indirect call%s\n", gpu::drawPathName(f.path),
+  std::printf("; draw path %s, %u indirect call%s\n", gpu::drawPathName(f.objects->path),
               f.objects->drawCalls, f.objects->drawCalls == 1 ? "" : "s");
 }
 
@@ -70,16 +70,15 @@ io::Json stagesJson(const Stages& stages) {
   return j;
 }
 
-void addFrameJson(io::Json& j, const Camera& camera, const Frame& frame) {
-  const gpu::FrameResult& f = frame.points;
+void addFrameJson(io::Json& j, const Camera& camera, const gpu::FrameResult& f) {
   const glm::dvec3 o = lookout::out(camera.R);
   j["eye"] = {camera.eye.x, camera.eye.y, camera.eye.z};
   j["out"] = {o.x, o.y, o.z};
   j["stats"] = cullStatsJson(f.stats);
-  if (frame.objects) {
-    io::Json objects = objectCountsJson(frame.objects->stats);
-    objects["draw_path"] = gpu::drawPathName(frame.path);
-    objects["draw_calls"] = frame.objects->drawCalls;
+  if (f.objects) {
+    io::Json objects = objectCountsJson(f.objects->stats);
+    objects["draw_path"] = gpu::drawPathName(f.objects->path);
+    objects["draw_calls"] = f.objects->drawCalls;
     j["objects"] = objects;
   }
   if (f.gpu.valid)

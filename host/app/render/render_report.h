@@ -23,7 +23,7 @@ void printDevice(const gpu::Context& ctx);
 // "mesh    FILE.obj: N triangles, bounding sphere ..." when the scene has an OBJ mesh.
 void printSceneNote(const scene::SceneSource& s);
 // The points' line (unless the scene is objects alone) and the objects' line with the draw path.
-void printFrameStats(const scene::SceneSource& source, const Frame& f);
+void printFrameStats(const scene::SceneSource& source, const gpu::FrameResult& f);
 // "time    scene 52.1 ms  vulkan_init 94.0 ms  ...", two spaces between stages.
 void printStages(const Stages& stages);
 
@@ -32,6 +32,6 @@ io::Json stagesJson(const Stages& stages);
 // Adds the keys one frame has in the single-frame file and in each entry of a sequence's
 // "frames": eye, out, stats, objects (with objects), gpu_ms (with timestamps),
 // compute_invocations.
-void addFrameJson(io::Json& j, const Camera& camera, const Frame& frame);
+void addFrameJson(io::Json& j, const Camera& camera, const gpu::FrameResult& f);
 
 }  // namespace lookout::app

@@ -182,22 +182,23 @@ int renderStreamed(const StreamRender& r) {
 
   t = Clock::now();
   gpu::Context ctx(contextOptions(r.device));
-  gpu::PointRenderer renderer(ctx);
-  // The 32-bit compute fallback cannot draw over the last frame: auto takes the pipeline there.
-  renderer.setRaster(r.raster == gpu::RasterKind::Auto && !ctx.features.int64Atomics
-                         ? gpu::RasterKind::Pipeline
-                         : r.raster);
-  renderer.setReadback(r.outputs.request());
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
   stages.emplace_back("vulkan_init", msSince(t));
 
-  const Gpu g{ctx, renderer, nullptr, gpu::DrawPath::PerObjectFallback};
-  const FrameInputs in = frameInputs(camera, r.cull, view, ObserverMode::None, source);
+  // The 32-bit compute fallback cannot draw over the last frame: auto takes the pipeline there.
+  const gpu::RasterKind raster = r.raster == gpu::RasterKind::Auto && !ctx.features.int64Atomics
+                                     ? gpu::RasterKind::Pipeline
+                                     : r.raster;
+  const Gpu g{ctx,    renderer,           points, nullptr, gpu::DrawPath::PerObjectFallback,
+              raster, r.outputs.request()};
+  FrameInputs in = frameInputs(camera, r.cull, view, ObserverMode::None, source);
   scene::PointReader reader = scene::PointReader::open(r.file);
   reader.setOrigin(fileOrigin);
   PointStream stream(std::move(reader), r.chunkPoints, source.axes);
   const uint64_t chunks = (bounds.points + r.chunkPoints - 1) / r.chunkPoints;
   Progress progress(std::max<uint64_t>(chunks, 1), "chunk");
-  Frame total;
+  gpu::FrameResult total;
   std::vector<uint32_t> solid;
   t = Clock::now();
   uint64_t k = 0, base = 0;
@@ -209,20 +210,20 @@ int renderStreamed(const StreamRender& r) {
   for (const scene::PointChunk* c; (c = stream.next()) != nullptr;) {
     if (StopOnSignal::received()) break;
     const auto chunkStart = Clock::now();
-    renderer.setPoints(c->points);
+    points.set(c->points);
     if (mode.kind == scene::ColorKind::File) {
-      renderer.setColors(c->colors);
+      points.setColors(c->colors);
     } else if (mode.kind == scene::ColorKind::Solid) {
       solid.assign(c->size(), mode.solid);
-      renderer.setColors(solid);
+      points.setColors(solid);
     }
-    renderer.drawOverLast(k > 0);
-    addStats(total.points, renderFrame(g, in).points);
+    in.overLast = k > 0;
+    addStats(total, renderFrame(g, in));
     if (r.outputs.request().index)
       indices.add(renderer.pixelIndices(), renderer.depthTexels(), unorm24, base);
     base += c->size();
     ++k;
-    progress.item(k, std::to_string(total.points.stats.pointsIn) + " points", msSince(chunkStart));
+    progress.item(k, std::to_string(total.stats.pointsIn) + " points", msSince(chunkStart));
   }
   progress.end();
   if (const int signal = StopOnSignal::received()) {
@@ -253,9 +254,9 @@ int renderStreamed(const StreamRender& r) {
   printDevice(ctx);
   printFrameStats(source, total);
   printStages(stages);
-  printGpuTimes(stdout, total.points, true);
+  printGpuTimes(stdout, total, true);
   std::printf("stream  %llu chunks, %.3g M points/s, peak RSS %.0f MiB\n", (unsigned long long)k,
-              double(total.points.stats.pointsIn) / (streamMs * 1e3), peakRssMib());
+              double(total.stats.pointsIn) / (streamMs * 1e3), peakRssMib());
   stages.emplace_back("total", msSince(start));
   std::optional<io::OutputFile> statsFile;
   if (!r.stats.empty()) {

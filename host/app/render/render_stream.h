@@ -1,6 +1,6 @@
 // `lookout render --scene FILE` for a point file streamed instead of loaded: read a chunk at a
 // time on a reader thread (app/render/point_stream.h), each chunk uploaded, culled and drawn over
-// the last (PointRenderer::drawOverLast) into one image, so peak memory is the ring's and the
+// the last (gpu::FrameDesc::overLast) into one image, so peak memory is the ring's and the
 // device's chunk buffers, not the file's size. The first pass over the file (positions only)
 // gives the origin and, for a fitted camera, the bounds (scene/fit.h: scanBounds).
 #pragma once

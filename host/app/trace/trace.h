@@ -15,8 +15,7 @@
 
 #include "app/cli/camera_options.h"
 #include "gpu/cull_params.h"
-#include "gpu/object_renderer.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 
 #include <cstdint>
 #include <span>
@@ -52,7 +51,7 @@ class TraceOutput {
 void writeTraceCamera(const std::string& dir, const CameraSetup& setup, const Camera& camera,
                       const gpu::CullParams& params);
 
-// The input points and what the cull made of them (`out` from PointRenderer::cull with output).
+// The input points and what the cull made of them (`out`: a frame's FrameDesc::survivors).
 void writeTracePoints(const std::string& dir, std::span<const glm::vec4> points,
                       const gpu::CullOutput& out);
 

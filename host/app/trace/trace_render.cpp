@@ -14,19 +14,23 @@ void traceRenderFrame(const std::string& dir, const CameraSetup& setup, const Ca
   writeTraceCamera(dir, setup, camera, in.cull);
 
   gpu::CullOutput out;
-  g.renderer.cull(in.cull, &out);
+  g.renderer.run({.points = &g.points, .cull = in.cull, .survivors = &out});
   writeTracePoints(dir, source.scene.points, out);
   if (!g.objects) {
     writeTraceImage(dir, "image_1_points.png", last, w, h);
     return;
   }
   std::vector<gpu::DrawIndexedCmd> commands;
-  g.objects->cull(in.objects, g.path, &commands);
+  g.renderer.run(
+      {.objects = g.objects, .objectCull = in.objects, .path = g.path, .commands = &commands});
   writeTraceObjects(dir, source.objects.spheres, source.objects.meshIds, in.objects, g.path,
                     commands);
   // The meshes are drawn after the points into the same target: the points alone are the image
   // between the two passes.
-  g.renderer.render(in.cull, in.view, {});
+  gpu::FrameDesc points = frameDesc(g, in);
+  points.objects = nullptr;
+  points.observer = nullptr;
+  g.renderer.run(points);
   writeTraceImage(dir, "image_1_points.png", g.renderer.pixels(), w, h);
   writeTraceImage(dir, "image_2_meshes.png", last, w, h);
 }

@@ -12,8 +12,7 @@
 #include "app/verify/verify_raster.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
-#include "gpu/object_renderer.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "scene/meshes.h"
 
 #include <unistd.h>
@@ -154,26 +153,29 @@ int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
   gpu::Context ctx(contextOptions(args.device));
   const scene::MeshLibrary meshes = scene::makeMeshLibrary();
   const std::vector<gpu::MeshRange> ranges = gpu::meshRanges(meshes);
-  gpu::ObjectRenderer renderer(ctx, meshes);
+  gpu::Objects objects(ctx, meshes);
+  gpu::Renderer renderer(ctx);
   const uint64_t chunk = std::min<uint64_t>(args.chunk, uint64_t(1) << 20);
   const uint64_t chunks = (args.count + chunk - 1) / chunk;
   uint64_t mismatches = 0;
   gpu::ObjectStats cpuTotal{};  // 2^32 objects at most, as for points
   std::vector<gpu::DrawPath> paths = {gpu::DrawPath::PerObjectFallback};
-  if (renderer.supports(gpu::DrawPath::IndirectCount))
-    paths.push_back(gpu::DrawPath::IndirectCount);
+  if (objects.supports(gpu::DrawPath::IndirectCount)) paths.push_back(gpu::DrawPath::IndirectCount);
   for (uint64_t c = 0; c < chunks; ++c) {
     if (StopOnSignal::received()) throw stoppedAt("objects", c, chunks, c * chunk, mismatches);
     const uint64_t n = std::min(chunk, args.count - c * chunk);
     const auto spheres = makeSphereChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params);
     std::vector<uint32_t> meshIds(n);
     for (uint64_t i = 0; i < n; ++i) meshIds[i] = uint32_t(i % ranges.size());
-    renderer.setObjects(spheres, meshIds);
+    objects.set(spheres, meshIds);
     const cpu::ObjectCullResult ref = cpu::cullObjects(spheres, gpu::objectCullParams(params));
     addStats(cpuTotal, ref.stats);
     for (gpu::DrawPath path : paths) {
       std::vector<gpu::DrawIndexedCmd> gpuCmds;
-      const gpu::ObjectFrame f = renderer.cull(params, path, &gpuCmds);
+      const gpu::ObjectResult f =
+          *renderer
+               .run({.objects = &objects, .objectCull = params, .path = path, .commands = &gpuCmds})
+               .objects;
       const auto cpuCmds =
           cpu::objectCommands(ref, meshIds, ranges, path == gpu::DrawPath::IndirectCount);
       const bool same = gpuCmds.size() == cpuCmds.size() &&
@@ -244,7 +246,8 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
   for (gpu::CullKernel k : kernelsToVerify(args.kernel)) tallies.push_back({k});
   const gpu::CullParams params = makeParams(cam.final, args.cull);
   gpu::Context ctx(contextOptions(args.device));
-  gpu::PointRenderer renderer(ctx);
+  gpu::Renderer renderer(ctx);
+  gpu::Points gpuPoints(ctx);
   const bool tty = isatty(STDERR_FILENO);
 
   CullStats cpuTotal;
@@ -258,12 +261,16 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
     const uint64_t n = std::min(args.chunk, args.count - c * args.chunk);
     const std::vector<glm::vec4> points =
         makeChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params);
-    renderer.setPoints(points);
+    gpuPoints.set(points);
     const cpu::CullResult ref = cpu::cullPoints(points, params);
     addStats(cpuTotal, ref.stats);
     for (KernelTally& t : tallies) {
       gpu::CullOutput gpu;
-      addStats(t.gpu, renderer.cull(params, &gpu, t.kernel).stats);
+      addStats(
+          t.gpu,
+          renderer
+              .run({.points = &gpuPoints, .cull = params, .kernel = t.kernel, .survivors = &gpu})
+              .stats);
       compare(t, gpu, ref);
     }
     if (tty)

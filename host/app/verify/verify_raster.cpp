@@ -3,7 +3,7 @@
 #include "app/verify/verify_raster_scenes.h"
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 
 #include <algorithm>
 #include <cinttypes>
@@ -57,14 +57,14 @@ std::vector<gpu::RasterKind> computeKernels(const gpu::Context& ctx) {
   return kinds;
 }
 
-void useScene(gpu::PointRenderer& r, const gpu::Context& ctx, const RasterScene& scene) {
+void useScene(gpu::Points& points, const gpu::Context& ctx, const RasterScene& scene) {
   gpu::CullLimits limits = gpu::cullLimitsOf(ctx);
   if (scene.seams) {
     limits.maxBindingBytes = 3 * gpu::kPointsPerSegment * sizeof(glm::vec4);
     limits.maxGroups = 2;  // and the splat's grid loops over its slots
   }
-  r.setLimits(limits);
-  r.setPoints(scene.points);
+  points.setLimits(limits);
+  points.set(scene.points);
 }
 
 void compareWords(KernelTally& t, std::span<const glm::uvec2> gpuWords,
@@ -88,14 +88,15 @@ void compareWords(KernelTally& t, std::span<const glm::uvec2> gpuWords,
 }
 
 // The CPU's words for each scene at each size, printing a line per scene.
-std::vector<std::vector<glm::uvec2>> referenceWords(gpu::PointRenderer& renderer,
+std::vector<std::vector<glm::uvec2>> referenceWords(gpu::Renderer& renderer, gpu::Points& points,
                                                     const gpu::Context& ctx,
                                                     const std::vector<RasterScene>& scenes) {
   std::vector<std::vector<glm::uvec2>> frames;
   for (const RasterScene& scene : scenes) {
-    useScene(renderer, ctx, scene);
+    useScene(points, ctx, scene);
     gpu::CullOutput survivors;
-    const CullStats stats = renderer.cull(scene.params, &survivors).stats;
+    const CullStats stats =
+        renderer.run({.points = &points, .cull = scene.params, .survivors = &survivors}).stats;
     std::printf("scene   %-21s %3ux%-3u sizes", scene.name.c_str(), scene.view.width,
                 scene.view.height);
     for (float size : scene.sizes) std::printf(" %g", double(size));
@@ -129,10 +130,11 @@ int verifyRaster(uint32_t seed, const Camera& cam, const DeviceArgs& device) {
   std::printf("verify  raster: %zu scenes, %zu frames, seed %u, device %s\n", scenes.size(), frames,
               seed, ctx.info().name.c_str());
   // One renderer for every scene and kernel: each pipeline is made once.
-  gpu::PointRenderer renderer(ctx);
-  renderer.keepRasterWords(true);
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
   // The cull's output order is stable: the same survivors for every kernel.
-  const std::vector<std::vector<glm::uvec2>> reference = referenceWords(renderer, ctx, scenes);
+  const std::vector<std::vector<glm::uvec2>> reference =
+      referenceWords(renderer, points, ctx, scenes);
   uint64_t pixels = 0, lit = 0;
   for (const std::vector<glm::uvec2>& words : reference)
     for (const glm::uvec2& w : words) {
@@ -143,14 +145,17 @@ int verifyRaster(uint32_t seed, const Camera& cam, const DeviceArgs& device) {
   std::vector<KernelTally> tallies;
   for (gpu::RasterKind kind : computeKernels(ctx)) {
     KernelTally t{kind};
-    renderer.setRaster(kind);
     size_t frame = 0;
     for (const RasterScene& scene : scenes) {
-      useScene(renderer, ctx, scene);
+      useScene(points, ctx, scene);
       for (float size : scene.sizes) {
         gpu::ViewSettings view = scene.view;
         view.pointSize = size;
-        renderer.render(scene.params, view);
+        renderer.run({.points = &points,
+                      .cull = scene.params,
+                      .view = view,
+                      .raster = kind,
+                      .rasterWords = true});
         compareWords(t, renderer.rasterWords(), reference[frame++], scene, size);
       }
     }

@@ -18,7 +18,7 @@ struct RasterScene {
   gpu::ViewSettings view;         // pointSize is replaced by each of `sizes`
   gpu::CullParams params;
   std::vector<float> sizes;
-  bool seams = false;  // cull and splat in chunks of a few segments (PointRenderer::setLimits)
+  bool seams = false;  // cull and splat in chunks of a few segments (gpu::Points::setLimits)
 };
 
 // The same scenes for the same seed and camera, on every machine (no std distributions).

@@ -1,12 +1,12 @@
-// What a frame reads back of the camera's view besides its colour, for --depth-out, --shade edl
-// and --index-out: the final depth attachment (after the points and the meshes) copied to a
+// What a frame reads back of the camera's pixels besides their colour, for --depth-out, --shade
+// edl and --index-out: the final depth attachment (after the points and the meshes) copied to a
 // host-visible buffer, and, when asked, every pixel's winning point by its input index
 // (shaders/raster_index.comp: the survivors splatted again and matched against that depth, so
-// it works the same after either rasterizer, and a mesh in front leaves no index). A pass after the
-// camera's view in the frame.
+// it works the same after either rasterizer, and a mesh in front leaves no index). A pass after
+// the camera's pass (gpu/camera_pass.h) in the frame.
 #pragma once
 
-#include "gpu/camera_view.h"
+#include "gpu/camera_pass.h"
 #include "gpu/pass.h"
 #include "gpu/point_raster.h"
 #include "vk/owned.h"
@@ -24,13 +24,13 @@ struct ReadbackRequest {
   bool any() const { return depth || index; }
 };
 
-class ViewReadback : public Pass {
+class PixelReadback : public Pass {
  public:
-  explicit ViewReadback(const Context& ctx);
+  explicit PixelReadback(const Context& ctx);
   // The cull's buffers, again when the points (so the chunks) change.
   void bindCull(const RasterBindings& bindings);
-  // This frame's view (its target is read after it recorded) and how its points were drawn.
-  void set(const CameraView& view, const PointDraw& draw, ReadbackRequest request);
+  // This frame's camera pass (its target is read after it recorded) and how its points were drawn.
+  void set(const CameraPass& camera, const PointDraw& draw, ReadbackRequest request);
   void record(VkCommandBuffer cmd) override;
   void collect() override;
 
@@ -48,7 +48,7 @@ class ViewReadback : public Pass {
 
   const Context& ctx_;
   VkFormat depthFormat_;
-  const CameraView* view_ = nullptr;
+  const CameraPass* camera_ = nullptr;
   PointDraw draw_;
   ReadbackRequest request_;
   uint32_t width_ = 0, height_ = 0;

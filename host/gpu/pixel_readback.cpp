@@ -1,4 +1,4 @@
-#include "gpu/view_readback.h"
+#include "gpu/pixel_readback.h"
 
 #include "gpu/compute_raster.h"
 #include "gpu/cull_pass.h"
@@ -38,7 +38,7 @@ constexpr VkPipelineStageFlags2 kFragmentTests =
 
 }  // namespace
 
-ViewReadback::ViewReadback(const Context& ctx) : ctx_(ctx), depthFormat_(targetDepthFormat(ctx)) {
+PixelReadback::PixelReadback(const Context& ctx) : ctx_(ctx), depthFormat_(targetDepthFormat(ctx)) {
   VkFormatProperties p;
   vkGetPhysicalDeviceFormatProperties(ctx.physical, depthFormat_, &p);
   if (!(p.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
@@ -47,12 +47,12 @@ ViewReadback::ViewReadback(const Context& ctx) : ctx_(ctx), depthFormat_(targetD
                              "and --shade read");
 }
 
-void ViewReadback::bindCull(const RasterBindings& bindings) {
+void PixelReadback::bindCull(const RasterBindings& bindings) {
   cull_ = bindings;
   setsStale_ = true;
 }
 
-void ViewReadback::makeIndexPass() {
+void PixelReadback::makeIndexPass() {
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   const VkDescriptorSetLayoutBinding bindings[6] = {
@@ -75,12 +75,12 @@ void ViewReadback::makeIndexPass() {
   pipeline_ = makeComputePipeline(ctx_, layout_, spirv::rasterIndexComp(), &info);
 }
 
-void ViewReadback::set(const CameraView& view, const PointDraw& draw, ReadbackRequest request) {
-  view_ = &view;
+void PixelReadback::set(const CameraPass& camera, const PointDraw& draw, ReadbackRequest request) {
+  camera_ = &camera;
   draw_ = draw;
   request_ = request;
   if (request.index && !pipeline_) makeIndexPass();
-  const VkDeviceSize bytes = VkDeviceSize(view.width()) * view.height() * 4;
+  const VkDeviceSize bytes = VkDeviceSize(camera.width()) * camera.height() * 4;
   const VkBufferUsageFlags usage =
       VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   if (depths_.size != bytes) {
@@ -91,8 +91,8 @@ void ViewReadback::set(const CameraView& view, const PointDraw& draw, ReadbackRe
     indices_ = Buffer(ctx_, 2 * bytes, usage, MemoryUse::Readback);
     setsStale_ = true;
   }
-  width_ = view.width();
-  height_ = view.height();
+  width_ = camera.width();
+  height_ = camera.height();
   if (!request.index || !setsStale_) return;
   // The previous frame has finished: its sets can be rewritten.
   chunkSets_.clear();
@@ -121,7 +121,7 @@ void ViewReadback::set(const CameraView& view, const PointDraw& draw, ReadbackRe
   }
 }
 
-RasterParams ViewReadback::params(const Chunk& chunk, uint32_t pass) const {
+RasterParams PixelReadback::params(const Chunk& chunk, uint32_t pass) const {
   RasterParams p{};
   p.projection = draw_.params.projection;
   p.depthRange = draw_.params.depthRange;
@@ -138,7 +138,7 @@ RasterParams ViewReadback::params(const Chunk& chunk, uint32_t pass) const {
   return p;
 }
 
-void ViewReadback::recordIndexPass(VkCommandBuffer cmd, uint32_t pass) const {
+void PixelReadback::recordIndexPass(VkCommandBuffer cmd, uint32_t pass) const {
   for (size_t c = 0; c < chunkSets_.size(); ++c) {
     const Chunk& chunk = cull_.chunks[c];
     const RasterParams p = params(chunk, pass);
@@ -152,9 +152,9 @@ void ViewReadback::recordIndexPass(VkCommandBuffer cmd, uint32_t pass) const {
   }
 }
 
-void ViewReadback::record(VkCommandBuffer cmd) {
+void PixelReadback::record(VkCommandBuffer cmd) {
   if (!request_.any()) return;
-  const Image& depth = view_->target().depthImage();
+  const Image& depth = camera_->target().depthImage();
   // The previous frame's index pass and copies -> this frame's copy and fill (WAW).
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
@@ -200,19 +200,19 @@ void ViewReadback::record(VkCommandBuffer cmd) {
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-std::span<const uint32_t> ViewReadback::depthTexels() const {
+std::span<const uint32_t> PixelReadback::depthTexels() const {
   if (!request_.any() || !depths_.mapped) return {};
   return {static_cast<const uint32_t*>(depths_.mapped), size_t(depths_.size / 4)};
 }
 
-void ViewReadback::collect() {
+void PixelReadback::collect() {
   if (!request_.index) return;
   const auto* matches = static_cast<const glm::uvec2*>(indices_.mapped);
   indexCopy_.resize(size_t(width_) * height_);
   for (size_t i = 0; i < indexCopy_.size(); ++i) indexCopy_[i] = matches[i].x;
 }
 
-std::span<const uint32_t> ViewReadback::indices() const {
+std::span<const uint32_t> PixelReadback::indices() const {
   if (!request_.index) return {};
   return indexCopy_;
 }

@@ -1,11 +1,11 @@
-#include "gpu/camera_view.h"
+#include "gpu/camera_pass.h"
 
 namespace lookout::gpu {
 
-CameraView::CameraView(const Context& ctx, uint32_t width, uint32_t height)
+CameraPass::CameraPass(const Context& ctx, uint32_t width, uint32_t height)
     : target_(ctx, width, height) {}
 
-void CameraView::set(const vec4& background, std::initializer_list<TargetDraw*> draws,
+void CameraPass::set(const vec4& background, std::initializer_list<TargetDraw*> draws,
                      bool overLast) {
   background_ = background;
   overLast_ = overLast;
@@ -14,7 +14,7 @@ void CameraView::set(const vec4& background, std::initializer_list<TargetDraw*> 
     if (d) draws_.push_back(d);
 }
 
-void CameraView::record(VkCommandBuffer cmd) {
+void CameraPass::record(VkCommandBuffer cmd) {
   TargetFill fill;
   fill.depthTestedLater = draws_.size() > 1 || readDepth_;
   fill.keepLast = overLast_;

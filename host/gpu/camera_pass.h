@@ -25,17 +25,17 @@ class TargetDraw {
   virtual void recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) = 0;
 };
 
-class CameraView : public Pass {
+class CameraPass : public Pass {
  public:
   // Throws if the size is outside the device's image limits.
-  CameraView(const Context& ctx, uint32_t width, uint32_t height);
+  CameraPass(const Context& ctx, uint32_t width, uint32_t height);
 
   // This frame's background (linear RGBA) and draws; a null draw is skipped. `overLast`: the
   // target keeps the last frame's image and depth instead of clearing them (unless the first
   // draw fills it).
   void set(const vec4& background, std::initializer_list<TargetDraw*> draws, bool overLast = false);
   void record(VkCommandBuffer cmd) override;
-  // The depth is read after the frame (gpu/view_readback.h): the first draw must leave every
+  // The depth is read after the frame (gpu/pixel_readback.h): the first draw must leave every
   // point's depth in the target even when no later draw tests it.
   void readDepth(bool read) { readDepth_ = read; }
   const RenderTarget& target() const { return target_; }
