@@ -1,6 +1,6 @@
 // The CPU reference cull: the article's test with the shader's exact semantics.
 #include "cpu/cull.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "math/camera.h"
 #include "test_data.h"
 

@@ -10,11 +10,12 @@
 
 namespace lookout::test {
 
-gpu::CullOutput expectGpuMatchesCpu(gpu::PointRenderer& renderer,
+gpu::CullOutput expectGpuMatchesCpu(gpu::Renderer& renderer, const gpu::Points& uploaded,
                                     const std::vector<glm::vec4>& points,
                                     const gpu::CullParams& params, gpu::CullKernel kernel) {
   gpu::CullOutput gpu;
-  const gpu::FrameResult frame = renderer.cull(params, &gpu, kernel);
+  const gpu::FrameResult frame =
+      renderer.run({.points = &uploaded, .cull = params, .kernel = kernel, .survivors = &gpu});
   const cpu::CullResult ref = cpu::cullPoints(points, params);
 
   EXPECT_EQ(frame.stats, ref.stats) << gpu::kernelName(kernel);
@@ -43,9 +44,10 @@ gpu::CullOutput expectGpuMatchesCpu(gpu::PointRenderer& renderer,
 
 gpu::CullOutput expectGpuMatchesCpu(gpu::Context& ctx, const std::vector<glm::vec4>& points,
                                     const gpu::CullParams& params, gpu::CullKernel kernel) {
-  gpu::PointRenderer renderer(ctx);
-  renderer.setPoints(points);
-  return expectGpuMatchesCpu(renderer, points, params, kernel);
+  gpu::Renderer renderer(ctx);
+  gpu::Points uploaded(ctx);
+  uploaded.set(points);
+  return expectGpuMatchesCpu(renderer, uploaded, points, params, kernel);
 }
 
 std::vector<gpu::Chunk> expectChunkedMatchesWhole(gpu::Context& ctx,
@@ -55,21 +57,23 @@ std::vector<gpu::Chunk> expectChunkedMatchesWhole(gpu::Context& ctx,
                                                   gpu::CullKernel kernel) {
   gpu::CullOutput whole;
   {
-    gpu::PointRenderer renderer(ctx);
-    renderer.setPoints(points);
-    renderer.cull(params, &whole, kernel);
+    gpu::Renderer renderer(ctx);
+    gpu::Points uploaded(ctx);
+    uploaded.set(points);
+    renderer.run({.points = &uploaded, .cull = params, .kernel = kernel, .survivors = &whole});
   }
-  gpu::PointRenderer renderer(ctx);
-  renderer.setLimits(limits);
-  renderer.setPoints(points);
-  const gpu::CullOutput chunked = expectGpuMatchesCpu(renderer, points, params, kernel);
+  gpu::Renderer renderer(ctx);
+  gpu::Points uploaded(ctx);
+  uploaded.setLimits(limits);
+  uploaded.set(points);
+  const gpu::CullOutput chunked = expectGpuMatchesCpu(renderer, uploaded, points, params, kernel);
   EXPECT_EQ(chunked.indices, whole.indices);
   EXPECT_EQ(chunked.survivors.size(), whole.survivors.size());
   if (chunked.survivors.size() == whole.survivors.size()) {
     EXPECT_EQ(0, std::memcmp(chunked.survivors.data(), whole.survivors.data(),
                              whole.survivors.size() * sizeof(glm::vec4)));
   }
-  return renderer.chunks();
+  return uploaded.chunks();
 }
 
 }  // namespace lookout::test

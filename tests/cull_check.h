@@ -1,7 +1,7 @@
 // The GPU point cull against the CPU reference: the check every GPU cull test makes.
 #pragma once
 
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 
 #include <vector>
 
@@ -10,7 +10,8 @@ namespace lookout::test {
 // Runs `kernel` and the CPU reference on the same points and parameters and checks that they
 // keep exactly the same points in the same (input) order, count them the same, write a DrawCmd
 // per segment, and transform the survivors alike. Returns the GPU's output for further checks.
-gpu::CullOutput expectGpuMatchesCpu(gpu::PointRenderer& renderer,
+// `uploaded` holds `points`.
+gpu::CullOutput expectGpuMatchesCpu(gpu::Renderer& renderer, const gpu::Points& uploaded,
                                     const std::vector<glm::vec4>& points,
                                     const gpu::CullParams& params,
                                     gpu::CullKernel kernel = gpu::CullKernel::Stable);

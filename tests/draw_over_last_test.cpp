@@ -1,7 +1,7 @@
 // A file streamed chunk by chunk into one image: each chunk a setPoints and a render drawn over
 // the last frame. The image equals the one of all the points at once, for both rasterizers (the
 // compute words exactly: their tie rule does not depend on the order points come in).
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "test_views.h"
 
@@ -36,25 +36,31 @@ gpu::ViewSettings view() {
 }
 
 std::vector<uint8_t> whole(gpu::Context& ctx, gpu::RasterKind kind, const Cloud& c, bool colors) {
-  gpu::PointRenderer r(ctx);
-  r.setPoints(c.points);
-  if (colors) r.setColors(c.colors);
-  r.setRaster(kind);
-  r.render(gpu::makeCullParams(articleCamera(), 0.0f), view());
+  gpu::Renderer r(ctx);
+  gpu::Points points(ctx);
+  points.set(c.points);
+  if (colors) points.setColors(c.colors);
+  r.run({.points = &points,
+         .cull = gpu::makeCullParams(articleCamera(), 0.0f),
+         .view = view(),
+         .raster = kind});
   return {r.pixels().begin(), r.pixels().end()};
 }
 
 std::vector<uint8_t> streamed(gpu::Context& ctx, gpu::RasterKind kind, const Cloud& c, bool colors,
                               size_t parts) {
-  gpu::PointRenderer r(ctx);
-  r.setRaster(kind);
+  gpu::Renderer r(ctx);
+  gpu::Points points(ctx);
   const size_t step = (c.points.size() + parts - 1) / parts;
   for (size_t first = 0; first < c.points.size(); first += step) {
     const size_t n = std::min(step, c.points.size() - first);
-    r.setPoints(std::span(c.points).subspan(first, n));
-    if (colors) r.setColors(std::span(c.colors).subspan(first, n));
-    r.drawOverLast(first > 0);
-    r.render(gpu::makeCullParams(articleCamera(), 0.0f), view());
+    points.set(std::span(c.points).subspan(first, n));
+    if (colors) points.setColors(std::span(c.colors).subspan(first, n));
+    r.run({.points = &points,
+           .cull = gpu::makeCullParams(articleCamera(), 0.0f),
+           .view = view(),
+           .raster = kind,
+           .overLast = first > 0});
   }
   return {r.pixels().begin(), r.pixels().end()};
 }
@@ -87,12 +93,16 @@ TEST_F(DrawOverLast, ChunksDrawnOverEachOtherMakeTheWholeImage) {
 
 TEST_F(DrawOverLast, TheThirtyTwoBitFallbackRefusesToDrawOverTheLastFrame) {
   const Cloud c = cloud(500, 22);
-  gpu::PointRenderer r(ctx());
-  r.setRaster(gpu::RasterKind::Compute32);
-  r.setPoints(c.points);
-  r.render(gpu::makeCullParams(articleCamera(), 0.0f), view());
-  r.drawOverLast(true);
-  EXPECT_THROW(r.render(gpu::makeCullParams(articleCamera(), 0.0f), view()), std::runtime_error);
+  gpu::Renderer r(ctx());
+  gpu::Points points(ctx());
+  points.set(c.points);
+  gpu::FrameDesc frame = {.points = &points,
+                          .cull = gpu::makeCullParams(articleCamera(), 0.0f),
+                          .view = view(),
+                          .raster = gpu::RasterKind::Compute32};
+  r.run(frame);
+  frame.overLast = true;
+  EXPECT_THROW(r.run(frame), std::runtime_error);
 }
 
 }  // namespace

@@ -12,8 +12,7 @@
 //   inside, as the CPU reference does.
 // render_test.cpp covers the image centre, points inside the image and the Up/Right senses.
 #include "cpu/cull.h"
-#include "gpu/object_renderer.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "image_compare.h"
 #include "io/png_write.h"
@@ -201,10 +200,13 @@ TEST(ImageCompare, MismatchWritesTheActualAndADiffThatMarksTheFailingPixels) {
 // The golden point scenes, drawn by the rasterizer asked for (the goldens are the pipeline's).
 std::vector<uint8_t> drawDefaultScene(gpu::Context& ctx, gpu::RasterKind raster) {
   const scene::PointScene scene = scene::makeLatticeScene();
-  gpu::PointRenderer renderer(ctx);
-  renderer.setRaster(raster);
-  renderer.setPoints(scene.points);
-  const auto frame = renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), goldenView());
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
+  points.set(scene.points);
+  const auto frame = renderer.run({.points = &points,
+                                   .cull = gpu::makeCullParams(articleCamera(), 0.0f),
+                                   .view = goldenView(),
+                                   .raster = raster});
   EXPECT_STREQ(frame.raster, gpu::rasterKindName(raster));
   return {renderer.pixels().begin(), renderer.pixels().end()};
 }
@@ -212,13 +214,15 @@ std::vector<uint8_t> drawDefaultScene(gpu::Context& ctx, gpu::RasterKind raster)
 std::vector<uint8_t> drawDefaultSceneFrustumFar12(gpu::Context& ctx, gpu::RasterKind raster) {
   const scene::PointScene scene = scene::makeLatticeScene();
   const gpu::ViewSettings view = goldenView();
-  gpu::PointRenderer renderer(ctx);
-  renderer.setRaster(raster);
-  renderer.setPoints(scene.points);
-  const auto frame = renderer.render(
-      gpu::makeCullParams(articleCamera(),
-                          CullSettings{CullMode::Frustum, 0.0f, 12.0f, view.fovYRadians, 1.0}),
-      view);
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
+  points.set(scene.points);
+  const auto frame = renderer.run(
+      {.points = &points,
+       .cull = gpu::makeCullParams(
+           articleCamera(), CullSettings{CullMode::Frustum, 0.0f, 12.0f, view.fovYRadians, 1.0}),
+       .view = view,
+       .raster = raster});
   EXPECT_GT(frame.stats.beyondFar, 0u);  // the far plane removes part of the scene
   EXPECT_STREQ(frame.raster, gpu::rasterKindName(raster));
   return {renderer.pixels().begin(), renderer.pixels().end()};
@@ -232,10 +236,13 @@ std::vector<uint8_t> drawSparseSceneAtPointSize3(gpu::Context& ctx, gpu::RasterK
   const scene::PointScene scene = scene::makeLatticeScene(o);
   gpu::ViewSettings view = goldenView();
   view.pointSize = 3.0f;
-  gpu::PointRenderer renderer(ctx);
-  renderer.setRaster(raster);
-  renderer.setPoints(scene.points);
-  const auto frame = renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), view);
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
+  points.set(scene.points);
+  const auto frame = renderer.run({.points = &points,
+                                   .cull = gpu::makeCullParams(articleCamera(), 0.0f),
+                                   .view = view,
+                                   .raster = raster});
   EXPECT_STREQ(frame.raster, gpu::rasterKindName(raster));
   return {renderer.pixels().begin(), renderer.pixels().end()};
 }
@@ -262,11 +269,14 @@ TEST_F(Golden, ObjectFieldDrawnWithIndirectCount) {
   const scene::ObjectField field = scene::makeObjectField(o);
   gpu::ViewSettings view = goldenView();
   view.depthFar = 20;
-  gpu::ObjectRenderer renderer(ctx(), scene::makeMeshLibrary());
-  ASSERT_TRUE(renderer.supports(gpu::DrawPath::IndirectCount));
-  renderer.setObjects(field.spheres, field.meshIds);
-  renderer.render(gpu::makeObjectFrameParams(articleCamera(), 0.0f), view,
-                  gpu::DrawPath::IndirectCount);
+  gpu::Objects objects(ctx(), scene::makeMeshLibrary());
+  gpu::Renderer renderer(ctx());
+  ASSERT_TRUE(objects.supports(gpu::DrawPath::IndirectCount));
+  objects.set(field.spheres, field.meshIds);
+  renderer.run({.objects = &objects,
+                .objectCull = gpu::makeObjectFrameParams(articleCamera(), 0.0f),
+                .path = gpu::DrawPath::IndirectCount,
+                .view = view});
   expectMatchesGolden("object_field", renderer.pixels(), view.width, view.height);
 }
 
@@ -441,10 +451,13 @@ TEST_P(ProjectionDrawn, EdgeOfTheFieldOfViewLandsOnTheFirstAndLastRowsAndColumns
   for (const gpu::ViewSettings& view : edgeViews()) {
     SCOPED_TRACE(viewName(view));
     const std::vector<Pixel> targets = edgePixels(view);
-    gpu::PointRenderer renderer(ctx());
-    renderer.setRaster(GetParam());
-    renderer.setPoints(pointsAt(cam, view, targets));
-    const auto frame = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
+    gpu::Renderer renderer(ctx());
+    gpu::Points points(ctx());
+    points.set(pointsAt(cam, view, targets));
+    const auto frame = renderer.run({.points = &points,
+                                     .cull = gpu::makeCullParams(cam, 0.0f),
+                                     .view = view,
+                                     .raster = GetParam()});
     EXPECT_STREQ(frame.raster, gpu::rasterKindName(GetParam()));
     std::vector<Pixel> expected = targets;
     std::sort(expected.begin(), expected.end());
@@ -459,10 +472,13 @@ TEST_P(ProjectionDrawn, JustBeyondTheFieldOfViewNothingIsDrawn) {
   for (const gpu::ViewSettings& view : edgeViews()) {
     SCOPED_TRACE(viewName(view));
     const std::vector<glm::vec4> points = pointsAt(cam, view, beyondEdgePixels(view));
-    gpu::PointRenderer renderer(ctx());
-    renderer.setRaster(GetParam());
-    renderer.setPoints(points);
-    const auto frame = renderer.render(gpu::makeCullParams(cam, 0.0f), view);
+    gpu::Renderer renderer(ctx());
+    gpu::Points uploaded(ctx());
+    uploaded.set(points);
+    const auto frame = renderer.run({.points = &uploaded,
+                                     .cull = gpu::makeCullParams(cam, 0.0f),
+                                     .view = view,
+                                     .raster = GetParam()});
     EXPECT_STREQ(frame.raster, gpu::rasterKindName(GetParam()));
     EXPECT_EQ(frame.stats.kept, points.size());
     EXPECT_EQ(litPixels(renderer.pixels(), view), std::vector<Pixel>{});
@@ -491,10 +507,12 @@ TEST_F(Projection, FrustumSidesAreTheImageEdges) {
     const size_t inside = points.size();
     const std::vector<glm::vec4> beyond = pointsAt(cam, view, beyondEdgePixels(view));
     points.insert(points.end(), beyond.begin(), beyond.end());
-    gpu::PointRenderer renderer(ctx());
-    renderer.setPoints(points);
+    gpu::Renderer renderer(ctx());
+    gpu::Points uploaded(ctx());
+    uploaded.set(points);
     gpu::CullOutput output;
-    const auto frame = renderer.cull(frustumFor(cam, view, 100.0f), &output);
+    const auto frame = renderer.run(
+        {.points = &uploaded, .cull = frustumFor(cam, view, 100.0f), .survivors = &output});
     std::vector<uint32_t> expected(inside);
     for (uint32_t i = 0; i < inside; ++i) expected[i] = i;
     EXPECT_EQ(output.indices, expected);
@@ -532,10 +550,11 @@ TEST_F(Projection, FrustumCullKeepsExactlyThePointsInside) {
 
   const gpu::CullParams params = frustumFor(cam, view, float(far));
   const cpu::CullResult ref = cpu::cullPoints(points, params);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
+  gpu::Renderer renderer(ctx());
+  gpu::Points uploaded(ctx());
+  uploaded.set(points);
   gpu::CullOutput output;
-  const auto frame = renderer.cull(params, &output);
+  const auto frame = renderer.run({.points = &uploaded, .cull = params, .survivors = &output});
   EXPECT_EQ(output.indices, ref.keptIndices);
   EXPECT_EQ(frame.stats, ref.stats);
   // On the lattice the kept points are exactly those inside by the definition.

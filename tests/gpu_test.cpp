@@ -2,7 +2,7 @@
 // validation. work_split_test.cpp runs both stable kernels through the same cases.
 #include "cpu/cull.h"
 #include "cull_check.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "test_data.h"
 #include "vk/check.h"
@@ -24,9 +24,10 @@ using GpuCull = GpuTest;
 
 CullStats statsOf(gpu::Context& ctx, const std::vector<glm::vec4>& points,
                   const gpu::CullParams& params) {
-  gpu::PointRenderer renderer(ctx);
-  renderer.setPoints(points);
-  return renderer.cull(params).stats;
+  gpu::Renderer renderer(ctx);
+  gpu::Points uploaded(ctx);
+  uploaded.set(points);
+  return renderer.run({.points = &uploaded, .cull = params}).stats;
 }
 
 TEST_F(GpuCull, ValidationIsOnAndReportsAnInvalidCall) {
@@ -143,23 +144,24 @@ TEST_F(GpuCull, MorePointsThanOneBindingAreChunkedByTheDeviceLimit) {
   const uint64_t n = fit + 12345;
   ASSERT_LT(n, uint64_t(1) << 27) << "device binding range too large for this machine's test";
   const auto points = randomPoints(n, 77);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
-  EXPECT_GE(renderer.chunks().size(), 2u);
-  expectGpuMatchesCpu(renderer, points, gpu::makeCullParams(randomCamera(77), 0.0f));
+  gpu::Renderer renderer(ctx());
+  gpu::Points uploaded(ctx());
+  uploaded.set(points);
+  EXPECT_GE(uploaded.chunks().size(), 2u);
+  expectGpuMatchesCpu(renderer, uploaded, points, gpu::makeCullParams(randomCamera(77), 0.0f));
 }
 
 TEST_F(GpuCull, MoreThanDeviceMemoryIsAClearErrorBeforeVulkan) {
-  // A span that claims more points than the device can hold; setPoints must refuse it before
+  // A span that claims more points than the device can hold; Points::set must refuse it before
   // reading any of it (the data pointer is never dereferenced).
   // On a device with more than 64 GiB the 2^32-point limit is what refuses it, just as early.
   const uint64_t tooMany = ctx().largestDeviceLocalHeap / sizeof(glm::vec4) + 1;
   const char* expected = tooMany > UINT32_MAX ? "exceed 2^32" : "of device memory";
   glm::vec4 one(0, 0, 1, 1);
   std::span<const glm::vec4> fake(&one, size_t(tooMany));
-  gpu::PointRenderer renderer(ctx());
+  gpu::Points uploaded(ctx());
   try {
-    renderer.setPoints(fake);
+    uploaded.set(fake);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
@@ -169,14 +171,16 @@ TEST_F(GpuCull, MoreThanDeviceMemoryIsAClearErrorBeforeVulkan) {
 TEST_F(GpuCull, SameInputGivesTheSameBytesOnEveryRun) {
   const auto points = randomPoints(50000, 5);
   const gpu::CullParams params = gpu::makeCullParams(randomCamera(5), 0.0f);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
+  gpu::Renderer renderer(ctx());
+  gpu::Points uploaded(ctx());
+  uploaded.set(points);
   gpu::CullOutput a, b;
-  renderer.cull(params, &a);
+  renderer.run({.points = &uploaded, .cull = params, .survivors = &a});
   {
-    gpu::PointRenderer other(ctx());  // a fresh renderer too
-    other.setPoints(points);
-    other.cull(params, &b);
+    gpu::Renderer other(ctx());  // a fresh renderer and points too
+    gpu::Points again(ctx());
+    again.set(points);
+    other.run({.points = &again, .cull = params, .survivors = &b});
   }
   ASSERT_EQ(a.indices, b.indices);
   EXPECT_EQ(0, std::memcmp(a.survivors.data(), b.survivors.data(), a.survivors.size() * 16));
@@ -185,11 +189,13 @@ TEST_F(GpuCull, SameInputGivesTheSameBytesOnEveryRun) {
 
 TEST_F(GpuCull, RepeatedFramesGiveTheSameCount) {
   const auto points = randomPoints(30000, 5);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
+  gpu::Renderer renderer(ctx());
+  gpu::Points uploaded(ctx());
+  uploaded.set(points);
   const gpu::CullParams params = gpu::makeCullParams(randomCamera(5), 0.0f);
   const uint64_t expected = cpu::cullPoints(points, params).stats.kept;
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(renderer.cull(params).stats.kept, expected);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(renderer.run({.points = &uploaded, .cull = params}).stats.kept, expected);
 }
 
 TEST_F(GpuCull, FrustumModeMatchesCpuAndSaysWhy) {
@@ -246,8 +252,9 @@ TEST_F(GpuCull, PipelineCacheIsSavedAndTrustedOnlyForThisDevice) {
   ASSERT_FALSE(path.empty()) << "no cache path (XDG_CACHE_HOME is set by the test environment)";
   {
     gpu::Context first(validatedOptions());
-    gpu::PointRenderer renderer(first);
-    renderer.cull(gpu::makeCullParams(randomCamera(1), 0.0f));
+    gpu::Renderer renderer(first);
+    gpu::Points none(first);
+    renderer.run({.points = &none, .cull = gpu::makeCullParams(randomCamera(1), 0.0f)});
     EXPECT_EQ(first.validationMessages(), 0u);
   }  // saved here
   std::vector<std::byte> data;
@@ -275,8 +282,11 @@ TEST_F(GpuCull, CorruptPipelineCacheIsIgnored) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << junk;
     gpu::Context fresh(validatedOptions());
     EXPECT_EQ(fresh.pipelineCacheBytesLoaded, 0u);
-    gpu::PointRenderer renderer(fresh);  // pipelines still build
-    EXPECT_EQ(renderer.cull(gpu::makeCullParams(randomCamera(2), 0.0f)).stats.pointsIn, 0u);
+    gpu::Renderer renderer(fresh);  // pipelines still build
+    gpu::Points none(fresh);
+    EXPECT_EQ(renderer.run({.points = &none, .cull = gpu::makeCullParams(randomCamera(2), 0.0f)})
+                  .stats.pointsIn,
+              0u);
     EXPECT_EQ(fresh.validationMessages(), 0u);
   }
 }

@@ -1,6 +1,5 @@
 // Mixed frames (points and objects in one image and one depth buffer) and OBJ meshes.
-#include "gpu/object_renderer.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "math/camera.h"
 #include "scene/mesh_file.h"
@@ -48,29 +47,39 @@ struct Stage {
 struct MixedImage {
   std::vector<uint8_t> pixels;
   gpu::FrameResult points;
-  gpu::ObjectFrame objects;
+  gpu::ObjectResult objects;
 };
 
 MixedImage renderMixed(gpu::Context& ctx, const Stage& s, std::vector<glm::vec4> points,
                        DrawPath path) {
-  gpu::PointRenderer renderer(ctx);
-  gpu::ObjectRenderer objects(ctx, s.meshes);
-  renderer.setPoints(points);
-  objects.setObjects(s.spheres, s.ids);
+  gpu::Renderer renderer(ctx);
+  gpu::Points uploaded(ctx);
+  gpu::Objects objects(ctx, s.meshes);
+  uploaded.set(points);
+  objects.set(s.spheres, s.ids);
   MixedImage m;
-  const gpu::ObjectLayer layer{objects, gpu::makeObjectFrameParams(s.camera, 0.0f), path,
-                               m.objects};
-  m.points = renderer.render(gpu::makeCullParams(s.camera, 0.0f), view64(), {nullptr, &layer});
+  m.points = renderer.run({.points = &uploaded,
+                           .objects = &objects,
+                           .cull = gpu::makeCullParams(s.camera, 0.0f),
+                           .objectCull = gpu::makeObjectFrameParams(s.camera, 0.0f),
+                           .path = path,
+                           .view = view64()});
+  m.objects = *m.points.objects;
   m.pixels.assign(renderer.pixels().begin(), renderer.pixels().end());
   return m;
 }
 
-TEST_F(Mixed, WithoutPointsDrawsTheSameImageAsTheObjectRenderer) {
+TEST_F(Mixed, WithoutPointsDrawsTheSameImageAsAFrameOfObjectsOnly) {
   const Stage s;
-  gpu::ObjectRenderer alone(ctx(), s.meshes);
-  alone.setObjects(s.spheres, s.ids);
-  const gpu::ObjectFrame a =
-      alone.render(gpu::makeObjectFrameParams(s.camera, 0.0f), view64(), DrawPath::IndirectCount);
+  gpu::Objects objects(ctx(), s.meshes);
+  gpu::Renderer alone(ctx());
+  objects.set(s.spheres, s.ids);
+  const gpu::ObjectResult a = *alone
+                                   .run({.objects = &objects,
+                                         .objectCull = gpu::makeObjectFrameParams(s.camera, 0.0f),
+                                         .path = DrawPath::IndirectCount,
+                                         .view = view64()})
+                                   .objects;
   for (const DrawPath path : {DrawPath::IndirectCount, DrawPath::PerObjectFallback}) {
     const MixedImage m = renderMixed(ctx(), s, {}, path);
     EXPECT_EQ(m.objects.stats.kept, a.stats.kept);

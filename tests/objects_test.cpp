@@ -1,7 +1,7 @@
 // The objects mode: the GPU's bounding-sphere cull (cull_objects.comp) against the CPU reference
 // (host/cpu/cull_objects), its stable compaction, and the two draw paths, under validation.
 #include "cpu/cull_objects.h"
-#include "gpu/object_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "io/png_write.h"
 #include "scene/meshes.h"
@@ -54,11 +54,13 @@ struct Fixture {
 
 // Culls on the GPU and the CPU and checks that they agree exactly: the kept indices (in order),
 // the stats, the draw count, and the commands byte for byte.
-gpu::ObjectFrame expectGpuMatchesCpu(gpu::ObjectRenderer& renderer, const Fixture& f,
-                                     const scene::ObjectField& field,
-                                     const gpu::ObjectFrameParams& params, DrawPath path) {
+gpu::ObjectResult expectGpuMatchesCpu(gpu::Renderer& renderer, const gpu::Objects& objects,
+                                      const Fixture& f, const scene::ObjectField& field,
+                                      const gpu::ObjectFrameParams& params, DrawPath path) {
   std::vector<DrawIndexedCmd> gpuCmds;
-  const gpu::ObjectFrame frame = renderer.cull(params, path, &gpuCmds);
+  const gpu::ObjectResult frame =
+      *renderer.run({.objects = &objects, .objectCull = params, .path = path, .commands = &gpuCmds})
+           .objects;
   const cpu::ObjectCullResult ref = cpu::cullObjects(field.spheres, gpu::objectCullParams(params));
   EXPECT_EQ(frame.stats.objectsIn, ref.stats.objectsIn);
   EXPECT_EQ(frame.stats.kept, ref.stats.kept);
@@ -157,7 +159,8 @@ TEST_F(Objects, KeptListMatchesCpuForSizesAroundTheTile) {
   // Around one invocation's run (16), the workgroup (64) and the tile (1024); the last size
   // reuses buffers made for more objects.
   const Fixture f;
-  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  gpu::Objects objects(ctx(), f.meshes);
+  gpu::Renderer renderer(ctx());
   for (uint32_t n :
        {0u, 1u, 15u, 16u, 17u, 63u, 64u, 65u, 1000u, 1023u, 1024u, 1025u, 4097u, 70000u, 65u}) {
     for (uint32_t seed : {1u, 2u, 3u}) {
@@ -167,9 +170,10 @@ TEST_F(Objects, KeptListMatchesCpuForSizesAroundTheTile) {
       o.seed = seed * 1000 + n;
       o.extent = 10;
       const scene::ObjectField field = scene::makeObjectField(o);
-      renderer.setObjects(field.spheres, field.meshIds);
+      objects.set(field.spheres, field.meshIds);
       const auto params = gpu::makeObjectFrameParams(fieldCamera(seed + n), 0.0f);
-      const auto frame = expectGpuMatchesCpu(renderer, f, field, params, DrawPath::IndirectCount);
+      const auto frame =
+          expectGpuMatchesCpu(renderer, objects, f, field, params, DrawPath::IndirectCount);
       if (n >= 1000) {  // a camera inside the field keeps some and culls some
         EXPECT_GT(frame.stats.kept, 0u);
         EXPECT_GT(frame.stats.culled, 0u);
@@ -180,26 +184,28 @@ TEST_F(Objects, KeptListMatchesCpuForSizesAroundTheTile) {
 
 TEST_F(Objects, KeptListMatchesCpuForManyCamerasAndTolerances) {
   const Fixture f;
-  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  gpu::Objects objects(ctx(), f.meshes);
+  gpu::Renderer renderer(ctx());
   scene::ObjectFieldOptions o;
   o.count = 20000;
   o.seed = 7;
   o.extent = 10;
   o.maxRadius = 3.0f;  // large spheres: many straddle the plane
   const scene::ObjectField field = scene::makeObjectField(o);
-  renderer.setObjects(field.spheres, field.meshIds);
+  objects.set(field.spheres, field.meshIds);
   for (uint32_t seed = 1; seed <= 10; ++seed) {
     const float t = float(seed % 4) * 1.5f;  // 0 (the article's test) and near distances
     SCOPED_TRACE("seed = " + std::to_string(seed) + ", t = " + std::to_string(t));
-    expectGpuMatchesCpu(renderer, f, field, gpu::makeObjectFrameParams(fieldCamera(seed), t),
-                        DrawPath::IndirectCount);
+    expectGpuMatchesCpu(renderer, objects, f, field,
+                        gpu::makeObjectFrameParams(fieldCamera(seed), t), DrawPath::IndirectCount);
   }
 }
 
 TEST_F(Objects, PerObjectCommandsMatchCpu) {
   // The fallback's commands: one per object, in input order, instanceCount 1 or 0.
   const Fixture f;
-  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  gpu::Objects objects(ctx(), f.meshes);
+  gpu::Renderer renderer(ctx());
   for (uint32_t n : {0u, 1u, 65u, 4097u}) {
     SCOPED_TRACE("n = " + std::to_string(n));
     scene::ObjectFieldOptions o;
@@ -207,8 +213,9 @@ TEST_F(Objects, PerObjectCommandsMatchCpu) {
     o.seed = n + 5;
     o.extent = 10;
     const scene::ObjectField field = scene::makeObjectField(o);
-    renderer.setObjects(field.spheres, field.meshIds);
-    expectGpuMatchesCpu(renderer, f, field, gpu::makeObjectFrameParams(fieldCamera(n), 0.5f),
+    objects.set(field.spheres, field.meshIds);
+    expectGpuMatchesCpu(renderer, objects, f, field,
+                        gpu::makeObjectFrameParams(fieldCamera(n), 0.5f),
                         DrawPath::PerObjectFallback);
   }
 }
@@ -217,17 +224,18 @@ TEST_F(Objects, GridStrideCoversMoreTilesThanWorkgroups) {
   // 3 workgroups for 69 tiles of 1024: each group loops over its share (the path taken past
   // maxComputeWorkGroupCount[0] tiles).
   const Fixture f;
-  gpu::ObjectRendererOptions options;
+  gpu::ObjectOptions options;
   options.maxWorkGroups = 3;
-  gpu::ObjectRenderer renderer(ctx(), f.meshes, options);
+  gpu::Objects objects(ctx(), f.meshes, options);
+  gpu::Renderer renderer(ctx());
   scene::ObjectFieldOptions o;
   o.count = 70000;
   o.extent = 10;
   const scene::ObjectField field = scene::makeObjectField(o);
-  renderer.setObjects(field.spheres, field.meshIds);
+  objects.set(field.spheres, field.meshIds);
   const auto params = gpu::makeObjectFrameParams(fieldCamera(9), 0.0f);
-  expectGpuMatchesCpu(renderer, f, field, params, DrawPath::IndirectCount);
-  expectGpuMatchesCpu(renderer, f, field, params, DrawPath::PerObjectFallback);
+  expectGpuMatchesCpu(renderer, objects, f, field, params, DrawPath::IndirectCount);
+  expectGpuMatchesCpu(renderer, objects, f, field, params, DrawPath::PerObjectFallback);
 }
 
 // ---- the article's tolerance at its edges ---------------------------------------------------
@@ -240,14 +248,20 @@ std::vector<uint32_t> keptByAxisCamera(gpu::Context& ctx, const std::vector<glm:
   scene::ObjectField field;
   field.spheres = spheres;
   field.meshIds.assign(spheres.size(), scene::kMeshCube);
-  gpu::ObjectRenderer renderer(ctx, f.meshes);
-  renderer.setObjects(field.spheres, field.meshIds);
+  gpu::Objects objects(ctx, f.meshes);
+  gpu::Renderer renderer(ctx);
+  objects.set(field.spheres, field.meshIds);
   const auto params = gpu::makeObjectFrameParams(axisCamera(), t);
   EXPECT_EQ(params.Out, glm::vec4(0, 0, 1, t));
   EXPECT_EQ(params.eye, glm::vec4(0, 0, 0, 1));
   std::vector<DrawIndexedCmd> cmds;
-  const auto frame = renderer.cull(params, DrawPath::IndirectCount, &cmds);
-  expectGpuMatchesCpu(renderer, f, field, params, DrawPath::IndirectCount);
+  const gpu::ObjectResult frame = *renderer
+                                       .run({.objects = &objects,
+                                             .objectCull = params,
+                                             .path = DrawPath::IndirectCount,
+                                             .commands = &cmds})
+                                       .objects;
+  expectGpuMatchesCpu(renderer, objects, f, field, params, DrawPath::IndirectCount);
   if (stats) *stats = frame.stats;
   std::vector<uint32_t> kept;
   for (const auto& c : cmds) kept.push_back(c.firstInstance);
@@ -312,14 +326,19 @@ TEST_F(Objects, CommandsAreByteIdenticalAcrossRuns) {
     SCOPED_TRACE(gpu::drawPathName(path));
     std::vector<DrawIndexedCmd> first, second, third;
     {
-      gpu::ObjectRenderer renderer(ctx(), f.meshes);
-      renderer.setObjects(field.spheres, field.meshIds);
-      renderer.cull(params, path, &first);
-      renderer.cull(params, path, &second);  // the same renderer, again
+      gpu::Objects objects(ctx(), f.meshes);
+      gpu::Renderer renderer(ctx());
+      objects.set(field.spheres, field.meshIds);
+      gpu::FrameDesc frame = {.objects = &objects, .objectCull = params, .path = path};
+      frame.commands = &first;
+      renderer.run(frame);
+      frame.commands = &second;
+      renderer.run(frame);  // the same renderer, again
     }
-    gpu::ObjectRenderer other(ctx(), f.meshes);  // and a fresh one
-    other.setObjects(field.spheres, field.meshIds);
-    other.cull(params, path, &third);
+    gpu::Objects objects(ctx(), f.meshes);  // and fresh ones
+    gpu::Renderer other(ctx());
+    objects.set(field.spheres, field.meshIds);
+    other.run({.objects = &objects, .objectCull = params, .path = path, .commands = &third});
     ASSERT_FALSE(first.empty());
     EXPECT_TRUE(sameBytes(first, second));
     EXPECT_TRUE(sameBytes(first, third));
@@ -330,17 +349,23 @@ TEST_F(Objects, CommandsAreByteIdenticalAcrossRuns) {
 
 struct Render {
   std::vector<uint8_t> pixels;
-  gpu::ObjectFrame frame;
+  gpu::ObjectResult frame;
 };
 
 Render renderField(gpu::Context& ctx, const scene::ObjectField& field, const Camera& cam,
                    const gpu::ViewSettings& view, DrawPath path,
-                   const gpu::ObjectRendererOptions& options = {}) {
+                   const gpu::ObjectOptions& options = {}) {
   const scene::MeshLibrary meshes = scene::makeMeshLibrary();
-  gpu::ObjectRenderer renderer(ctx, meshes, options);
-  renderer.setObjects(field.spheres, field.meshIds);
+  gpu::Objects objects(ctx, meshes, options);
+  gpu::Renderer renderer(ctx);
+  objects.set(field.spheres, field.meshIds);
   Render r;
-  r.frame = renderer.render(gpu::makeObjectFrameParams(cam, 0.0f), view, path);
+  r.frame = *renderer
+                 .run({.objects = &objects,
+                       .objectCull = gpu::makeObjectFrameParams(cam, 0.0f),
+                       .path = path,
+                       .view = view})
+                 .objects;
   r.pixels.assign(renderer.pixels().begin(), renderer.pixels().end());
   return r;
 }
@@ -383,9 +408,9 @@ TEST_F(Objects, FallbacksWithoutMultiDrawOrFirstInstanceDrawTheSameImage) {
   const scene::ObjectField field = sceneField(800);
   const gpu::ViewSettings view = smallView();
   const Render ref = renderField(ctx(), field, sceneCamera(), view, DrawPath::IndirectCount);
-  gpu::ObjectRendererOptions noMulti;
+  gpu::ObjectOptions noMulti;
   noMulti.useMultiDrawIndirect = false;
-  gpu::ObjectRendererOptions noFirst;
+  gpu::ObjectOptions noFirst;
   noFirst.useFirstInstance = false;
   for (const auto& [name, options] : {std::pair{"no multiDrawIndirect", noMulti},
                                       std::pair{"no drawIndirectFirstInstance", noFirst}}) {
@@ -403,7 +428,7 @@ TEST_F(Objects, CallsSplitAtMaxDrawsPerCallDrawTheSameImage) {
   const scene::ObjectField field = sceneField(3000);
   const gpu::ViewSettings view = smallView();
   const Render ref = renderField(ctx(), field, sceneCamera(), view, DrawPath::IndirectCount);
-  gpu::ObjectRendererOptions split;
+  gpu::ObjectOptions split;
   split.maxDrawsPerCall = 100;
   for (DrawPath path : {DrawPath::IndirectCount, DrawPath::PerObjectFallback}) {
     SCOPED_TRACE(gpu::drawPathName(path));
@@ -494,38 +519,41 @@ TEST_F(Objects, ZeroObjectsDrawNothing) {
 
 TEST_F(Objects, IndirectCountWithoutTheFeatureThrows) {
   const Fixture f;
-  gpu::ObjectRendererOptions options;
+  gpu::ObjectOptions options;
   options.useDrawIndirectCount = false;
-  gpu::ObjectRenderer renderer(ctx(), f.meshes, options);
-  EXPECT_FALSE(renderer.supports(DrawPath::IndirectCount));
-  EXPECT_TRUE(renderer.supports(DrawPath::PerObjectFallback));
+  gpu::Objects objects(ctx(), f.meshes, options);
+  gpu::Renderer renderer(ctx());
+  EXPECT_FALSE(objects.supports(DrawPath::IndirectCount));
+  EXPECT_TRUE(objects.supports(DrawPath::PerObjectFallback));
   const auto params = gpu::makeObjectFrameParams(axisCamera());
   try {
-    renderer.cull(params, DrawPath::IndirectCount);
+    renderer.run({.objects = &objects, .objectCull = params, .path = DrawPath::IndirectCount});
     ADD_FAILURE() << "expected an exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("drawIndirectCount"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("PerObjectFallback"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(renderer.cull(params, DrawPath::PerObjectFallback));
+  EXPECT_NO_THROW(renderer.run(
+      {.objects = &objects, .objectCull = params, .path = DrawPath::PerObjectFallback}));
 }
 
 TEST_F(Objects, SetObjectsRejectsBadInput) {
   const Fixture f;
-  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  gpu::Objects objects(ctx(), f.meshes);
   const std::vector<glm::vec4> spheres = {{0, 0, 1, 1}, {0, 0, 2, 1}};
-  EXPECT_THROW(renderer.setObjects(spheres, std::vector<uint32_t>{0}), std::invalid_argument);
-  EXPECT_THROW(renderer.setObjects(spheres, std::vector<uint32_t>{0, scene::kMeshCount}),
+  EXPECT_THROW(objects.set(spheres, std::vector<uint32_t>{0}), std::invalid_argument);
+  EXPECT_THROW(objects.set(spheres, std::vector<uint32_t>{0, scene::kMeshCount}),
                std::invalid_argument);
   const std::vector<glm::vec4> negative = {{0, 0, 1, 1}, {0, 0, 2, -0.5f}};
-  EXPECT_THROW(renderer.setObjects(negative, std::vector<uint32_t>{0, 0}), std::invalid_argument);
-  EXPECT_NO_THROW(renderer.setObjects(spheres, std::vector<uint32_t>{0, 2}));
-  EXPECT_EQ(renderer.objectCount(), 2u);
+  EXPECT_THROW(objects.set(negative, std::vector<uint32_t>{0, 0}), std::invalid_argument);
+  EXPECT_NO_THROW(objects.set(spheres, std::vector<uint32_t>{0, 2}));
+  EXPECT_EQ(objects.count(), 2u);
 }
 
 TEST_F(Objects, FrustumModeMatchesCpuOnEveryPath) {
   const Fixture f;
-  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  gpu::Objects objects(ctx(), f.meshes);
+  gpu::Renderer renderer(ctx());
   for (uint32_t seed : {1u, 2u, 3u}) {
     SCOPED_TRACE("seed = " + std::to_string(seed));
     scene::ObjectFieldOptions o;
@@ -533,11 +561,11 @@ TEST_F(Objects, FrustumModeMatchesCpuOnEveryPath) {
     o.seed = seed;
     o.extent = 15;
     const scene::ObjectField field = scene::makeObjectField(o);
-    renderer.setObjects(field.spheres, field.meshIds);
+    objects.set(field.spheres, field.meshIds);
     const auto params = gpu::makeObjectFrameParams(
         fieldCamera(seed), CullSettings{CullMode::Frustum, 0.1f, 9.0f, 1.0, 1.5});
     for (DrawPath path : {DrawPath::IndirectCount, DrawPath::PerObjectFallback})
-      expectGpuMatchesCpu(renderer, f, field, params, path);
+      expectGpuMatchesCpu(renderer, objects, f, field, params, path);
     // Frustum mode keeps a strict subset of what behind mode keeps, here.
     const auto frustum = cpu::cullObjects(field.spheres, gpu::objectCullParams(params));
     const auto behind = cpu::cullObjects(field.spheres, params.eye, params.Out);
@@ -557,7 +585,8 @@ TEST_F(Objects, FrustumKeepsASphereUntilItIsWhollyOutside) {
   // less a little, still touches the frustum; a little more and it is wholly outside. Far = 10:
   // a sphere at z = 10.5 with r = 1 reaches back inside; at z = 11.5 it does not.
   const Fixture f;
-  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  gpu::Objects objects(ctx(), f.meshes);
+  gpu::Renderer renderer(ctx());
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
   const auto params =
       gpu::makeObjectFrameParams(cam, CullSettings{CullMode::Frustum, 0.0f, 10.0f, kPi / 2, 1.0});
@@ -569,8 +598,8 @@ TEST_F(Objects, FrustumKeepsASphereUntilItIsWhollyOutside) {
                    {0, 0, 11.5f, 1},
                    {0, 0, 5, 1}};
   field.meshIds = {0, 0, 0, 0, 0};
-  renderer.setObjects(field.spheres, field.meshIds);
-  expectGpuMatchesCpu(renderer, f, field, params, DrawPath::IndirectCount);
+  objects.set(field.spheres, field.meshIds);
+  expectGpuMatchesCpu(renderer, objects, f, field, params, DrawPath::IndirectCount);
   const auto ref = cpu::cullObjects(field.spheres, gpu::objectCullParams(params));
   EXPECT_EQ(ref.keptIndices, std::vector<uint32_t>({0, 2, 4}));
   EXPECT_EQ(ref.stats.outsideSides, 1u);  // sphere 1
@@ -583,7 +612,8 @@ TEST_F(Objects, OrthoFrustumKeepsASphereUntilItIsWhollyOutsideTheBox) {
   // every depth (n = -Right, c = 4). A sphere of radius 1 at x = 4.99 still touches the box, at
   // x = 5.01 it does not; the same at z = 50 (a perspective view's side would have moved).
   const Fixture f;
-  gpu::ObjectRenderer renderer(ctx(), f.meshes);
+  gpu::Objects objects(ctx(), f.meshes);
+  gpu::Renderer renderer(ctx());
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
   CullSettings settings{CullMode::Frustum, 0.0f, 100.0f, kPi / 3, 2.0};
   settings.orthoWidth = 8.0;
@@ -592,8 +622,8 @@ TEST_F(Objects, OrthoFrustumKeepsASphereUntilItIsWhollyOutsideTheBox) {
   field.spheres = {
       {4.99f, 0, 5, 1}, {5.01f, 0, 5, 1}, {4.99f, 0, 50, 1}, {0, -3.01f, 50, 1}, {0, 2.99f, 3, 1}};
   field.meshIds = {0, 0, 0, 0, 0};
-  renderer.setObjects(field.spheres, field.meshIds);
-  expectGpuMatchesCpu(renderer, f, field, params, DrawPath::IndirectCount);
+  objects.set(field.spheres, field.meshIds);
+  expectGpuMatchesCpu(renderer, objects, f, field, params, DrawPath::IndirectCount);
   const auto ref = cpu::cullObjects(field.spheres, gpu::objectCullParams(params));
   EXPECT_EQ(ref.keptIndices, std::vector<uint32_t>({0, 2, 4}));
   EXPECT_EQ(ref.stats.outsideSides, 2u);

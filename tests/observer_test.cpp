@@ -1,8 +1,7 @@
 // The observer view (--observer): every input point coloured by the main camera's cull, and the
 // main camera's Out vector drawn as a line, where the observer's projection puts them.
-#include "gpu/object_renderer.h"
 #include "gpu/observer_view.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "scene/default_scene.h"
 #include "scene/meshes.h"
@@ -70,9 +69,13 @@ TEST_F(Observer, KeptAndCulledPointsGetTheirColoursWherePredicted) {
   ASSERT_LT(glm::dot(pb - cam.eye, out(cam.R)), -0.5);
   const std::vector<glm::vec4> points = {glm::vec4(glm::vec3(pf), 1.0f),
                                          glm::vec4(glm::vec3(pb), 1.0f)};
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
-  const auto f = renderer.render(gpu::makeCullParams(cam, 0.0f), smallView(), {&ov});
+  gpu::Renderer renderer(ctx());
+  gpu::Points uploaded(ctx());
+  uploaded.set(points);
+  const auto f = renderer.run({.points = &uploaded,
+                               .cull = gpu::makeCullParams(cam, 0.0f),
+                               .view = smallView(),
+                               .observer = &ov});
   EXPECT_EQ(f.stats.kept, 1u);
   EXPECT_EQ(f.stats.behind, 1u);
 
@@ -98,8 +101,9 @@ TEST_F(Observer, OutVectorIsDrawnAlongItsProjection) {
   view.height = 240;
   const gpu::ObserverView ov =
       gpu::makeObserverView(cam, cull, view, glm::vec3(-10), glm::vec3(10));
-  gpu::PointRenderer renderer(ctx());  // no points: only the lines
-  renderer.render(cull, view, {&ov});
+  gpu::Renderer renderer(ctx());
+  gpu::Points none(ctx());  // no points: only the lines
+  renderer.run({.points = &none, .cull = cull, .view = view, .observer = &ov});
   const auto rgba = renderer.observerPixels();
   // The Out segment is the first line whose colour is kObserverLineOut: eye .. tip.
   glm::vec3 tip{0};
@@ -136,13 +140,14 @@ TEST_F(Observer, TheCameraViewIsTheSameWithAnObserver) {
   const scene::PointScene scene = scene::makeLatticeScene(small);
   const gpu::CullParams cull = gpu::makeCullParams(cam, 0.0f);
   const gpu::ViewSettings view = smallView();
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(scene.points);
-  renderer.render(cull, view);
+  gpu::Renderer renderer(ctx());
+  gpu::Points points(ctx());
+  points.set(scene.points);
+  renderer.run({.points = &points, .cull = cull, .view = view});
   const std::vector<uint8_t> plain(renderer.pixels().begin(), renderer.pixels().end());
   const gpu::ObserverView ov =
       gpu::makeObserverView(cam, cull, view, scene.boundsMin, scene.boundsMax);
-  const auto f = renderer.render(cull, view, {&ov});
+  const auto f = renderer.run({.points = &points, .cull = cull, .view = view, .observer = &ov});
   EXPECT_EQ(f.stats.pointsIn, scene.points.size());
   const std::vector<uint8_t> withObserver(renderer.pixels().begin(), renderer.pixels().end());
   EXPECT_EQ(plain, withObserver);
@@ -172,13 +177,19 @@ TEST_F(Observer, KeptAndCulledObjectsGetTheirColoursWherePredicted) {
   const std::vector<glm::vec4> spheres = {glm::vec4(glm::vec3(pf), r), glm::vec4(glm::vec3(pb), r)};
   const std::vector<uint32_t> ids = {scene::kMeshCube, scene::kMeshCube};
   const scene::MeshLibrary meshes = scene::makeMeshLibrary();
-  gpu::ObjectRenderer objects(ctx(), meshes);
-  objects.setObjects(spheres, ids);
-  gpu::PointRenderer renderer(ctx());  // no points: the meshes and (none here) the lines
-  gpu::ObjectFrame of;
-  const gpu::ObjectLayer layer{objects, gpu::makeObjectFrameParams(cam, 0.0f),
-                               gpu::DrawPath::PerObjectFallback, of};
-  renderer.render(gpu::makeCullParams(cam, 0.0f), smallView(), {&ov, &layer});
+  gpu::Objects objects(ctx(), meshes);
+  objects.set(spheres, ids);
+  gpu::Renderer renderer(ctx());
+  gpu::Points none(ctx());  // no points: the meshes and (none here) the lines
+  const gpu::ObjectResult of = *renderer
+                                    .run({.points = &none,
+                                          .objects = &objects,
+                                          .cull = gpu::makeCullParams(cam, 0.0f),
+                                          .objectCull = gpu::makeObjectFrameParams(cam, 0.0f),
+                                          .path = gpu::DrawPath::PerObjectFallback,
+                                          .view = smallView(),
+                                          .observer = &ov})
+                                    .objects;
   EXPECT_EQ(of.stats.kept, 1u);
   EXPECT_EQ(of.stats.culled, 1u);
 
@@ -216,24 +227,29 @@ TEST_F(Observer, TheCameraViewOfObjectsIsTheSameWithAnObserver) {
   small.latticeHalfCount = 2;
   small.pointsPerSphere = 64;
   const scene::PointScene scene = scene::makeLatticeScene(small);
-  gpu::ObjectRenderer objects(ctx(), meshes);
-  objects.setObjects(spheres, ids);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(scene.points);
+  gpu::Objects objects(ctx(), meshes);
+  objects.set(spheres, ids);
+  gpu::Renderer renderer(ctx());
+  gpu::Points points(ctx());
+  points.set(scene.points);
   const gpu::CullParams cull = gpu::makeCullParams(cam, 0.0f);
   const gpu::ObjectFrameParams op = gpu::makeObjectFrameParams(cam, 0.0f);
   const gpu::ViewSettings view = smallView();
   for (const gpu::DrawPath path :
        {gpu::DrawPath::IndirectCount, gpu::DrawPath::PerObjectFallback}) {
     if (!objects.supports(path)) continue;
-    gpu::ObjectFrame plainFrame, observerFrame;
-    const gpu::ObjectLayer plainLayer{objects, op, path, plainFrame};
-    renderer.render(cull, view, {nullptr, &plainLayer});
+    gpu::FrameDesc frame = {.points = &points,
+                            .objects = &objects,
+                            .cull = cull,
+                            .objectCull = op,
+                            .path = path,
+                            .view = view};
+    const gpu::ObjectResult plainFrame = *renderer.run(frame).objects;
     const std::vector<uint8_t> plain(renderer.pixels().begin(), renderer.pixels().end());
     const gpu::ObserverView ov =
         gpu::makeObserverView(cam, cull, view, glm::vec3(-8), glm::vec3(8));
-    const gpu::ObjectLayer observerLayer{objects, op, path, observerFrame};
-    renderer.render(cull, view, {&ov, &observerLayer});
+    frame.observer = &ov;
+    const gpu::ObjectResult observerFrame = *renderer.run(frame).objects;
     const std::vector<uint8_t> withObserver(renderer.pixels().begin(), renderer.pixels().end());
     EXPECT_EQ(plain, withObserver) << gpu::drawPathName(path);
     EXPECT_EQ(plainFrame.stats.kept, observerFrame.stats.kept);

@@ -62,10 +62,12 @@ struct Shot {
   std::vector<uint32_t> indices;
 };
 
-Shot shoot(gpu::PointRenderer& r, const gpu::ViewSettings& view,
-           const gpu::FrameLayers& layers = {}) {
+// `frame` from the camera at the origin looking along +z, in `view`.
+Shot shoot(gpu::Renderer& r, gpu::FrameDesc frame, const gpu::ViewSettings& view) {
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
-  r.render(gpu::makeCullParams(cam, 0.0f), view, layers);
+  frame.cull = gpu::makeCullParams(cam, 0.0f);
+  frame.view = view;
+  r.run(frame);
   Shot s;
   s.rgba.assign(r.pixels().begin(), r.pixels().end());
   s.viewZ = image::viewDepths(r.depthTexels(), r.depthFormat() != VK_FORMAT_D32_SFLOAT,
@@ -83,13 +85,13 @@ const RasterKind kRasters[] = {RasterKind::Pipeline, RasterKind::Compute, Raster
 TEST_F(Outputs, TransparentBackgroundIsAlphaZeroExactlyWhereNothingWasDrawn) {
   for (const RasterKind kind : kRasters) {
     SCOPED_TRACE(gpu::rasterKindName(kind));
-    gpu::PointRenderer r(ctx());
-    r.setRaster(kind);
-    r.setPoints(knownPoints());
+    gpu::Renderer r(ctx());
+    gpu::Points points(ctx());
+    points.set(knownPoints());
     gpu::ViewSettings view = smallView();
-    const Shot opaque = shoot(r, view);
+    const Shot opaque = shoot(r, {.points = &points, .raster = kind}, view);
     view.background.a = 0.0f;
-    const Shot clear = shoot(r, view);
+    const Shot clear = shoot(r, {.points = &points, .raster = kind}, view);
     std::vector<bool> drawn(kW * kH, false);
     for (const Known& k : kKnown) drawn[at(k.col, k.row)] = true;
     for (size_t i = 0; i < drawn.size(); ++i) {
@@ -103,11 +105,11 @@ TEST_F(Outputs, TransparentBackgroundIsAlphaZeroExactlyWhereNothingWasDrawn) {
 TEST_F(Outputs, DepthReadsBackEachPointsDistanceAlongOut) {
   for (const RasterKind kind : kRasters) {
     SCOPED_TRACE(gpu::rasterKindName(kind));
-    gpu::PointRenderer r(ctx());
-    r.setRaster(kind);
-    r.setPoints(knownPoints());
-    r.setReadback({true, false});
-    const Shot s = shoot(r, smallView());
+    gpu::Renderer r(ctx());
+    gpu::Points points(ctx());
+    points.set(knownPoints());
+    const Shot s =
+        shoot(r, {.points = &points, .raster = kind, .readback = {true, false}}, smallView());
     const image::DepthImage d = image::quantizeDepths(s.viewZ);
     EXPECT_EQ(d.drawn, kKnown.size() - 1);  // two points share a pixel
     EXPECT_NEAR(d.nearZ, 1.25, 1e-4);
@@ -129,11 +131,11 @@ TEST_F(Outputs, DepthReadsBackEachPointsDistanceAlongOut) {
 TEST_F(Outputs, IndicesNameTheNearestPointOfEachPixel) {
   for (const RasterKind kind : kRasters) {
     SCOPED_TRACE(gpu::rasterKindName(kind));
-    gpu::PointRenderer r(ctx());
-    r.setRaster(kind);
-    r.setPoints(knownPoints());
-    r.setReadback({false, true});
-    const Shot s = shoot(r, smallView());
+    gpu::Renderer r(ctx());
+    gpu::Points points(ctx());
+    points.set(knownPoints());
+    const Shot s =
+        shoot(r, {.points = &points, .raster = kind, .readback = {false, true}}, smallView());
     std::vector<uint32_t> expected(kW * kH, gpu::kRasterEmpty);
     for (uint32_t i = 0; i < kKnown.size(); ++i)
       if (i != 3) expected[at(kKnown[i].col, kKnown[i].row)] = i;
@@ -153,17 +155,18 @@ TEST_F(Outputs, IndicesAreGlobalAcrossChunkSeams) {
     }
   for (const RasterKind kind : kRasters) {
     SCOPED_TRACE(gpu::rasterKindName(kind));
-    gpu::PointRenderer r(ctx());
+    gpu::Renderer r(ctx());
+    gpu::Points uploaded(ctx());
     gpu::CullLimits limits = gpu::cullLimitsOf(ctx());
     limits.maxBindingBytes =
         2 * gpu::kPointsPerSegment * sizeof(glm::vec4);  // a seam every 2 segments
     limits.maxGroups = 2;
-    r.setLimits(limits);
-    r.setRaster(kind);
-    r.setPoints(points);
-    ASSERT_GT(r.chunks().size(), 1u);
-    r.setReadback({true, true});
-    EXPECT_EQ(shoot(r, smallView()).indices, expected);
+    uploaded.setLimits(limits);
+    uploaded.set(points);
+    ASSERT_GT(uploaded.chunks().size(), 1u);
+    EXPECT_EQ(shoot(r, {.points = &uploaded, .raster = kind, .readback = {true, true}}, smallView())
+                  .indices,
+              expected);
   }
 }
 
@@ -177,19 +180,22 @@ TEST_F(Outputs, AMeshInFrontHidesThePointsIndicesAndCountsInTheDepth) {
                                          atPixel(2, 2, 4.0)};
   for (const RasterKind kind : kRasters) {
     SCOPED_TRACE(gpu::rasterKindName(kind));
-    gpu::PointRenderer r(ctx());
-    gpu::ObjectRenderer objects(ctx(), meshes);
-    r.setRaster(kind);
-    r.setPoints(points);
-    objects.setObjects(spheres, ids);
-    r.setReadback({true, true});
-    gpu::ObjectFrame frame;
+    gpu::Renderer r(ctx());
+    gpu::Points uploaded(ctx());
+    gpu::Objects objects(ctx(), meshes);
+    uploaded.set(points);
+    objects.set(spheres, ids);
     const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
-    const gpu::ObjectLayer layer{objects, gpu::makeObjectFrameParams(cam, 0.0f),
-                                 gpu::DrawPath::PerObjectFallback, frame};
     gpu::ViewSettings view = smallView();
     view.farPlane = 50.0f;
-    const Shot s = shoot(r, view, {nullptr, &layer});
+    const Shot s = shoot(r,
+                         {.points = &uploaded,
+                          .objects = &objects,
+                          .objectCull = gpu::makeObjectFrameParams(cam, 0.0f),
+                          .path = gpu::DrawPath::PerObjectFallback,
+                          .raster = kind,
+                          .readback = {true, true}},
+                         view);
     EXPECT_EQ(s.indices[at(31, 23)], 0u);
     EXPECT_EQ(s.indices[at(33, 25)], gpu::kRasterEmpty) << "the point behind the cube";
     EXPECT_EQ(s.indices[at(2, 2)], 2u);

@@ -3,7 +3,7 @@
 // with the colour as payload, and chunk seams do not shift a colour onto another point.
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "test_views.h"
 #include "vk/srgb.h"
@@ -47,18 +47,17 @@ std::vector<uint32_t> pixelWords(std::span<const uint8_t> rgba) {
 // The words of a frame against the CPU reference, with the colours as payloads.
 void expectColourWordsMatchReference(gpu::Context& ctx, gpu::RasterKind kind, const Cloud& c,
                                      const gpu::ViewSettings& v, const gpu::CullLimits* limits) {
-  gpu::PointRenderer renderer(ctx);
-  if (limits) renderer.setLimits(*limits);
-  renderer.setPoints(c.points);
-  renderer.setColors(c.colors);
-  renderer.setRaster(kind);
-  renderer.keepRasterWords(true);
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
+  if (limits) points.setLimits(*limits);
+  points.set(c.points);
+  points.setColors(c.colors);
   const gpu::CullParams params = gpu::makeCullParams(articleCamera(), 0.0f);
-  renderer.render(params, v);
+  renderer.run({.points = &points, .cull = params, .view = v, .raster = kind, .rasterWords = true});
   const std::vector<glm::uvec2> gpuWords(renderer.rasterWords().begin(),
                                          renderer.rasterWords().end());
   gpu::CullOutput out;
-  renderer.cull(params, &out);
+  renderer.run({.points = &points, .cull = params, .survivors = &out});
   cpu::RasterInput in = referenceInput(ctx, out, v);
   in.colors = c.colors;
   in.survivorIndices = out.indices;
@@ -108,16 +107,19 @@ TEST_F(PointColors, BothRasterizersWriteTheFilesBytesUnchanged) {
     if (i % 5 != 0) opaque.insert(c.colors[i] | 0xFF000000u);  // the ones in front
   gpu::CullLimits small = gpu::cullLimitsOf(ctx());
   small.maxBindingBytes = 2 * 128 * sizeof(glm::vec4);  // the pipeline's per-chunk sets too
-  gpu::PointRenderer renderer(ctx());
-  renderer.setLimits(small);
-  renderer.setPoints(c.points);
-  renderer.setColors(c.colors);
-  ASSERT_GT(renderer.chunks().size(), 2u);
+  gpu::Renderer renderer(ctx());
+  gpu::Points points(ctx());
+  points.setLimits(small);
+  points.set(c.points);
+  points.setColors(c.colors);
+  ASSERT_GT(points.chunks().size(), 2u);
   const gpu::CullParams params = gpu::makeCullParams(articleCamera(), 0.0f);
   std::vector<uint32_t> images[2];
   for (int k = 0; k < 2; ++k) {
-    renderer.setRaster(k == 0 ? gpu::RasterKind::Pipeline : gpu::RasterKind::Auto);
-    renderer.render(params, v);
+    renderer.run({.points = &points,
+                  .cull = params,
+                  .view = v,
+                  .raster = k == 0 ? gpu::RasterKind::Pipeline : gpu::RasterKind::Auto});
     images[k] = pixelWords(renderer.pixels());
     const uint32_t background = images[k][0];
     size_t lit = 0;
@@ -135,13 +137,16 @@ TEST_F(PointColors, BothRasterizersWriteTheFilesBytesUnchanged) {
 }
 
 TEST_F(PointColors, ColoursForAnotherCountAreRefusedAndNewPointsDropThem) {
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(std::vector<glm::vec4>(10, glm::vec4(0, 0, 5, 1)));
-  EXPECT_THROW(renderer.setColors(std::vector<uint32_t>(9, 0xff0000ffu)), std::invalid_argument);
-  renderer.setColors(std::vector<uint32_t>(10, 0xff0000ffu));
-  renderer.setPoints(std::vector<glm::vec4>(4, glm::vec4(0, 0, 5, 1)));  // colours dropped
-  EXPECT_NO_THROW(
-      renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), rasterView(8, 8, 1.0f)));
+  gpu::Renderer renderer(ctx());
+  gpu::Points points(ctx());
+  points.set(std::vector<glm::vec4>(10, glm::vec4(0, 0, 5, 1)));
+  EXPECT_THROW(points.setColors(std::vector<uint32_t>(9, 0xff0000ffu)), std::invalid_argument);
+  points.setColors(std::vector<uint32_t>(10, 0xff0000ffu));
+  points.set(std::vector<glm::vec4>(4, glm::vec4(0, 0, 5, 1)));  // colours dropped
+  EXPECT_FALSE(points.hasColors());
+  EXPECT_NO_THROW(renderer.run({.points = &points,
+                                .cull = gpu::makeCullParams(articleCamera(), 0.0f),
+                                .view = rasterView(8, 8, 1.0f)}));
 }
 
 }  // namespace

@@ -2,8 +2,7 @@
 // through host/cpu/raster.cpp), in both kernels, and its image is the pipeline rasterizer's.
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
-#include "gpu/object_renderer.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "image_compare.h"
 #include "scene/default_scene.h"
@@ -56,15 +55,20 @@ std::vector<glm::vec4> pointsAhead(const Camera& cam, size_t n, uint32_t seed, d
 void expectWordsMatchReference(gpu::Context& ctx, const Rasterizer& kind,
                                const std::vector<glm::vec4>& points, const gpu::ViewSettings& v,
                                const gpu::CullParams& params) {
-  gpu::PointRenderer renderer(ctx);
-  renderer.setPoints(points);
-  renderer.setRaster(kind.kind, kind.split);
-  renderer.keepRasterWords(true);
-  renderer.render(params, v);
-  const std::span<const glm::uvec2> gpuWords = renderer.rasterWords();
+  gpu::Renderer renderer(ctx);
+  gpu::Points uploaded(ctx);
+  uploaded.set(points);
+  renderer.run({.points = &uploaded,
+                .cull = params,
+                .view = v,
+                .raster = kind.kind,
+                .split = kind.split,
+                .rasterWords = true});
+  const std::vector<glm::uvec2> gpuWords(renderer.rasterWords().begin(),
+                                         renderer.rasterWords().end());
   ASSERT_EQ(gpuWords.size(), size_t(v.width) * v.height);
   gpu::CullOutput out;
-  renderer.cull(params, &out);
+  renderer.run({.points = &uploaded, .cull = params, .survivors = &out});
   const std::vector<glm::uvec2> cpuWords = cpu::rasterize(referenceInput(ctx, out, v));
   size_t differ = 0, lit = 0, first = SIZE_MAX;
   for (size_t i = 0; i < cpuWords.size(); ++i) {
@@ -151,24 +155,29 @@ TEST_P(Raster, FrustumModeAndChunkSeamsMatchTheCpuReference) {
   const std::vector<glm::vec4> points = pointsAhead(cam, 5000, 3, 4.0);
   const gpu::CullParams params = gpu::makeCullParams(
       cam, CullSettings{CullMode::Frustum, 0.05f, 6.0f, v.fovYRadians, 96.0 / 54.0});
-  gpu::PointRenderer renderer(ctx());
+  gpu::Renderer renderer(ctx());
+  gpu::Points seams(ctx());
   gpu::CullLimits small = gpu::cullLimitsOf(ctx());
   small.maxBindingBytes = 3 * 128 * sizeof(glm::vec4);  // a chunk seam every 3 segments
   small.maxGroups = 2;
-  renderer.setLimits(small);
-  renderer.setPoints(points);
-  ASSERT_GT(renderer.chunks().size(), 5u);
-  renderer.setRaster(kind().kind, kind().split);
-  renderer.keepRasterWords(true);
-  renderer.render(params, v);
+  seams.setLimits(small);
+  seams.set(points);
+  ASSERT_GT(seams.chunks().size(), 5u);
+  gpu::FrameDesc frame = {.points = &seams,
+                          .cull = params,
+                          .view = v,
+                          .raster = kind().kind,
+                          .split = kind().split,
+                          .rasterWords = true};
+  renderer.run(frame);
   const std::vector<glm::uvec2> seamed(renderer.rasterWords().begin(),
                                        renderer.rasterWords().end());
   expectWordsMatchReference(ctx(), kind(), points, v, params);
-  gpu::PointRenderer whole(ctx());
-  whole.setPoints(points);
-  whole.setRaster(kind().kind, kind().split);
-  whole.keepRasterWords(true);
-  whole.render(params, v);
+  gpu::Renderer whole(ctx());
+  gpu::Points all(ctx());
+  all.set(points);
+  frame.points = &all;
+  whole.run(frame);
   EXPECT_TRUE(std::equal(seamed.begin(), seamed.end(), whole.rasterWords().begin()));
 }
 
@@ -177,12 +186,15 @@ TEST_P(Raster, OnePixelSparseCloudLightsThePipelinesPixels) {
   const Camera cam = articleCamera();
   const gpu::ViewSettings v = rasterView(201, 113, 1.0f);
   const std::vector<glm::vec4> points = pointsAhead(cam, 1500, 4, 3.0);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
-  renderer.render(gpu::makeCullParams(cam, 0.0f), v);
+  gpu::Renderer renderer(ctx());
+  gpu::Points uploaded(ctx());
+  uploaded.set(points);
+  gpu::FrameDesc frame = {.points = &uploaded, .cull = gpu::makeCullParams(cam, 0.0f), .view = v};
+  renderer.run(frame);
   const std::vector<uint8_t> pipeline(renderer.pixels().begin(), renderer.pixels().end());
-  renderer.setRaster(kind().kind, kind().split);
-  renderer.render(gpu::makeCullParams(cam, 0.0f), v);
+  frame.raster = kind().kind;
+  frame.split = kind().split;
+  renderer.run(frame);
   EXPECT_STREQ(renderer.rasterName(),
                kind().kind == gpu::RasterKind::Compute ? "compute" : "compute32");
   const std::span<const uint8_t> compute = renderer.pixels();
@@ -201,13 +213,16 @@ TEST_P(Raster, TheDefaultSceneLooksLikeThePipelines) {
   const scene::PointScene scene = scene::makeLatticeScene();
   gpu::ViewSettings v = rasterView(320, 180, 2.0f);
   v.depthFar = 30;
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(scene.points);
-  const gpu::CullParams params = gpu::makeCullParams(articleCamera(), 0.0f);
-  renderer.render(params, v);
+  gpu::Renderer renderer(ctx());
+  gpu::Points points(ctx());
+  points.set(scene.points);
+  gpu::FrameDesc frame = {
+      .points = &points, .cull = gpu::makeCullParams(articleCamera(), 0.0f), .view = v};
+  renderer.run(frame);
   const std::vector<uint8_t> pipeline(renderer.pixels().begin(), renderer.pixels().end());
-  renderer.setRaster(kind().kind, kind().split);
-  renderer.render(params, v);
+  frame.raster = kind().kind;
+  frame.split = kind().split;
+  renderer.run(frame);
   expectSameImage(pipeline, renderer.pixels(), v, 0.002);
 }
 
@@ -216,15 +231,19 @@ TEST_P(Raster, TiesResolveTheSameOnEveryRun) {
   const Camera cam = articleCamera();
   std::vector<glm::vec4> p = pointsAhead(cam, 30000, 5, 0.2);
   for (size_t i = 0; i + 2 < p.size(); i += 3) p[i + 2] = p[i + 1] = p[i];
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(p);
-  renderer.setRaster(kind().kind, kind().split);
-  renderer.keepRasterWords(true);
-  const gpu::ViewSettings v = rasterView(48, 32, 4.0f);
-  renderer.render(gpu::makeCullParams(cam, 0.0f), v);
+  gpu::Renderer renderer(ctx());
+  gpu::Points points(ctx());
+  points.set(p);
+  const gpu::FrameDesc frame = {.points = &points,
+                                .cull = gpu::makeCullParams(cam, 0.0f),
+                                .view = rasterView(48, 32, 4.0f),
+                                .raster = kind().kind,
+                                .split = kind().split,
+                                .rasterWords = true};
+  renderer.run(frame);
   const std::vector<glm::uvec2> first(renderer.rasterWords().begin(), renderer.rasterWords().end());
   for (int run = 0; run < 3; ++run) {
-    renderer.render(gpu::makeCullParams(cam, 0.0f), v);
+    renderer.run(frame);
     EXPECT_TRUE(std::equal(first.begin(), first.end(), renderer.rasterWords().begin()));
   }
 }
@@ -240,18 +259,24 @@ TEST_P(Raster, MeshesInFrontAndBehindShareTheDepthTest) {
                                           glm::vec4(glm::vec3(cam.eye + 7.0 * o + 1.2 * r), 0.8f)};
   const std::vector<uint32_t> ids = {scene::kMeshCube, scene::kMeshCube};
   const scene::MeshLibrary meshes = scene::makeMeshLibrary();
-  gpu::ObjectRenderer objects(ctx(), meshes);
-  objects.setObjects(spheres, ids);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
+  gpu::Objects objects(ctx(), meshes);
+  objects.set(spheres, ids);
+  gpu::Renderer renderer(ctx());
+  gpu::Points uploaded(ctx());
+  uploaded.set(points);
+  gpu::FrameDesc frame = {.points = &uploaded,
+                          .objects = &objects,
+                          .cull = gpu::makeCullParams(cam, 0.0f),
+                          .objectCull = gpu::makeObjectFrameParams(cam, 0.0f),
+                          .path = gpu::DrawPath::PerObjectFallback,
+                          .view = v};
   std::vector<uint8_t> images[2];
   for (int k = 0; k < 2; ++k) {
-    if (k == 1) renderer.setRaster(kind().kind, kind().split);
-    gpu::ObjectFrame of;
-    const gpu::ObjectLayer layer{objects, gpu::makeObjectFrameParams(cam, 0.0f),
-                                 gpu::DrawPath::PerObjectFallback, of};
-    renderer.render(gpu::makeCullParams(cam, 0.0f), v, {nullptr, &layer});
-    EXPECT_EQ(of.stats.kept, 2u);
+    if (k == 1) {
+      frame.raster = kind().kind;
+      frame.split = kind().split;
+    }
+    EXPECT_EQ(renderer.run(frame).objects->stats.kept, 2u);
     images[k].assign(renderer.pixels().begin(), renderer.pixels().end());
   }
   expectSameImage(images[0], images[1], v, 0.002);
@@ -279,12 +304,16 @@ using RasterChoice = GpuTest;
 
 TEST_F(RasterChoice, AutoPicksComputeForPointsAndThePipelineForNone) {
   const gpu::ViewSettings v = rasterView(64, 48, 2.0f);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setRaster(gpu::RasterKind::Auto);
-  renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), v);
+  gpu::Renderer renderer(ctx());
+  gpu::Points points(ctx());
+  const gpu::FrameDesc frame = {.points = &points,
+                                .cull = gpu::makeCullParams(articleCamera(), 0.0f),
+                                .view = v,
+                                .raster = gpu::RasterKind::Auto};
+  renderer.run(frame);
   EXPECT_STREQ(renderer.rasterName(), "pipeline");
-  renderer.setPoints(pointsAhead(articleCamera(), 500, 7, 2.0));
-  const gpu::FrameResult f = renderer.render(gpu::makeCullParams(articleCamera(), 0.0f), v);
+  points.set(pointsAhead(articleCamera(), 500, 7, 2.0));
+  const gpu::FrameResult f = renderer.run(frame);
   EXPECT_STREQ(f.raster, ctx().features.int64Atomics ? "compute" : "compute32");
 }
 

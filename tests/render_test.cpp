@@ -1,12 +1,13 @@
 // The draw pass: points land on the pixels the projection formula of docs/conventions.md predicts,
 // with each rasterizer (the pipeline's fixed-function points and both compute kernels).
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu_fixture.h"
 #include "io/png_write.h"
 #include "scene/default_scene.h"
 
 #include <cmath>
 #include <memory>
+#include <span>
 #include <string>
 
 namespace lookout::test {
@@ -20,15 +21,29 @@ class Render : public GpuTest, public ::testing::WithParamInterface<gpu::RasterK
     if (GetParam() == gpu::RasterKind::Compute && !ctx().features.int64Atomics)
       GTEST_FAIL() << "this device has no 64-bit atomics for the compute rasterizer";
   }
-  std::unique_ptr<gpu::PointRenderer> makeRenderer() {
-    auto r = std::make_unique<gpu::PointRenderer>(ctx());
-    r->setRaster(GetParam());
-    return r;
+  void TearDown() override {
+    points_.reset();  // before the context
+    renderer_.reset();
+    GpuTest::TearDown();
   }
+  // A frame of `points` on a fresh renderer, drawn by the rasterizer of the test (image()).
+  gpu::FrameResult draw(std::span<const glm::vec4> points, const gpu::CullParams& cull,
+                        const gpu::ViewSettings& view) {
+    renderer_ = std::make_unique<gpu::Renderer>(ctx());
+    points_ = std::make_unique<gpu::Points>(ctx());
+    points_->set(points);
+    return renderer_->run(
+        {.points = points_.get(), .cull = cull, .view = view, .raster = GetParam()});
+  }
+  std::span<const uint8_t> image() const { return renderer_->pixels(); }
   // After a frame: the rasterizer asked for is the one that drew.
   void expectDrawnByTheRasterAskedFor(const gpu::FrameResult& f) {
     EXPECT_STREQ(f.raster, gpu::rasterKindName(GetParam()));
   }
+
+ private:
+  std::unique_ptr<gpu::Renderer> renderer_;
+  std::unique_ptr<gpu::Points> points_;
 };
 
 struct Pixel {
@@ -85,12 +100,10 @@ TEST_P(Render, ArticlePointLandsOnTheImageCentre) {
   const Camera cam = articleCamera();
   const gpu::ViewSettings view = smallView();
   std::vector<glm::vec4> points = {glm::vec4(-2.0f, std::sqrt(2.0f), 2.0f, 1.0f)};
-  const auto renderer = makeRenderer();
-  renderer->setPoints(points);
-  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  const auto f = draw(points, gpu::makeCullParams(cam, 0.0f), view);
   expectDrawnByTheRasterAskedFor(f);
   EXPECT_EQ(f.stats.kept, 1u);
-  const auto pixels = litPixels(renderer->pixels(), view.width, view.height);
+  const auto pixels = litPixels(image(), view.width, view.height);
   ASSERT_EQ(pixels.size(), 1u);
   EXPECT_EQ(pixels[0], (Pixel{64, 48}));
 }
@@ -106,12 +119,10 @@ TEST_P(Render, KnownPointsLandOnPredictedPixels) {
                         1.0f);
   // And one behind the camera, which the cull removes (it would otherwise project mirrored).
   points.emplace_back(glm::vec3(worldFromView(cam, {0.3, 0.2, -3.0})), 1.0f);
-  const auto renderer = makeRenderer();
-  renderer->setPoints(points);
-  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  const auto f = draw(points, gpu::makeCullParams(cam, 0.0f), view);
   expectDrawnByTheRasterAskedFor(f);
   EXPECT_EQ(f.stats.culled, 1u);
-  auto pixels = litPixels(renderer->pixels(), view.width, view.height);
+  auto pixels = litPixels(image(), view.width, view.height);
   auto expected = targets;
   auto byPos = [](const Pixel& a, const Pixel& b) {
     return a.row != b.row ? a.row < b.row : a.col < b.col;
@@ -127,11 +138,9 @@ TEST_P(Render, UpAppearsUpAndRightAppearsRight) {
   // One point up (+Up) and one to the right (+Right) of the Out axis, 4 units ahead.
   std::vector<glm::vec4> points = {glm::vec4(glm::vec3(worldFromView(cam, {0, 1, 4})), 1),
                                    glm::vec4(glm::vec3(worldFromView(cam, {1, 0, 4})), 1)};
-  const auto renderer = makeRenderer();
-  renderer->setPoints(points);
-  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  const auto f = draw(points, gpu::makeCullParams(cam, 0.0f), view);
   expectDrawnByTheRasterAskedFor(f);
-  const auto pixels = litPixels(renderer->pixels(), view.width, view.height);
+  const auto pixels = litPixels(image(), view.width, view.height);
   ASSERT_EQ(pixels.size(), 2u);
   // Rows grow downward: the +Up point is above the centre row, on the centre column.
   const Pixel upPx = pixels[0].row < pixels[1].row ? pixels[0] : pixels[1];
@@ -149,11 +158,9 @@ TEST_P(Render, NearerPointWinsTheDepthTest) {
   gpu::ViewSettings view = smallView();
   std::vector<glm::vec4> points = {glm::vec4(glm::vec3(worldFromView(cam, {0, 0, 9})), 1),
                                    glm::vec4(glm::vec3(worldFromView(cam, {0, 0, 1})), 1)};
-  const auto renderer = makeRenderer();
-  renderer->setPoints(points);
-  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  const auto f = draw(points, gpu::makeCullParams(cam, 0.0f), view);
   expectDrawnByTheRasterAskedFor(f);
-  const uint8_t* px = renderer->pixels().data() + (size_t(48) * view.width + 64) * 4;
+  const uint8_t* px = image().data() + (size_t(48) * view.width + 64) * 4;
   EXPECT_GT(px[0], px[2]) << "expected the near (warm) colour, got r=" << int(px[0])
                           << " b=" << int(px[2]);
 }
@@ -163,9 +170,7 @@ TEST_P(Render, DefaultSceneCullsAboutHalfAndDrawsTheMarker) {
   const scene::PointScene scene = scene::makeLatticeScene();
   gpu::ViewSettings view = smallView();
   view.depthFar = 40;
-  const auto renderer = makeRenderer();
-  renderer->setPoints(scene.points);
-  const auto f = renderer->render(gpu::makeCullParams(cam, 0.0f), view);
+  const auto f = draw(scene.points, gpu::makeCullParams(cam, 0.0f), view);
   expectDrawnByTheRasterAskedFor(f);
   EXPECT_EQ(f.stats.pointsIn, scene.points.size());
   EXPECT_EQ(f.stats.kept + f.stats.culled, f.stats.pointsIn);
@@ -173,10 +178,10 @@ TEST_P(Render, DefaultSceneCullsAboutHalfAndDrawsTheMarker) {
   EXPECT_GT(culledShare, 0.3);
   EXPECT_LT(culledShare, 0.7);
   // The marker sphere on the article's point covers the image centre.
-  EXPECT_TRUE(lit(renderer->pixels(), view.width, {64, 48}));
+  EXPECT_TRUE(lit(image(), view.width, {64, 48}));
   io::writePng(std::string(LOOKOUT_TEST_OUT) + "/default_scene_small_" +
                    gpu::rasterKindName(GetParam()) + ".png",
-               renderer->pixels(), view.width, view.height);
+               image(), view.width, view.height);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rasters, Render,

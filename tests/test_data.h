@@ -2,7 +2,7 @@
 // fixed by the standard; the mapping to floats is done by hand).
 #pragma once
 
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "math/camera.h"
 
 #include <random>

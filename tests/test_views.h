@@ -4,7 +4,7 @@
 
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu/view_settings.h"
 #include "math/angles.h"
 #include "math/camera.h"

@@ -62,10 +62,11 @@ TEST_P(WorkSplit, EveryReasonIsCountedInItsOwnByte) {
   std::vector<glm::vec4> points;
   for (const glm::vec4& k : kinds) points.insert(points.end(), gpu::kPointsPerSegment, k);
   for (uint32_t i = 0; i < 3 * gpu::kPointsPerSegment; ++i) points.push_back(kinds[i % 5]);
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
-  expectGpuMatchesCpu(renderer, points, params, kernel());
-  const CullStats s = renderer.cull(params, nullptr, kernel()).stats;
+  gpu::Renderer renderer(ctx());
+  gpu::Points uploaded(ctx());
+  uploaded.set(points);
+  expectGpuMatchesCpu(renderer, uploaded, points, params, kernel());
+  const CullStats s = renderer.run({.points = &uploaded, .cull = params, .kernel = kernel()}).stats;
   const uint64_t mixed = 3 * gpu::kPointsPerSegment;
   EXPECT_EQ(s.kept, gpu::kPointsPerSegment + (mixed + 4) / 5);
   EXPECT_EQ(s.nonFinite, gpu::kPointsPerSegment + (mixed + 3) / 5);
@@ -116,11 +117,22 @@ TEST_F(WorkSplits, BothWriteTheSameSurvivorsCommandsAndStats) {
   const auto points = randomPoints(300000 + 77, 2026);
   const gpu::CullParams params = gpu::makeCullParams(
       randomCamera(2026), CullSettings{CullMode::Frustum, 0.1f, 15.0f, 1.2, 4.0 / 3.0});
-  gpu::PointRenderer renderer(ctx());
-  renderer.setPoints(points);
+  gpu::Renderer renderer(ctx());
+  gpu::Points uploaded(ctx());
+  uploaded.set(points);
   gpu::CullOutput lanes, subgroups;
-  const CullStats a = renderer.cull(params, &lanes, gpu::CullKernel::StableLanes).stats;
-  const CullStats b = renderer.cull(params, &subgroups, gpu::CullKernel::StableSubgroups).stats;
+  const CullStats a = renderer
+                          .run({.points = &uploaded,
+                                .cull = params,
+                                .kernel = gpu::CullKernel::StableLanes,
+                                .survivors = &lanes})
+                          .stats;
+  const CullStats b = renderer
+                          .run({.points = &uploaded,
+                                .cull = params,
+                                .kernel = gpu::CullKernel::StableSubgroups,
+                                .survivors = &subgroups})
+                          .stats;
   EXPECT_EQ(a, b);
   ASSERT_EQ(lanes.indices, subgroups.indices);
   ASSERT_EQ(lanes.drawCmds.size(), subgroups.drawCmds.size());
