@@ -91,6 +91,42 @@ TEST_F(Mixed, WithoutPointsDrawsTheSameImageAsAFrameOfObjectsOnly) {
   }
 }
 
+// One renderer runs frames of other parts in turn (two sets of points, with and without the
+// objects, the objects alone): each image is the one a fresh renderer draws of that frame, so
+// nothing bound for the last frame's parts leaks into the next.
+TEST_F(Mixed, FramesOfOtherPartsInTurnDrawWhatAFreshRendererDraws) {
+  const Stage s;
+  gpu::Points a(ctx()), b(ctx());
+  a.set(std::vector<glm::vec4>{{0, 0, 5, 1}, {1.5f, 0.5f, 6, 1}});
+  b.set(std::vector<glm::vec4>{{-1.5f, -0.5f, 4, 1}});
+  gpu::Objects objects(ctx(), s.meshes);
+  objects.set(s.spheres, s.ids);
+  const auto frame = [&](const gpu::Points* points, const gpu::Objects* o) {
+    return gpu::FrameDesc{.points = points,
+                          .objects = o,
+                          .cull = gpu::makeCullParams(s.camera, 0.0f),
+                          .objectCull = gpu::makeObjectFrameParams(s.camera, 0.0f),
+                          .view = view64(),
+                          .raster = gpu::RasterKind::Auto};
+  };
+  const auto image = [](const gpu::Renderer& r) {
+    return std::vector<uint8_t>(r.pixels().begin(), r.pixels().end());
+  };
+  gpu::Renderer one(ctx());
+  std::vector<std::vector<uint8_t>> images;
+  for (const gpu::FrameDesc& f :
+       {frame(&a, nullptr), frame(&b, &objects), frame(nullptr, &objects), frame(&a, &objects)}) {
+    one.run(f);
+    gpu::Renderer fresh(ctx());
+    fresh.run(f);
+    images.push_back(image(one));
+    EXPECT_TRUE(images.back() == image(fresh)) << "frame " << images.size();
+  }
+  for (size_t i = 1; i < images.size(); ++i) EXPECT_FALSE(images[i] == images[i - 1]) << i;
+  gpu::CullOutput survivors;
+  EXPECT_THROW(one.run({.objects = &objects, .survivors = &survivors}), std::invalid_argument);
+}
+
 TEST_F(Mixed, PointsAndMeshesShareOneDepthBuffer) {
   const Stage s;
   const MixedImage meshOnly = renderMixed(ctx(), s, {}, DrawPath::IndirectCount);

@@ -22,7 +22,9 @@ FrameResult Renderer::run(const FrameDesc& f) {
         "a frame without points has no survivors, depth, point indices or observer's view");
   if (f.points) bind(*f.points);
   // Each entry sets its pass up for this frame, in this order (the camera's pass draws the
-  // objects the objects cull set up), or is null when the frame does not have its part.
+  // objects the objects cull set up), or is null when the frame does not have its part. A new
+  // pass (the octree's node cull, before the point cull) is a class, its part in FrameDesc and
+  // one entry here.
   const Frame frame = {clock_.start(),
                        pointCull(f),   // CullPass
                        objectCull(f),  // ObjectCullPass
@@ -92,7 +94,7 @@ Pass* Renderer::camera(const FrameDesc& f) {
   if (f.points) {
     // Over the last frame: the same rasterizer, whatever `auto` would pick for these points.
     if (!f.overLast || !raster_) {
-      raster_ = nullptr;  // until the choice (which may make a rasterizer) has not thrown
+      raster_ = nullptr;  // while choosing: a throw there may have freed the last one
       raster_ = &rasters_.choose(f.raster, f.split, f.points->count(), view);
     }
     draw_ = {&f.points->survivors(),

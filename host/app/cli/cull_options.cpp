@@ -2,7 +2,7 @@
 #include "app/cli/usage_error.h"
 
 #include "app/cli/report.h"
-#include "gpu/renderer.h"
+#include "gpu/cull_params.h"
 
 #include <cmath>
 #include <stdexcept>

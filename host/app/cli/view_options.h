@@ -3,7 +3,7 @@
 // its other options, in the order --help lists them.)
 #pragma once
 
-#include "gpu/renderer.h"
+#include "gpu/view_settings.h"
 
 #include <CLI/CLI.hpp>
 

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "app/cli/camera_options.h"
-#include "gpu/renderer.h"
+#include "gpu/view_settings.h"
 #include "scene/color_mode.h"
 #include "scene/fit.h"
 #include "scene/scene_source.h"
