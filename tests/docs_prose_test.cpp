@@ -5,8 +5,10 @@
 // relative link leads to a file, and every exit code a sentence states beside a command is the
 // one that command gives, with the `lookout: ...` line it quotes. So a renamed function, a
 // removed option or a wrong "exits 2" fails here, not in a learner's terminal.
+#include "doc_commands.h"
 #include "doc_prose.h"
-#include "run_command.h"
+#include "support/files.h"
+#include "support/run_command.h"
 
 #include <fnmatch.h>
 #include <gtest/gtest.h>
@@ -25,21 +27,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kSource = LOOKOUT_SOURCE_DIR;
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> pages() {
-  std::vector<std::string> out = {"README.md"};
-  for (const auto& e : fs::directory_iterator(kSource / "docs"))
-    if (e.path().extension() == ".md") out.push_back("docs/" + e.path().filename().string());
-  std::sort(out.begin() + 1, out.end());
-  return out;
-}
 
 // Source text without its comments, so a name that survives only in a comment does not count.
 std::string withoutComments(const std::string& text) {
@@ -206,16 +193,7 @@ CommandResult runProse(const std::string& span) {
   const std::string command =
       std::regex_replace(span, lookout, "$1" + shellQuote(LOOKOUT_BINARY) + "$3",
                          std::regex_constants::format_first_only);
-  const std::string sh = "cd " + shellQuote(root.string()) + " && timeout 120 sh -c " +
-                         shellQuote(command) + " 2>&1 </dev/null";
-  CommandResult r{-1, "", ""};
-  FILE* pipe = popen(sh.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
-  return r;
+  return runShell(command, root.string(), 120);
 }
 
 TEST_P(DocProse, EveryExitCodeBesideACommandIsTheOneItGives) {
@@ -307,7 +285,7 @@ TEST(DocProseHelp, NoStatementFoundFalseReturnsInAnyHelp) {
     expectNoRetracted("lookout " + sub + " --help", runCommand(sub + " --help").out);
 }
 
-INSTANTIATE_TEST_SUITE_P(Docs, DocProse, ::testing::ValuesIn(pages()),
+INSTANTIATE_TEST_SUITE_P(Docs, DocProse, ::testing::ValuesIn(docPages(kSource)),
                          [](const ::testing::TestParamInfo<std::string>& page) {
                            std::string name = page.param;
                            for (char& ch : name)

@@ -2,11 +2,11 @@
 // transparent background, the final depth back to distances along Out, and each pixel's point
 // by its input index, with both rasterizers and with a mesh in front of points.
 #include "gpu/renderer.h"
-#include "gpu_fixture.h"
 #include "image/depth_image.h"
 #include "math/angles.h"
 #include "math/camera.h"
 #include "scene/meshes.h"
+#include "support/gpu_fixture.h"
 
 #include <gtest/gtest.h>
 

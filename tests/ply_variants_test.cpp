@@ -4,8 +4,10 @@
 // order, obj_info and unknown header lines.
 #include <gtest/gtest.h>
 
-#include "bytes.h"
 #include "scene/point_reader.h"
+#include "support/bytes.h"
+#include "support/errors.h"
+#include "support/point_chunks.h"
 
 namespace lookout::scene {
 namespace {
@@ -14,28 +16,12 @@ using test::Bytes;
 
 PointChunk readAll(std::span<const std::byte> bytes, std::vector<std::string>* warnings = nullptr) {
   PointReader r = PointReader::fromMemory(bytes, "v.ply");
-  PointChunk all, c;
-  while (r.next(c, 2)) {
-    all.points.insert(all.points.end(), c.points.begin(), c.points.end());
-    all.colors.insert(all.colors.end(), c.colors.begin(), c.colors.end());
-    all.intensity.insert(all.intensity.end(), c.intensity.begin(), c.intensity.end());
-    all.classification.insert(all.classification.end(), c.classification.begin(),
-                              c.classification.end());
-  }
+  PointChunk all = test::readEveryChunk(r, 2);
   if (warnings) *warnings = r.warnings();
   return all;
 }
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const PointFileError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no PointFileError thrown";
-  return "";
-}
+constexpr auto& errorOf = test::errorOf<PointFileError>;
 
 class ByteOrder : public ::testing::TestWithParam<bool> {};
 

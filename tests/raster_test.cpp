@@ -3,11 +3,11 @@
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
 #include "gpu/renderer.h"
-#include "gpu_fixture.h"
-#include "image_compare.h"
 #include "scene/default_scene.h"
 #include "scene/meshes.h"
-#include "test_views.h"
+#include "support/gpu_fixture.h"
+#include "support/image_compare.h"
+#include "support/test_views.h"
 
 #include <cmath>
 #include <random>
