@@ -1,6 +1,5 @@
 // Mixed frames (points and objects in one image and one depth buffer) and OBJ meshes.
-#include "gpu/object_renderer.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "math/camera.h"
 #include "scene/mesh_file.h"
 #include "scene/object_scenes.h"
@@ -48,29 +47,39 @@ struct Stage {
 struct MixedImage {
   std::vector<uint8_t> pixels;
   gpu::FrameResult points;
-  gpu::ObjectFrame objects;
+  gpu::ObjectResult objects;
 };
 
 MixedImage renderMixed(gpu::Context& ctx, const Stage& s, std::vector<glm::vec4> points,
                        DrawPath path) {
-  gpu::PointRenderer renderer(ctx);
-  gpu::ObjectRenderer objects(ctx, s.meshes);
-  renderer.setPoints(points);
-  objects.setObjects(s.spheres, s.ids);
+  gpu::Renderer renderer(ctx);
+  gpu::Points uploaded(ctx);
+  gpu::Objects objects(ctx, s.meshes);
+  uploaded.set(points);
+  objects.set(s.spheres, s.ids);
   MixedImage m;
-  const gpu::ObjectLayer layer{objects, gpu::makeObjectFrameParams(s.camera, 0.0f), path,
-                               m.objects};
-  m.points = renderer.render(gpu::makeCullParams(s.camera, 0.0f), view64(), {nullptr, &layer});
+  m.points = renderer.run({.points = &uploaded,
+                           .objects = &objects,
+                           .cull = gpu::makeCullParams(s.camera, 0.0f),
+                           .objectCull = gpu::makeObjectFrameParams(s.camera, 0.0f),
+                           .path = path,
+                           .view = view64()});
+  m.objects = *m.points.objects;
   m.pixels.assign(renderer.pixels().begin(), renderer.pixels().end());
   return m;
 }
 
-TEST_F(Mixed, WithoutPointsDrawsTheSameImageAsTheObjectRenderer) {
+TEST_F(Mixed, WithoutPointsDrawsTheSameImageAsAFrameOfObjectsOnly) {
   const Stage s;
-  gpu::ObjectRenderer alone(ctx(), s.meshes);
-  alone.setObjects(s.spheres, s.ids);
-  const gpu::ObjectFrame a =
-      alone.render(gpu::makeObjectFrameParams(s.camera, 0.0f), view64(), DrawPath::IndirectCount);
+  gpu::Objects objects(ctx(), s.meshes);
+  gpu::Renderer alone(ctx());
+  objects.set(s.spheres, s.ids);
+  const gpu::ObjectResult a = *alone
+                                   .run({.objects = &objects,
+                                         .objectCull = gpu::makeObjectFrameParams(s.camera, 0.0f),
+                                         .path = DrawPath::IndirectCount,
+                                         .view = view64()})
+                                   .objects;
   for (const DrawPath path : {DrawPath::IndirectCount, DrawPath::PerObjectFallback}) {
     const MixedImage m = renderMixed(ctx(), s, {}, path);
     EXPECT_EQ(m.objects.stats.kept, a.stats.kept);
@@ -80,6 +89,42 @@ TEST_F(Mixed, WithoutPointsDrawsTheSameImageAsTheObjectRenderer) {
     EXPECT_TRUE(std::equal(m.pixels.begin(), m.pixels.end(), alone.pixels().begin()))
         << gpu::drawPathName(path) << ": the mixed frame drew the objects differently";
   }
+}
+
+// One renderer runs frames of other parts in turn (two sets of points, with and without the
+// objects, the objects alone): each image is the one a fresh renderer draws of that frame, so
+// nothing bound for the last frame's parts leaks into the next.
+TEST_F(Mixed, FramesOfOtherPartsInTurnDrawWhatAFreshRendererDraws) {
+  const Stage s;
+  gpu::Points a(ctx()), b(ctx());
+  a.set(std::vector<glm::vec4>{{0, 0, 5, 1}, {1.5f, 0.5f, 6, 1}});
+  b.set(std::vector<glm::vec4>{{-1.5f, -0.5f, 4, 1}});
+  gpu::Objects objects(ctx(), s.meshes);
+  objects.set(s.spheres, s.ids);
+  const auto frame = [&](const gpu::Points* points, const gpu::Objects* o) {
+    return gpu::FrameDesc{.points = points,
+                          .objects = o,
+                          .cull = gpu::makeCullParams(s.camera, 0.0f),
+                          .objectCull = gpu::makeObjectFrameParams(s.camera, 0.0f),
+                          .view = view64(),
+                          .raster = gpu::RasterKind::Auto};
+  };
+  const auto image = [](const gpu::Renderer& r) {
+    return std::vector<uint8_t>(r.pixels().begin(), r.pixels().end());
+  };
+  gpu::Renderer one(ctx());
+  std::vector<std::vector<uint8_t>> images;
+  for (const gpu::FrameDesc& f :
+       {frame(&a, nullptr), frame(&b, &objects), frame(nullptr, &objects), frame(&a, &objects)}) {
+    one.run(f);
+    gpu::Renderer fresh(ctx());
+    fresh.run(f);
+    images.push_back(image(one));
+    EXPECT_TRUE(images.back() == image(fresh)) << "frame " << images.size();
+  }
+  for (size_t i = 1; i < images.size(); ++i) EXPECT_FALSE(images[i] == images[i - 1]) << i;
+  gpu::CullOutput survivors;
+  EXPECT_THROW(one.run({.objects = &objects, .survivors = &survivors}), std::invalid_argument);
 }
 
 TEST_F(Mixed, PointsAndMeshesShareOneDepthBuffer) {

@@ -1,6 +1,6 @@
-// lookout::Renderer: one Context and one PointRenderer (and an ObjectRenderer for a scene with
-// meshes) kept for the renderer's life. upload(), drawFrame() and cullFrame() are the only calls
-// into the frame driver (host/gpu/point_renderer.h, object_renderer.h) in the API; the frame is
+// lookout::Renderer: one Context, one gpu::Renderer and the scene's gpu::Points (and gpu::Objects
+// for a scene with meshes) kept for the renderer's life. upload(), drawFrame() and cullFrame() are
+// the only calls into the frame driver (host/gpu/renderer.h) in the API; the frame is
 // made as `lookout render` makes it (app/render/render_frame.cpp), so the same scene and camera
 // give the same pixels.
 #include "api/convert.h"
@@ -20,8 +20,9 @@ struct Renderer::Impl {
   explicit Impl(const RendererOptions& o);
   RendererOptions options;
   gpu::Context ctx;
-  gpu::PointRenderer points;
-  std::optional<gpu::ObjectRenderer> objects;
+  gpu::Renderer renderer;
+  gpu::Points points;
+  std::optional<gpu::Objects> objects;
   gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
   std::shared_ptr<const Scene::Impl> uploaded;  // kept alive so its address is not reused
   uint32_t messagesSeen = 0;
@@ -58,14 +59,14 @@ void upload(Renderer::Impl& r, const std::shared_ptr<const Scene::Impl>& scene) 
   r.uploaded.reset();
   const scene::SceneSource& s = scene->source;
   try {
-    r.points.setPoints(s.scene.points);
+    r.points.set(s.scene.points);
     r.points.setColors(s.scene.colors);  // none: the depth ramp
     r.objects.reset();
     if (s.hasObjects) {
       r.objects.emplace(r.ctx, s.meshes);
       r.path = r.objects->supports(gpu::DrawPath::IndirectCount) ? gpu::DrawPath::IndirectCount
                                                                  : gpu::DrawPath::PerObjectFallback;
-      r.objects->setObjects(s.objects.spheres, s.objects.meshIds);
+      r.objects->set(s.objects.spheres, s.objects.meshIds);
     }
   } catch (const std::runtime_error& e) {
     throw Error(ErrorKind::Runtime, "scene: cannot upload its " +
@@ -84,21 +85,19 @@ void drawFrame(Renderer::Impl& r, const scene::SceneSource& source, const api::I
   const scene::DepthRamp ramp = scene::depthRamp(source, camera);
   view.depthNear = ramp.depthNear;
   view.depthFar = ramp.depthFar;
-  gpu::FrameLayers layers;
-  gpu::ObjectFrame objectFrame;
-  std::optional<gpu::ObjectLayer> objects;
-  if (r.objects) {
-    objects.emplace(gpu::ObjectLayer{*r.objects, gpu::makeObjectFrameParams(camera, cull), r.path,
-                                     objectFrame});
-    layers.objects = &*objects;
-  }
-  r.points.setReadback(request);
-  r.points.render(gpu::makeCullParams(camera, cull), view, layers);
+  r.renderer.run({.points = &r.points,
+                  .objects = r.objects ? &*r.objects : nullptr,
+                  .cull = gpu::makeCullParams(camera, cull),
+                  .objectCull = gpu::makeObjectFrameParams(camera, cull),
+                  .path = r.path,
+                  .view = view,
+                  .raster = gpu::RasterKind::Auto,  // as `lookout render` by default
+                  .readback = request});
 }
 
 api::InCullStats cullFrame(Renderer::Impl& r, const gpu::CullParams& params,
                            gpu::CullOutput& output) {
-  return r.points.cull(params, &output).stats;
+  return r.renderer.run({.points = &r.points, .cull = params, .survivors = &output}).stats;
 }
 
 // --- the images --------------------------------------------------------------------------------
@@ -161,9 +160,8 @@ void checkOut(const char* what, size_t size, size_t want, bool asked) {
 
 }  // namespace
 
-Renderer::Impl::Impl(const RendererOptions& o) : options(o), ctx(contextOptions(o)), points(ctx) {
-  points.setRaster(gpu::RasterKind::Auto);  // as `lookout render` by default
-}
+Renderer::Impl::Impl(const RendererOptions& o)
+    : options(o), ctx(contextOptions(o)), renderer(ctx), points(ctx) {}
 
 Renderer::Renderer(const RendererOptions& options)
     : impl_(api::guarded([&] { return std::make_unique<Impl>(options); })) {}
@@ -185,14 +183,14 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderOpti
     const gpu::ReadbackRequest request{options.depth, options.index};
     drawFrame(r, scene.impl()->source, api::internalCamera(camera), view, cull, request);
     checkValidation(r);
-    std::memcpy(out.rgba.data(), r.points.pixels().data(), 4 * pixels);
+    std::memcpy(out.rgba.data(), r.renderer.pixels().data(), 4 * pixels);
     if (options.depth) {
       const std::vector<float> z = image::viewDepths(
-          r.points.depthTexels(), r.points.depthFormat() == VK_FORMAT_X8_D24_UNORM_PACK32,
+          r.renderer.depthTexels(), r.renderer.depthFormat() == VK_FORMAT_X8_D24_UNORM_PACK32,
           gpu::projection(view));
       std::copy(z.begin(), z.end(), out.depth.begin());
     }
-    if (options.index) std::ranges::copy(r.points.pixelIndices(), out.index.begin());
+    if (options.index) std::ranges::copy(r.renderer.pixelIndices(), out.index.begin());
   });
 }
 

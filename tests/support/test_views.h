@@ -6,7 +6,7 @@
 
 #include "cpu/raster.h"
 #include "gpu/compute_raster.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "gpu/view_settings.h"
 
 #include <cstdint>

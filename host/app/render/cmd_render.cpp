@@ -1,15 +1,15 @@
 // `lookout render` (and `lookout` with no arguments): a scene (an embedded one, a point file or
 // an OBJ mesh) culled and drawn on the GPU from the camera, written as a PNG; with --path, a
 // numbered sequence of PNGs along a camera path (scene/camera_path.h). Scenes with objects
-// (objects, mix, a mesh file) add an ObjectRenderer whose cull and draw PointRenderer records into
-// the same frame: points and meshes in one image with one depth buffer.
+// (objects, mix, a mesh file) add their Objects, culled and drawn in the same frame as the
+// points: points and meshes in one image with one depth buffer.
 //
 // This file is the order of the calls: the options are app/render/render_options.h, the scene
 // comes from scene/scene_source.h, a frame's GPU work from app/render/render_frame.h, its files
 // from app/render/frame_files.h, a sequence from app/render/render_path.h, a streamed file from
 // app/render/render_stream.h, the lines and the --stats JSON from app/render/render_report.h.
 //
-// A sequence reuses one Context and one PointRenderer: the device, pipelines, buffers and
+// A sequence reuses one Context and one Renderer: the device, pipelines, buffers and
 // command buffers are made once and the points uploaded once; each frame only rewrites the
 // camera uniform and re-records the commands.
 #include "app/cli/axes_options.h"
@@ -77,7 +77,7 @@ ObserverMode observerMode(const std::string& observer) {
 
 // The lines of a single frame: its camera (and observer), device, scene, counts and stages.
 void printFrameReport(const Camera& camera, const FrameInputs& in, const scene::SceneSource& source,
-                      const Gpu& g, const Frame& frame, const Stages& stages) {
+                      const Gpu& g, const gpu::FrameResult& frame, const Stages& stages) {
   printCamera("camera", camera, source.axes);
   if (in.observer) {
     Camera observer = in.observer->camera;  // placed relative to the scene's origin
@@ -88,7 +88,7 @@ void printFrameReport(const Camera& camera, const FrameInputs& in, const scene::
   printSceneNote(source);
   printFrameStats(source, frame);
   printStages(stages);
-  printGpuTimes(stdout, frame.points, true);
+  printGpuTimes(stdout, frame, true);
 }
 
 // The frame's files all or none (frame_files.h), the trace after them. A stop signal during the
@@ -100,7 +100,7 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
   const ObserverMode mode = observerMode(args.observer);
   const FrameInputs in = frameInputs(camera, cullSettings(args, view), view, mode, source);
   auto t = Clock::now();
-  const Frame frame = renderFrame(g, in);
+  const gpu::FrameResult frame = renderFrame(g, in);
   stages.emplace_back("gpu_frame", msSince(t));
   if (const int signal = StopOnSignal::received()) {
     std::fprintf(stderr, "lookout: stopped by %s; wrote nothing\n", signalName(signal));
@@ -146,7 +146,7 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
 // --- the command -----------------------------------------------------------------------------
 
 // --draw-path: count when asked, or (auto) when the device has drawIndirectCount.
-gpu::DrawPath drawPathFor(const std::string& drawPath, const gpu::ObjectRenderer& objects) {
+gpu::DrawPath drawPathFor(const std::string& drawPath, const gpu::Objects& objects) {
   const gpu::DrawPath path =
       drawPath == "count" || (drawPath == "auto" && objects.supports(gpu::DrawPath::IndirectCount))
           ? gpu::DrawPath::IndirectCount
@@ -257,10 +257,9 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
 
   t = Clock::now();
   gpu::Context ctx(contextOptions(args.device));
-  gpu::PointRenderer renderer(ctx);
-  renderer.setRaster(args.raster);  // an explicit compute kind the device lacks fails here
-  renderer.setReadback(outputs.request());
-  std::optional<gpu::ObjectRenderer> objects;
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
+  std::optional<gpu::Objects> objects;
   gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
   if (source.hasObjects) {
     objects.emplace(ctx, source.meshes);
@@ -270,9 +269,9 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
 
   t = Clock::now();
   try {
-    renderer.setPoints(source.scene.points);  // once, also for a sequence: the scene is static
-    renderer.setColors(source.scene.colors);  // none: the depth ramp
-    if (objects) objects->setObjects(source.objects.spheres, source.objects.meshIds);
+    points.set(source.scene.points);        // once, also for a sequence: the scene is static
+    points.setColors(source.scene.colors);  // none: the depth ramp
+    if (objects) objects->set(source.objects.spheres, source.objects.meshIds);
   } catch (const std::runtime_error& e) {
     // Out of device (or host) memory: say what was being stored and which option sized it.
     throw std::runtime_error("--scene " + args.scene + ": cannot upload its " +
@@ -283,7 +282,8 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   }
   stages.emplace_back("upload", msSince(t));
 
-  const Gpu g{ctx, renderer, objects ? &*objects : nullptr, path};
+  const Gpu g{ctx,  renderer,    points,           objects ? &*objects : nullptr,
+              path, args.raster, outputs.request()};
   if (steps.empty()) return renderOne(args, cam, camera, view, source, g, stages, start);
   const PathRun run{
       args.path, args.out, args.stats, cullSettings(args, view), observerMode(args.observer),

@@ -139,7 +139,7 @@ uint64_t chunkCount(const StreamRender& r, const FirstPass& p) {
 
 // The chunks drawn so far, as one frame.
 struct StreamedFrame {
-  Frame total;
+  gpu::FrameResult total;
   uint64_t chunks = 0;      // drawn
   uint64_t points = 0;      // read, the next chunk's first input index
   StreamedIndices indices;  // --index-out: global input indices across the chunks
@@ -147,33 +147,32 @@ struct StreamedFrame {
 
 // Every chunk of the file in turn uploaded, culled and drawn over the last one, until the file
 // ends or a stop signal comes (StopOnSignal, made by the caller).
-StreamedFrame drawChunks(const StreamRender& r, const FirstPass& p, const Gpu& g,
-                         const FrameInputs& in) {
+StreamedFrame drawChunks(const StreamRender& r, const FirstPass& p, const Gpu& g, FrameInputs in) {
   scene::PointReader reader = scene::PointReader::open(r.file);
   reader.setOrigin(p.fileOrigin);
   PointStream stream(std::move(reader), r.chunkPoints, p.source.axes);
   Progress progress(std::max<uint64_t>(chunkCount(r, p), 1), "chunk");
   StreamedFrame s;
   std::vector<uint32_t> solid;
-  gpu::PointRenderer& renderer = g.renderer;
+  gpu::Renderer& renderer = g.renderer;
   const bool unorm24 = renderer.depthFormat() != VK_FORMAT_D32_SFLOAT;
   for (const scene::PointChunk* c; (c = stream.next()) != nullptr;) {
     if (StopOnSignal::received()) break;
     const auto chunkStart = Clock::now();
-    renderer.setPoints(c->points);
+    g.points.set(c->points);
     if (p.mode.kind == scene::ColorKind::File) {
-      renderer.setColors(c->colors);
+      g.points.setColors(c->colors);
     } else if (p.mode.kind == scene::ColorKind::Solid) {
       solid.assign(c->size(), p.mode.solid);
-      renderer.setColors(solid);
+      g.points.setColors(solid);
     }
-    renderer.drawOverLast(s.chunks > 0);
-    addStats(s.total.points, renderFrame(g, in).points);
+    in.overLast = s.chunks > 0;
+    addStats(s.total, renderFrame(g, in));
     if (r.outputs.request().index)
       s.indices.add(renderer.pixelIndices(), renderer.depthTexels(), unorm24, s.points);
     s.points += c->size();
     ++s.chunks;
-    progress.item(s.chunks, std::to_string(s.total.points.stats.pointsIn) + " points",
+    progress.item(s.chunks, std::to_string(s.total.stats.pointsIn) + " points",
                   msSince(chunkStart));
   }
   progress.end();
@@ -186,10 +185,10 @@ void printStreamReport(const Camera& camera, const FirstPass& p, const gpu::Cont
   printDevice(ctx);
   printFrameStats(p.source, s.total);
   printStages(stages);
-  printGpuTimes(stdout, s.total.points, true);
+  printGpuTimes(stdout, s.total, true);
   std::printf("stream  %llu chunks, %.3g M points/s, peak RSS %.0f MiB\n",
-              (unsigned long long)s.chunks,
-              double(s.total.points.stats.pointsIn) / (streamMs * 1e3), peakRssMib());
+              (unsigned long long)s.chunks, double(s.total.stats.pointsIn) / (streamMs * 1e3),
+              peakRssMib());
 }
 
 }  // namespace
@@ -257,15 +256,16 @@ int renderStreamed(const StreamRender& r) {
 
   t = Clock::now();
   gpu::Context ctx(contextOptions(r.device));
-  gpu::PointRenderer renderer(ctx);
-  // The 32-bit compute fallback cannot draw over the last frame: auto takes the pipeline there.
-  renderer.setRaster(r.raster == gpu::RasterKind::Auto && !ctx.features.int64Atomics
-                         ? gpu::RasterKind::Pipeline
-                         : r.raster);
-  renderer.setReadback(r.outputs.request());
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
   stages.emplace_back("vulkan_init", msSince(t));
 
-  const Gpu g{ctx, renderer, nullptr, gpu::DrawPath::PerObjectFallback};
+  // The 32-bit compute fallback cannot draw over the last frame: auto takes the pipeline there.
+  const gpu::RasterKind raster = r.raster == gpu::RasterKind::Auto && !ctx.features.int64Atomics
+                                     ? gpu::RasterKind::Pipeline
+                                     : r.raster;
+  const Gpu g{ctx,    renderer,           points, nullptr, gpu::DrawPath::PerObjectFallback,
+              raster, r.outputs.request()};
   const FrameInputs in = frameInputs(camera, r.cull, view, ObserverMode::None, source);
   t = Clock::now();
   // Until here a signal ends the process with nothing written; from here the chunk in flight
