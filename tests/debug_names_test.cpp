@@ -1,5 +1,7 @@
 // Debug names (vk/debug_utils.h): set for each object lookout makes when VK_EXT_debug_utils is on
 // (validated contexts), and not at all when it is off.
+#include "gpu/renderer.h"
+#include "support/article_camera.h"
 #include "support/gpu_fixture.h"
 #include "vk/debug_utils.h"
 #include "vk/descriptors.h"
@@ -39,6 +41,28 @@ TEST_F(DebugNames, EachObjectMadeIsNamedOnce) {
   VkCommandBuffer cmd = submitter.begin();
   { const gpu::DebugLabel label(ctx(), cmd, "test label"); }
   submitter.submitAndWait();
+}
+
+// Frame::run labels each pass of the frame by the pass's own label(); the rasterizer inside the
+// camera's pass labels its commands too. A cull only: the point cull and the point readback. A
+// drawn frame with the pipeline rasterizer: also the camera's pass and the raster inside it.
+TEST_F(DebugNames, AFrameLabelsEachOfItsPasses) {
+  ASSERT_TRUE(ctx().debug.on());
+  gpu::Renderer renderer(ctx());
+  gpu::Points points(ctx());
+  const std::vector<glm::vec4> xyz = {{0, 0, 5, 1}, {1, 0, 6, 1}, {0, 0, -5, 1}};
+  points.set(xyz);
+  const gpu::CullParams params = gpu::makeCullParams(articleCamera(), 0.0f);
+  uint64_t before = gpu::labelsBegun();
+  renderer.run({.points = &points, .cull = params});
+  EXPECT_EQ(gpu::labelsBegun() - before, 2u);
+  gpu::ViewSettings view;
+  view.width = 16;
+  view.height = 8;
+  before = gpu::labelsBegun();
+  renderer.run(
+      {.points = &points, .cull = params, .view = view, .raster = gpu::RasterKind::Pipeline});
+  EXPECT_EQ(gpu::labelsBegun() - before, 4u);
 }
 
 TEST(DebugNamesOff, NothingIsNamedWithoutValidation) {

@@ -2,7 +2,7 @@
 // VK_KHR_push_descriptor, else sets written per recording. Both must give the same bytes; the
 // fallback runs here on a second context made without push descriptors.
 #include "vk/descriptors.h"
-#include "gpu/point_renderer.h"
+#include "gpu/renderer.h"
 #include "support/gpu_fixture.h"
 #include "support/test_views.h"
 
@@ -31,20 +31,23 @@ struct Frame {
 // Two frames of each rasterizer with chunk seams every 2 segments, depth and indices read back:
 // every per-chunk binding of the cull, both rasterizers and the index pass, across recordings.
 std::vector<Frame> render(const gpu::Context& ctx) {
-  gpu::PointRenderer r(ctx);
+  gpu::Renderer r(ctx);
+  gpu::Points points(ctx);
   gpu::CullLimits small = gpu::cullLimitsOf(ctx);
   small.maxBindingBytes = 2 * gpu::kPointsPerSegment * sizeof(glm::vec4);
-  r.setLimits(small);
-  r.setPoints(cloud(1500));
-  r.setReadback({true, true});
+  points.setLimits(small);
+  points.set(cloud(1500));
   std::vector<Frame> frames;
   Camera cam = articleCamera();
   for (const gpu::RasterKind kind :
        {gpu::RasterKind::Pipeline, gpu::RasterKind::Compute, gpu::RasterKind::Compute32}) {
-    r.setRaster(kind);
     for (int f = 0; f < 2; ++f) {
       yaw(cam, 0.05);
-      r.render(gpu::makeCullParams(cam, 0.0f), rasterView(48, 32, 2.0f));
+      r.run({.points = &points,
+             .cull = gpu::makeCullParams(cam, 0.0f),
+             .view = rasterView(48, 32, 2.0f),
+             .raster = kind,
+             .readback = {true, true}});
       frames.push_back({{r.pixels().begin(), r.pixels().end()},
                         {r.depthTexels().begin(), r.depthTexels().end()},
                         {r.pixelIndices().begin(), r.pixelIndices().end()}});

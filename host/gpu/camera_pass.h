@@ -35,6 +35,7 @@ class CameraPass : public Pass {
   // draw fills it).
   void set(const vec4& background, std::initializer_list<TargetDraw*> draws, bool overLast = false);
   void record(VkCommandBuffer cmd) override;
+  const char* label() const override { return "camera pass"; }
   // The depth is read after the frame (gpu/pixel_readback.h): the first draw must leave every
   // point's depth in the target even when no later draw tests it.
   void readDepth(bool read) { readDepth_ = read; }

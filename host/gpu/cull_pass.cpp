@@ -143,7 +143,6 @@ void CullPass::bind(const CullBindings& b, const std::vector<Chunk>& chunks, uin
 }
 
 void CullPass::record(VkCommandBuffer cmd) {
-  const DebugLabel label(ctx_, cmd, "point cull");
   // The previous frame's reads of the cull's outputs (indirect, vertex, copies, the compute
   // rasterizer's splat and resolve) -> this frame's writes of them (write-after-read: an
   // execution dependency is enough).

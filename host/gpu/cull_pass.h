@@ -70,6 +70,7 @@ class CullPass : public Pass {
   // write disjoint ranges, so no barrier between them); the writes -> the indirect draw's, the
   // vertex fetch's and the copies' reads.
   void record(VkCommandBuffer cmd) override;
+  const char* label() const override { return "point cull"; }
   uint64_t invocations() const { return invocations_.count(); }  // after the fence
 
  private:

@@ -1,6 +1,7 @@
 #include "gpu/frame.h"
 
 #include "vk/check.h"
+#include "vk/debug_utils.h"
 #include "vk/vk_objects.h"
 
 #include <chrono>
@@ -14,7 +15,14 @@ Frame::Frame(std::initializer_list<Pass*> passes) {
 
 double Frame::run(Submitter& submitter) const {
   VkCommandBuffer cmd = submitter.begin();
-  for (Pass* p : passes_) p->record(cmd);
+  for (Pass* p : passes_) {
+    if (!p->label()) {
+      p->record(cmd);
+      continue;
+    }
+    const DebugLabel label(submitter.context(), cmd, p->label());
+    p->record(cmd);
+  }
   const auto start = std::chrono::steady_clock::now();
   submitter.submitAndWait();
   const double ms =

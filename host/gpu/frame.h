@@ -49,6 +49,7 @@ class FrameClock {
     uint32_t index = 0;
     VkPipelineStageFlags2 stage = 0;
     void record(VkCommandBuffer cmd) override;
+    const char* label() const override { return nullptr; }  // a timestamp, no commands of note
   };
   const Context& ctx_;
   vk::QueryPool pool_;  // null when the queue has no timestamps

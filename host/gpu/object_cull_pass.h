@@ -21,6 +21,7 @@ class ObjectCullPass : public Pass {
   // supported (Objects::checkPath).
   void set(const Objects& objects, const ObjectFrameParams& params, DrawPath path);
   void record(VkCommandBuffer cmd) override;
+  const char* label() const override { return "object cull"; }
 
  private:
   PipelineBindings bindings_;  // every buffer of the objects' but the vertices and indices

@@ -28,6 +28,7 @@ class ObjectReadback : public Pass {
   // (PerObjectFallback). Both must outlive the frame.
   void set(const Objects& objects, DrawPath path, std::vector<DrawIndexedCmd>* commands);
   void record(VkCommandBuffer cmd) override;
+  const char* label() const override { return "object readback"; }
   // Throws if the stats and the draw counts disagree.
   void collect() override;
   const ObjectResult& result() const { return result_; }  // after the fence; drawCalls 0

@@ -52,7 +52,7 @@ Objects::Objects(const Context& ctx, const scene::MeshLibrary& meshes, const Obj
   for (const scene::Mesh& m : meshes.meshes)
     if (uint64_t(m.firstIndex) + m.indexCount > meshes.indices.size() || m.vertexOffset < 0)
       throw std::runtime_error("Objects: mesh '" + m.name + "' is outside the buffers");
-  const std::vector<MeshRange> ranges = meshRanges(meshes);
+  const std::vector<MeshRange> ranges = gpu::meshRanges(meshes);
   hostRanges_ = ranges;
   vertices_ = Buffer(ctx, meshes.vertices.size() * sizeof(glm::vec4),
                      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,

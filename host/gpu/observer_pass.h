@@ -47,6 +47,7 @@ class ObserverPass : public Pass {
   // have completed; records the draws and the copy to the host. It reads the input points
   // (written before this frame) and its own buffers only.
   void record(VkCommandBuffer cmd) override;
+  const char* label() const override { return "observer pass"; }
 
   std::span<const uint8_t> pixels() const { return target_.pixels(); }  // as RenderTarget's
   uint32_t width() const { return target_.width(); }

@@ -13,6 +13,9 @@ class Pass {
   virtual ~Pass() = default;
   virtual void record(VkCommandBuffer cmd) = 0;
   virtual void collect() {}  // after the frame's fence: read what the GPU wrote
+  // What a capture (RenderDoc) and a validation message call the pass's commands: Frame::run
+  // puts them in a debug label of this name when VK_EXT_debug_utils is on; null: no label.
+  virtual const char* label() const = 0;
 };
 
 }  // namespace lookout::gpu

@@ -108,7 +108,6 @@ void PixelReadback::recordIndexPass(VkCommandBuffer cmd, uint32_t pass) {
 
 void PixelReadback::record(VkCommandBuffer cmd) {
   if (!request_.any()) return;
-  const DebugLabel label(ctx_, cmd, "pixel readback");
   const Image& depth = camera_->target().depthImage();
   // The previous frame's index pass and copies -> this frame's copy and fill (WAW).
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,

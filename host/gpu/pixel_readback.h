@@ -34,6 +34,7 @@ class PixelReadback : public Pass {
   // This frame's camera pass (its target is read after it recorded) and how its points were drawn.
   void set(const CameraPass& camera, const PointDraw& draw, ReadbackRequest request);
   void record(VkCommandBuffer cmd) override;
+  const char* label() const override { return "pixel readback"; }
   void collect() override;
 
   // After the fence, row 0 at the top: the depth attachment's texels as copied (depthFormat():

@@ -29,6 +29,7 @@ class PointReadback : public Pass {
   // only). Both must outlive the frame.
   void set(const Points& points, CullOutput* output);
   void record(VkCommandBuffer cmd) override;
+  const char* label() const override { return "point readback"; }
   // Throws if a segment's DrawCmd is not one the cull can write.
   void collect() override;
   const CullStats& stats() const { return stats_; }  // after the fence

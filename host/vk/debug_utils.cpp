@@ -9,6 +9,7 @@ namespace lookout::gpu {
 namespace {
 
 std::atomic<uint64_t> g_named{0};
+std::atomic<uint64_t> g_labels{0};
 
 }  // namespace
 
@@ -52,6 +53,11 @@ DebugLabel::DebugLabel(const Context& ctx, VkCommandBuffer cmd, const char* name
   VkDebugUtilsLabelEXT label = {VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
   label.pLabelName = name;
   debug_.beginLabel(cmd_, &label);
+  g_labels.fetch_add(1, std::memory_order_relaxed);
+}
+
+uint64_t labelsBegun() {
+  return g_labels.load(std::memory_order_relaxed);
 }
 
 DebugLabel::~DebugLabel() {

@@ -34,6 +34,9 @@ void nameObject(const Context& ctx, VkObjectType type, H handle, const std::stri
 // Names set since the process started (a test checks that what a frame makes is named).
 uint64_t objectsNamed();
 
+// Labels begun since the process started (a test checks that a frame labels each pass).
+uint64_t labelsBegun();
+
 // A label around the commands recorded in its lifetime.
 class DebugLabel {
  public:

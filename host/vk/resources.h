@@ -56,6 +56,7 @@ class Submitter {
   explicit Submitter(const Context& ctx);
 
   VkCommandBuffer begin();  // resets and begins the command buffer
+  const Context& context() const { return ctx_; }
   // Ends, submits and waits at most `timeoutSeconds` (a hung GPU is an error, not a hang).
   void submitAndWait(double timeoutSeconds = 60.0);
 

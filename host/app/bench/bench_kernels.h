@@ -27,6 +27,7 @@ class BaselineCull {
   struct ResetCounters : gpu::Pass {
     const BaselineCull* b = nullptr;
     void record(VkCommandBuffer cmd) override;
+    const char* label() const override { return "reset counters"; }
   };
   gpu::CullKernelCode code(Baseline baseline) const;
 

@@ -4,7 +4,8 @@
 #include "app/cli/stopwatch.h"
 #include "gpu/chunks.h"
 #include "gpu/cull_pass.h"
-#include "gpu/point_renderer.h"
+#include "gpu/points.h"
+#include "vk/resources.h"
 
 #include <cstdio>
 #include <vector>
@@ -42,21 +43,25 @@ RecordBench benchRecord(const gpu::Context& ctx, uint32_t chunks, int rounds) {
   for (glm::vec4& p : points)
     p = glm::vec4(rng.unitFloat() * 40 - 20, rng.unitFloat() * 40 - 20, rng.unitFloat() * 40 - 20,
                   1);
-  gpu::PointRenderer renderer(ctx);
-  renderer.setPoints(points);
+  gpu::Points uploaded(ctx);
+  uploaded.set(points);
+  const gpu::Buffer params(ctx, sizeof(gpu::CullParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                           gpu::MemoryUse::Upload);
   gpu::Submitter submitter(ctx);
   gpu::CullPass many(ctx), one(ctx);
-  one.bind(renderer.cullBindings(), renderer.chunks(), renderer.maxGroups());
+  one.bind(uploaded.cullBindings(params), uploaded.chunks(), uploaded.maxGroups());
 
   std::vector<double> cull, cullOne, bind;
   std::fprintf(stderr, "bench: recording %u chunks...\n", chunks);
   for (int round = -1; round < rounds; ++round) {  // round -1 warms up (pipelines, memory)
+    // Re-planning the chunks and binding the cull to them: what a frame after a change of the
+    // points' chunks costs the host before it records.
     auto t = Clock::now();
-    renderer.setLimits(small);
+    uploaded.setLimits(small);
+    many.bind(uploaded.cullBindings(params), uploaded.chunks(), uploaded.maxGroups());
     const double b = usSince(t);
-    many.bind(renderer.cullBindings(), renderer.chunks(), renderer.maxGroups());
     const double c = recordUs(submitter, many);
-    renderer.setLimits(device);
+    uploaded.setLimits(device);
     const double c1 = recordUs(submitter, one);
     if (round < 0) continue;
     bind.push_back(b);
@@ -77,7 +82,7 @@ void printRecordBench(const RecordBench& b) {
       "\nrecord  %u chunks against 1, host time, median of %d interleaved rounds:\n"
       "        cull recorded: %.1f us against %.1f us, %.3f us a chunk (%.3f of the 1-chunk "
       "frame)\n"
-      "        rebinding the passes (setLimits): %.1f us, %.3f us a chunk\n",
+      "        re-planning the chunks and binding the cull: %.1f us, %.3f us a chunk\n",
       b.chunks, b.rounds, b.cullUs, b.cullOneUs, b.cullPerChunkUs(),
       b.cullPerChunkUs() / b.cullOneUs, b.bindUs, b.bindUs / b.chunks);
 }

@@ -1,8 +1,8 @@
 // The recording row of `lookout bench`: what binding and recording cost on the host per chunk.
 // The limits are lowered so that every chunk is one quantum of points (the tests' seams); the
 // same points under the device's limits, one chunk, are the baseline: a frame's fixed cost,
-// measured in the same run, interleaved: the time of CullPass::record, and of rebinding every
-// pass of a PointRenderer to the chunks (setLimits).
+// measured in the same run, interleaved: the time of CullPass::record, and of re-planning the
+// chunks (Points::setLimits) with the cull's bind to them.
 #pragma once
 
 #include "io/json_out.h"
