@@ -247,6 +247,11 @@ ContextOptions contextOptionsFromEnvironment() {
   const char* v = std::getenv("LOOKOUT_VALIDATION");
   o.validation = v && std::strcmp(v, "0") != 0 && *v;
   if (const char* d = std::getenv("LOOKOUT_DEVICE")) o.device = d;
+  // LOOKOUT_PUSH_DESCRIPTORS=0: the descriptor-set path even where the device pushes. The
+  // GPU-assisted validation of Debian's layer reports pushed descriptors as uninitialized
+  // (Vulkan-ValidationLayers issue 5321), so scripts/test runs that pass on the set path.
+  const char* p = std::getenv("LOOKOUT_PUSH_DESCRIPTORS");
+  if (p && std::strcmp(p, "0") == 0) o.pushDescriptors = false;
   return o;
 }
 

@@ -23,7 +23,8 @@ struct ContextOptions {
   // Khronos validation (core + synchronization) with a messenger that counts every warning and
   // error. Default: on when LOOKOUT_VALIDATION=1.
   bool validation = false;
-  // VK_KHR_push_descriptor where the device has it; false: the descriptor-set fallback (tests).
+  // VK_KHR_push_descriptor where the device has it; false: the descriptor-set fallback (tests,
+  // and LOOKOUT_PUSH_DESCRIPTORS=0 in contextOptionsFromEnvironment).
   bool pushDescriptors = true;
   // Case-insensitive substring of the device name; empty: LOOKOUT_DEVICE, else the best device.
   std::string device;
