@@ -190,6 +190,10 @@ set_target_properties(lookout_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_source_files_properties(host/cpu/cull.cpp host/cpu/cull_objects.cpp host/cpu/raster.cpp
                             host/index/node_select.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
+# GCC 12's -Wrestrict false positive (its bug 105329) on `std::string = "r"` once the sanitizers
+# inline it: these files name the octree's root so.
+set_source_files_properties(host/index/chunk_plan.cpp host/index/octree_build.cpp
+                            host/index/potree_read.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
 
 set_source_files_properties(host/app/cli/cmd_help.cpp PROPERTIES COMPILE_DEFINITIONS
                             LOOKOUT_VERSION="${PROJECT_VERSION}")
