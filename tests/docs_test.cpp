@@ -91,6 +91,15 @@ TEST_P(DocPage, EveryCommandRunsAsWritten) {
       std::cout << where << "not run (" << c.skipReason << "): " << c.text << "\n";
       continue;
     }
+#ifdef LOOKOUT_SANITIZE
+    // A Python not built with ASan cannot load the sanitizer build's module (the ASan runtime
+    // must come first); the plain build runs these commands and compares their output.
+    if (c.text.find("python3") != std::string::npos) {
+      std::cout << where << "not run in the sanitizer build (Python cannot load an ASan module): "
+                << c.text << "\n";
+      continue;
+    }
+#endif
     std::cout << where << c.text << std::endl;
     const CommandResult r = runShell(c.text, root);
     ASSERT_EQ(r.exitCode, 0) << where << c.text << "\n" << r.out;
