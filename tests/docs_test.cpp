@@ -95,8 +95,9 @@ TEST_P(DocPage, EveryCommandRunsAsWritten) {
     // A Python not built with ASan cannot load the sanitizer build's module (the ASan runtime
     // must come first); the plain build runs these commands and compares their output.
     if (c.text.find("python3") != std::string::npos) {
-      std::cout << where << "not run in the sanitizer build (Python cannot load an ASan module): "
-                << c.text << "\n";
+      std::cout << where
+                << "not run in the sanitizer build (Python cannot load an ASan module): " << c.text
+                << "\n";
       continue;
     }
 #endif
