@@ -89,6 +89,7 @@ add_library(lookout_core STATIC
   host/vk/barriers.cpp
   host/vk/descriptors.cpp
   host/vk/debug_utils.cpp
+  host/vk/live_objects.cpp
   host/vk/memory_blocks.cpp
   host/vk/embedded_shaders.cpp
   host/gpu/layout_asserts.cpp

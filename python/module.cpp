@@ -94,6 +94,21 @@ CullOptions cullOptions(float tolerance, const std::string& mode, float far, dou
   return o;
 }
 
+// The body of the three cull bindings (a renderer's, the default renderer's, the CPU's): `cull`
+// runs on the scene with the options, without the GIL.
+template <class Cull>
+pb::object cullWith(const pb::object& points, float tolerance, const std::string& mode, float far,
+                    double aspect, bool stats, Cull cull) {
+  const Scene scene = sceneArg(points, pb::none());
+  const CullOptions o = cullOptions(tolerance, mode, far, aspect);
+  CullResult r;
+  {
+    pb::gil_scoped_release release;
+    r = cull(scene, o);
+  }
+  return cullResult(std::move(r), stats);
+}
+
 pb::object render(PyRenderer& self, const pb::object& points, const pb::object& colors,
                   const pb::object& camera, const pb::object& eye, const pb::object& target,
                   const pb::object& worldUp, const pb::object& fov, const pb::object& ortho,
@@ -326,15 +341,11 @@ PYBIND11_MODULE(lookout, m) {
           "cull",
           [](PyRenderer& self, const pb::object& points, const Camera& camera, float tolerance,
              const std::string& mode, float far, double aspect, bool stats) {
-            const Scene scene = sceneArg(points, pb::none());
-            const CullOptions o = cullOptions(tolerance, mode, far, aspect);
-            CullResult r;
-            {
-              pb::gil_scoped_release release;
-              const std::lock_guard lock(self.mutex);
-              r = self.renderer.cull(scene, camera, o);
-            }
-            return cullResult(std::move(r), stats);
+            return cullWith(points, tolerance, mode, far, aspect, stats,
+                            [&](const Scene& scene, const CullOptions& o) {
+                              const std::lock_guard lock(self.mutex);
+                              return self.renderer.cull(scene, camera, o);
+                            });
           },
           pb::arg("points"), pb::arg("camera"), pb::kw_only(), pb::arg("tolerance") = 0.0f,
           pb::arg("mode") = "behind", pb::arg("far") = 500.0f, pb::arg("aspect") = 16.0 / 9.0,
@@ -350,16 +361,12 @@ PYBIND11_MODULE(lookout, m) {
       "cull",
       [](const pb::object& points, const Camera& camera, float tolerance, const std::string& mode,
          float far, double aspect, bool stats) {
-        const Scene scene = sceneArg(points, pb::none());
-        const CullOptions o = cullOptions(tolerance, mode, far, aspect);
-        CullResult r;
-        {
-          pb::gil_scoped_release release;
-          PyRenderer& self = defaultRenderer();
-          const std::lock_guard lock(self.mutex);
-          r = self.renderer.cull(scene, camera, o);
-        }
-        return cullResult(std::move(r), stats);
+        return cullWith(points, tolerance, mode, far, aspect, stats,
+                        [&](const Scene& scene, const CullOptions& o) {
+                          PyRenderer& self = defaultRenderer();
+                          const std::lock_guard lock(self.mutex);
+                          return self.renderer.cull(scene, camera, o);
+                        });
       },
       pb::arg("points"), pb::arg("camera"), pb::kw_only(), pb::arg("tolerance") = 0.0f,
       pb::arg("mode") = "behind", pb::arg("far") = 500.0f, pb::arg("aspect") = 16.0 / 9.0,
@@ -389,14 +396,9 @@ PYBIND11_MODULE(lookout, m) {
       "cull",
       [](const pb::object& points, const Camera& camera, float tolerance, const std::string& mode,
          float far, double aspect, bool stats) {
-        const Scene scene = sceneArg(points, pb::none());
-        const CullOptions o = cullOptions(tolerance, mode, far, aspect);
-        CullResult r;
-        {
-          pb::gil_scoped_release release;
-          r = cpu::cull(scene, camera, o);
-        }
-        return cullResult(std::move(r), stats);
+        return cullWith(
+            points, tolerance, mode, far, aspect, stats,
+            [&](const Scene& scene, const CullOptions& o) { return cpu::cull(scene, camera, o); });
       },
       pb::arg("points"), pb::arg("camera"), pb::kw_only(), pb::arg("tolerance") = 0.0f,
       pb::arg("mode") = "behind", pb::arg("far") = 500.0f, pb::arg("aspect") = 16.0 / 9.0,

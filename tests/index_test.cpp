@@ -386,6 +386,49 @@ TEST(Index, InnerNodesHoldOnePointPerGridCell) {
   expectOnePointPerCell(index::buildOctree([&] { return textReader(text); }, options));
 }
 
+// One entry of metadata.json's "attributes", as PotreeConverter 2.0 writes it.
+std::string attributeJson(const char* name, int size, int elements, const char* type,
+                          const char* min, const char* max) {
+  return std::string("    {\"name\": \"") + name +
+         "\", \"description\": \"\", \"size\": " + std::to_string(size) +
+         ", \"numElements\": " + std::to_string(elements) +
+         ", \"elementSize\": " + std::to_string(size / elements) + ",\n     \"type\": \"" + type +
+         "\", \"min\": [" + min + "], \"max\": [" + max + "]}";
+}
+
+// The keys of a hand-made index's metadata.json that differ from one test's index to another's.
+struct IndexMetadata {
+  const char* name;
+  int points, firstChunkSize, depth;
+  const char* offset;  // "x, y, z", as are scale and the box's corners
+  const char* scale;
+  const char* spacing;
+  const char* boxMin;
+  const char* boxMax;
+  const char* encoding;
+  std::vector<std::string> attributes;  // attributeJson
+};
+
+// A hand-made index's three files in `dir`.
+void writeIndexFiles(const fs::path& dir, std::span<const std::byte> octree,
+                     std::span<const std::byte> hierarchy, const IndexMetadata& m) {
+  writeBytes(dir / "octree.bin", octree);
+  writeBytes(dir / "hierarchy.bin", hierarchy);
+  std::string attributes;
+  for (const std::string& a : m.attributes) attributes += (attributes.empty() ? "" : ",\n") + a;
+  std::ofstream(dir / "metadata.json")
+      << "{\n  \"version\": \"2.0\", \"name\": \"" << m.name
+      << "\", \"description\": \"\", \"points\": " << m.points << ", \"projection\": \"\",\n"
+      << "  \"hierarchy\": {\"firstChunkSize\": " << m.firstChunkSize
+      << ", \"stepSize\": 4, \"depth\": " << m.depth << "},\n"
+      << "  \"offset\": [" << m.offset << "], \"scale\": [" << m.scale
+      << "], \"spacing\": " << m.spacing << ",\n"
+      << "  \"boundingBox\": {\"min\": [" << m.boxMin << "], \"max\": [" << m.boxMax << "]},\n"
+      << "  \"encoding\": \"" << m.encoding << "\",\n"
+      << "  \"attributes\": [\n"
+      << attributes << "\n  ]\n}";
+}
+
 // A tiny index by hand: the root (1 point) with children 0 and 5; child 5 a proxy whose chunk
 // follows; an extra attribute (gps-time, double) to skip; 16-bit colours.
 void writeTinyIndex(const fs::path& dir, bool truncateOctree = false) {
@@ -408,23 +451,21 @@ void writeTinyIndex(const fs::path& dir, bool truncateOctree = false) {
   record(1, 0, 1, pointBytes, pointBytes);
   record(2, 0, 0, 66, 22);  // proxy: the chunk at byte 66
   record(1, 0, 2, 2 * pointBytes, 2 * pointBytes);
-  writeBytes(dir / "octree.bin", truncateOctree ? octree.first(octree.size() - 1) : octree.span());
-  writeBytes(dir / "hierarchy.bin", h.span());
-  std::ofstream(dir / "metadata.json") << R"({
-  "version": "2.0", "name": "tiny", "description": "", "points": 4, "projection": "",
-  "hierarchy": {"firstChunkSize": 66, "stepSize": 4, "depth": 1},
-  "offset": [1000, 2000, 3000], "scale": [0.01, 0.01, 0.01], "spacing": 0.078125,
-  "boundingBox": {"min": [1000, 2000, 3000], "max": [1010, 2010, 3010]},
-  "encoding": "DEFAULT",
-  "attributes": [
-    {"name": "position", "description": "", "size": 12, "numElements": 3, "elementSize": 4,
-     "type": "int32", "min": [1001, 2001, 3003], "max": [1009.5, 2005, 3009.5]},
-    {"name": "gps-time", "description": "", "size": 8, "numElements": 1, "elementSize": 8,
-     "type": "double", "min": [0], "max": [2000]},
-    {"name": "rgb", "description": "", "size": 6, "numElements": 3, "elementSize": 2,
-     "type": "uint16", "min": [0, 0, 0], "max": [65535, 65535, 65535]}
-  ]
-})";
+  writeIndexFiles(
+      dir, truncateOctree ? octree.first(octree.size() - 1) : octree.span(), h.span(),
+      {"tiny",
+       4,
+       66,
+       1,
+       "1000, 2000, 3000",
+       "0.01, 0.01, 0.01",
+       "0.078125",
+       "1000, 2000, 3000",
+       "1010, 2010, 3010",
+       "DEFAULT",
+       {attributeJson("position", 12, 3, "int32", "1001, 2001, 3003", "1009.5, 2005, 3009.5"),
+        attributeJson("gps-time", 8, 1, "double", "0", "2000"),
+        attributeJson("rgb", 6, 3, "uint16", "0, 0, 0", "65535, 65535, 65535")}});
 }
 
 TEST(Index, ReadsAHandMadeIndexWithAProxyAndAnAttributeItSkips) {
@@ -480,23 +521,21 @@ void writeBrotliIndex(const fs::path& dir, size_t bytes = sizeof kBrotliNode) {
   for (size_t i = 0; i < bytes; ++i) octree.le(kBrotliNode[i]);
   Bytes h;
   h.le(uint8_t(1)).le(uint8_t(0)).le(uint32_t(2)).le(uint64_t(0)).le(uint64_t(bytes));
-  writeBytes(dir / "octree.bin", octree.span());
-  writeBytes(dir / "hierarchy.bin", h.span());
-  std::ofstream(dir / "metadata.json") << R"({
-  "version": "2.0", "name": "brotli", "description": "", "points": 2, "projection": "",
-  "hierarchy": {"firstChunkSize": 22, "stepSize": 4, "depth": 0},
-  "offset": [10, 20, 30], "scale": [0.001, 0.001, 0.001], "spacing": 2,
-  "boundingBox": {"min": [10, 20, 30], "max": [266, 276, 286]},
-  "encoding": "BROTLI",
-  "attributes": [
-    {"name": "position", "description": "", "size": 12, "numElements": 3, "elementSize": 4,
-     "type": "int32", "min": [10.001, 20.002, 30.003], "max": [75.541, 20.007, 161.072]},
-    {"name": "intensity", "description": "", "size": 2, "numElements": 1, "elementSize": 2,
-     "type": "uint16", "min": [7], "max": [1000]},
-    {"name": "rgb", "description": "", "size": 6, "numElements": 3, "elementSize": 2,
-     "type": "uint16", "min": [0, 0, 256], "max": [256, 768, 32768]}
-  ]
-})";
+  writeIndexFiles(dir, octree.span(), h.span(),
+                  {"brotli",
+                   2,
+                   22,
+                   0,
+                   "10, 20, 30",
+                   "0.001, 0.001, 0.001",
+                   "2",
+                   "10, 20, 30",
+                   "266, 276, 286",
+                   "BROTLI",
+                   {attributeJson("position", 12, 3, "int32", "10.001, 20.002, 30.003",
+                                  "75.541, 20.007, 161.072"),
+                    attributeJson("intensity", 2, 1, "uint16", "7", "1000"),
+                    attributeJson("rgb", 6, 3, "uint16", "0, 0, 256", "256, 768, 32768")}});
 }
 
 TEST(Index, ReadsAHandMadeBrotliNode) {

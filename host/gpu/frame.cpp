@@ -32,7 +32,8 @@ double Frame::run(Submitter& submitter) const {
 }
 
 FrameClock::FrameClock(const Context& ctx) : ctx_(ctx) {
-  if (ctx.timestampValidBits > 0) pool_ = makeQueryPool(ctx.device, VK_QUERY_TYPE_TIMESTAMP, 4);
+  if (ctx.timestampValidBits > 0)
+    pool_ = makeQueryPool(ctx, VK_QUERY_TYPE_TIMESTAMP, 4, "frame clock");
   const VkPipelineStageFlags2 stages[4] = {
       VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
       // The view's last work is a draw (the meshes, or the compute raster's resolve) writing the
@@ -71,7 +72,7 @@ GpuTimes FrameClock::times() const {
 
 InvocationCounter::InvocationCounter(const Context& ctx) : ctx_(ctx) {
   if (ctx.features.pipelineStatisticsQuery)
-    pool_ = makeQueryPool(ctx.device, VK_QUERY_TYPE_PIPELINE_STATISTICS, 1,
+    pool_ = makeQueryPool(ctx, VK_QUERY_TYPE_PIPELINE_STATISTICS, 1, "invocation counter",
                           VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT);
 }
 

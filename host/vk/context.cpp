@@ -256,7 +256,7 @@ ContextOptions contextOptionsFromEnvironment() {
 }
 
 std::vector<DeviceInfo> listDevices() {
-  const vk::Instance instance(nullptr, createInstance(false, nullptr));
+  const auto instance = adopt<vk::Instance>(nullptr, createInstance(false, nullptr));
   std::vector<DeviceInfo> out;
   for (VkPhysicalDevice pd : physicalDevices(instance)) out.push_back(describe(pd));
   return out;
@@ -264,7 +264,7 @@ std::vector<DeviceInfo> listDevices() {
 
 Context::Context(const ContextOptions& options) : log_(std::make_shared<ValidationLog>()) {
   // A throw below destroys, through the members' owners, what was made before it.
-  instance = vk::Instance(nullptr, createInstance(options.validation, log_.get()));
+  instance = adopt<vk::Instance>(nullptr, createInstance(options.validation, log_.get()));
   if (options.validation) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
@@ -272,7 +272,7 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
     VkDebugUtilsMessengerCreateInfoEXT info = messengerInfo(log_.get());
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
     VK_CHECK(create(instance, &info, nullptr, &messenger));
-    messenger_ = vk::DebugMessenger(instance, messenger);
+    messenger_ = adopt<vk::DebugMessenger>(instance, messenger);
     debug = loadDebugUtils(instance);
   }
   std::vector<VkPhysicalDevice> pds = physicalDevices(instance);
@@ -286,8 +286,13 @@ Context::Context(const ContextOptions& options) : log_(std::make_shared<Validati
   nameObject(*this, VK_OBJECT_TYPE_DEVICE, device.get(), "lookout device");
   nameObject(*this, VK_OBJECT_TYPE_QUEUE, queue, "lookout queue");
   nameObject(*this, VK_OBJECT_TYPE_PIPELINE_CACHE, pipelineCache.get(), "pipeline cache");
+  // Instance-level objects are named through a device made from the same instance
+  // (VUID-vkSetDebugUtilsObjectNameEXT-pNameInfo-07872), so only now. Not the messenger, which
+  // the spec allows too: the loader hands its name down to the driver, and lavapipe (Mesa 22.3)
+  // takes the loader's messenger for one of its own objects and crashes.
+  nameObject(*this, VK_OBJECT_TYPE_INSTANCE, instance.get(), "lookout instance");
   memoryBlocks =
-      std::make_unique<MemoryBlocks>(device, properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU);
+      std::make_unique<MemoryBlocks>(*this, properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU);
 }
 
 namespace {
@@ -424,7 +429,7 @@ void Context::createDevice(bool pushDescriptors) {
   info.ppEnabledExtensionNames = &pushExtension;
   VkDevice created = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDevice(physical, &info, nullptr, &created));
-  device = vk::Device(nullptr, created);
+  device = adopt<vk::Device>(nullptr, created);
   vkGetDeviceQueue(device, queueFamily, 0, &queue);
   if (features.pushDescriptors) {
     cmdPushDescriptorSetWithTemplate = reinterpret_cast<PFN_vkCmdPushDescriptorSetWithTemplateKHR>(
@@ -442,7 +447,7 @@ void Context::createPipelineCache() {
   cacheInfo.pInitialData = cached.empty() ? nullptr : cached.data();
   VkPipelineCache cache = VK_NULL_HANDLE;
   VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
-  pipelineCache = vk::PipelineCache(device, cache);
+  pipelineCache = adopt<vk::PipelineCache>(device, cache);
   pipelineCacheBytesLoaded = cached.size();
 }
 

@@ -26,11 +26,13 @@ PipelineBindings::PipelineBindings(const Context& ctx, VkPipelineBindPoint point
     entries.push_back({bindings_[i].binding, 0, 1, bindings_[i].type,
                        i * sizeof(VkDescriptorBufferInfo), sizeof(VkDescriptorBufferInfo)});
   }
-  setLayout_ = makeSetLayout(ctx.device, layout,
-                             push_ ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0);
+  setLayout_ = makeSetLayout(ctx, layout,
+                             push_ ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0,
+                             siteName("set layout", where));
   const VkPushConstantRange constants = {stages, 0, pushConstantBytes};
-  layout_ = pushConstantBytes ? makePipelineLayout(ctx.device, {setLayout_}, {constants})
-                              : makePipelineLayout(ctx.device, {setLayout_}, {});
+  const std::string layoutName = siteName("pipeline layout", where);
+  layout_ = pushConstantBytes ? makePipelineLayout(ctx, {setLayout_}, {constants}, layoutName)
+                              : makePipelineLayout(ctx, {setLayout_}, {}, layoutName);
   VkDescriptorUpdateTemplateCreateInfo info = {
       VK_STRUCTURE_TYPE_DESCRIPTOR_UPDATE_TEMPLATE_CREATE_INFO};
   info.descriptorUpdateEntryCount = uint32_t(entries.size());
@@ -41,14 +43,9 @@ PipelineBindings::PipelineBindings(const Context& ctx, VkPipelineBindPoint point
   info.pipelineBindPoint = point;
   info.pipelineLayout = layout_;
   info.set = 0;
-  VkDescriptorUpdateTemplate t = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorUpdateTemplate(ctx.device, &info, nullptr, &t));
-  template_ = vk::DescriptorUpdateTemplate(ctx.device, t);
-  nameObject(ctx, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, setLayout_.get(),
-             siteName("set layout", where));
-  nameObject(ctx, VK_OBJECT_TYPE_PIPELINE_LAYOUT, layout_.get(),
-             siteName("pipeline layout", where));
-  nameObject(ctx, VK_OBJECT_TYPE_DESCRIPTOR_UPDATE_TEMPLATE, t, siteName("update template", where));
+  template_ = makeObject<vk::DescriptorUpdateTemplate>(
+      ctx, vkCreateDescriptorUpdateTemplate, "vkCreateDescriptorUpdateTemplate", info,
+      VK_OBJECT_TYPE_DESCRIPTOR_UPDATE_TEMPLATE, siteName("update template", where));
 }
 
 VkDescriptorSet PipelineBindings::nextSet() const {
@@ -68,9 +65,7 @@ VkDescriptorSet PipelineBindings::nextSet() const {
     std::vector<VkDescriptorPoolSize> sizes;
     if (storage) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage});
     if (uniform) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniform});
-    pools_.push_back(makeDescriptorPool(ctx_.device, kSetsPerPool, sizes));
-    nameObject(ctx_, VK_OBJECT_TYPE_DESCRIPTOR_POOL, pools_.back().get(),
-               "fallback descriptor pool");
+    pools_.push_back(makeDescriptorPool(ctx_, kSetsPerPool, sizes, "fallback descriptor pool"));
   }
   ++used_;
   return allocateSet(ctx_.device, pools_[pool], setLayout_);

@@ -31,8 +31,9 @@ VkPipelineDepthStencilStateCreateInfo depthState(bool test) {
 
 vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
                                     const GraphicsPipelineDesc& desc, std::source_location where) {
-  const vk::ShaderModule vert = makeShaderModule(ctx.device, desc.vert);
-  const vk::ShaderModule frag = makeShaderModule(ctx.device, desc.frag);
+  const vk::ShaderModule vert = makeShaderModule(ctx, desc.vert, siteName("vertex shader", where));
+  const vk::ShaderModule frag =
+      makeShaderModule(ctx, desc.frag, siteName("fragment shader", where));
   const VkPipelineShaderStageCreateInfo stages[2] = {stage(VK_SHADER_STAGE_VERTEX_BIT, vert),
                                                      stage(VK_SHADER_STAGE_FRAGMENT_BIT, frag)};
 
@@ -101,7 +102,7 @@ vk::Pipeline createGraphicsPipeline(const Context& ctx, VkPipelineLayout layout,
   VkPipeline pipeline = VK_NULL_HANDLE;
   VK_CHECK(vkCreateGraphicsPipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline));
   nameObject(ctx, VK_OBJECT_TYPE_PIPELINE, pipeline, siteName("graphics pipeline", where));
-  return vk::Pipeline(ctx.device, pipeline);
+  return adopt<vk::Pipeline>(ctx.device, pipeline);
 }
 
 // The meshes' pipeline state; the camera's draw (mesh.vert/.frag) and the observer's

@@ -1,6 +1,8 @@
 #include "vk/memory_blocks.h"
 
 #include "vk/check.h"
+#include "vk/context.h"
+#include "vk/debug_utils.h"
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -43,14 +45,18 @@ void makeResident(void* p, VkDeviceSize size) {
 
 }  // namespace
 
+MemoryBlocks::MemoryBlocks(const Context& ctx, bool touch)
+    : ctx_(ctx), device_(ctx.device), touch_(touch) {}
+
 vk::DeviceMemory MemoryBlocks::allocateMemory(VkDeviceSize size, uint32_t type, bool hostVisible,
-                                              void** mapped) const {
+                                              void** mapped, const std::string& name) const {
   VkMemoryAllocateInfo info = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = size;
   info.memoryTypeIndex = type;
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VK_CHECK(vkAllocateMemory(device_, &info, nullptr, &memory));
-  vk::DeviceMemory owned(device_, memory);
+  vk::DeviceMemory owned = adopt<vk::DeviceMemory>(device_, memory);
+  nameObject(ctx_, VK_OBJECT_TYPE_DEVICE_MEMORY, memory, name);
   // Mapped once, for as long as the memory lives (unmapped implicitly when it is freed).
   if (hostVisible) VK_CHECK(vkMapMemory(device_, memory, 0, VK_WHOLE_SIZE, 0, mapped));
   if (hostVisible && touch_) makeResident(*mapped, size);  // resident now, not frame by frame
@@ -78,7 +84,8 @@ DeviceAllocation MemoryBlocks::allocate(const VkMemoryRequirements& req, uint32_
                                         bool hostVisible, bool image) {
   DeviceAllocation a;
   if (req.size > kLargestSlice) {
-    a.own_ = allocateMemory(req.size, type, hostVisible, &a.mapped_);
+    a.own_ = allocateMemory(req.size, type, hostVisible, &a.mapped_,
+                            std::string("memory of one ") + (image ? "image" : "buffer"));
     a.memory_ = a.own_;
     return a;
   }
@@ -92,7 +99,9 @@ DeviceAllocation MemoryBlocks::allocate(const VkMemoryRequirements& req, uint32_
   }
   if (index == blocks_.size()) {
     Block b;
-    b.memory = allocateMemory(kBlockBytes, type, hostVisible, &b.mapped);
+    b.memory = allocateMemory(
+        kBlockBytes, type, hostVisible, &b.mapped,
+        "memory block " + std::to_string(index) + (image ? " (images)" : " (buffers)"));
     b.type = type;
     b.image = image;
     b.free.emplace(0, kBlockBytes);

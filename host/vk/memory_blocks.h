@@ -13,10 +13,12 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <string>
 #include <vector>
 
 namespace lookout::gpu {
 
+class Context;
 class MemoryBlocks;
 
 // A piece of device memory (a slice of a block, or its own allocation), mapped when its type is
@@ -60,7 +62,8 @@ class MemoryBlocks {
   // made resident frame by frame as the view swept the scene, which reads as RSS growth along a
   // path (docs/performance.md, the soak). Touched up front, the RSS a run needs is there at
   // frame 1.
-  MemoryBlocks(VkDevice device, bool touch) : device_(device), touch_(touch) {}
+  // The context names each allocation (vk/debug_utils.h).
+  MemoryBlocks(const Context& ctx, bool touch);
   // `req` as the buffer or image reports it, `type` the memory type chosen for it. Images and
   // buffers never share a block (no bufferImageGranularity to keep between them).
   DeviceAllocation allocate(const VkMemoryRequirements& req, uint32_t type, bool hostVisible,
@@ -77,11 +80,12 @@ class MemoryBlocks {
     void* mapped = nullptr;
     std::map<VkDeviceSize, VkDeviceSize> free;  // offset -> size, no two adjacent
   };
-  vk::DeviceMemory allocateMemory(VkDeviceSize size, uint32_t type, bool hostVisible,
-                                  void** mapped) const;
+  vk::DeviceMemory allocateMemory(VkDeviceSize size, uint32_t type, bool hostVisible, void** mapped,
+                                  const std::string& name) const;
   bool carve(Block& b, VkDeviceSize size, VkDeviceSize alignment, VkDeviceSize& offset);
   void release(size_t block, VkDeviceSize offset, VkDeviceSize size);
 
+  const Context& ctx_;
   VkDevice device_;
   bool touch_ = false;
   mutable std::mutex mutex_;

@@ -1,33 +1,25 @@
 // One owner for every Vulkan object lookout creates: the handle, what it was made from (the
-// device, or the instance), and the call that destroys it. Move-only. A class declares its
-// Vulkan objects as members in the order it makes them and writes no destructor: C++ destroys
-// members in reverse declaration order, which is the order Vulkan needs (a pipeline before its
-// layout, a buffer before its memory, the device before the instance).
+// device, or the instance), and the call that destroys it. Move-only. An owner is made by
+// `adopt` (vk/live_objects.h), which with the aliases' destroy calls keeps the live count. A class
+// declares its Vulkan objects as members in the order it makes them and writes no destructor: C++
+// destroys members in reverse declaration order, which is the order Vulkan needs (a pipeline before
+// its layout, a buffer before its memory, the device before the instance).
 #pragma once
 
 #include <vulkan/vulkan.h>
 
-#include <atomic>
+#include "vk/live_objects.h"
+
 #include <cstddef>
-#include <cstdint>
 #include <utility>
 
 namespace lookout::gpu {
-
-// Vulkan objects alive in this process that lookout made and owns: what `bench --soak` watches
-// stay constant along a path.
-inline std::atomic<int64_t> g_liveVulkanObjects{0};
-inline int64_t liveVulkanObjects() {
-  return g_liveVulkanObjects.load(std::memory_order_relaxed);
-}
 
 template <typename H, typename Parent, void (*Destroy)(Parent, H, const VkAllocationCallbacks*)>
 class Owned {
  public:
   Owned() = default;
-  Owned(Parent parent, H handle) : parent_(parent), handle_(handle) {
-    if (handle_ != VK_NULL_HANDLE) g_liveVulkanObjects.fetch_add(1, std::memory_order_relaxed);
-  }
+  Owned(Parent parent, H handle) : parent_(parent), handle_(handle) {}
   ~Owned() { reset(); }
   Owned(const Owned&) = delete;
   Owned& operator=(const Owned&) = delete;
@@ -50,7 +42,6 @@ class Owned {
     if (handle_ == VK_NULL_HANDLE) return;
     Destroy(parent_, handle_, nullptr);
     handle_ = VK_NULL_HANDLE;
-    g_liveVulkanObjects.fetch_sub(1, std::memory_order_relaxed);
   }
 
  private:
@@ -75,26 +66,31 @@ inline void destroyMessenger(VkInstance instance, VkDebugUtilsMessengerEXT h,
 }
 }  // namespace detail
 
-// Named for the Vulkan type they own: vk::Pipeline owns a VkPipeline.
+// Named for the Vulkan type they own: vk::Pipeline owns a VkPipeline. Each is the owner for
+// what its destroy call destroys, which counts the object gone (vk/live_objects.h).
 namespace vk {
-using Instance = Owned<VkInstance, std::nullptr_t, detail::destroyInstance>;
-using DebugMessenger = Owned<VkDebugUtilsMessengerEXT, VkInstance, detail::destroyMessenger>;
-using Device = Owned<VkDevice, std::nullptr_t, detail::destroyDevice>;
-using CommandPool = Owned<VkCommandPool, VkDevice, vkDestroyCommandPool>;
-using PipelineCache = Owned<VkPipelineCache, VkDevice, vkDestroyPipelineCache>;
-using DeviceMemory = Owned<VkDeviceMemory, VkDevice, vkFreeMemory>;
-using Buffer = Owned<VkBuffer, VkDevice, vkDestroyBuffer>;
-using Image = Owned<VkImage, VkDevice, vkDestroyImage>;
-using ImageView = Owned<VkImageView, VkDevice, vkDestroyImageView>;
-using Fence = Owned<VkFence, VkDevice, vkDestroyFence>;
-using ShaderModule = Owned<VkShaderModule, VkDevice, vkDestroyShaderModule>;
-using DescriptorSetLayout = Owned<VkDescriptorSetLayout, VkDevice, vkDestroyDescriptorSetLayout>;
-using DescriptorPool = Owned<VkDescriptorPool, VkDevice, vkDestroyDescriptorPool>;
-using PipelineLayout = Owned<VkPipelineLayout, VkDevice, vkDestroyPipelineLayout>;
-using DescriptorUpdateTemplate =
-    Owned<VkDescriptorUpdateTemplate, VkDevice, vkDestroyDescriptorUpdateTemplate>;
-using Pipeline = Owned<VkPipeline, VkDevice, vkDestroyPipeline>;
-using QueryPool = Owned<VkQueryPool, VkDevice, vkDestroyQueryPool>;
+template <auto Destroy>
+using OwnerFor =
+    Owned<typename detail::Counted<Destroy>::Handle, typename detail::Counted<Destroy>::Parent,
+          detail::Counted<Destroy>::destroy>;
+
+using Instance = OwnerFor<detail::destroyInstance>;
+using DebugMessenger = OwnerFor<detail::destroyMessenger>;
+using Device = OwnerFor<detail::destroyDevice>;
+using CommandPool = OwnerFor<vkDestroyCommandPool>;
+using PipelineCache = OwnerFor<vkDestroyPipelineCache>;
+using DeviceMemory = OwnerFor<vkFreeMemory>;
+using Buffer = OwnerFor<vkDestroyBuffer>;
+using Image = OwnerFor<vkDestroyImage>;
+using ImageView = OwnerFor<vkDestroyImageView>;
+using Fence = OwnerFor<vkDestroyFence>;
+using ShaderModule = OwnerFor<vkDestroyShaderModule>;
+using DescriptorSetLayout = OwnerFor<vkDestroyDescriptorSetLayout>;
+using DescriptorPool = OwnerFor<vkDestroyDescriptorPool>;
+using PipelineLayout = OwnerFor<vkDestroyPipelineLayout>;
+using DescriptorUpdateTemplate = OwnerFor<vkDestroyDescriptorUpdateTemplate>;
+using Pipeline = OwnerFor<vkDestroyPipeline>;
+using QueryPool = OwnerFor<vkDestroyQueryPool>;
 }  // namespace vk
 
 }  // namespace lookout::gpu

@@ -1,9 +1,11 @@
 #include "vk/resources.h"
 
 #include "vk/check.h"
+#include "vk/vk_objects.h"
 
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace lookout::gpu {
@@ -46,6 +48,20 @@ DeviceAllocation allocate(const Context& ctx, const VkMemoryRequirements& req, M
   return ctx.memoryBlocks->allocate(req, type, hostVisible, image);
 }
 
+// Memory for `handle`, bound to it: what a buffer and an image do alike, each with its own calls
+// (`bindCall` names the bind in an error).
+template <typename H>
+DeviceAllocation bindMemory(const Context& ctx, H handle, MemoryUse use,
+                            void (*requirements)(VkDevice, H, VkMemoryRequirements*),
+                            VkResult (*bind)(VkDevice, H, VkDeviceMemory, VkDeviceSize),
+                            const char* bindCall) {
+  VkMemoryRequirements req;
+  requirements(ctx.device, handle, &req);
+  DeviceAllocation memory = allocate(ctx, req, use, std::is_same_v<H, VkImage>);
+  check(bind(ctx.device, handle, memory.memory(), memory.offset()), bindCall);
+  return memory;
+}
+
 }  // namespace
 
 Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use,
@@ -55,14 +71,10 @@ Buffer::Buffer(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage,
   info.size = bytes;
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VkBuffer buffer = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateBuffer(ctx.device, &info, nullptr, &buffer));
-  handle = vk::Buffer(ctx.device, buffer);
-  nameObject(ctx, VK_OBJECT_TYPE_BUFFER, buffer, siteName("buffer", where));
-  VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(ctx.device, handle, &req);
-  memory = allocate(ctx, req, use, false);
-  VK_CHECK(vkBindBufferMemory(ctx.device, handle, memory.memory(), memory.offset()));
+  handle = makeObject<vk::Buffer>(ctx, vkCreateBuffer, "vkCreateBuffer", info,
+                                  VK_OBJECT_TYPE_BUFFER, siteName("buffer", where));
+  memory = bindMemory(ctx, handle.get(), use, vkGetBufferMemoryRequirements, vkBindBufferMemory,
+                      "vkBindBufferMemory");
   mapped = memory.mapped();
 }
 
@@ -80,23 +92,17 @@ Image::Image(const Context& ctx, uint32_t w, uint32_t h, VkFormat fmt, VkImageUs
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VkImage image = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image));
-  handle = vk::Image(ctx.device, image);
-  nameObject(ctx, VK_OBJECT_TYPE_IMAGE, image, siteName("image", where));
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(ctx.device, handle, &req);
-  memory = allocate(ctx, req, MemoryUse::DeviceLocal, true);
-  VK_CHECK(vkBindImageMemory(ctx.device, handle, memory.memory(), memory.offset()));
+  handle = makeObject<vk::Image>(ctx, vkCreateImage, "vkCreateImage", info, VK_OBJECT_TYPE_IMAGE,
+                                 siteName("image", where));
+  memory = bindMemory(ctx, handle.get(), MemoryUse::DeviceLocal, vkGetImageMemoryRequirements,
+                      vkBindImageMemory, "vkBindImageMemory");
   VkImageViewCreateInfo viewInfo = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = handle;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
   viewInfo.format = fmt;
   viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
-  VkImageView imageView = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateImageView(ctx.device, &viewInfo, nullptr, &imageView));
-  view = vk::ImageView(ctx.device, imageView);
-  nameObject(ctx, VK_OBJECT_TYPE_IMAGE_VIEW, imageView, siteName("image view", where));
+  view = makeObject<vk::ImageView>(ctx, vkCreateImageView, "vkCreateImageView", viewInfo,
+                                   VK_OBJECT_TYPE_IMAGE_VIEW, siteName("image view", where));
 }
 
 Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
@@ -104,21 +110,17 @@ Submitter::Submitter(const Context& ctx) : ctx_(ctx) {
   // needs no per-buffer reset flag (best practices: resetting a pool is the cheaper way).
   VkCommandPoolCreateInfo poolInfo = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.queueFamilyIndex = ctx.queueFamily;
-  VkCommandPool pool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateCommandPool(ctx.device, &poolInfo, nullptr, &pool));
-  pool_ = vk::CommandPool(ctx.device, pool);
+  pool_ = makeObject<vk::CommandPool>(ctx, vkCreateCommandPool, "vkCreateCommandPool", poolInfo,
+                                      VK_OBJECT_TYPE_COMMAND_POOL, "submitter's command pool");
   VkCommandBufferAllocateInfo info = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   info.commandPool = pool_;
   info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   info.commandBufferCount = 1;
   VK_CHECK(vkAllocateCommandBuffers(ctx.device, &info, &cmd_));
   VkFenceCreateInfo fenceInfo = {VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkFence fence = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence));
-  fence_ = vk::Fence(ctx.device, fence);
-  nameObject(ctx, VK_OBJECT_TYPE_COMMAND_POOL, pool, "submitter's command pool");
   nameObject(ctx, VK_OBJECT_TYPE_COMMAND_BUFFER, cmd_, "submitter's command buffer");
-  nameObject(ctx, VK_OBJECT_TYPE_FENCE, fence, "submitter's fence");
+  fence_ = makeObject<vk::Fence>(ctx, vkCreateFence, "vkCreateFence", fenceInfo,
+                                 VK_OBJECT_TYPE_FENCE, "submitter's fence");
 }
 
 VkCommandBuffer Submitter::begin() {

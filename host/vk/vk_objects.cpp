@@ -4,13 +4,13 @@
 
 namespace lookout::gpu {
 
-vk::ShaderModule makeShaderModule(VkDevice device, std::span<const uint32_t> spirv) {
+vk::ShaderModule makeShaderModule(const Context& ctx, std::span<const uint32_t> spirv,
+                                  const std::string& name) {
   VkShaderModuleCreateInfo info = {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   info.codeSize = spirv.size_bytes();
   info.pCode = spirv.data();
-  VkShaderModule module = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
-  return vk::ShaderModule(device, module);
+  return makeObject<vk::ShaderModule>(ctx, vkCreateShaderModule, "vkCreateShaderModule", info,
+                                      VK_OBJECT_TYPE_SHADER_MODULE, name);
 }
 
 VkDescriptorSetLayoutBinding layoutBinding(uint32_t binding, VkDescriptorType type,
@@ -23,40 +23,41 @@ VkDescriptorSetLayoutBinding layoutBinding(uint32_t binding, VkDescriptorType ty
   return b;
 }
 
-vk::DescriptorSetLayout makeSetLayout(VkDevice device,
+vk::DescriptorSetLayout makeSetLayout(const Context& ctx,
                                       std::span<const VkDescriptorSetLayoutBinding> bindings,
-                                      VkDescriptorSetLayoutCreateFlags flags) {
+                                      VkDescriptorSetLayoutCreateFlags flags,
+                                      const std::string& name) {
   VkDescriptorSetLayoutCreateInfo info = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   info.flags = flags;
   info.bindingCount = uint32_t(bindings.size());
   info.pBindings = bindings.data();
-  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
-  return vk::DescriptorSetLayout(device, layout);
+  return makeObject<vk::DescriptorSetLayout>(ctx, vkCreateDescriptorSetLayout,
+                                             "vkCreateDescriptorSetLayout", info,
+                                             VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, name);
 }
 
-vk::PipelineLayout makePipelineLayout(VkDevice device,
+vk::PipelineLayout makePipelineLayout(const Context& ctx,
                                       std::initializer_list<VkDescriptorSetLayout> sets,
-                                      std::initializer_list<VkPushConstantRange> pushes) {
+                                      std::initializer_list<VkPushConstantRange> pushes,
+                                      const std::string& name) {
   VkPipelineLayoutCreateInfo info = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   info.setLayoutCount = uint32_t(sets.size());
   info.pSetLayouts = sets.begin();
   info.pushConstantRangeCount = uint32_t(pushes.size());
   info.pPushConstantRanges = pushes.begin();
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout));
-  return vk::PipelineLayout(device, layout);
+  return makeObject<vk::PipelineLayout>(ctx, vkCreatePipelineLayout, "vkCreatePipelineLayout", info,
+                                        VK_OBJECT_TYPE_PIPELINE_LAYOUT, name);
 }
 
-vk::DescriptorPool makeDescriptorPool(VkDevice device, uint32_t maxSets,
-                                      std::span<const VkDescriptorPoolSize> sizes) {
+vk::DescriptorPool makeDescriptorPool(const Context& ctx, uint32_t maxSets,
+                                      std::span<const VkDescriptorPoolSize> sizes,
+                                      const std::string& name) {
   VkDescriptorPoolCreateInfo info = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   info.maxSets = maxSets;
   info.poolSizeCount = uint32_t(sizes.size());
   info.pPoolSizes = sizes.data();
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
-  return vk::DescriptorPool(device, pool);
+  return makeObject<vk::DescriptorPool>(ctx, vkCreateDescriptorPool, "vkCreateDescriptorPool", info,
+                                        VK_OBJECT_TYPE_DESCRIPTOR_POOL, name);
 }
 
 VkDescriptorSet allocateSet(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
@@ -74,7 +75,7 @@ vk::Pipeline makeComputePipeline(const Context& ctx, VkPipelineLayout layout,
                                  const VkSpecializationInfo* specialization,
                                  VkPipelineShaderStageCreateFlags flags,
                                  std::source_location where) {
-  const vk::ShaderModule module = makeShaderModule(ctx.device, spirv);
+  const vk::ShaderModule module = makeShaderModule(ctx, spirv, siteName("compute shader", where));
   VkComputePipelineCreateInfo info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   info.stage.flags = flags;
@@ -86,18 +87,17 @@ vk::Pipeline makeComputePipeline(const Context& ctx, VkPipelineLayout layout,
   VkPipeline pipeline = VK_NULL_HANDLE;
   VK_CHECK(vkCreateComputePipelines(ctx.device, ctx.pipelineCache, 1, &info, nullptr, &pipeline));
   nameObject(ctx, VK_OBJECT_TYPE_PIPELINE, pipeline, siteName("compute pipeline", where));
-  return vk::Pipeline(ctx.device, pipeline);
+  return adopt<vk::Pipeline>(ctx.device, pipeline);
 }
 
-vk::QueryPool makeQueryPool(VkDevice device, VkQueryType type, uint32_t count,
+vk::QueryPool makeQueryPool(const Context& ctx, VkQueryType type, uint32_t count, const char* name,
                             VkQueryPipelineStatisticFlags statistics) {
   VkQueryPoolCreateInfo info = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   info.queryType = type;
   info.queryCount = count;
   info.pipelineStatistics = statistics;
-  VkQueryPool pool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateQueryPool(device, &info, nullptr, &pool));
-  return vk::QueryPool(device, pool);
+  return makeObject<vk::QueryPool>(ctx, vkCreateQueryPool, "vkCreateQueryPool", info,
+                                   VK_OBJECT_TYPE_QUERY_POOL, name);
 }
 
 }  // namespace lookout::gpu

@@ -4,8 +4,8 @@
 #include "app/render/render_frame.h"
 #include "math/move.h"
 #include "scene/scene_source.h"
+#include "vk/live_objects.h"
 #include "vk/memory_blocks.h"
-#include "vk/owned.h"
 
 #include <unistd.h>
 

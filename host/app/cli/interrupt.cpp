@@ -1,6 +1,7 @@
 #include "app/cli/interrupt.h"
 
 #include <csignal>
+#include <cstdio>
 
 namespace lookout::app {
 
@@ -40,6 +41,12 @@ int StopOnSignal::received() {
 
 void throwIfStopped() {
   if (const int signal = StopOnSignal::received()) throw StopRequested{signal};
+}
+
+int reportStop(const StopRequested& stop, const char* wrote) {
+  std::fflush(stdout);
+  std::fprintf(stderr, "lookout: stopped by %s; %s\n", signalName(stop.signal), wrote);
+  return 128 + stop.signal;
 }
 
 const char* signalName(int signal) {

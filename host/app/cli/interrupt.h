@@ -28,4 +28,18 @@ struct StopRequested {
 };
 void throwIfStopped();  // throws StopRequested if StopOnSignal::received()
 
+// "lookout: stopped by SIGINT; <wrote>" on stderr, after what stdout holds; 128 + the signal.
+int reportStop(const StopRequested& stop, const char* wrote);
+
+// `work()` with the handlers installed: its exit code, or reportStop's when it stops.
+template <class Work>
+int runStoppable(const char* wrote, Work&& work) {
+  const StopOnSignal stopOnSignal;
+  try {
+    return work();
+  } catch (const StopRequested& stop) {
+    return reportStop(stop, wrote);
+  }
+}
+
 }  // namespace lookout::app

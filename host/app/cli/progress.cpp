@@ -3,29 +3,53 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 
 namespace lookout::app {
 
-Progress::Progress(uint64_t total, const char* unit)
-    : total_(total), unit_(unit), tty_(::isatty(STDOUT_FILENO) == 1) {}
+std::string progressBar(uint64_t done, uint64_t total) {
+  const int width = 30;
+  const uint64_t whole = std::max<uint64_t>(total, 1);
+  const int filled = int(width * std::min(done, whole) / whole);
+  std::string bar = "[";
+  bar.append(size_t(filled), '#').append(size_t(width - filled), '.').push_back(']');
+  return bar;
+}
+
+ProgressStream::ProgressStream(std::FILE* stream)
+    : stream_(stream), tty_(::isatty(::fileno(stream)) == 1) {}
+
+void ProgressStream::redraw(const std::string& text) {
+  std::fprintf(stream_, "\r%s", text.c_str());
+  std::fflush(stream_);
+}
+
+void ProgressStream::line(const std::string& text) {
+  std::fprintf(stream_, "%s\n", text.c_str());
+  std::fflush(stream_);
+}
+
+void ProgressStream::endLine() {
+  if (tty_) std::fprintf(stream_, "\n");
+}
+
+Progress::Progress(uint64_t total, const char* unit, std::FILE* stream)
+    : total_(total), unit_(unit), out_(stream) {}
 
 void Progress::item(uint64_t done, const std::string& line, double msPerItem) {
-  if (!tty_) {
-    std::printf("%-7s %llu/%llu  %s\n", unit_, (unsigned long long)done, (unsigned long long)total_,
-                line.c_str());
-    std::fflush(stdout);  // a log or a pipe sees each item as it is done
+  char head[96];
+  if (!out_.terminal()) {
+    std::snprintf(head, sizeof head, "%-7s %llu/%llu  ", unit_, (unsigned long long)done,
+                  (unsigned long long)total_);
+    out_.line(head + line);
     return;
   }
-  const int width = 30, filled = int(width * done / std::max<uint64_t>(total_, 1));
-  std::printf("\r[%s%s] %llu/%llu  %.1f ms/%s  ", std::string(filled, '#').c_str(),
-              std::string(width - filled, '.').c_str(), (unsigned long long)done,
-              (unsigned long long)total_, msPerItem, unit_);
-  std::fflush(stdout);
+  std::snprintf(head, sizeof head, " %llu/%llu  %.1f ms/%s  ", (unsigned long long)done,
+                (unsigned long long)total_, msPerItem, unit_);
+  out_.redraw(progressBar(done, total_) + head);
 }
 
 void Progress::end() {
-  if (tty_) std::printf("\n");
+  out_.endLine();
 }
 
 }  // namespace lookout::app

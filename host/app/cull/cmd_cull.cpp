@@ -427,14 +427,9 @@ void addCullCommand(CLI::App& app, int& exitCode) {
     const CameraSetup cam = buildCamera(*cmd, args.camera);
     // SIGINT/SIGTERM: the load, the cull and the rows stop at the next check; --out and --stats
     // are written together or not at all, so a stop writes nothing (app/cli/interrupt.h).
-    const StopOnSignal stopOnSignal;
-    try {
-      exitCode = args.objects ? cullObjectsCommand(args, cam) : cullPointsCommand(args, cam);
-    } catch (const StopRequested& stop) {
-      std::fflush(stdout);
-      std::fprintf(stderr, "lookout: stopped by %s; wrote nothing\n", signalName(stop.signal));
-      exitCode = 128 + stop.signal;
-    }
+    exitCode = runStoppable("wrote nothing", [&] {
+      return args.objects ? cullObjectsCommand(args, cam) : cullPointsCommand(args, cam);
+    });
   });
 }
 

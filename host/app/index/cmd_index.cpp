@@ -4,15 +4,14 @@
 #include "app/cli/axes_options.h"
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
+#include "app/cli/progress.h"
 #include "app/cli/stopwatch.h"
 #include "index/index_axes.h"
 #include "index/index_dir.h"
 #include "index/octree_build.h"
 #include "index/potree_write.h"
 
-#include <unistd.h>
 #include <algorithm>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -30,14 +29,14 @@ struct IndexArgs {
   uint64_t maxChunkPoints = 0;  // 0: from the memory available
 };
 
-// On a terminal, stderr's bar redrawn per phase (as app/cli/progress.h draws a path's frames);
+// On a terminal, stderr's bar redrawn per phase (app/cli/progress.h, as a path's frames are);
 // in a log or a pipe, a line per phase every 5 s. On stderr, so stdout stays the report.
 class PhaseProgress {
  public:
   void operator()(index::BuildPhase phase, uint64_t done, uint64_t total) {
     throwIfStopped();
     const bool newPhase = phase != phase_;
-    if (!newPhase && msSince(last_) < (tty_ ? 200.0 : 5000.0)) return;
+    if (!newPhase && msSince(last_) < (out_.terminal() ? 200.0 : 5000.0)) return;
     if (newPhase) finish();
     phase_ = phase;
     total_ = total;
@@ -51,29 +50,34 @@ class PhaseProgress {
   void draw(uint64_t done) {
     static const char* const names[] = {"counting", "cells", "storing", "nodes"};
     const char* what = names[int(phase_)];
-    const int width = 30;
-    if (total_ && tty_) {
-      const int filled = int(width * std::min(done, total_) / total_);
-      std::fprintf(stderr, "\r%-8s [%s%s] %llu/%llu points  ", what,
-                   std::string(size_t(filled), '#').c_str(),
-                   std::string(size_t(width - filled), '.').c_str(), (unsigned long long)done,
-                   (unsigned long long)total_);
+    char text[160];
+    if (total_ && out_.terminal()) {
+      std::snprintf(text, sizeof text, "%-8s ", what);
+      std::string bar = text + progressBar(done, total_);
+      std::snprintf(text, sizeof text, " %llu/%llu points  ", (unsigned long long)done,
+                    (unsigned long long)total_);
+      out_.redraw(bar + text);
     } else if (total_) {
-      std::fprintf(stderr, "index   %s %llu/%llu points (%.0f%%)\n", what, (unsigned long long)done,
-                   (unsigned long long)total_, 100.0 * double(done) / double(total_));
+      std::snprintf(text, sizeof text, "index   %s %llu/%llu points (%.0f%%)", what,
+                    (unsigned long long)done, (unsigned long long)total_,
+                    100.0 * double(done) / double(total_));
+      out_.line(text);
     } else {
-      std::fprintf(stderr, "%sindex   %s %llu points%s", tty_ ? "\r" : "", what,
-                   (unsigned long long)done, tty_ ? "  " : "\n");
+      std::snprintf(text, sizeof text, "index   %s %llu points", what, (unsigned long long)done);
+      if (out_.terminal())
+        out_.redraw(std::string(text) + "  ");
+      else
+        out_.line(text);
     }
     shown_ = true;
   }
   void finish() {
-    if (!tty_ || !shown_) return;
+    if (!out_.terminal() || !shown_) return;
     if (total_) draw(total_);
-    std::fprintf(stderr, "\n");
+    out_.endLine();
     shown_ = false;
   }
-  bool tty_ = ::isatty(STDERR_FILENO) == 1;
+  ProgressStream out_{stderr};
   bool shown_ = false;
   index::BuildPhase phase_ = index::BuildPhase::Counting;
   uint64_t total_ = 0;
@@ -180,14 +184,7 @@ void addIndexCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 32));
   addAxesOptions(*cmd, args.axes);
   cmd->callback([&exitCode] {
-    const StopOnSignal stopOnSignal;
-    try {
-      exitCode = indexCommand(args);
-    } catch (const StopRequested& stop) {
-      std::fflush(stdout);
-      std::fprintf(stderr, "lookout: stopped by %s; wrote no index\n", signalName(stop.signal));
-      exitCode = 128 + stop.signal;
-    }
+    exitCode = runStoppable("wrote no index", [] { return indexCommand(args); });
   });
 }
 

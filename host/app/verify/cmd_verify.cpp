@@ -128,16 +128,7 @@ VerifyStopped stoppedAt(const char* what, uint64_t done, uint64_t chunks, uint64
           (mismatches ? "some differ" : "all matched") + ")"};
 }
 
-// Totals over the chunks, reason by reason.
-void addStats(CullStats& total, const CullStats& s) {
-  total.pointsIn += s.pointsIn;
-  total.kept += s.kept;
-  total.culled += s.culled;
-  total.nonFinite += s.nonFinite;
-  total.behind += s.behind;
-  total.beyondFar += s.beyondFar;
-  total.outsideSides += s.outsideSides;
-}
+// Totals over the chunks, reason by reason (a point cull's CullStats add up with +=).
 void addStats(gpu::ObjectStats& total, const gpu::ObjectStats& s) {
   total.objectsIn += s.objectsIn;
   total.kept += s.kept;
@@ -263,14 +254,13 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
         makeChunk(n, args.seed * 7919u + uint32_t(c), cam.final, params);
     gpuPoints.set(points);
     const cpu::CullResult ref = cpu::cullPoints(points, params);
-    addStats(cpuTotal, ref.stats);
+    cpuTotal += ref.stats;
     for (KernelTally& t : tallies) {
       gpu::CullOutput gpu;
-      addStats(
-          t.gpu,
+      t.gpu +=
           renderer
               .run({.points = &gpuPoints, .cull = params, .kernel = t.kernel, .survivors = &gpu})
-              .stats);
+              .stats;
       compare(t, gpu, ref);
     }
     if (tty)
