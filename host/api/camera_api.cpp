@@ -46,7 +46,7 @@ v1::Camera& moved(v1::Camera& c, Move::Kind kind, double amount) {
 
 }  // namespace lookout::api
 
-namespace lookout::inline v1 {
+namespace lookout::v1 {
 
 Camera Camera::lookAt(Vec3 eye, Vec3 target, Vec3 worldUp) {
   return api::guarded([&] {
@@ -101,4 +101,4 @@ std::array<double, 16> Camera::viewMatrix(ViewConvention convention) const {
   return m;
 }
 
-}  // namespace lookout::inline v1
+}  // namespace lookout::v1

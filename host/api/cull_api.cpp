@@ -36,7 +36,7 @@ v1::CullStats publicStats(const InCullStats& s) {
 
 }  // namespace lookout::api
 
-namespace lookout::inline v1::cpu {
+namespace lookout::v1::cpu {
 
 CullResult cull(const Scene& scene, const Camera& camera, const CullOptions& options) {
   return api::guarded([&] {
@@ -54,4 +54,4 @@ CullResult cull(const Scene& scene, const Camera& camera, const CullOptions& opt
   });
 }
 
-}  // namespace lookout::inline v1::cpu
+}  // namespace lookout::v1::cpu

@@ -2,7 +2,9 @@
 // (include/lookout/, inline namespace v1) reuse the names Camera, CullStats, CullMode and cpu, so
 // once they are included `lookout::Camera` is ambiguous in any internal header included after
 // them. So this is the one place the API layer includes internal headers, and every file of the
-// layer includes it (directly or through convert.h) before any public header.
+// layer includes it (directly or through convert.h) before any public header. The layer's files
+// then reopen the public namespace as `lookout::v1` (inline from its first definition, so no
+// `inline` again): clang-format 14 cannot agree with a `lookout::inline v1` closing comment.
 #pragma once
 
 #include "cpu/cull.h"

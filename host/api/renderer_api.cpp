@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-namespace lookout::inline v1 {
+namespace lookout::v1 {
 
 struct Renderer::Impl {
   explicit Impl(const RendererOptions& o);
@@ -247,4 +247,4 @@ void writePng(const std::string& path, const Image& image) {
   });
 }
 
-}  // namespace lookout::inline v1
+}  // namespace lookout::v1

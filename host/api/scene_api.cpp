@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-namespace lookout::inline v1 {
+namespace lookout::v1 {
 
 namespace {
 
@@ -138,4 +138,4 @@ std::string Scene::format() const {
   return impl_->format;
 }
 
-}  // namespace lookout::inline v1
+}  // namespace lookout::v1

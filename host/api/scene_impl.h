@@ -7,11 +7,11 @@
 
 #include <string>
 
-namespace lookout::inline v1 {
+namespace lookout::v1 {
 
 struct Scene::Impl {
   scene::SceneSource source;
   std::string format;
 };
 
-}  // namespace lookout::inline v1
+}  // namespace lookout::v1
