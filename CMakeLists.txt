@@ -50,7 +50,7 @@ set(LOOKOUT_SHADERS
     cull_points.comp cull_points_subgroup.comp cull_points_atomic.comp cull_points_nocompact.comp
     points.vert points.frag cull_objects.comp mesh.vert mesh.frag observer_points.vert
     observer_lines.vert observer.frag observer_mesh.vert observer_mesh.frag raster_points64.comp
-    raster_points32.comp raster_resolve.comp raster_index.comp)
+    raster_points32.comp raster_resolve.comp raster_index.comp node_cull.comp)
 set(LOOKOUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 set(LOOKOUT_SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${LOOKOUT_SPV_DIR})
@@ -137,6 +137,10 @@ add_library(lookout_core STATIC
   host/gpu/object_draw.cpp
   host/gpu/object_readback.cpp
   host/gpu/object_observer_draw.cpp
+  host/gpu/nodes.cpp
+  host/gpu/node_cull_pass.cpp
+  host/gpu/node_readback.cpp
+  host/gpu/node_tests.cpp
   host/io/png_write.cpp
   host/io/library_versions.cpp
   host/io/png_encode.cpp

@@ -279,6 +279,37 @@ struct ObserverMeshParams {
   vec4 observerEye;     // xyz: the observer's position (the shading faces it); w unused
 };
 
+// ---- Node cull (node_cull.comp, gpu/node_cull_pass.h) ----------------------------------------
+// An octree index's nodes through the objects' sphere test (cull_object_classify.glsl) and the
+// level-of-detail test, one node per invocation; the tree walk stays on the host
+// (index/node_select.h).
+LOOKOUT_CONST uint kNodeCullWorkgroupSize = 64;
+LOOKOUT_CONST uint kBindingNodeSpheres = 0;   // vec4[]: (c, r) per node
+LOOKOUT_CONST uint kBindingNodeSpacings = 1;  // float[]: the node's point spacing
+LOOKOUT_CONST uint kBindingNodeTests = 2;     // NodeTest[]: per node
+
+// Push constants of node_cull.comp. eye, Out, sides and cullMode as ObjectCullParams' (the
+// objects' classifySphere reads them by these names).
+struct NodeCullParams {
+  vec4 eye;           // xyz: the camera position; w: frustum mode's far distance
+  vec4 Out;           // xyz: Out, row 3 of R; w: the tolerance t
+  vec4 sides[4];      // frustum mode: (unit inward normal n, offset c)
+  uint count;         // nodes
+  uint cullMode;      // kCullModeBehind or kCullModeFrustum
+  float focalPixels;  // image height / (2 tan(fov / 2))
+  float lodPixels;    // refine while a node's spacing spans more than this
+};
+
+// One node's test as index::testNode computes it: verdict (kKept or kRemoved*), refine (0 or
+// 1: its children are wanted), pixels (its spacing on screen at its nearest depth; +Inf when
+// the sphere reaches the eye's plane; 0 when culled).
+struct NodeTest {
+  uint verdict;
+  uint refine;
+  float pixels;
+  uint pad0;
+};
+
 #ifdef __cplusplus
 }  // namespace lookout::gpu
 #endif

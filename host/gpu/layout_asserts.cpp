@@ -56,6 +56,15 @@ static_assert(offsetof(ObserverDrawParams, pointSize) == 64);
 static_assert(sizeof(ObserverMeshParams) == 80);
 static_assert(offsetof(ObserverMeshParams, observerEye) == 64);
 
+static_assert(sizeof(NodeCullParams) == 112);
+static_assert(sizeof(NodeCullParams) <= 128, "push constants: 128 bytes is the guaranteed minimum");
+static_assert(offsetof(NodeCullParams, Out) == offsetof(ObjectCullParams, Out));
+static_assert(offsetof(NodeCullParams, sides) == offsetof(ObjectCullParams, sides));
+static_assert(offsetof(NodeCullParams, count) == 96);
+static_assert(offsetof(NodeCullParams, lodPixels) == 108);
+static_assert(sizeof(NodeTest) == 16);
+static_assert(offsetof(NodeTest, pixels) == 8);
+
 static_assert(sizeof(vec4) == 16 && sizeof(mat4) == 64, "GLM must not pad or align differently");
 
 // Objects mode.

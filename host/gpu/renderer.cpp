@@ -20,12 +20,14 @@ FrameResult Renderer::run(const FrameDesc& f) {
   if (!f.points && (f.readback.any() || f.observer || f.survivors))
     throw std::invalid_argument(
         "a frame without points has no survivors, depth, point indices or observer's view");
+  if (f.nodes && !f.nodeTests)
+    throw std::invalid_argument("a frame with nodes needs somewhere to put their tests");
   if (f.points) bind(*f.points);
   // Each entry sets its pass up for this frame, in this order (the camera's pass draws the
   // objects the objects cull set up), or is null when the frame does not have its part. A new
-  // pass (the octree's node cull, before the point cull) is a class, its part in FrameDesc and
-  // one entry here.
+  // pass is a class, its part in FrameDesc and one entry here.
   const Frame frame = {clock_.start(),
+                       nodeCull(f),    // NodeCullPass
                        pointCull(f),   // CullPass
                        objectCull(f),  // ObjectCullPass
                        clock_.afterCull(),
@@ -35,6 +37,7 @@ FrameResult Renderer::run(const FrameDesc& f) {
                        pointReadback(f),   // PointReadback
                        pixelReadback(f),   // PixelReadback
                        objectReadback(f),  // ObjectReadback
+                       nodeReadback(f),    // NodeReadback
                        clock_.afterCopies()};
   FrameResult r;
   r.submitToFenceMs = frame.run(submitter_);
@@ -59,6 +62,16 @@ void Renderer::bind(const Points& points) {
   rasters_.bind(points.rasterBindings());
   if (pixelReadback_) pixelReadback_->bindCull(points.rasterBindings());
   boundVersion_ = points.version();
+}
+
+Pass* Renderer::nodeCull(const FrameDesc& f) {
+  if (!f.nodes) return nullptr;
+  if (!nodeCull_) {
+    nodeCull_ = std::make_unique<NodeCullPass>(ctx_);
+    nodeReadback_ = std::make_unique<NodeReadback>(ctx_);
+  }
+  nodeCull_->set(*f.nodes, f.nodeCull);
+  return nodeCull_.get();
 }
 
 Pass* Renderer::pointCull(const FrameDesc& f) {
@@ -156,6 +169,12 @@ Pass* Renderer::objectReadback(const FrameDesc& f) {
   if (!f.objects) return nullptr;
   objectReadback_->set(*f.objects, f.path, f.commands);
   return objectReadback_.get();
+}
+
+Pass* Renderer::nodeReadback(const FrameDesc& f) {
+  if (!f.nodes) return nullptr;
+  nodeReadback_->set(*f.nodes, f.nodeTests);
+  return nodeReadback_.get();
 }
 
 std::span<const uint8_t> Renderer::pixels() const {

@@ -1,6 +1,8 @@
 // The frame driver: one frame is one description (FrameDesc: the scene's parts, the camera, the
 // rasterizer, the outputs asked for) run as a short list of passes (gpu/frame.h) in one
 // submission. The passes, in order, each skipped when the frame does not have its part:
+//   the node cull: an octree's node spheres        NodeCullPass    nodes
+//     through the sphere and LOD tests
 //   the point cull (one dispatch per chunk)        CullPass        points
 //   the objects cull                               ObjectCullPass  objects
 //   the camera's pass: the points through a        CameraPass      a view
@@ -8,9 +10,11 @@
 //   the observer's pass                            ObserverPass    an observer
 //   the copies back: the cull's counts (and        PointReadback   points
 //     survivors), the camera's depth and indices,  PixelReadback   depth or index asked
-//     the objects' counts (and commands)           ObjectReadback  objects
+//     the objects' counts (and commands),          ObjectReadback  objects
+//     the nodes' tests                             NodeReadback    nodes
 // with the FrameClock's timestamps between the stages. A new pass is a class and a line in
-// run(). The scene's parts are uploaded once, apart (gpu/points.h, gpu/objects.h); the passes,
+// run(). The scene's parts are uploaded once, apart (gpu/points.h, gpu/objects.h,
+// gpu/nodes.h); the passes,
 // pipelines and images here are made on the first frame that needs them and reused.
 #pragma once
 
@@ -19,6 +23,9 @@
 #include "gpu/cull_params.h"
 #include "gpu/cull_pass.h"
 #include "gpu/frame.h"
+#include "gpu/node_cull_pass.h"
+#include "gpu/node_readback.h"
+#include "gpu/nodes.h"
 #include "gpu/object_cull_pass.h"
 #include "gpu/object_draw.h"
 #include "gpu/object_observer_draw.h"
@@ -41,13 +48,16 @@ namespace lookout::gpu {
 
 // One frame, described whole: nothing of it carries over to the next but what Renderer caches.
 struct FrameDesc {
-  // The scene's parts; either may be null (a frame of objects only has no points).
+  // The scene's parts; any may be null (a frame of objects only has no points, a frame of an
+  // index's nodes only has neither).
   const Points* points = nullptr;
   const Objects* objects = nullptr;
+  const Nodes* nodes = nullptr;
   // The camera: the points' cull and the objects' (made from one CullSettings), the objects'
   // draw path (Objects::supports), and the image; no view: a cull only, nothing drawn.
   CullParams cull{};
   ObjectFrameParams objectCull{};
+  NodeCullParams nodeCull{};  // the nodes' sphere and LOD tests (count: from the nodes)
   DrawPath path = DrawPath::PerObjectFallback;
   std::optional<ViewSettings> view;
   // How: the point rasterizer and its work split (tests force one); the point cull's kernel (a
@@ -60,6 +70,7 @@ struct FrameDesc {
   const ObserverView* observer = nullptr;           // the observer's image too (observerPixels())
   CullOutput* survivors = nullptr;                  // the cull's survivors and their indices
   std::vector<DrawIndexedCmd>* commands = nullptr;  // the objects cull's commands
+  std::vector<NodeTest>* nodeTests = nullptr;       // the node cull's, one per node (with nodes)
   bool rasterWords = false;  // the compute rasterizer's words (rasterWords())
   // Draw over the last frame's image instead of clearing it (a file streamed chunk by chunk):
   // the same size and the same rasterizer as the last frame. The 32-bit compute fallback
@@ -102,6 +113,7 @@ class Renderer {
 
  private:
   void bind(const Points& points);
+  Pass* nodeCull(const FrameDesc& f);
   Pass* pointCull(const FrameDesc& f);
   Pass* objectCull(const FrameDesc& f);
   Pass* camera(const FrameDesc& f);
@@ -109,6 +121,7 @@ class Renderer {
   Pass* pointReadback(const FrameDesc& f);
   Pass* pixelReadback(const FrameDesc& f);
   Pass* objectReadback(const FrameDesc& f);
+  Pass* nodeReadback(const FrameDesc& f);
 
   const Context& ctx_;
   Submitter submitter_;
@@ -130,6 +143,8 @@ class Renderer {
   std::unique_ptr<ObjectDraw> objectDraw_;
   std::unique_ptr<ObjectReadback> objectReadback_;
   std::unique_ptr<ObjectObserverDraw> objectObserver_;
+  std::unique_ptr<NodeCullPass> nodeCull_;
+  std::unique_ptr<NodeReadback> nodeReadback_;
 };
 
 }  // namespace lookout::gpu

@@ -58,6 +58,9 @@ constexpr uint32_t kRasterResolveComp[] = {
 constexpr uint32_t kRasterIndexComp[] = {
 #include "raster_index.comp.inc"
 };
+constexpr uint32_t kNodeCullComp[] = {
+#include "node_cull.comp.inc"
+};
 }  // namespace
 
 std::span<const uint32_t> cullPointsComp() {
@@ -114,6 +117,9 @@ std::span<const uint32_t> rasterResolveComp() {
 }
 std::span<const uint32_t> rasterIndexComp() {
   return kRasterIndexComp;
+}
+std::span<const uint32_t> nodeCullComp() {
+  return kNodeCullComp;
 }
 
 }  // namespace lookout::gpu::spirv

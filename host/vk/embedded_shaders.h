@@ -25,5 +25,6 @@ std::span<const uint32_t> rasterPoints64Comp();
 std::span<const uint32_t> rasterPoints32Comp();
 std::span<const uint32_t> rasterResolveComp();
 std::span<const uint32_t> rasterIndexComp();
+std::span<const uint32_t> nodeCullComp();
 
 }  // namespace lookout::gpu::spirv
