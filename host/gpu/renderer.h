@@ -13,9 +13,8 @@
 //     the objects' counts (and commands),          ObjectReadback  objects
 //     the nodes' tests                             NodeReadback    nodes
 // with the FrameClock's timestamps between the stages. A new pass is a class and a line in
-// run(). The scene's parts are uploaded once, apart (gpu/points.h, gpu/objects.h,
-// gpu/nodes.h); the passes,
-// pipelines and images here are made on the first frame that needs them and reused.
+// run(). The scene's parts are uploaded once, apart (gpu/points.h, gpu/objects.h, gpu/nodes.h);
+// the passes, pipelines and images here are made on the first frame that needs them and reused.
 #pragma once
 
 #include "cull/cull_stats.h"
