@@ -1,7 +1,8 @@
 // The node cull on the GPU (gpu/node_cull_pass.h, gpu/node_tests.h) against the CPU reference
 // (index::testNode): verdict, refine and the pixels' bits equal for every node, on random
 // cameras in both cull modes, with spheres straddling the plane, spheres built on the host to
-// sit exactly at d == t - r (and one float either side), spheres reaching the eye's plane
+// sit exactly at d == t - r (and one float either side), spacings on the LOD limit
+// (spacing * focal == lodPixels * (d - r), give or take a float), spheres reaching the eye's plane
 // (nearest <= 0, exactly 0 too) and NaN/Inf; then index::selectNodes on the GPU's tests equals
 // it on the CPU's, over an octree built in memory.
 #include "cpu/cull_objects.h"
@@ -91,7 +92,7 @@ float nextLimit(float r, float t, float to) {
 struct NodeSet {
   std::vector<glm::vec4> spheres;
   std::vector<float> spacings;
-  size_t onTheLimit = 0, reachingTheEye = 0;
+  size_t onTheLimit = 0, reachingTheEye = 0, onTheLodLimit = 0;
 };
 
 NodeSet makeNodes(uint32_t seed, const Camera& cam, const index::LodParams& p, size_t n) {
@@ -121,6 +122,16 @@ NodeSet makeNodes(uint32_t seed, const Camera& cam, const index::LodParams& p, s
         if (!(sphere.w > 0)) continue;
       }
       ++s.reachingTheEye;
+    } else if (kind < 55) {  // in front, its spacing on the LOD limit or a float either side
+      sphere = glm::vec4(glm::vec3(eye + (t + 1 + 30 * u(rng)) * o + across), radius);
+      const float nearest = cpu::objectDistance(sphere, p.cull.eye, p.cull.Out) - sphere.w;
+      float spacing = float(double(p.lodPixels) * double(nearest) / double(p.focalPixels));
+      for (uint32_t step = rng() % 3; step > 0; --step)
+        spacing = std::nextafter(spacing, step == 1 ? 0.0f : 10.0f);
+      s.spheres.push_back(sphere);
+      s.spacings.push_back(spacing);
+      ++s.onTheLodLimit;
+      continue;
     } else {  // anywhere in front, beside or behind
       sphere = glm::vec4(glm::vec3(eye + glm::dvec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) *
                                              (kind < 70 ? 60.0 : 600.0)),
@@ -146,14 +157,14 @@ Camera randomCamera(std::mt19937& rng) {
 TEST_F(NodeCull, GpuTestsEqualTheCpuBitForBitOnRandomCameras) {
   gpu::Renderer renderer(ctx());
   std::mt19937 rng(22);
-  size_t onTheLimit = 0, reachingTheEye = 0, kept = 0, refined = 0, culled = 0;
+  size_t onTheLimit = 0, reachingTheEye = 0, onTheLodLimit = 0, kept = 0, refined = 0, culled = 0;
   for (int k = 0; k < 8; ++k) {
     const Camera cam = randomCamera(rng);
     CullSettings settings;
     settings.mode = k % 2 ? CullMode::Frustum : CullMode::Behind;
     settings.tolerance = k % 4 < 2 ? 0.0f : 0.75f;
     settings.far = 200;
-    const index::LodParams p = lodParams(cam, settings, k % 3 ? 1.0f : 4.0f);
+    const index::LodParams p = lodParams(cam, settings, k % 3 ? 1.7f : 3.3f);
     const NodeSet nodes = makeNodes(100 + k, cam, p, 3000 + 37 * k);  // not a workgroup multiple
     const gpu::Nodes gpuNodes(ctx(), nodes.spheres, nodes.spacings);
     const std::vector<index::NodeTest> gpu = gpu::gpuNodeTests(renderer, gpuNodes, p);
@@ -162,6 +173,7 @@ TEST_F(NodeCull, GpuTestsEqualTheCpuBitForBitOnRandomCameras) {
         << "camera " << k << " (" << cullModeName(settings.mode) << "): " << what;
     onTheLimit += nodes.onTheLimit;
     reachingTheEye += nodes.reachingTheEye;
+    onTheLodLimit += nodes.onTheLodLimit;
     for (const index::NodeTest& t : gpu) {
       kept += t.verdict == cpu::Verdict::Kept;
       culled += t.verdict != cpu::Verdict::Kept;
@@ -171,6 +183,7 @@ TEST_F(NodeCull, GpuTestsEqualTheCpuBitForBitOnRandomCameras) {
   // The edge cases were there, and both answers of each test came up.
   EXPECT_GT(onTheLimit, 1000u);
   EXPECT_GT(reachingTheEye, 1000u);
+  EXPECT_GT(onTheLodLimit, 1000u);
   EXPECT_GT(kept, 2000u);
   EXPECT_GT(culled, 2000u);
   EXPECT_GT(refined, 500u);
