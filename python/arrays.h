@@ -13,12 +13,20 @@ namespace lookout::py {
 
 namespace pb = pybind11;
 
-// The caller's points (an (N, 3) float32 or float64 C-contiguous array) and colours (None, or
-// (N, 3) or (N, 4) uint8) as a Scene: the arrays' memory is read once, where the points are
-// converted to the GPU's layout. Call without the GIL only while `points` and `colors` are held.
-Scene sceneOf(const pb::array& points, const pb::object& colors);
+// What may come with the points: colours (None, or (N, 3) or (N, 4) uint8), intensity (None or
+// (N,) float32), classification (None or (N,) uint8) and how they are drawn ("auto", "colors",
+// "depth", "intensity", "class").
+struct PointArgs {
+  pb::object colors = pb::none(), intensity = pb::none(), classification = pb::none();
+  std::string colorBy = "auto";
+};
+
+// The caller's points (an (N, 3) float32 or float64 C-contiguous array) and their attributes as
+// a Scene that reads the arrays where they are (Scene::viewPoints: checked once here, converted
+// straight into each renderer's upload) and holds references to them while it lives.
+Scene sceneOf(const pb::array& points, const PointArgs& args);
 // A Scene, or arrays made into one.
-Scene sceneArg(const pb::object& points, const pb::object& colors);
+Scene sceneArg(const pb::object& points, const PointArgs& args = {});
 
 Vec3 vec3Arg(const char* name, const pb::object& value);
 

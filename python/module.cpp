@@ -95,11 +95,13 @@ CullOptions cullOptions(float tolerance, const std::string& mode, float far, dou
 }
 
 pb::object render(PyRenderer& self, const pb::object& points, const pb::object& colors,
-                  const pb::object& camera, const pb::object& eye, const pb::object& target,
-                  const pb::object& worldUp, const pb::object& fov, const pb::object& ortho,
-                  float pointSize, float nearPlane, float farPlane, const pb::object& background,
-                  bool depth, bool index, const std::string& cullMode, float tolerance) {
-  const Scene scene = sceneArg(points, colors);
+                  const pb::object& intensity, const pb::object& classification,
+                  const std::string& colorBy, const pb::object& camera, const pb::object& eye,
+                  const pb::object& target, const pb::object& worldUp, const pb::object& fov,
+                  const pb::object& ortho, float pointSize, float nearPlane, float farPlane,
+                  const pb::object& background, bool depth, bool index, const std::string& cullMode,
+                  float tolerance) {
+  const Scene scene = sceneArg(points, {colors, intensity, classification, colorBy});
   const Camera cam = cameraArg(camera, eye, target, worldUp, fov, ortho);
   RenderOptions o;
   o.pointSize = pointSize;
@@ -145,6 +147,10 @@ points: an (N, 3) float32 or float64 array (C-contiguous: read in place, with no
     straight into the GPU's layout), or a lookout.Scene (uploaded once, then reused by later
     frames: the way to draw one cloud from many cameras).
 colors: None (a colour ramp over depth) or an (N, 3) / (N, 4) uint8 array, sRGB as in a PNG.
+intensity: None or an (N,) float32 array; classification: None or an (N,) uint8 array (ASPRS
+    LAS classes); color_by: "auto" (the colours if given, else the depth ramp), "colors",
+    "depth", "intensity" (grey from the 1st to the 99th percentile) or "class" (a colour per
+    class), as the command line's --color file|depth|intensity|class.
 camera: a lookout.Camera; else eye and target (and world_up) make a look-at; else the
     article's camera. fov (radians) and ortho_width override the camera's lens.
 point_size, near, far, background (r, g, b in 0..1 as in the image): as the command line's
@@ -251,11 +257,20 @@ PYBIND11_MODULE(lookout, m) {
   pb::class_<Scene>(m, "Scene",
                     "Points (and a file's meshes) ready to draw: uploaded once by a Renderer, "
                     "then drawn from any camera.")
-      .def(pb::init([](const pb::array& points, const pb::object& colors) {
-             return sceneOf(points, colors);
+      .def(pb::init([](const pb::array& points, const pb::object& colors,
+                       const pb::object& intensity, const pb::object& classification,
+                       const std::string& colorBy) {
+             return sceneOf(points, {colors, intensity, classification, colorBy});
            }),
-           pb::arg("points"), pb::arg("colors") = pb::none(),
-           "points: (N, 3) float32/float64; colors: None or (N, 3)/(N, 4) uint8.")
+           pb::arg("points"), pb::arg("colors") = pb::none(), pb::kw_only(),
+           pb::arg("intensity") = pb::none(), pb::arg("classification") = pb::none(),
+           pb::arg("color_by") = "auto",
+           "points: (N, 3) float32/float64; colors: None or (N, 3)/(N, 4) uint8; intensity: None "
+           "or (N,) float32; classification: None or (N,) uint8 (ASPRS LAS classes); color_by: "
+           "'auto' (the colours if given, else the depth ramp), 'colors', 'depth', 'intensity' "
+           "(grey, 1st to 99th percentile) or 'class', as the command line's --color. The Scene "
+           "reads the arrays where they are (no copy) and keeps them alive; do not change them "
+           "while it lives.")
       .def_property_readonly(
           "positions",
           [](const Scene& s) {
@@ -316,17 +331,19 @@ PYBIND11_MODULE(lookout, m) {
            "validate=True (or LOOKOUT_VALIDATION=1): the Khronos validation layer is on, and "
            "any message it reports makes the call raise lookout.Error.")
       .def("render", &render, pb::arg("points"), pb::arg("colors") = pb::none(), pb::kw_only(),
-           pb::arg("camera") = pb::none(), pb::arg("eye") = pb::none(),
-           pb::arg("target") = pb::none(), pb::arg("world_up") = pb::make_tuple(0, 1, 0),
-           pb::arg("fov") = pb::none(), pb::arg("ortho_width") = pb::none(),
-           pb::arg("point_size") = 2.0f, pb::arg("near") = 0.05f, pb::arg("far") = 500.0f,
-           pb::arg("background") = pb::none(), pb::arg("depth") = false, pb::arg("index") = false,
-           pb::arg("cull_mode") = "behind", pb::arg("tolerance") = 0.0f, kRenderDoc)
+           pb::arg("intensity") = pb::none(), pb::arg("classification") = pb::none(),
+           pb::arg("color_by") = "auto", pb::arg("camera") = pb::none(),
+           pb::arg("eye") = pb::none(), pb::arg("target") = pb::none(),
+           pb::arg("world_up") = pb::make_tuple(0, 1, 0), pb::arg("fov") = pb::none(),
+           pb::arg("ortho_width") = pb::none(), pb::arg("point_size") = 2.0f,
+           pb::arg("near") = 0.05f, pb::arg("far") = 500.0f, pb::arg("background") = pb::none(),
+           pb::arg("depth") = false, pb::arg("index") = false, pb::arg("cull_mode") = "behind",
+           pb::arg("tolerance") = 0.0f, kRenderDoc)
       .def(
           "cull",
           [](PyRenderer& self, const pb::object& points, const Camera& camera, float tolerance,
              const std::string& mode, float far, double aspect, bool stats) {
-            const Scene scene = sceneArg(points, pb::none());
+            const Scene scene = sceneArg(points);
             const CullOptions o = cullOptions(tolerance, mode, far, aspect);
             CullResult r;
             {
@@ -350,7 +367,7 @@ PYBIND11_MODULE(lookout, m) {
       "cull",
       [](const pb::object& points, const Camera& camera, float tolerance, const std::string& mode,
          float far, double aspect, bool stats) {
-        const Scene scene = sceneArg(points, pb::none());
+        const Scene scene = sceneArg(points);
         const CullOptions o = cullOptions(tolerance, mode, far, aspect);
         CullResult r;
         {
@@ -389,7 +406,7 @@ PYBIND11_MODULE(lookout, m) {
       "cull",
       [](const pb::object& points, const Camera& camera, float tolerance, const std::string& mode,
          float far, double aspect, bool stats) {
-        const Scene scene = sceneArg(points, pb::none());
+        const Scene scene = sceneArg(points);
         const CullOptions o = cullOptions(tolerance, mode, far, aspect);
         CullResult r;
         {

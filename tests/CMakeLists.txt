@@ -141,7 +141,7 @@ if(TARGET lookout_python AND NOT LOOKOUT_SANITIZE)
     message(FATAL_ERROR "lookout: the Python tests need python3-pytest and python3-numpy "
                         "(scripts/setup installs them); -DLOOKOUT_PYTHON=OFF builds without the module")
   else()
-    foreach(file render cull errors threads)
+    foreach(file render cull errors threads attributes)
       add_test(NAME Python.${file}
                COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                        ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${file}.py)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace {
@@ -83,6 +84,38 @@ TEST(ApiRenderer, GpuCullEqualsTheCpuReferenceAcrossScenes) {
     EXPECT_EQ(image.depth.size(), 64u * 36);
   }
   EXPECT_EQ(renderer.validationMessages(), 0u);
+}
+
+TEST(ApiScene, FromPointsCopiesAndViewPointsReadsTheCallersArrays) {
+  std::vector<float> xyz = {-2, float(std::sqrt(2.0)), 2};
+  const lookout::Scene copied = lookout::Scene::fromPoints(xyz);
+  auto owner = std::make_shared<std::vector<float>>(xyz);
+  const std::weak_ptr<std::vector<float>> watch = owner;
+  lookout::Renderer renderer({.width = 16, .height = 9});
+  {
+    const lookout::Scene viewed = lookout::Scene::viewPoints(*owner, {}, owner);
+    owner.reset();
+    ASSERT_FALSE(watch.expired());  // the Scene holds what owns its points
+    xyz[0] = 100;                   // fromPoints' scene has its own copy
+    EXPECT_EQ(copied.positions()[0], -2.0f);
+    EXPECT_EQ(renderer.cull(viewed, lookout::Camera::article()).indices, std::vector<uint32_t>{0});
+    EXPECT_EQ(renderer.render(viewed, lookout::Camera::article()).rgba,
+              renderer.render(copied, lookout::Camera::article()).rgba);
+  }
+  EXPECT_TRUE(watch.expired());  // gone with the Scene: the renderer keeps no reference
+}
+
+TEST(ApiScene, ClassColoursNeedAClassification) {
+  const std::vector<double> xyz = {0, 0, 1, 0, 0, 2};
+  const std::vector<uint8_t> classes = {2, 6};
+  const lookout::Scene s = lookout::Scene::fromPoints(
+      xyz, {.classification = classes, .colorBy = lookout::ColorBy::Class});
+  // ASPRS 2 ground and 6 building, in the command line's colours (scene/color_mode.cpp).
+  EXPECT_EQ(s.colors(), (std::vector<uint8_t>{166, 118, 60, 255, 220, 60, 50, 255}));
+  EXPECT_THROW(lookout::Scene::fromPoints(xyz, {.colorBy = lookout::ColorBy::Class}),
+               lookout::Error);
+  EXPECT_THROW(lookout::Scene::fromPoints(xyz, {.intensity = std::vector<float>{1}}),
+               lookout::Error);
 }
 
 }  // namespace

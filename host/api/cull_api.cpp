@@ -3,6 +3,7 @@
 #include "api/guard.h"
 #include "api/scene_impl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -38,12 +39,34 @@ v1::CullStats publicStats(const InCullStats& s) {
 
 namespace lookout::inline v1::cpu {
 
+namespace {
+
+// Points from memory are culled a slice at a time, converted as an upload converts them, so the
+// reference needs no copy of the whole scene either.
+api::incpu::CullResult cpuCull(const Scene::Impl& scene, const gpu::CullParams& params) {
+  if (!scene.memory) return api::incpu::cullPoints(scene.source.scene.points, params);
+  const MemoryPoints& m = *scene.memory;
+  constexpr size_t kSlice = size_t(1) << 16;
+  std::vector<glm::vec4> slice;
+  api::incpu::CullResult all;
+  for (size_t first = 0; first < m.count; first += kSlice) {
+    slice.resize(std::min(kSlice, m.count - first));
+    m.fillPoints(first, slice);
+    api::incpu::CullResult r = api::incpu::cullPoints(slice, params, uint32_t(first));
+    all.keptIndices.insert(all.keptIndices.end(), r.keptIndices.begin(), r.keptIndices.end());
+    all.survivors.insert(all.survivors.end(), r.survivors.begin(), r.survivors.end());
+    all.stats += r.stats;
+  }
+  return all;
+}
+
+}  // namespace
+
 CullResult cull(const Scene& scene, const Camera& camera, const CullOptions& options) {
   return api::guarded([&] {
     const gpu::CullParams params =
         gpu::makeCullParams(api::internalCamera(camera), api::cullSettings(camera, options));
-    const api::incpu::CullResult r =
-        api::incpu::cullPoints(scene.impl()->source.scene.points, params);
+    const api::incpu::CullResult r = cpuCull(*scene.impl(), params);
     CullResult out;
     out.indices = r.keptIndices;
     out.positions.resize(3 * r.survivors.size());

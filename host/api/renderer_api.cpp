@@ -24,7 +24,10 @@ struct Renderer::Impl {
   gpu::Points points;
   std::optional<gpu::Objects> objects;
   gpu::DrawPath path = gpu::DrawPath::PerObjectFallback;
-  std::shared_ptr<const Scene::Impl> uploaded;  // kept alive so its address is not reused
+  // The scene on the device, by identity only: a weak reference keeps its control block (so no
+  // new scene can take its place unnoticed) without keeping the scene, or the caller's arrays a
+  // scene from memory reads, alive.
+  std::weak_ptr<const Scene::Impl> uploaded;
   uint32_t messagesSeen = 0;
 };
 
@@ -55,12 +58,24 @@ void checkValidation(Renderer::Impl& r) {
 
 // The scene's points, colours and objects on the device, unless they are there already.
 void upload(Renderer::Impl& r, const std::shared_ptr<const Scene::Impl>& scene) {
-  if (r.uploaded == scene) return;
+  if (!r.uploaded.expired() && !r.uploaded.owner_before(scene) && !scene.owner_before(r.uploaded))
+    return;
   r.uploaded.reset();
   const scene::SceneSource& s = scene->source;
   try {
-    r.points.set(s.scene.points);
-    r.points.setColors(s.scene.colors);  // none: the depth ramp
+    if (const auto& m = scene->memory) {
+      // The caller's arrays converted straight into the upload (no host copy).
+      r.points.set(m->count,
+                   [&](uint64_t first, std::span<glm::vec4> out) { m->fillPoints(first, out); });
+      if (m->colorsDrawn)
+        r.points.setColors(
+            [&](uint64_t first, std::span<uint32_t> out) { m->fillColors(first, out); });
+      else
+        r.points.setColors(s.scene.colors);  // Intensity or Class colours, or the depth ramp
+    } else {
+      r.points.set(s.scene.points);
+      r.points.setColors(s.scene.colors);  // none: the depth ramp
+    }
     r.objects.reset();
     if (s.hasObjects) {
       r.objects.emplace(r.ctx, s.meshes);
@@ -69,10 +84,9 @@ void upload(Renderer::Impl& r, const std::shared_ptr<const Scene::Impl>& scene) 
       r.objects->set(s.objects.spheres, s.objects.meshIds);
     }
   } catch (const std::runtime_error& e) {
-    throw Error(ErrorKind::Runtime, "scene: cannot upload its " +
-                                        std::to_string(s.scene.points.size()) + " points and " +
-                                        std::to_string(s.objects.spheres.size()) +
-                                        " objects: " + e.what());
+    throw Error(ErrorKind::Runtime,
+                "scene: cannot upload its " + std::to_string(scene->pointCount()) + " points and " +
+                    std::to_string(s.objects.spheres.size()) + " objects: " + e.what());
   }
   r.uploaded = scene;
 }

@@ -51,21 +51,43 @@ void Points::setColors(std::span<const uint32_t> colors) {
   if (!colors.empty() && colors.size() != count_)
     throw std::invalid_argument(std::to_string(colors.size()) + " colours for " +
                                 std::to_string(count_) + " points");
-  hasColors_ = !colors.empty();
+  if (colors.empty()) {
+    hasColors_ = false;
+    changed();
+    return;
+  }
+  setColors([&](uint64_t first, std::span<uint32_t> out) {
+    std::copy_n(colors.begin() + ptrdiff_t(first), out.size(), out.begin());
+  });
+}
+
+void Points::setColors(const ColorFill& fill) {
+  const uint64_t bytes = uint64_t(count_) * sizeof(uint32_t);
+  hasColors_ = count_ > 0;
   if (hasColors_) {
-    if (colors_.size < colors.size_bytes())
-      colors_ = Buffer(ctx_, colors.size_bytes(),
-                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       MemoryUse::DeviceLocal);
-    upload(ctx_, uploads_, colors_, std::as_bytes(colors));
+    if (colors_.size < bytes)
+      colors_ =
+          Buffer(ctx_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                 MemoryUse::DeviceLocal);
+    uploadFilled(ctx_, uploads_, colors_, bytes, sizeof(uint32_t),
+                 [&](uint64_t offset, std::span<std::byte> piece) {
+                   fill(offset / sizeof(uint32_t), {reinterpret_cast<uint32_t*>(piece.data()),
+                                                    piece.size() / sizeof(uint32_t)});
+                 });
   }
   changed();
 }
 
 void Points::set(std::span<const glm::vec4> points) {
+  set(points.size(), [&](uint64_t first, std::span<glm::vec4> out) {
+    std::copy_n(points.begin() + ptrdiff_t(first), out.size(), out.begin());
+  });
+}
+
+void Points::set(uint64_t count, const PointFill& fill) {
   // Check everything before Vulkan sees a request it cannot meet; a file larger than this is
   // streamed through here chunk by chunk (app/render/render_stream.h).
-  const uint64_t n = points.size();
+  const uint64_t n = count;
   if (n > UINT32_MAX) throw std::runtime_error(std::to_string(n) + " points exceed 2^32");
   const uint64_t segments = (n + kPointsPerSegment - 1) / kPointsPerSegment;
   const uint64_t pointBytes = std::max<uint64_t>(n * sizeof(vec4), sizeof(vec4));
@@ -106,7 +128,11 @@ void Points::set(std::span<const glm::vec4> points) {
                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                            MemoryUse::DeviceLocal);
   }
-  upload(ctx_, uploads_, points_, std::as_bytes(points));
+  uploadFilled(ctx_, uploads_, points_, n * sizeof(vec4), sizeof(vec4),
+               [&](uint64_t offset, std::span<std::byte> piece) {
+                 fill(offset / sizeof(vec4),
+                      {reinterpret_cast<glm::vec4*>(piece.data()), piece.size() / sizeof(vec4)});
+               });
   count_ = uint32_t(n);
   hasColors_ = false;  // new points: their colours, if any, come with setColors
   changed();

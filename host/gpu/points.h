@@ -11,6 +11,7 @@
 #include "vk/resources.h"
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -25,9 +26,16 @@ class Points {
   // Uploads the points (w = 1). Throws, before any allocation, if they need more than the
   // device's memory, its largest allocation or buffer, or 2^32 points.
   void set(std::span<const glm::vec4> points);
+  // The same for `count` points that `fill(first, out)` writes (w = 1) straight into the upload,
+  // piece by piece (out[i] is point first + i): a caller's own layout needs no host copy.
+  using PointFill = std::function<void(uint64_t first, std::span<glm::vec4> out)>;
+  void set(uint64_t count, const PointFill& fill);
   // The points' own colours (RGBA8 sRGB, R in the low byte; one per point, after set()), drawn
   // instead of the depth ramp by both rasterizers; empty: the depth ramp again.
   void setColors(std::span<const uint32_t> colors);
+  // The same, `fill(first, out)` writing the colours of points first .. first + out.size().
+  using ColorFill = std::function<void(uint64_t first, std::span<uint32_t> out)>;
+  void setColors(const ColorFill& fill);
 
   uint32_t count() const { return count_; }
   uint32_t segmentCount() const;

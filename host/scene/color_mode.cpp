@@ -67,11 +67,11 @@ float unitOf(float v, double lo, double hi) {
   return float(std::clamp((double(v) - lo) / (hi - lo), 0.0, 1.0));
 }
 
-void rampColors(PointScene& s, const std::vector<float>& sample, uint32_t (*ramp)(float),
-                const auto& value) {
+void rampColors(std::vector<uint32_t>& colors, size_t n, std::span<const float> sample,
+                uint32_t (*ramp)(float), const auto& value) {
   const double lo = percentile(sample, 0.01), hi = percentile(sample, 0.99);
-  s.colors.resize(s.points.size());
-  for (size_t i = 0; i < s.points.size(); ++i) s.colors[i] = ramp(unitOf(value(i), lo, hi));
+  colors.resize(n);
+  for (size_t i = 0; i < n; ++i) colors[i] = ramp(unitOf(value(i), lo, hi));
 }
 
 uint32_t greyRamp(float t) {
@@ -81,7 +81,7 @@ uint32_t greyRamp(float t) {
 
 }  // namespace
 
-double percentile(const std::vector<float>& values, double q) {
+double percentile(std::span<const float> values, double q) {
   std::vector<float> v;
   v.reserve(std::min(values.size(), kPercentileSample));
   const size_t n = values.size(), k = std::min(n, kPercentileSample);
@@ -136,6 +136,12 @@ uint32_t classColor(uint8_t classification) {
   return packRgba(c[0], c[1], c[2]);
 }
 
+std::vector<uint32_t> intensityColors(std::span<const float> intensity) {
+  std::vector<uint32_t> colors;
+  rampColors(colors, intensity.size(), intensity, greyRamp, [&](size_t i) { return intensity[i]; });
+  return colors;
+}
+
 ColorMode parseColorMode(const std::string& text) {
   static const std::pair<const char*, ColorKind> kNames[] = {{"file", ColorKind::File},
                                                              {"depth", ColorKind::Depth},
@@ -183,13 +189,12 @@ ColorKind applyColorMode(PointScene& s, const ColorMode& mode, const glm::dvec3&
     case ColorKind::Height: {
       const glm::vec3 up(glm::normalize(worldUp));
       const auto height = [&](size_t i) { return glm::dot(glm::vec3(s.points[i]), up); };
-      rampColors(s, sampleOf(s.points.size(), height), heightRamp, height);
+      rampColors(s.colors, s.points.size(), sampleOf(s.points.size(), height), heightRamp, height);
       break;
     }
     case ColorKind::Intensity: {
       if (s.intensity.empty()) throw missing(s, "intensity", "intensity");
-      const auto value = [&](size_t i) { return s.intensity[i]; };
-      rampColors(s, s.intensity, greyRamp, value);
+      s.colors = intensityColors(s.intensity);
       break;
     }
     case ColorKind::Class:

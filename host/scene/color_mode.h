@@ -11,6 +11,7 @@
 #include "scene/default_scene.h"
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,8 @@ uint32_t classColor(uint8_t classification);
 // The value at fraction q (0..1) of `values` sorted, from at most kPercentileSample of them
 // evenly spaced in order (exact below that); NaNs are left out. 0 for no values.
 inline constexpr size_t kPercentileSample = size_t(1) << 20;
-double percentile(const std::vector<float>& values, double q);
+double percentile(std::span<const float> values, double q);
+// --color intensity's colours of `intensity` (one per point): its grey ramp.
+std::vector<uint32_t> intensityColors(std::span<const float> intensity);
 
 }  // namespace lookout::scene

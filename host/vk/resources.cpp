@@ -2,7 +2,9 @@
 
 #include "vk/check.h"
 
+#include <algorithm>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -148,12 +150,32 @@ void Submitter::submitAndWait(double timeoutSeconds) {
   VK_CHECK(r);
 }
 
+namespace {
+
+// Copy write -> any later read: the barrier's second scope covers every command submitted after
+// it, so the frames that read an uploaded buffer need no barrier of their own for it. Every stage
+// that reads an uploaded buffer, named (best practices: not ALL_COMMANDS).
+void uploadBarrier(VkCommandBuffer cmd) {
+  constexpr VkPipelineStageFlags2 kReaders =
+      VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kReaders,
+                VK_ACCESS_2_MEMORY_READ_BIT);
+}
+
+void checkFits(uint64_t size, const Buffer& dst) {
+  if (size > dst.size)
+    throw std::runtime_error("upload of " + std::to_string(size) + " bytes into a buffer of " +
+                             std::to_string(dst.size));
+}
+
+}  // namespace
+
 void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
             std::span<const std::byte> bytes) {
   if (bytes.empty()) return;
-  if (bytes.size() > dst.size)
-    throw std::runtime_error("upload of " + std::to_string(bytes.size()) +
-                             " bytes into a buffer of " + std::to_string(dst.size));
+  checkFits(bytes.size(), dst);
   if (dst.mapped) {
     std::memcpy(dst.mapped, bytes.data(), bytes.size());
     return;
@@ -163,16 +185,30 @@ void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
   VkCommandBuffer cmd = submitter.begin();
   VkBufferCopy region = {0, 0, bytes.size()};
   vkCmdCopyBuffer(cmd, staging.handle, dst.handle, 1, &region);
-  // Copy write -> any later read: the barrier's second scope covers every command submitted
-  // after it, so the frames that read this buffer need no barrier of their own for it. Every
-  // stage that reads an uploaded buffer, named (best practices: not ALL_COMMANDS).
-  constexpr VkPipelineStageFlags2 kReaders =
-      VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
-      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
-      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kReaders,
-                VK_ACCESS_2_MEMORY_READ_BIT);
+  uploadBarrier(cmd);
   submitter.submitAndWait();
+}
+
+void uploadFilled(const Context& ctx, Submitter& submitter, Buffer& dst, uint64_t size,
+                  uint64_t align, const UploadFill& fill) {
+  if (size == 0) return;
+  checkFits(size, dst);
+  if (dst.mapped) {
+    fill(0, {static_cast<std::byte*>(dst.mapped), size_t(size)});
+    return;
+  }
+  const uint64_t pieceBytes = std::max(align, kStagingBytes / align * align);
+  Buffer staging(ctx, std::min(size, pieceBytes), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                 MemoryUse::Upload);
+  for (uint64_t offset = 0; offset < size; offset += pieceBytes) {
+    const uint64_t n = std::min(pieceBytes, size - offset);
+    fill(offset, {static_cast<std::byte*>(staging.mapped), size_t(n)});
+    VkCommandBuffer cmd = submitter.begin();
+    const VkBufferCopy region = {0, offset, n};
+    vkCmdCopyBuffer(cmd, staging.handle, dst.handle, 1, &region);
+    uploadBarrier(cmd);
+    submitter.submitAndWait();  // the staging buffer is written again for the next piece
+  }
 }
 
 void copyBuffer(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, VkDeviceSize dstOffset,

@@ -9,6 +9,7 @@
 #include "vk/owned.h"
 
 #include <cstdint>
+#include <functional>
 #include <source_location>
 #include <span>
 
@@ -71,6 +72,15 @@ class Submitter {
 // buffer copied on the GPU (and waited for).
 void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
             std::span<const std::byte> bytes);
+
+// Writes `size` bytes into `dst` at offset 0 as `fill(offset, piece)` makes them, piece by
+// piece, so the caller converts its data straight into the buffer: directly when it is mapped,
+// else through one staging buffer of at most kStagingBytes, reused for each piece. Pieces start
+// at multiples of `align` bytes (a whole element each).
+inline constexpr uint64_t kStagingBytes = 32u << 20;
+using UploadFill = std::function<void(uint64_t offset, std::span<std::byte> piece)>;
+void uploadFilled(const Context& ctx, Submitter& submitter, Buffer& dst, uint64_t size,
+                  uint64_t align, const UploadFill& fill);
 
 // Copies `size` bytes from the start of `src` to `dstOffset` in `dst`; nothing for 0 bytes (a
 // zero-size region is invalid).
