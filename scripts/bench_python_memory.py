@@ -15,8 +15,9 @@ import lookout
 n, dtype = int(sys.argv[2]), sys.argv[3]
 r = lookout.Renderer(width=640, height=360)
 r.render(np.zeros((1, 3), np.float32))  # the device and pipelines, made before measuring
-points = (np.random.default_rng(7).standard_normal((n, 3)) * 10).astype(dtype)
-before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+points = np.random.default_rng(7).standard_normal((n, 3), dtype=dtype)  # no temporary
+points *= 10
+before = int(open("/proc/self/statm").read().split()[1]) * resource.getpagesize() // 1024
 t = time.perf_counter()
 scene = lookout.Scene(points)
 img = r.render(scene, eye=(0, 0, -40), target=(0, 0, 0))
@@ -39,7 +40,7 @@ def main():
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 10000000
     modules = [os.path.abspath("build/python")] + [os.path.abspath(m) for m in sys.argv[2:]]
     print("bench-python memory: lookout.Scene(points) + the first render (640x360) of %d "
-          "points, peak RSS above the process with the array made; a fresh process each, %d "
+          "points: the peak RSS above the resident size with the array made; a fresh process each, %d "
           "rounds interleaved; %d cores, load %.1f" % (n, ROUNDS, os.cpu_count(),
                                                        os.getloadavg()[0]))
     for dtype in ("float32", "float64"):
