@@ -306,14 +306,15 @@ PYBIND11_MODULE(lookout, m) {
 
   m.def(
       "read",
-      [](const std::string& path) {
+      [](const std::string& path, const std::string& up, const std::string& handedness) {
         pb::gil_scoped_release release;
-        return Scene::read(path);
+        return Scene::read(path, {up, handedness});
       },
-      pb::arg("path"),
+      pb::arg("path"), pb::kw_only(), pb::arg("up") = "", pb::arg("handedness") = "",
       "Read a point or mesh file (every format the command line reads) as a Scene: its arrays "
       "are .positions, .colors, .intensity, .classification (in lookout's world, the file's axes "
-      "mapped as the command line does by default).");
+      "mapped as the command line does: up ('x', 'y', 'z', '-x', '-y', '-z') and handedness "
+      "('left', 'right') as its --up and --handedness, else the file's own).");
 
   pb::class_<PyRenderer>(m, "Renderer",
                          "A Vulkan device and its pipelines, made once and kept for every frame.")

@@ -17,6 +17,7 @@
 #include "math/move.h"
 #include "math/view_matrix.h"
 #include "scene/color_mode.h"
+#include "scene/file_axes.h"
 #include "scene/mesh_color.h"
 #include "scene/scene_source.h"
 #include "vk/context.h"

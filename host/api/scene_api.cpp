@@ -180,14 +180,17 @@ Scene Scene::viewPoints(std::span<const double> xyz, const PointAttributes& attr
       api::guarded([&] { return pointsScene(xyz, attributes, std::move(keepAlive)); })));
 }
 
-Scene Scene::read(const std::string& path) {
+Scene Scene::read(const std::string& path, const ReadOptions& options) {
   return Scene(std::make_shared<const Impl>(api::guarded([&] {
     scene::checkSceneFile(path);
+    scene::FileAxes axes = scene::defaultAxes(path);  // as app/cli/axes_options.cpp resolves them
+    if (!options.up.empty()) scene::parseUp(options.up, axes);
+    if (!options.handedness.empty()) scene::parseHandedness(options.handedness, axes);
     Impl impl;
     // A file named like an embedded scene ("default", "lattice") is still the file.
     const std::string name = scene::isEmbeddedSceneName(path) ? "./" + path : path;
     scene::SceneSource& s = impl.source;
-    s = scene::loadScene(name, "", scene::defaultAxes(path));
+    s = scene::loadScene(name, "", axes);
     const glm::dvec3 worldUp(0, 1, 0);  // unused by the default colour mode
     if (!s.scene.points.empty()) scene::applyColorMode(s.scene, scene::ColorMode{}, worldUp);
     if (s.mesh)

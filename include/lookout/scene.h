@@ -37,6 +37,13 @@ struct PointAttributes {
   ColorBy colorBy = ColorBy::Auto;
 };
 
+// A file's axes (the command line's --up, --handedness): empty, the file's own (what it states,
+// else its format's default; docs/conventions.md, "A file's axes").
+struct ReadOptions {
+  std::string up;          // "x", "y", "z", "-x", "-y" or "-z": the file's axis that is up
+  std::string handedness;  // "left" or "right"
+};
+
 class LOOKOUT_API Scene {
  public:
   // xyz: three coordinates per point, in lookout's world (left-handed, y up). Copies the arrays
@@ -55,11 +62,12 @@ class LOOKOUT_API Scene {
                           std::shared_ptr<const void> keepAlive);
   static Scene viewPoints(std::span<const double> xyz, const PointAttributes& attributes,
                           std::shared_ptr<const void> keepAlive);
-  // A file, read whole, its axes mapped into the world as the command-line tool does by
-  // default (LAS and text right-handed z up, PLY right-handed y up, ...; a file that states its
-  // axes is read so). Coloured with the file's colours where it has them, else the depth ramp.
-  // Throws Error with the tool's message (the line or byte of a malformed file).
-  static Scene read(const std::string& path);
+  // A file, read whole, its axes mapped into the world as the command-line tool does: by
+  // `options`, else by default (LAS and text right-handed z up, PLY right-handed y up, ...; a
+  // file that states its axes is read so). Coloured with the file's colours where it has them,
+  // else the depth ramp. Throws Error with the tool's message (the line or byte of a malformed
+  // file; Usage for a bad up or handedness).
+  static Scene read(const std::string& path, const ReadOptions& options = {});
 
   size_t pointCount() const;
   size_t objectCount() const;  // the meshes of a mesh file (drawn as objects with the points)

@@ -3,6 +3,7 @@
 import os
 
 import numpy as np
+import pytest
 
 import lookout
 from conftest import EXAMPLES, SOURCE_DIR, read_png, run_cli
@@ -116,3 +117,13 @@ def test_a_mesh_file_is_drawn_as_the_cli_draws_it(renderer, tmp_path):
     img = renderer.render(scene, eye=(0, 1, 4), target=(0, 0, 0))
     np.testing.assert_array_equal(img, read_png(tmp_path / "cli.png"))
     assert len(np.unique(img.reshape(-1, 4), axis=0)) > 20  # the lit faces, not a clear
+
+
+def test_read_maps_the_files_axes_as_up_and_handedness_say(tmp_path):
+    path = os.path.join(EXAMPLES, "cloud.ply")  # states the article's world: left-handed, y up
+    world = lookout.read(path).positions
+    # Left-handed z up: world x = file x, y = file z, z = right x up = x cross z = -file y.
+    zup = lookout.read(path, up="z", handedness="left").positions
+    np.testing.assert_array_equal(zup, world[:, [0, 2, 1]] * np.float32([1, 1, -1]))
+    with pytest.raises(lookout.Error, match="--up: expected x, y, z, -x, -y or -z, got 'w'"):
+        lookout.read(path, up="w")
