@@ -218,6 +218,7 @@ add_library(lookout_app STATIC
   host/app/render/cmd_render.cpp
   host/app/render/frame_files.cpp
   host/app/render/frame_outputs.cpp
+  host/app/render/index_scene.cpp
   host/app/render/point_stream.cpp
   host/app/render/render_frame.cpp
   host/app/render/render_options.cpp

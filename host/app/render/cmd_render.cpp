@@ -25,6 +25,7 @@
 #include "app/cli/view_options.h"
 #include "app/render/frame_files.h"
 #include "app/render/frame_outputs.h"
+#include "app/render/index_scene.h"
 #include "app/render/render_frame.h"
 #include "app/render/render_options.h"
 #include "app/render/render_path.h"
@@ -121,12 +122,16 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
     t = Clock::now();
     trace.emplace(args.trace);
     traceRenderFrame(trace->dir(), setup, camera, in, source, g);
+    if (g.index) g.index->writeTrace(trace->dir());
     stages.emplace_back("trace", msSince(t));
   }
 
   printFrameReport(camera, in, source, g, frame, stages);
+  if (g.index) g.index->printLine();
   stages.emplace_back("total", msSince(start));
-  files.writeStats(args.stats, frameStatsJson(fileCamera(camera, source.axes), frame, stages));
+  io::Json stats = frameStatsJson(fileCamera(camera, source.axes), frame, stages);
+  if (g.index) stats["index"] = g.index->statsJson();
+  files.writeStats(args.stats, stats);
   files.writeCamera(args.cameraFile.cameraOut,
                     cameraRecord(fileCamera(camera, source.axes), view, args.view.fovDegrees));
   files.commit();
@@ -138,8 +143,9 @@ int renderOne(const RenderArgs& args, const CameraSetup& setup, const Camera& ca
               msSince(start));
   for (const std::string& line : files.lines()) std::printf("%s\n", line.c_str());
   if (!args.trace.empty())
-    std::printf("trace   %s/: camera.json, points, segments, survivors, %simages (docs/trace.md)\n",
-                args.trace.c_str(), source.hasObjects ? "objects, " : "");
+    std::printf(
+        "trace   %s/: camera.json, points, segments, survivors, %s%simages (docs/trace.md)\n",
+        args.trace.c_str(), source.hasObjects ? "objects, " : "", g.index ? "nodes.csv, " : "");
   return validationExitCode(g.ctx, 0);
 }
 
@@ -229,6 +235,48 @@ int renderStreamedFile(const RenderArgs& args, const CameraSetup& cam,
   return renderStreamed(s);
 }
 
+// --scene DIR: a Potree 2.0 index, each frame's points its nodes chosen from that frame's camera
+// (app/render/index_scene.h), drawn and written as any frame's.
+int renderIndex(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSettings& view,
+                const std::vector<scene::PathStep>& steps, const FrameOutputs& outputs,
+                Clock::time_point start) {
+  if (!args.mesh.empty())
+    throw UsageError("--mesh: an index is points only, got --scene '" + args.scene + "'");
+  if (args.stream == StreamChoice::Always)
+    throw UsageError("--stream always: an index is read node by node, not streamed");
+  Stages stages;
+  auto t = Clock::now();
+  IndexArgs indexArgs = args.index;
+  indexArgs.pointSize = view.pointSize;
+  if (!(indexArgs.lodPixels > 0.0f && indexArgs.lodPixels <= 64.0f))
+    throw UsageError("--lod-pixels: expected more than 0 and at most 64 pixels, got " +
+                     std::to_string(indexArgs.lodPixels));
+  if (indexArgs.cacheMiB == 0 || indexArgs.cacheMiB > (uint64_t(1) << 24))
+    throw UsageError("--cache-mb: expected 1 to 16777216, got " +
+                     std::to_string(indexArgs.cacheMiB));
+  IndexScene index(args.scene, indexArgs);
+  scene::SceneSource source = index.source(args.sceneView.color);
+  index.attach(source.scene);
+  const Camera camera = prepareSceneView(source, args.sceneView, cam, view);
+  view.pointSize = lodPointSize(indexArgs);
+  if (!steps.empty()) checkPath(args.path, steps, camera);
+  stages.emplace_back("scene", msSince(t));
+
+  t = Clock::now();
+  gpu::Context ctx(contextOptions(args.device));
+  gpu::Renderer renderer(ctx);
+  gpu::Points points(ctx);
+  stages.emplace_back("vulkan_init", msSince(t));
+  Gpu g{ctx,         renderer,         points, nullptr, gpu::DrawPath::PerObjectFallback,
+        args.raster, outputs.request()};
+  g.index = &index;
+  if (steps.empty()) return renderOne(args, cam, camera, view, source, g, stages, start);
+  const PathRun run{
+      args.path, args.out, args.stats, cullSettings(args, view), observerMode(args.observer),
+      outputs};
+  return renderPath(run, steps, camera, view, source, g, stages, start);
+}
+
 int render(const RenderArgs& args, const CameraSetup& cam) {
   const auto start = Clock::now();
   gpu::ViewSettings view = viewSettings(args.view);
@@ -236,6 +284,7 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
   const FrameOutputs outputs = checkBeforeWork(args, view, !steps.empty());
   const bool oneFrame =
       steps.empty() && args.observer.empty() && args.mesh.empty() && args.trace.empty();
+  if (isIndexScene(args.scene)) return renderIndex(args, cam, view, steps, outputs, start);
   if (oneFrame && shouldStream(args.scene, args.stream))
     return renderStreamedFile(args, cam, view, outputs);
   // A missing or unreadable file is reported by the load below, as without --stream.
@@ -294,6 +343,15 @@ int render(const RenderArgs& args, const CameraSetup& cam) {
 // The scene's axes, for the camera options to be read in (a file's coordinates).
 void setSceneAxes(RenderArgs& a) {
   const bool embedded = scene::isEmbeddedSceneName(a.scene);
+  if (!embedded && isIndexScene(a.scene)) {
+    // A Potree index is right-handed with z up, whatever its source (index/index_axes.h).
+    if (!a.axes.up.empty() || !a.axes.handedness.empty())
+      throw UsageError("--up/--handedness: an index is always right-handed, z up; got --scene '" +
+                       a.scene + "'");
+    a.camera.axes = scene::FileAxes{2, 1, true, "Potree index"};
+    a.camera.fileScene = true;
+    return;
+  }
   a.camera.axes = resolveAxes(a.axes, a.scene, embedded);
   a.camera.fileScene = !embedded;
 }

@@ -1,5 +1,6 @@
 #include "app/render/render_frame.h"
 
+#include "app/render/index_scene.h"
 #include "io/compose.h"
 #include "scene/observer_legend.h"
 
@@ -34,7 +35,11 @@ gpu::FrameDesc frameDesc(const Gpu& g, const FrameInputs& in) {
           .overLast = in.overLast};
 }
 
-gpu::FrameResult renderFrame(const Gpu& g, const FrameInputs& in) {
+gpu::FrameResult renderFrame(const Gpu& g, const FrameInputs& in, const FrameInputs* next) {
+  if (g.index) {
+    g.index->prepare(in, g.points);
+    if (next) g.index->prefetch(*next);
+  }
   return g.renderer.run(frameDesc(g, in));
 }
 

@@ -19,6 +19,8 @@
 
 namespace lookout::app {
 
+class IndexScene;  // app/render/index_scene.h
+
 // --observer: none, "only" (the observer's view alone) or "side-by-side" (both, 2W wide).
 enum class ObserverMode { None, Only, SideBySide };
 
@@ -31,6 +33,8 @@ struct Gpu {
   gpu::DrawPath path;
   gpu::RasterKind raster;         // --raster
   gpu::ReadbackRequest readback;  // --depth-out, --index-out, --shade
+  // An index (--scene DIR): each frame's points are its nodes chosen from that frame's camera.
+  IndexScene* index = nullptr;
 };
 
 // What a frame from one camera is drawn with.
@@ -49,7 +53,10 @@ FrameInputs frameInputs(const Camera& camera, const CullSettings& cull, gpu::Vie
 // The frame from one camera: the scene's points, its objects when it has some, the observer
 // when asked. Cull and draw it, read back (the points' counts and times, the objects' counts).
 gpu::FrameDesc frameDesc(const Gpu& g, const FrameInputs& in);
-gpu::FrameResult renderFrame(const Gpu& g, const FrameInputs& in);
+// With an index, its nodes for `in` are uploaded first, and `next` (the next frame of a path)
+// has its nodes loaded on a thread while this frame draws.
+gpu::FrameResult renderFrame(const Gpu& g, const FrameInputs& in,
+                             const FrameInputs* next = nullptr);
 
 // What --out receives of the last frame: the camera's view; with --observer the observer's; with
 // --observer side-by-side both (left the camera's, right the observer's), composed in `scratch`.

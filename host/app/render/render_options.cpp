@@ -30,9 +30,38 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
                   "point cloud and 1500 objects in one image and one depth buffer; try --pitch "
                   "-10), a point file read as `lookout cull --points` reads it (.ply .las .xyz "
                   ".csv .txt .f32), or a mesh file (.obj .ply with faces .stl .gltf .glb .off .dae "
-                  ".fbx .3ds .3mf) drawn once where the file puts it, in its own colours. A "
+                  ".fbx .3ds .3mf) drawn once where the file puts it, in its own colours, or a "
+                  "Potree 2.0 index (a directory, or its metadata.json: `lookout index`) drawn "
+                  "at a level of detail. A "
                   "file given no camera option is framed as --fit frames it")
-      ->type_name("NAME|FILE")
+      ->type_name("NAME|FILE|DIR")
+      ->capture_default_str();
+  cmd->add_option("--lod", a.index.lod,
+                  "With an index: on (the nodes the camera sees, coarser where they are far) or "
+                  "off (every node, every point: the image of the flat file)")
+      ->transform(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (text != "on" && text != "off") return "expected on or off, got '" + text + "'";
+            text = text == "on" ? "1" : "0";
+            return "";
+          },
+          "", ""))
+      ->type_name("on|off")
+      ->default_str("on");
+  cmd->add_option("--lod-pixels", a.index.lodPixels,
+                  "With an index: refine a node while its points are more than P pixels apart "
+                  "on screen; points are then drawn max(P, --point-size) wide")
+      ->type_name("P")
+      ->capture_default_str();
+  cmd->add_option("--point-budget", a.index.pointBudget,
+                  "With an index: draw at most N points a frame, the nodes largest on screen "
+                  "first (0: no budget)")
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_option("--cache-mb", a.index.cacheMiB,
+                  "With an index: the nodes' points kept in memory between frames, MiB (least "
+                  "recently used dropped first)")
+      ->type_name("M")
       ->capture_default_str();
   cmd->add_option("--mesh", a.mesh,
                   "With --scene objects, objects:N or mix: draw every object as this mesh file "

@@ -10,6 +10,7 @@
 #include "app/cli/gpu_session.h"
 #include "app/cli/view_options.h"
 #include "app/render/frame_outputs.h"
+#include "app/render/index_scene.h"
 #include "app/render/render_stream.h"
 #include "app/render/scene_view.h"
 #include "gpu/point_raster.h"
@@ -40,6 +41,7 @@ struct RenderArgs {
   CameraFileArgs cameraFile;
   SceneViewArgs sceneView;
   FrameOutputArgs outputs;  // --depth-out, --index-out, --shade (app/render/frame_outputs.h)
+  IndexArgs index;  // --lod, --lod-pixels, --point-budget, --cache-mb (app/render/index_scene.h)
 };
 
 // Every option of `lookout render` on `cmd`, in the order --help lists them, and the --path

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <new>
+#include <optional>
 #include <stdexcept>
 
 namespace lookout::app {
@@ -87,6 +88,21 @@ std::string progressLine(const FrameRecord& f) {
   return line + buf;
 }
 
+// The camera of the frame after frame i of steps[k] (`camera` that frame's); none after the last.
+std::optional<Camera> nextCamera(const std::vector<scene::PathStep>& steps, size_t k, uint32_t i,
+                                 Camera camera) {
+  if (i + 1 < steps[k].frames) {
+    scene::applyStep(camera, steps[k]);
+    return camera;
+  }
+  for (size_t j = k + 1; j < steps.size(); ++j) {
+    if (steps[j].frames == 0) continue;
+    scene::applyStep(camera, steps[j]);
+    return camera;
+  }
+  return std::nullopt;
+}
+
 // Every frame of the path in order, each pushed to the writer, into `frames`; stops early if
 // the writer failed (writer.finish() then throws its error) or a stop signal came.
 void drawFrames(const PathRun& run, const std::vector<scene::PathStep>& steps, Camera camera,
@@ -107,7 +123,8 @@ void drawFrames(const PathRun& run, const std::vector<scene::PathStep>& steps, C
   bool stop = false;
   std::vector<uint8_t> scratch;  // --observer side-by-side: the composed frame
   std::vector<uint8_t> shaded;   // --shade
-  for (const scene::PathStep& step : steps) {
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const scene::PathStep& step = steps[k];
     for (uint32_t i = 0; i < step.frames && !stop; ++i) {
       scene::applyStep(camera, step);  // checked by checkPath: cannot throw here
       FrameRecord f;
@@ -115,8 +132,13 @@ void drawFrames(const PathRun& run, const std::vector<scene::PathStep>& steps, C
       f.line = step.line;
       f.camera = camera;
       const FrameInputs in = frameInputs(camera, run.cull, view, run.observer, source);
+      // An index loads the next frame's nodes while this one draws: the cameras are known.
+      std::optional<FrameInputs> next;
+      if (g.index)
+        if (const std::optional<Camera> c = nextCamera(steps, k, i, camera))
+          next = frameInputs(*c, run.cull, view, run.observer, source);
       const auto t = Clock::now();
-      f.result = renderFrame(g, in);
+      f.result = renderFrame(g, in, next ? &*next : nullptr);
       f.renderMs = msSince(t);
       // pixels() is overwritten by the next render: the queue takes a copy.
       const FrameData data = frameData(run.outputs, g.renderer, in.view);
