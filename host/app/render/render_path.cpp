@@ -3,6 +3,7 @@
 #include "app/cli/axes_options.h"
 
 #include "app/cli/gpu_session.h"
+#include "app/render/index_scene.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/progress.h"
 #include "io/atomic_file.h"
@@ -260,13 +261,17 @@ int renderPath(const PathRun& run, const std::vector<scene::PathStep>& steps, co
   printCamera("end   ", frames.last.camera, source.axes);
   printSceneNote(source);
   printFrameStats(source, frames.last.result);  // the last frame
+  if (g.index) g.index->printLine();
   printStages(stages);
   std::printf(
       "frame   %.1f ms each: gpu frame %.1f ms + waiting for the PNG writer %.1f ms; PNG encode "
       "%.1f ms on the writer thread, overlapped\n",
       loopMs / n, frames.renderSum / n, frames.waitSum / n, pngSum / n);
-  if (!run.stats.empty())
-    io::writeJsonFile(run.stats, pathStatsJson(run, frames, pngMs, stages, source.axes));
+  if (!run.stats.empty()) {
+    io::Json j = pathStatsJson(run, frames, pngMs, stages, source.axes);
+    if (g.index) j["index"] = g.index->statsJson();  // the last frame's selection
+    io::writeJsonFile(run.stats, j);
+  }
   std::printf("wrote   %llu frames %s .. %s (%ux%u) in %.0f ms\n", (unsigned long long)frames.done,
               frameName(run.out, 1, digits).c_str(), frames.last.file.c_str(),
               run.observer == ObserverMode::SideBySide ? 2 * view.width : view.width, view.height,
