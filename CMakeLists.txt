@@ -241,6 +241,7 @@ add_library(lookout_app STATIC
   host/app/trace/trace_render.cpp
   host/app/index/cmd_index.cpp
   host/app/bench/bench_index.cpp
+  host/app/bench/bench_lod.cpp
   host/app/bench/bench_kernels.cpp
   host/app/bench/bench_mesh.cpp
   host/app/bench/bench_png.cpp

@@ -6,6 +6,7 @@
 // as JSON.
 #include "app/bench/bench_index.h"
 #include "app/bench/bench_kernels.h"
+#include "app/bench/bench_lod.h"
 #include "app/bench/bench_mesh.h"
 #include "app/bench/bench_png.h"
 #include "app/bench/bench_record.h"
@@ -49,6 +50,7 @@ struct BenchArgs {
   int meshRounds = 3;
   bool skipMesh = false;
   uint64_t indexPoints = 2'000'000;  // the index row's cloud (0 skips it)
+  LodBenchArgs lod;                  // the LOD rows, opt-in
   int defaultRuns = 3;
   int pngRepeat = 5;
   uint32_t recordChunks = 64;  // the record row (0 skips it); lavapipe 22.3 crashed at 128
@@ -356,6 +358,11 @@ int bench(BenchArgs args) {
     printIndexBench(b);
     addIndexJson(j, b);
   }
+  if (args.lod.run) {
+    const LodBench b = benchLod(args.lod);
+    printLodBench(b);
+    addLodJson(j, b);
+  }
   if (!args.skipPng) {
     std::fprintf(stderr, "bench: PNG encoders...\n");
     const std::vector<PngBenchRow> rows =
@@ -442,6 +449,16 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--no-mesh", args.skipMesh, "Skip the mesh rows");
   cmd->add_option("--index-points", args.indexPoints,
                   "Points of the cloud the index row indexes (0 skips the row)")
+      ->capture_default_str();
+  cmd->add_flag("--lod-rows", args.lod.run,
+                "Run the level-of-detail rows: index two clouds of one surface and draw them "
+                "from one camera (minutes at the default sizes; scratch disk ~40 bytes a point)");
+  cmd->add_option("--lod-small", args.lod.small, "Points of the LOD rows' small index")
+      ->capture_default_str();
+  cmd->add_option("--lod-large", args.lod.large, "Points of the LOD rows' large index")
+      ->capture_default_str();
+  cmd->add_option("--lod-frames", args.lod.frames, "Warm frames the LOD rows time per round")
+      ->check(CLI::Range(1, 100))
       ->capture_default_str();
   cmd->add_option("--record-chunks", args.recordChunks, "Chunks of the record row (0 skips it)")
       ->check(CLI::Range(0, 65536))
