@@ -28,11 +28,13 @@ std::vector<std::string> renderArgs(const std::string& idx, std::vector<std::str
   return a;
 }
 
-// The median gpu_frame of a path's frames after the first (warm: its nodes in the cache).
-double warmMedian(const fs::path& stats) {
+// The median gpu_frame of a path's frames after the first (warm: its nodes in the cache), and
+// the points the last one drew.
+double warmMedian(const fs::path& stats, uint64_t& drawn) {
   std::ifstream f(stats);
   const io::Json j = io::Json::parse(f, nullptr, false);
-  if (j.is_discarded() || !j.contains("frames")) return -1;
+  if (j.is_discarded() || !j.contains("frames") || !j.contains("index")) return -1;
+  drawn = j["index"]["drawn_points"].get<uint64_t>();
   std::vector<double> ms;
   for (size_t i = 1; i < j["frames"].size(); ++i)
     ms.push_back(j["frames"][i]["stages_ms"]["gpu_frame"].get<double>());
@@ -97,7 +99,8 @@ LodBench benchLod(const LodBenchArgs& args) {
         const bool isLarge = idx[0] == 'l';
         const StreamRun r = runSelf(
             dir, renderArgs(idx, {"--path", "path.txt", "--out", "f.png", "--stats", "s.json"}));
-        const double ms = r.ms >= 0 ? warmMedian(dir / "s.json") : -1;
+        const double ms =
+            r.ms >= 0 ? warmMedian(dir / "s.json", isLarge ? b.largeDrawn : b.smallDrawn) : -1;
         double& best = isLarge ? b.largeMs : b.smallMs;
         if (ms >= 0 && (best < 0 || ms < best)) best = ms;
         if (isLarge) b.largeRssMib = std::max(b.largeRssMib, r.rssMib);
@@ -121,13 +124,14 @@ void printLodBench(const LodBench& b) {
   std::printf(
       "\nlod     two indexes of one surface (gen-points --colors), one camera, 1920x1080, warm "
       "frames (median of %d, the faster of 2 interleaved rounds):\n"
-      "        %llu points (indexed in %.0f ms): %.1f ms a frame\n"
-      "        %llu points (indexed in %.0f ms): %.1f ms a frame, peak RSS %.0f MiB\n"
+      "        %llu points (indexed in %.0f ms): %.1f ms a frame, %llu points drawn\n"
+      "        %llu points (indexed in %.0f ms): %.1f ms a frame, %llu points drawn, peak RSS "
+      "%.0f MiB\n"
       "        lod_frame_ms_large_over_small %.2f (the issue's lod_frame_ms_1e9_over_1e7 at the "
       "default sizes)\n",
       b.args.frames, (unsigned long long)b.args.small, b.indexSmallMs, b.smallMs,
-      (unsigned long long)b.args.large, b.indexLargeMs, b.largeMs, b.largeRssMib,
-      b.largeMs / b.smallMs);
+      (unsigned long long)b.smallDrawn, (unsigned long long)b.args.large, b.indexLargeMs, b.largeMs,
+      (unsigned long long)b.largeDrawn, b.largeRssMib, b.largeMs / b.smallMs);
   if (b.coverage >= 0)
     std::printf(
         "        lod_coverage %.4f of the --lod off image's lit pixels lit at LOD (the %llu-point "

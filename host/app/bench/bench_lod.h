@@ -31,6 +31,7 @@ struct LodBench {
   double indexSmallMs = -1, indexLargeMs = -1;  // -1: the run failed
   double smallMs = -1, largeMs = -1;            // warm frame medians
   double largeRssMib = 0;                       // the large path's render, peak RSS
+  uint64_t smallDrawn = 0, largeDrawn = 0;      // the points a frame drew
   double coverage = -1, colourDiff = -1;
 };
 

@@ -165,7 +165,7 @@ void addIndexCommand(CLI::App& app, int& exitCode) {
       "The index is right-handed with z up, as Potree's viewers expect: a LAS or text file\n"
       "keeps its coordinates, another's axes are permuted into these (exactly) and recorded.\n"
       "Out of core: a file larger than memory is cut into chunks built one at a time.\n"
-      "lookout does not render an index yet; Potree's viewers open it.");
+      "lookout render --scene DIR draws it at a level of detail; Potree's viewers open it.");
   cmd->add_option("FILE", args.file, "The point file")->required();
   cmd->add_option("--out", args.out, "The index directory (replaced if it holds an index)")
       ->required();

@@ -246,7 +246,7 @@ int renderIndex(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSetting
     throw UsageError("--stream always: an index is read node by node, not streamed");
   Stages stages;
   auto t = Clock::now();
-  IndexArgs indexArgs = args.index;
+  IndexRenderArgs indexArgs = args.index;
   indexArgs.pointSize = view.pointSize;
   if (!(indexArgs.lodPixels > 0.0f && indexArgs.lodPixels <= 64.0f))
     throw UsageError("--lod-pixels: expected more than 0 and at most 64 pixels, got " +

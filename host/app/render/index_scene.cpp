@@ -69,11 +69,11 @@ std::vector<index::NodeTest> nodeTests(const std::vector<glm::vec4>& spheres,
   return tests;
 }
 
-float lodPointSize(const IndexArgs& args) {
+float lodPointSize(const IndexRenderArgs& args) {
   return args.lod ? std::max(args.pointSize, args.lodPixels) : args.pointSize;
 }
 
-IndexScene::IndexScene(const std::string& scene, const IndexArgs& args)
+IndexScene::IndexScene(const std::string& scene, const IndexRenderArgs& args)
     : dir_(indexDir(scene)),
       args_(args),
       index_(index::openPotree(dir_)),

@@ -23,7 +23,7 @@
 
 namespace lookout::app {
 
-struct IndexArgs {
+struct IndexRenderArgs {
   bool lod = true;                    // --lod on|off; off: every node, every point
   float lodPixels = 2.0f;             // --lod-pixels P
   uint64_t pointBudget = 10'000'000;  // --point-budget N; 0: none
@@ -43,12 +43,12 @@ std::vector<index::NodeTest> nodeTests(const std::vector<glm::vec4>& spheres,
 // The point size a frame at LOD draws with: points of a node that was not refined are at most
 // P pixels apart, so drawn P wide (at least --point-size) they leave no hole
 // (docs/conventions.md, "Level of detail").
-float lodPointSize(const IndexArgs& args);
+float lodPointSize(const IndexRenderArgs& args);
 
 class IndexScene {
  public:
   // Opens the index (its errors: "index 'DIR': FILE: reason"); the hierarchy only.
-  IndexScene(const std::string& scene, const IndexArgs& args);
+  IndexScene(const std::string& scene, const IndexRenderArgs& args);
   ~IndexScene();
 
   // What the rest of `render` sees: the bounds and origin of the whole index, its axes, and as
@@ -80,7 +80,7 @@ class IndexScene {
   index::NodeSelection select(const index::LodParams& p, std::vector<index::NodeTest>& tests) const;
 
   std::string dir_;
-  IndexArgs args_;
+  IndexRenderArgs args_;
   index::PotreeIndex index_;
   glm::dvec3 origin_{0.0};
   std::vector<glm::vec4> spheres_;
