@@ -144,6 +144,8 @@ void addLodJson(io::Json& j, const LodBench& b) {
   j["lod_frame_ms_large_over_small"] = ok ? io::Json(b.largeMs / b.smallMs) : nullptr;
   j["lod_frame_ms"] = ok ? io::Json(b.largeMs) : nullptr;
   j["lod_points"] = ok ? io::Json({{"small", b.args.small}, {"large", b.args.large}}) : nullptr;
+  j["lod_drawn_points"] =
+      ok ? io::Json({{"small", b.smallDrawn}, {"large", b.largeDrawn}}) : nullptr;
   j["lod_coverage"] = b.coverage >= 0 ? io::Json(b.coverage) : nullptr;
   j["lod_colour_diff"] = b.colourDiff >= 0 ? io::Json(b.colourDiff) : nullptr;
 }

@@ -37,7 +37,8 @@ struct LodBench {
 
 LodBench benchLod(const LodBenchArgs& args);
 void printLodBench(const LodBench& b);
-// lod_frame_ms_large_over_small, lod_frame_ms, lod_coverage, lod_colour_diff (null unless run).
+// lod_frame_ms_large_over_small, lod_frame_ms, lod_points, lod_drawn_points, lod_coverage,
+// lod_colour_diff (null where a run failed).
 void addLodJson(io::Json& j, const LodBench& b);
 
 }  // namespace lookout::app
