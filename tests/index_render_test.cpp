@@ -215,6 +215,11 @@ TEST(IndexRender, ABadIndexIsOneLineAndExitTwo) {
   fs::create_directories(dir / "empty");
   CommandResult r = runCommand("render --scene empty " + std::string(kCamera), dir.string());
   EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err,
+            "lookout: --scene: 'empty' is a directory, not a scene or a file, nor a Potree index "
+            "(it has no metadata.json)\n");
+  r = runCommand("render --scene empty/metadata.json " + std::string(kCamera), dir.string());
+  EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err, "lookout: index 'empty': metadata.json: cannot open it\n");
   writeTinyIndex(dir / "short", 1);  // r7's range ends one byte past octree.bin
   r = runCommand("render --scene short " + std::string(kCamera) + " --lod-pixels 1", dir.string());

@@ -18,9 +18,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The index's directory; a directory that holds no index is the --scene's mistake, said so.
 std::string indexDir(const std::string& scene) {
   const fs::path p(scene);
   if (p.filename() == "metadata.json") return p.has_parent_path() ? p.parent_path().string() : ".";
+  std::error_code ec;
+  if (!fs::exists(p / "metadata.json", ec))
+    throw std::runtime_error("--scene: '" + scene +
+                             "' is a directory, not a scene or a file, nor a Potree index (it has "
+                             "no metadata.json)");
   return scene;
 }
 
