@@ -41,7 +41,8 @@ struct RenderArgs {
   CameraFileArgs cameraFile;
   SceneViewArgs sceneView;
   FrameOutputArgs outputs;  // --depth-out, --index-out, --shade (app/render/frame_outputs.h)
-  IndexRenderArgs index;  // --lod, --lod-pixels, --point-budget, --cache-mb (app/render/index_scene.h)
+  IndexRenderArgs
+      index;  // --lod, --lod-pixels, --point-budget, --cache-mb (app/render/index_scene.h)
 };
 
 // Every option of `lookout render` on `cmd`, in the order --help lists them, and the --path

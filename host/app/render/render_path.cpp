@@ -3,9 +3,9 @@
 #include "app/cli/axes_options.h"
 
 #include "app/cli/gpu_session.h"
-#include "app/render/index_scene.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/progress.h"
+#include "app/render/index_scene.h"
 #include "io/atomic_file.h"
 #include "io/png_queue.h"
 
