@@ -223,6 +223,7 @@ add_library(lookout_app STATIC
   host/app/render/cmd_render.cpp
   host/app/render/frame_files.cpp
   host/app/render/frame_outputs.cpp
+  host/app/render/index_scene.cpp
   host/app/render/point_stream.cpp
   host/app/render/render_frame.cpp
   host/app/render/render_options.cpp
@@ -245,6 +246,7 @@ add_library(lookout_app STATIC
   host/app/trace/trace_render.cpp
   host/app/index/cmd_index.cpp
   host/app/bench/bench_index.cpp
+  host/app/bench/bench_lod.cpp
   host/app/bench/bench_kernels.cpp
   host/app/bench/bench_mesh.cpp
   host/app/bench/bench_png.cpp
