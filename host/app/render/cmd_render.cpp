@@ -266,10 +266,12 @@ int renderIndex(const RenderArgs& args, const CameraSetup& cam, gpu::ViewSetting
   gpu::Context ctx(contextOptions(args.device));
   gpu::Renderer renderer(ctx);
   gpu::Points points(ctx);
+  const gpu::Nodes nodes(ctx, index.spheres(), index.spacings());
   stages.emplace_back("vulkan_init", msSince(t));
   Gpu g{ctx,         renderer,         points, nullptr, gpu::DrawPath::PerObjectFallback,
         args.raster, outputs.request()};
   g.index = &index;
+  g.nodes = &nodes;
   if (steps.empty()) return renderOne(args, cam, camera, view, source, g, stages, start);
   const PathRun run{
       args.path, args.out, args.stats, cullSettings(args, view), observerMode(args.observer),

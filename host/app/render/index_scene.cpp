@@ -1,6 +1,7 @@
 #include "app/render/index_scene.h"
 
 #include "app/cli/usage_error.h"
+#include "gpu/node_tests.h"
 #include "io/atomic_file.h"
 #include "scene/file_axes.h"
 #include "scene/point_cloud.h"
@@ -66,9 +67,9 @@ bool isIndexScene(const std::string& scene) {
   return fs::is_directory(scene, ec) || fs::path(scene).filename() == "metadata.json";
 }
 
-std::vector<index::NodeTest> nodeTests(const std::vector<glm::vec4>& spheres,
-                                       const std::vector<float>& spacings,
-                                       const index::LodParams& p) {
+std::vector<index::NodeTest> cpuNodeTests(const std::vector<glm::vec4>& spheres,
+                                          const std::vector<float>& spacings,
+                                          const index::LodParams& p) {
   std::vector<index::NodeTest> tests(spheres.size());
   for (size_t i = 0; i < spheres.size(); ++i)
     tests[i] = index::testNode(spheres[i], spacings[i], p);
@@ -145,8 +146,7 @@ index::LodParams IndexScene::lodParams(const FrameInputs& in) const {
 }
 
 index::NodeSelection IndexScene::select(const index::LodParams& p,
-                                        std::vector<index::NodeTest>& tests) const {
-  tests = nodeTests(spheres_, spacings_, p);
+                                        const std::vector<index::NodeTest>& tests) const {
   if (args_.lod) return index::selectNodes(index_.tree, tests, p);
   index::NodeSelection all;  // --lod off: every node, every point
   all.verdicts.assign(index_.tree.nodes.size(), index::NodeVerdict::Drawn);
@@ -157,10 +157,13 @@ index::NodeSelection IndexScene::select(const index::LodParams& p,
   return all;
 }
 
-void IndexScene::prepare(const FrameInputs& in, gpu::Points& points) {
+void IndexScene::prepare(const FrameInputs& in, gpu::Renderer& renderer, const gpu::Nodes& nodes,
+                         gpu::Points& points) {
   scene::PointScene& into = *frame_;
   if (ahead_.valid()) ahead_.get();  // its error, if any, is this frame's
-  selection_ = select(lodParams(in), tests_);
+  const index::LodParams lod = lodParams(in);
+  tests_ = gpu::gpuNodeTests(renderer, nodes, lod);
+  selection_ = select(lod, tests_);
   // In the index's order (breadth first), not the order taken: the same nodes give the same
   // buffer whatever the camera ranked first.
   std::vector<uint32_t> drawn = selection_.drawn;
@@ -186,8 +189,8 @@ void IndexScene::prefetch(const FrameInputs& next) {
   if (ahead_.valid()) ahead_.get();
   const index::LodParams p = lodParams(next);
   ahead_ = std::async(std::launch::async, [this, p] {
-    std::vector<index::NodeTest> tests;
-    for (const uint32_t node : select(p, tests).drawn) cache_.get(node);
+    for (const uint32_t node : select(p, cpuNodeTests(spheres_, spacings_, p)).drawn)
+      cache_.get(node);
   });
 }
 

@@ -1,6 +1,7 @@
 // `lookout render --scene DIR` (or DIR/metadata.json): a Potree 2.0 index (index/potree_read.h)
 // drawn at a level of detail. The hierarchy lives on the host; each frame the nodes' spheres
-// go through the objects' test and the LOD test (nodeTests), the tree picks the drawn nodes
+// go through the objects' test and the LOD test on the GPU (gpu::gpuNodeTests, a frame of the
+// nodes only), the tree picks the drawn nodes
 // (index::selectNodes), their points come from a NodeCache (LRU, a byte budget) and are
 // uploaded as the frame's points, relative to the scene's origin, with their colours; the
 // point cull and both rasterizers then draw them as any points. For a --path, the next frame's
@@ -8,6 +9,7 @@
 #pragma once
 
 #include "app/render/render_frame.h"
+#include "gpu/nodes.h"
 #include "index/node_cache.h"
 #include "index/node_select.h"
 #include "index/potree_read.h"
@@ -34,11 +36,11 @@ struct IndexRenderArgs {
 // A directory, or a file named metadata.json: what --scene takes as an index.
 bool isIndexScene(const std::string& scene);
 
-// The one call that tests every node on its own (the CPU's index::testNode today; the GPU node
-// pass's when it lands): tests[i] is node i's.
-std::vector<index::NodeTest> nodeTests(const std::vector<glm::vec4>& spheres,
-                                       const std::vector<float>& spacings,
-                                       const index::LodParams& p);
+// The CPU reference of gpuNodeTests, bit for bit (tests/node_cull_test.cpp): what the path's
+// look-ahead thread uses to guess the next frame's nodes, since it cannot share the Renderer.
+std::vector<index::NodeTest> cpuNodeTests(const std::vector<glm::vec4>& spheres,
+                                          const std::vector<float>& spacings,
+                                          const index::LodParams& p);
 
 // The point size a frame at LOD draws with: points of a node that was not refined are at most
 // P pixels apart, so drawn P wide (at least --point-size) they leave no hole
@@ -58,9 +60,15 @@ class IndexScene {
   // Where prepare() puts each frame's points: the SceneSource render draws (and --trace reads).
   void attach(scene::PointScene& frame) { frame_ = &frame; }
 
-  // Selects the frame's nodes from `in`, gathers their points (and colours) into the attached
-  // scene and uploads them into `points`. Waits for a prefetch in flight first.
-  void prepare(const FrameInputs& in, gpu::Points& points);
+  // The nodes' spheres and spacings (index::nodeSpheres, nodeSpacings): what gpu::Nodes uploads.
+  const std::vector<glm::vec4>& spheres() const { return spheres_; }
+  const std::vector<float>& spacings() const { return spacings_; }
+
+  // Tests `nodes` (made of spheres() and spacings()) for `in` on the GPU, selects the frame's
+  // nodes, gathers their points (and colours) into the attached scene and uploads them into
+  // `points`. Waits for a prefetch in flight first.
+  void prepare(const FrameInputs& in, gpu::Renderer& renderer, const gpu::Nodes& nodes,
+               gpu::Points& points);
   // Starts loading the nodes `next` will draw, on a thread, into the cache.
   void prefetch(const FrameInputs& next);
 
@@ -77,7 +85,8 @@ class IndexScene {
 
  private:
   index::LodParams lodParams(const FrameInputs& in) const;
-  index::NodeSelection select(const index::LodParams& p, std::vector<index::NodeTest>& tests) const;
+  index::NodeSelection select(const index::LodParams& p,
+                              const std::vector<index::NodeTest>& tests) const;
 
   std::string dir_;
   IndexRenderArgs args_;

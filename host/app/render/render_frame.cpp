@@ -37,7 +37,7 @@ gpu::FrameDesc frameDesc(const Gpu& g, const FrameInputs& in) {
 
 gpu::FrameResult renderFrame(const Gpu& g, const FrameInputs& in, const FrameInputs* next) {
   if (g.index) {
-    g.index->prepare(in, g.points);
+    g.index->prepare(in, g.renderer, *g.nodes, g.points);
     if (next) g.index->prefetch(*next);
   }
   return g.renderer.run(frameDesc(g, in));

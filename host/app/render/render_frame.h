@@ -35,6 +35,7 @@ struct Gpu {
   gpu::ReadbackRequest readback;  // --depth-out, --index-out, --shade
   // An index (--scene DIR): each frame's points are its nodes chosen from that frame's camera.
   IndexScene* index = nullptr;
+  const gpu::Nodes* nodes = nullptr;  // the index's nodes, with it
 };
 
 // What a frame from one camera is drawn with.
