@@ -233,6 +233,7 @@ add_library(lookout_app STATIC
   host/app/render/scene_view.cpp
   host/app/cull/cmd_cull.cpp
   host/app/verify/cmd_verify.cpp
+  host/app/verify/verify_index.cpp
   host/app/verify/verify_raster.cpp
   host/app/verify/verify_raster_scenes.cpp
   host/app/explain/cmd_explain.cpp

@@ -264,7 +264,7 @@ TEST_F(Golden, ObjectFieldDrawnWithIndirectCount) {
   ASSERT_TRUE(objects.supports(gpu::DrawPath::IndirectCount));
   objects.set(field.spheres, field.meshIds);
   renderer.run({.objects = &objects,
-                .objectCull = gpu::makeObjectFrameParams(articleCamera(), 0.0f),
+                .objectCull = gpu::makeObjectCameraParams(articleCamera(), 0.0f),
                 .path = gpu::DrawPath::IndirectCount,
                 .view = view});
   expectMatchesGolden("object_field", renderer.pixels(), view.width, view.height);

@@ -230,5 +230,27 @@ TEST(IndexRender, ABadIndexIsOneLineAndExitTwo) {
   EXPECT_FALSE(fs::exists(dir / "lookout.png"));
 }
 
+// verify --scene: an index `lookout index` built of 30,000 points (some hundred nodes), its node
+// decisions on the GPU against the CPU reference from 25 cameras; and a bad index is exit 2.
+TEST(IndexRender, VerifyComparesTheNodeDecisionsOfTheGpuAndTheCpu) {
+  const fs::path dir = scratchDir("verify");
+  ASSERT_EQ(runCommand("gen-points --count 30000 --out c.las --colors", dir.string()).exitCode, 0);
+  CommandResult r = runCommand("index c.las --out idx", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = runCommand("verify --scene idx --validate --seed 3", dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("25 cameras"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("result  MATCH"), std::string::npos) << r.out;
+  writeTinyIndex(dir / "tiny");
+  r = runCommand("verify --scene tiny --validate --eye 4,-20,4 --target 4,4,4", dir.string());
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  r = runCommand("verify --scene idx --raster", dir.string());
+  EXPECT_EQ(r.exitCode, 64) << r.err;
+  fs::create_directories(dir / "empty");
+  r = runCommand("verify --scene empty/metadata.json", dir.string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err, "lookout: index 'empty': metadata.json: cannot open it\n");
+}
+
 }  // namespace
 }  // namespace lookout::test

@@ -61,7 +61,7 @@ MixedImage renderMixed(gpu::Context& ctx, const Stage& s, std::vector<glm::vec4>
   m.points = renderer.run({.points = &uploaded,
                            .objects = &objects,
                            .cull = gpu::makeCullParams(s.camera, 0.0f),
-                           .objectCull = gpu::makeObjectFrameParams(s.camera, 0.0f),
+                           .objectCull = gpu::makeObjectCameraParams(s.camera, 0.0f),
                            .path = path,
                            .view = view64()});
   m.objects = *m.points.objects;
@@ -76,7 +76,7 @@ TEST_F(Mixed, WithoutPointsDrawsTheSameImageAsAFrameOfObjectsOnly) {
   objects.set(s.spheres, s.ids);
   const gpu::ObjectResult a = *alone
                                    .run({.objects = &objects,
-                                         .objectCull = gpu::makeObjectFrameParams(s.camera, 0.0f),
+                                         .objectCull = gpu::makeObjectCameraParams(s.camera, 0.0f),
                                          .path = DrawPath::IndirectCount,
                                          .view = view64()})
                                    .objects;
@@ -105,7 +105,7 @@ TEST_F(Mixed, FramesOfOtherPartsInTurnDrawWhatAFreshRendererDraws) {
     return gpu::FrameDesc{.points = points,
                           .objects = o,
                           .cull = gpu::makeCullParams(s.camera, 0.0f),
-                          .objectCull = gpu::makeObjectFrameParams(s.camera, 0.0f),
+                          .objectCull = gpu::makeObjectCameraParams(s.camera, 0.0f),
                           .view = view64(),
                           .raster = gpu::RasterKind::Auto};
   };

@@ -38,7 +38,7 @@ uint32_t bits(float f) {
 // settings and the focal length of a 64-pixel-high image.
 index::LodParams lodParams(const Camera& cam, const CullSettings& settings, float lodPixels) {
   index::LodParams p;
-  p.cull = gpu::objectCullParams(gpu::makeObjectFrameParams(cam, settings));
+  p.cull = gpu::objectCullParams(gpu::makeObjectCameraParams(cam, settings));
   p.focalPixels = float(64.0 / (2.0 * std::tan(settings.fovY / 2)));
   p.lodPixels = lodPixels;
   return p;

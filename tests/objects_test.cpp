@@ -56,7 +56,7 @@ struct Fixture {
 // the stats, the draw count, and the commands byte for byte.
 gpu::ObjectResult expectGpuMatchesCpu(gpu::Renderer& renderer, const gpu::Objects& objects,
                                       const Fixture& f, const scene::ObjectField& field,
-                                      const gpu::ObjectFrameParams& params, DrawPath path) {
+                                      const gpu::ObjectCameraParams& params, DrawPath path) {
   std::vector<DrawIndexedCmd> gpuCmds;
   const gpu::ObjectResult frame =
       *renderer.run({.objects = &objects, .objectCull = params, .path = path, .commands = &gpuCmds})
@@ -171,7 +171,7 @@ TEST_F(Objects, KeptListMatchesCpuForSizesAroundTheTile) {
       o.extent = 10;
       const scene::ObjectField field = scene::makeObjectField(o);
       objects.set(field.spheres, field.meshIds);
-      const auto params = gpu::makeObjectFrameParams(fieldCamera(seed + n), 0.0f);
+      const auto params = gpu::makeObjectCameraParams(fieldCamera(seed + n), 0.0f);
       const auto frame =
           expectGpuMatchesCpu(renderer, objects, f, field, params, DrawPath::IndirectCount);
       if (n >= 1000) {  // a camera inside the field keeps some and culls some
@@ -197,7 +197,7 @@ TEST_F(Objects, KeptListMatchesCpuForManyCamerasAndTolerances) {
     const float t = float(seed % 4) * 1.5f;  // 0 (the article's test) and near distances
     SCOPED_TRACE("seed = " + std::to_string(seed) + ", t = " + std::to_string(t));
     expectGpuMatchesCpu(renderer, objects, f, field,
-                        gpu::makeObjectFrameParams(fieldCamera(seed), t), DrawPath::IndirectCount);
+                        gpu::makeObjectCameraParams(fieldCamera(seed), t), DrawPath::IndirectCount);
   }
 }
 
@@ -215,7 +215,7 @@ TEST_F(Objects, PerObjectCommandsMatchCpu) {
     const scene::ObjectField field = scene::makeObjectField(o);
     objects.set(field.spheres, field.meshIds);
     expectGpuMatchesCpu(renderer, objects, f, field,
-                        gpu::makeObjectFrameParams(fieldCamera(n), 0.5f),
+                        gpu::makeObjectCameraParams(fieldCamera(n), 0.5f),
                         DrawPath::PerObjectFallback);
   }
 }
@@ -233,7 +233,7 @@ TEST_F(Objects, GridStrideCoversMoreTilesThanWorkgroups) {
   o.extent = 10;
   const scene::ObjectField field = scene::makeObjectField(o);
   objects.set(field.spheres, field.meshIds);
-  const auto params = gpu::makeObjectFrameParams(fieldCamera(9), 0.0f);
+  const auto params = gpu::makeObjectCameraParams(fieldCamera(9), 0.0f);
   expectGpuMatchesCpu(renderer, objects, f, field, params, DrawPath::IndirectCount);
   expectGpuMatchesCpu(renderer, objects, f, field, params, DrawPath::PerObjectFallback);
 }
@@ -251,7 +251,7 @@ std::vector<uint32_t> keptByAxisCamera(gpu::Context& ctx, const std::vector<glm:
   gpu::Objects objects(ctx, f.meshes);
   gpu::Renderer renderer(ctx);
   objects.set(field.spheres, field.meshIds);
-  const auto params = gpu::makeObjectFrameParams(axisCamera(), t);
+  const auto params = gpu::makeObjectCameraParams(axisCamera(), t);
   EXPECT_EQ(params.Out, glm::vec4(0, 0, 1, t));
   EXPECT_EQ(params.eye, glm::vec4(0, 0, 0, 1));
   std::vector<DrawIndexedCmd> cmds;
@@ -321,7 +321,7 @@ TEST_F(Objects, CommandsAreByteIdenticalAcrossRuns) {
   o.seed = 11;
   o.extent = 10;
   const scene::ObjectField field = scene::makeObjectField(o);
-  const auto params = gpu::makeObjectFrameParams(fieldCamera(5), 0.0f);
+  const auto params = gpu::makeObjectCameraParams(fieldCamera(5), 0.0f);
   for (DrawPath path : {DrawPath::IndirectCount, DrawPath::PerObjectFallback}) {
     SCOPED_TRACE(gpu::drawPathName(path));
     std::vector<DrawIndexedCmd> first, second, third;
@@ -362,7 +362,7 @@ Render renderField(gpu::Context& ctx, const scene::ObjectField& field, const Cam
   Render r;
   r.frame = *renderer
                  .run({.objects = &objects,
-                       .objectCull = gpu::makeObjectFrameParams(cam, 0.0f),
+                       .objectCull = gpu::makeObjectCameraParams(cam, 0.0f),
                        .path = path,
                        .view = view})
                  .objects;
@@ -525,7 +525,7 @@ TEST_F(Objects, IndirectCountWithoutTheFeatureThrows) {
   gpu::Renderer renderer(ctx());
   EXPECT_FALSE(objects.supports(DrawPath::IndirectCount));
   EXPECT_TRUE(objects.supports(DrawPath::PerObjectFallback));
-  const auto params = gpu::makeObjectFrameParams(axisCamera());
+  const auto params = gpu::makeObjectCameraParams(axisCamera());
   try {
     renderer.run({.objects = &objects, .objectCull = params, .path = DrawPath::IndirectCount});
     ADD_FAILURE() << "expected an exception";
@@ -562,7 +562,7 @@ TEST_F(Objects, FrustumModeMatchesCpuOnEveryPath) {
     o.extent = 15;
     const scene::ObjectField field = scene::makeObjectField(o);
     objects.set(field.spheres, field.meshIds);
-    const auto params = gpu::makeObjectFrameParams(
+    const auto params = gpu::makeObjectCameraParams(
         fieldCamera(seed), CullSettings{CullMode::Frustum, 0.1f, 9.0f, 1.0, 1.5});
     for (DrawPath path : {DrawPath::IndirectCount, DrawPath::PerObjectFallback})
       expectGpuMatchesCpu(renderer, objects, f, field, params, path);
@@ -589,7 +589,7 @@ TEST_F(Objects, FrustumKeepsASphereUntilItIsWhollyOutside) {
   gpu::Renderer renderer(ctx());
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
   const auto params =
-      gpu::makeObjectFrameParams(cam, CullSettings{CullMode::Frustum, 0.0f, 10.0f, kPi / 2, 1.0});
+      gpu::makeObjectCameraParams(cam, CullSettings{CullMode::Frustum, 0.0f, 10.0f, kPi / 2, 1.0});
   const float s2 = std::sqrt(2.0f);
   scene::ObjectField field;
   field.spheres = {{5.0f + s2 * 0.99f, 0, 5, 1},
@@ -617,7 +617,7 @@ TEST_F(Objects, OrthoFrustumKeepsASphereUntilItIsWhollyOutsideTheBox) {
   const Camera cam = makeCamera({0, 0, 0}, {0, 0, 1});
   CullSettings settings{CullMode::Frustum, 0.0f, 100.0f, kPi / 3, 2.0};
   settings.orthoWidth = 8.0;
-  const auto params = gpu::makeObjectFrameParams(cam, settings);
+  const auto params = gpu::makeObjectCameraParams(cam, settings);
   scene::ObjectField field;
   field.spheres = {
       {4.99f, 0, 5, 1}, {5.01f, 0, 5, 1}, {4.99f, 0, 50, 1}, {0, -3.01f, 50, 1}, {0, 2.99f, 3, 1}};

@@ -180,7 +180,7 @@ TEST_F(Observer, KeptAndCulledObjectsGetTheirColoursWherePredicted) {
                                     .run({.points = &none,
                                           .objects = &objects,
                                           .cull = gpu::makeCullParams(cam, 0.0f),
-                                          .objectCull = gpu::makeObjectFrameParams(cam, 0.0f),
+                                          .objectCull = gpu::makeObjectCameraParams(cam, 0.0f),
                                           .path = gpu::DrawPath::PerObjectFallback,
                                           .view = smallView(),
                                           .observer = &ov})
@@ -228,7 +228,7 @@ TEST_F(Observer, TheCameraViewOfObjectsIsTheSameWithAnObserver) {
   gpu::Points points(ctx());
   points.set(scene.points);
   const gpu::CullParams cull = gpu::makeCullParams(cam, 0.0f);
-  const gpu::ObjectFrameParams op = gpu::makeObjectFrameParams(cam, 0.0f);
+  const gpu::ObjectCameraParams op = gpu::makeObjectCameraParams(cam, 0.0f);
   const gpu::ViewSettings view = smallView();
   for (const gpu::DrawPath path :
        {gpu::DrawPath::IndirectCount, gpu::DrawPath::PerObjectFallback}) {

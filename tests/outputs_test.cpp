@@ -191,7 +191,7 @@ TEST_F(Outputs, AMeshInFrontHidesThePointsIndicesAndCountsInTheDepth) {
     const Shot s = shoot(r,
                          {.points = &uploaded,
                           .objects = &objects,
-                          .objectCull = gpu::makeObjectFrameParams(cam, 0.0f),
+                          .objectCull = gpu::makeObjectCameraParams(cam, 0.0f),
                           .path = gpu::DrawPath::PerObjectFallback,
                           .raster = kind,
                           .readback = {true, true}},

@@ -267,7 +267,7 @@ TEST_P(Raster, MeshesInFrontAndBehindShareTheDepthTest) {
   gpu::FrameDesc frame = {.points = &uploaded,
                           .objects = &objects,
                           .cull = gpu::makeCullParams(cam, 0.0f),
-                          .objectCull = gpu::makeObjectFrameParams(cam, 0.0f),
+                          .objectCull = gpu::makeObjectCameraParams(cam, 0.0f),
                           .path = gpu::DrawPath::PerObjectFallback,
                           .view = v};
   std::vector<uint8_t> images[2];

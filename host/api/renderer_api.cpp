@@ -102,7 +102,7 @@ void drawFrame(Renderer::Impl& r, const scene::SceneSource& source, const api::I
   r.renderer.run({.points = &r.points,
                   .objects = r.objects ? &*r.objects : nullptr,
                   .cull = gpu::makeCullParams(camera, cull),
-                  .objectCull = gpu::makeObjectFrameParams(camera, cull),
+                  .objectCull = gpu::makeObjectCameraParams(camera, cull),
                   .path = r.path,
                   .view = view,
                   .raster = gpu::RasterKind::Auto,  // as `lookout render` by default

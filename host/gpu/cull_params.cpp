@@ -17,8 +17,8 @@ CullParams makeCullParams(const Camera& camera, const CullSettings& settings) {
   return p;
 }
 
-ObjectFrameParams makeObjectFrameParams(const Camera& camera, const CullSettings& settings) {
-  ObjectFrameParams p;
+ObjectCameraParams makeObjectCameraParams(const Camera& camera, const CullSettings& settings) {
+  ObjectCameraParams p;
   p.Tr = glm::mat4(transformOf(camera));
   p.eye = glm::vec4(glm::vec3(camera.eye), 1.0f);
   p.Out = glm::vec4(glm::vec3(out(camera.R)), settings.tolerance);
@@ -31,7 +31,7 @@ ObjectFrameParams makeObjectFrameParams(const Camera& camera, const CullSettings
   return p;
 }
 
-ObjectCullParams objectCullParams(const ObjectFrameParams& params) {
+ObjectCullParams objectCullParams(const ObjectCameraParams& params) {
   ObjectCullParams p{};
   p.eye = params.eye;
   p.Out = params.Out;

@@ -26,7 +26,7 @@ ObjectCullPass::ObjectCullPass(const Context& ctx)
   pipeline_ = makeComputePipeline(ctx, bindings_.layout(), spirv::cullObjectsComp());
 }
 
-void ObjectCullPass::set(const Objects& objects, const ObjectFrameParams& params, DrawPath path) {
+void ObjectCullPass::set(const Objects& objects, const ObjectCameraParams& params, DrawPath path) {
   objects.checkPath(path);
   objects_ = &objects;
   params_ = params;

@@ -19,7 +19,7 @@ class ObjectCullPass : public Pass {
   explicit ObjectCullPass(const Context& ctx);
   // This frame's objects (they must outlive it), camera and path. Throws when the path is not
   // supported (Objects::checkPath).
-  void set(const Objects& objects, const ObjectFrameParams& params, DrawPath path);
+  void set(const Objects& objects, const ObjectCameraParams& params, DrawPath path);
   void record(VkCommandBuffer cmd) override;
   const char* label() const override { return "object cull"; }
 
@@ -27,7 +27,7 @@ class ObjectCullPass : public Pass {
   PipelineBindings bindings_;  // every buffer of the objects' but the vertices and indices
   vk::Pipeline pipeline_;
   const Objects* objects_ = nullptr;
-  ObjectFrameParams params_;
+  ObjectCameraParams params_;
   DrawPath path_ = DrawPath::PerObjectFallback;
 };
 

@@ -29,7 +29,7 @@ ObjectDraw::ObjectDraw(const Context& ctx)
                                  spirv::meshFrag());
 }
 
-void ObjectDraw::set(const Objects& objects, const ObjectFrameParams& params, DrawPath path,
+void ObjectDraw::set(const Objects& objects, const ObjectCameraParams& params, DrawPath path,
                      const ViewSettings& view) {
   objects_ = &objects;
   params_ = params;

@@ -18,7 +18,7 @@ class ObjectDraw : public TargetDraw {
  public:
   explicit ObjectDraw(const Context& ctx);
   // This frame's objects (they must outlive it), camera, path and view.
-  void set(const Objects& objects, const ObjectFrameParams& params, DrawPath path,
+  void set(const Objects& objects, const ObjectCameraParams& params, DrawPath path,
            const ViewSettings& view);
   // Throws if the target's formats are not the pipeline's.
   void recordInTarget(VkCommandBuffer cmd, const RenderTarget& target) override;
@@ -30,7 +30,7 @@ class ObjectDraw : public TargetDraw {
   PipelineBindings bindings_;
   vk::Pipeline pipeline_;
   const Objects* objects_ = nullptr;
-  ObjectFrameParams params_;
+  ObjectCameraParams params_;
   DrawPath path_ = DrawPath::PerObjectFallback;
   ViewSettings view_;
   uint32_t calls_ = 0;

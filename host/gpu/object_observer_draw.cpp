@@ -29,7 +29,7 @@ ObjectObserverDraw::ObjectObserverDraw(const Context& ctx)
 
 uint32_t ObjectObserverDraw::record(VkCommandBuffer cmd, const RenderTarget& target,
                                     const glm::mat4& viewProjection, const glm::vec3& observerEye,
-                                    const Objects& objects, const ObjectFrameParams& mainParams) {
+                                    const Objects& objects, const ObjectCameraParams& mainParams) {
   if (target.colorFormat() != kTargetColorFormat || target.depthFormat() != depthFormat_)
     throw std::runtime_error(
         "ObjectObserverDraw: the render target's formats differ from the observer mesh pipeline's");

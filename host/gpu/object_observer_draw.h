@@ -26,7 +26,7 @@ class ObjectObserverDraw {
   // pipeline's.
   uint32_t record(VkCommandBuffer cmd, const RenderTarget& target, const glm::mat4& viewProjection,
                   const glm::vec3& observerEye, const Objects& objects,
-                  const ObjectFrameParams& mainParams);
+                  const ObjectCameraParams& mainParams);
 
  private:
   const Context& ctx_;

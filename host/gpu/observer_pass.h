@@ -26,7 +26,7 @@ class Objects;
 struct ObserverObjects {
   ObjectObserverDraw* draw;
   const Objects* objects;
-  ObjectFrameParams params;
+  ObjectCameraParams params;
 };
 
 class ObserverPass : public Pass {

@@ -55,7 +55,7 @@ struct FrameDesc {
   // The camera: the points' cull and the objects' (made from one CullSettings), the objects'
   // draw path (Objects::supports), and the image; no view: a cull only, nothing drawn.
   CullParams cull{};
-  ObjectFrameParams objectCull{};
+  ObjectCameraParams objectCull{};
   NodeCullParams nodeCull{};  // the nodes' sphere and LOD tests (count: from the nodes)
   DrawPath path = DrawPath::PerObjectFallback;
   std::optional<ViewSettings> view;

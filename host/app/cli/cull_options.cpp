@@ -65,8 +65,8 @@ gpu::CullParams makeParams(const Camera& camera, const CullArgs& a) {
   return gpu::makeCullParams(camera, cullSettings(a));
 }
 
-gpu::ObjectFrameParams makeObjectParams(const Camera& camera, const CullArgs& a) {
-  return gpu::makeObjectFrameParams(camera, cullSettings(a));
+gpu::ObjectCameraParams makeObjectParams(const Camera& camera, const CullArgs& a) {
+  return gpu::makeObjectCameraParams(camera, cullSettings(a));
 }
 
 }  // namespace lookout::app

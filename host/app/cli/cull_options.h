@@ -29,6 +29,6 @@ CullSettings cullSettings(const CullArgs& args);
 // The CullParams for this camera; throws UsageError naming a bad option.
 gpu::CullParams makeParams(const Camera& camera, const CullArgs& args);
 // The same for the objects cull (the radius is the tolerance on every plane).
-gpu::ObjectFrameParams makeObjectParams(const Camera& camera, const CullArgs& args);
+gpu::ObjectCameraParams makeObjectParams(const Camera& camera, const CullArgs& args);
 
 }  // namespace lookout::app

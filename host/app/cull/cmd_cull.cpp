@@ -314,7 +314,7 @@ int cullObjectsCommand(const CullCmdArgs& args, const CameraSetup& cam) {
   const std::vector<glm::vec4> spheres = scene::loadSpheres(args.points);
   const double loadMs = msSince(t);
   throwIfStopped();
-  const gpu::ObjectFrameParams params = makeObjectParams(cam.final, args.cull);
+  const gpu::ObjectCameraParams params = makeObjectParams(cam.final, args.cull);
 
   std::vector<uint32_t> kept;
   io::Json statsJson;

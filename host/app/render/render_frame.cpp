@@ -14,7 +14,7 @@ FrameInputs frameInputs(const Camera& fileCamera, const CullSettings& cull, gpu:
   const scene::DepthRamp ramp = scene::depthRamp(source, camera);
   view.depthNear = ramp.depthNear;
   view.depthFar = ramp.depthFar;
-  FrameInputs in{view, gpu::makeCullParams(camera, cull), gpu::makeObjectFrameParams(camera, cull),
+  FrameInputs in{view, gpu::makeCullParams(camera, cull), gpu::makeObjectCameraParams(camera, cull),
                  std::nullopt};
   if (observer != ObserverMode::None)
     in.observer = gpu::makeObserverView(camera, in.cull, in.view, source.scene.boundsMin,

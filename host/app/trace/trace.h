@@ -58,7 +58,7 @@ void writeTracePoints(const std::string& dir, std::span<const glm::vec4> points,
 // The objects' stages: the verdicts (the CPU reference, which the tests hold equal to the GPU's),
 // the per-tile counts and their exclusive scan, and the commands the GPU wrote on `path`.
 void writeTraceObjects(const std::string& dir, std::span<const glm::vec4> spheres,
-                       std::span<const uint32_t> meshIds, const gpu::ObjectFrameParams& params,
+                       std::span<const uint32_t> meshIds, const gpu::ObjectCameraParams& params,
                        gpu::DrawPath path, const std::vector<gpu::DrawIndexedCmd>& commands);
 
 void writeTraceImage(const std::string& dir, const std::string& name, std::span<const uint8_t> rgba,

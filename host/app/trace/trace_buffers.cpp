@@ -106,7 +106,7 @@ void writeTracePoints(const std::string& dir, std::span<const glm::vec4> points,
 }
 
 void writeTraceObjects(const std::string& dir, std::span<const glm::vec4> spheres,
-                       std::span<const uint32_t> meshIds, const gpu::ObjectFrameParams& params,
+                       std::span<const uint32_t> meshIds, const gpu::ObjectCameraParams& params,
                        gpu::DrawPath path, const std::vector<gpu::DrawIndexedCmd>& commands) {
   const gpu::ObjectCullParams p = gpu::objectCullParams(params);
   std::vector<cpu::Verdict> verdicts(spheres.size());

@@ -9,6 +9,7 @@
 #include "app/cli/interrupt.h"
 #include "app/cli/report.h"
 #include "app/cli/usage_error.h"
+#include "app/verify/verify_index.h"
 #include "app/verify/verify_raster.h"
 #include "cpu/cull.h"
 #include "cpu/cull_objects.h"
@@ -41,6 +42,7 @@ struct VerifyArgs {
   uint64_t chunk = uint64_t(1) << 22;
   bool objects = false;
   bool raster = false;
+  std::string scene;  // --scene DIR: an index's node decisions instead
   std::string kernel = "both";
   CameraArgs camera;
   CullArgs cull;
@@ -83,7 +85,7 @@ std::vector<glm::vec4> makeChunk(uint64_t n, uint32_t seed, const Camera& cam,
 // Spheres for one chunk: uniform, plus spheres straddling the plane (centre behind it by less
 // than the radius: kept), exactly at d == t - r give or take float rounding, and NaN / Inf.
 std::vector<glm::vec4> makeSphereChunk(uint64_t n, uint32_t seed, const Camera& cam,
-                                       const gpu::ObjectFrameParams& params) {
+                                       const gpu::ObjectCameraParams& params) {
   const double t = params.Out.w;
   const bool frustum = params.cullMode == gpu::kCullModeFrustum;
   std::mt19937 rng(seed);
@@ -140,7 +142,7 @@ void addStats(gpu::ObjectStats& total, const gpu::ObjectStats& s) {
 }
 
 int verifyObjects(const VerifyArgs& args, const CameraSetup& cam) {
-  const gpu::ObjectFrameParams params = makeObjectParams(cam.final, args.cull);
+  const gpu::ObjectCameraParams params = makeObjectParams(cam.final, args.cull);
   gpu::Context ctx(contextOptions(args.device));
   const scene::MeshLibrary meshes = scene::makeMeshLibrary();
   const std::vector<gpu::MeshRange> ranges = gpu::meshRanges(meshes);
@@ -293,6 +295,8 @@ int verifyPoints(const VerifyArgs& args, const CameraSetup& cam) {
 // Points, then spheres, in the same mode, then the rasterizer: one run checks every kernel.
 int verifyAll(const VerifyArgs& args, const CameraSetup& cam) {
   if (args.raster) return verifyRaster(args.seed, cam.final, args.device);
+  if (!args.scene.empty())
+    return verifyIndex(args.scene, args.seed, cam, cullSettings(args.cull), args.device);
   checkCounts(args);
   if (args.objects) return verifyObjects(args, cam);
   const int points = verifyPoints(args, cam);
@@ -360,6 +364,14 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
       "depth bits. The scenes fix their own counts, sizes and cull modes, so only --seed and "
       "the camera options apply (the others are refused with it; without it, they shape the "
       "cull's check and the rasterizer's scenes stay these)");
+  auto* scene = cmd->add_option(
+      "--scene", args.scene,
+      "Verify only an index's node decisions (a directory `lookout index` or PotreeConverter "
+      "2.x wrote, or its metadata.json): every node's sphere and level-of-detail test on the "
+      "GPU against the CPU reference, bit for bit, then the drawn nodes, from the camera `render "
+      "--scene "
+      "DIR` would use with the same options (given, or fitted to the index) and 24 random "
+      "cameras around the index (both cull modes, some with a point budget)");
   cmd->add_option("--kernel", args.kernel,
                   "Which stable point kernels to compare: both, lanes (a segment per invocation, "
                   "what CPU devices use) or subgroups (a segment per subgroup, what GPUs use)")
@@ -370,6 +382,8 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
   for (const char* name : {"--objects", "--count", "--chunk", "--kernel", "--mode", "--tolerance",
                            "--fov", "--aspect", "--far"})
     raster->excludes(cmd->get_option(name));
+  for (const char* name : {"--objects", "--raster", "--count", "--chunk", "--kernel"})
+    scene->excludes(cmd->get_option(name));
   cmd->callback([cmd, &exitCode] { exitCode = verify(args, buildCamera(*cmd, args.camera)); });
 }
 
