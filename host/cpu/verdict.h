@@ -17,4 +17,21 @@ enum class Verdict : uint32_t {
   OutsideSides = gpu::kRemovedOutsideSides,  // frustum mode: outside a side plane
 };
 
+// "kept", "non-finite", "behind", "beyond far", "outside the sides": what reports and traces print.
+inline const char* verdictName(Verdict v) {
+  switch (v) {
+    case Verdict::Kept:
+      return "kept";
+    case Verdict::NonFinite:
+      return "non-finite";
+    case Verdict::Behind:
+      return "behind";
+    case Verdict::BeyondFar:
+      return "beyond far";
+    case Verdict::OutsideSides:
+      return "outside the sides";
+  }
+  return "?";
+}
+
 }  // namespace lookout::cpu

@@ -13,22 +13,6 @@ namespace {
 
 constexpr uint32_t kSegment = gpu::kPointsPerSegment;
 
-const char* verdictName(cpu::Verdict v) {
-  switch (v) {
-    case cpu::Verdict::Kept:
-      return "kept";
-    case cpu::Verdict::NonFinite:
-      return "non-finite";
-    case cpu::Verdict::Behind:
-      return "behind";
-    case cpu::Verdict::BeyondFar:
-      return "beyond far";
-    case cpu::Verdict::OutsideSides:
-      return "outside the sides";
-  }
-  return "?";
-}
-
 void writePointRange(const std::string& path, std::span<const glm::vec4> points, size_t first,
                      size_t end) {
   io::writeAtomically(path, [&](std::FILE* f) {
@@ -117,7 +101,7 @@ void writeTraceObjects(const std::string& dir, std::span<const glm::vec4> sphere
       const glm::vec4& s = spheres[i];
       std::fprintf(f, "%zu,%.9g,%.9g,%.9g,%.9g,%u,%.9g,%.9g,%s\n", i, s.x, s.y, s.z, s.w,
                    meshIds[i], cpu::objectDistance(s, params.eye, params.Out), params.Out.w - s.w,
-                   verdictName(verdicts[i]));
+                   cpu::verdictName(verdicts[i]));
     }
   });
   // Count: the kept objects of each tile; scan: where each tile's first command goes (the

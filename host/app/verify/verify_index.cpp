@@ -2,6 +2,7 @@
 
 #include "app/render/index_scene.h"
 #include "app/render/scene_view.h"
+#include "cpu/verdict.h"
 #include "gpu/cull_params.h"
 #include "gpu/node_tests.h"
 #include "gpu/renderer.h"
@@ -29,22 +30,6 @@ struct Case {
   std::string what;
 };
 
-const char* verdictName(cpu::Verdict v) {
-  switch (v) {
-    case cpu::Verdict::Kept:
-      return "kept";
-    case cpu::Verdict::Behind:
-      return "behind";
-    case cpu::Verdict::BeyondFar:
-      return "beyond far";
-    case cpu::Verdict::OutsideSides:
-      return "outside the sides";
-    case cpu::Verdict::NonFinite:
-      return "non-finite";
-  }
-  return "?";
-}
-
 bool same(const index::NodeTest& a, const index::NodeTest& b) {
   return a.verdict == b.verdict && a.refine == b.refine &&
          std::bit_cast<uint32_t>(a.pixels) == std::bit_cast<uint32_t>(b.pixels);
@@ -52,7 +37,7 @@ bool same(const index::NodeTest& a, const index::NodeTest& b) {
 
 std::string describe(const index::NodeTest& t) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%s, refine %d, pixels %.9g", verdictName(t.verdict),
+  std::snprintf(buf, sizeof buf, "%s, refine %d, pixels %.9g", cpu::verdictName(t.verdict),
                 int(t.refine), double(t.pixels));
   return buf;
 }
