@@ -112,6 +112,9 @@ TEST(IndexRender, EveryNodesPointsLightThePredictedPixelsInTheirColours) {
                    dir.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("drawn 3 nodes, 6 points"), std::string::npos) << r.out;
+    // An index's axes are its own (--up / --handedness are refused): the line offers no change.
+    EXPECT_NE(r.out.find("\naxes    right-handed, z up (Potree index)\n"), std::string::npos)
+        << r.out;
     const io::PngImage image = io::readPng((dir / "a.png").string());
     for (const auto* node : {kRoot, kR0, kR7})
       for (int k = 0; k < 2; ++k) {

@@ -35,6 +35,7 @@ struct SceneSource {
   std::vector<std::string> warnings;  // what reading the file tolerated, one line each
   FileAxes axes;                      // a file's, mapped into the world on load (the world's
                                       // for an embedded scene)
+  bool axesFixed = false;             // an index's: its own, --up / --handedness refused
 };
 
 // A name loadScene takes as an embedded scene (default, lattice, grid, cloud[:N], objects[:N],

@@ -58,8 +58,9 @@ scene::FileAxes resolveAxes(const AxesArgs& args, const std::string& scene, bool
   return a;
 }
 
-void printAxes(const scene::FileAxes& axes) {
-  std::printf("axes    %s; --up / --handedness to change\n", scene::describe(axes).c_str());
+void printAxes(const scene::FileAxes& axes, bool changeable) {
+  std::printf("axes    %s%s\n", scene::describe(axes).c_str(),
+              changeable ? "; --up / --handedness to change" : "");
 }
 
 Camera fileCamera(const Camera& world, const scene::FileAxes& axes) {

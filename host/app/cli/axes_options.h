@@ -28,7 +28,7 @@ void addAxesOptions(CLI::App& cmd, AxesArgs& args);
 scene::FileAxes resolveAxes(const AxesArgs& args, const std::string& scene, bool embedded);
 
 // "axes    right-handed, z up (LAS); --up / --handedness to change"
-void printAxes(const scene::FileAxes& axes);
+void printAxes(const scene::FileAxes& axes, bool changeable = true);
 
 // A world camera seen in the file's coordinates (rows Right, Up, Out as the file's directions,
 // eye, World Up), and back. Exact: each entry is copied or negated.

@@ -108,6 +108,7 @@ scene::SceneSource IndexScene::source(const std::string& colorMode) {
   scene::SceneSource s;
   s.fromFile = true;
   s.axes = t.axes;
+  s.axesFixed = true;
   s.scene.name = fs::path(dir_).filename().string();
   if (s.scene.name.empty()) s.scene.name = dir_;
   s.scene.origin = origin_;

@@ -189,7 +189,7 @@ Camera prepareSceneView(scene::SceneSource& source, const SceneViewArgs& args,
   for (const std::string& w : source.warnings)
     std::fprintf(stderr, "lookout: warning: %s\n", w.c_str());
   if (source.fromFile && !source.mesh) printPointFile(source);
-  if (source.fromFile) printAxes(source.axes);
+  if (source.fromFile) printAxes(source.axes, !source.axesFixed);
   // The colour line for a file's points, or when asked: an embedded scene's is the depth ramp.
   if (!source.scene.points.empty() && (source.fromFile || !args.color.empty())) {
     const scene::ColorMode mode =
