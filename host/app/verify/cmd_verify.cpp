@@ -32,9 +32,7 @@ namespace lookout::app {
 
 namespace {
 
-// |GPU - CPU| allowed per survivor coordinate: the GPU may fuse Tr*p's multiply-adds, which
-// moves the result by a few ulps of the largest term.
-constexpr double kValueTolerance = 1e-5;
+constexpr double kValueTolerance = kSurvivorTolerance;
 
 struct VerifyArgs {
   uint64_t count = 1000000;
@@ -371,7 +369,9 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
       "GPU against the CPU reference, bit for bit, then the drawn nodes, from the camera `render "
       "--scene "
       "DIR` would use with the same options (given, or fitted to the index) and 24 random "
-      "cameras around the index (both cull modes, some with a point budget)");
+      "cameras around the index (both cull modes, some with a point budget); then the points "
+      "render's camera draws, through the GPU cull and the CPU reference, compared as the "
+      "points are");
   cmd->add_option("--kernel", args.kernel,
                   "Which stable point kernels to compare: both, lanes (a segment per invocation, "
                   "what CPU devices use) or subgroups (a segment per subgroup, what GPUs use)")

@@ -2,6 +2,7 @@
 
 #include "app/render/index_scene.h"
 #include "app/render/scene_view.h"
+#include "cpu/cull.h"
 #include "cpu/verdict.h"
 #include "gpu/cull_params.h"
 #include "gpu/node_tests.h"
@@ -101,6 +102,33 @@ std::string compareCase(const IndexScene& index, gpu::Renderer& renderer, const 
   return "";
 }
 
+// Then the points render's camera draws, as verify compares any points: the GPU cull's
+// survivors against cpu::cullPoints, the kept indices in order and each coordinate within
+// kSurvivorTolerance x (1 + |v|).
+std::string comparePoints(IndexScene& index, gpu::Renderer& renderer, const gpu::Nodes& nodes,
+                          gpu::Points& points, const Camera& camera, const CullSettings& cull,
+                          const gpu::ViewSettings& view, scene::SceneSource& source,
+                          uint64_t& kept) {
+  index.attach(source.scene);
+  const FrameInputs in = frameInputs(camera, cull, view, ObserverMode::None, source);
+  index.prepare(in, renderer, nodes, points);
+  gpu::CullOutput gpu;
+  renderer.run({.points = &points, .cull = in.cull, .survivors = &gpu});
+  const cpu::CullResult ref = cpu::cullPoints(source.scene.points, in.cull);
+  kept = ref.keptIndices.size();
+  if (gpu.indices != ref.keptIndices)
+    return "render's camera: the drawn points' cull keeps " + std::to_string(gpu.indices.size()) +
+           " on the GPU, " + std::to_string(ref.keptIndices.size()) +
+           " on the CPU (or in another order)";
+  for (size_t i = 0; i < gpu.indices.size(); ++i)
+    for (int k = 0; k < 4; ++k)
+      if (std::abs(double(gpu.survivors[i][k]) - double(ref.survivors[i][k])) >
+          kSurvivorTolerance * (1.0 + std::abs(double(ref.survivors[i][k]))))
+        return "render's camera: survivor " + std::to_string(i) + " (point " +
+               std::to_string(gpu.indices[i]) + ") differs beyond the tolerance";
+  return "";
+}
+
 }  // namespace
 
 int verifyIndex(const std::string& scene, uint32_t seed, const CameraSetup& cam,
@@ -120,6 +148,10 @@ int verifyIndex(const std::string& scene, uint32_t seed, const CameraSetup& cam,
     first = compareCase(index, renderer, nodes, c, drawn);
     if (!first.empty()) break;
   }
+  uint64_t kept = 0;
+  gpu::Points points(ctx);
+  if (first.empty())
+    first = comparePoints(index, renderer, nodes, points, camera, cull, view, source, kept);
   std::printf("verify  index %s: %zu nodes, depth %d, %" PRIu64
               " points; %zu cameras (render's, then random, seed %u), device %s\n",
               scene.c_str(), index.spheres().size(), index.index().tree.depth,
@@ -127,8 +159,9 @@ int verifyIndex(const std::string& scene, uint32_t seed, const CameraSetup& cam,
   if (first.empty())
     std::printf(
         "result  MATCH: every node's verdict, refine and pixels bit for bit, and the same %" PRIu64
-        " nodes drawn in all\n",
-        drawn);
+        " nodes drawn in all; from render's camera, the %" PRIu64
+        " points of its %zu nodes culled alike (%" PRIu64 " kept)\n",
+        drawn, index.selection().points, index.selection().drawn.size(), kept);
   else
     std::printf("result  MISMATCH: %s\n", first.c_str());
   return validationExitCode(ctx, first.empty() ? 0 : 1);

@@ -15,6 +15,10 @@
 
 namespace lookout::app {
 
+// |GPU - CPU| allowed per survivor coordinate, x (1 + |v|): the GPU may fuse Tr*p's multiply-adds,
+// which moves the result by a few ulps of the largest term.
+inline constexpr double kSurvivorTolerance = 1e-5;
+
 // Exit 0 when every decision matched, 1 naming the first node that did not.
 int verifyIndex(const std::string& scene, uint32_t seed, const CameraSetup& cam,
                 const CullSettings& cull, const DeviceArgs& device);
