@@ -42,7 +42,7 @@ struct Gpu {
 struct FrameInputs {
   gpu::ViewSettings view;                     // with the depth ramp for this camera
   gpu::CullParams cull;                       // the points'
-  gpu::ObjectCameraParams objects;             // the objects' (unused for a scene of points)
+  gpu::ObjectCameraParams objects;            // the objects' (unused for a scene of points)
   std::optional<gpu::ObserverView> observer;  // unless ObserverMode::None
   bool overLast = false;                      // a streamed chunk: drawn over the last chunk's image
 };
