@@ -299,6 +299,46 @@ int soak(const BenchArgs& args) {
   return 0;
 }
 
+// The sections that write and read files: stream, mesh, index, level of detail, PNG.
+void benchFiles(const BenchArgs& args, io::Json& j) {
+  j["stream_over_memory"] = nullptr;
+  j["stream_peak_rss_mb"] = nullptr;
+  if (!args.skipStream) {
+    const StreamBench s = benchStream(args.stream);
+    printStreamBench(s);
+    addStreamJson(j, s);
+  }
+  j["mesh"] = nullptr;
+  if (!args.skipMesh) {
+    std::fprintf(stderr, "bench: mesh loads...\n");
+    const std::vector<MeshBenchRow> rows = benchMesh(args.meshTriangles, args.meshRounds);
+    printMeshBench(rows, args.meshRounds);
+    j["mesh"] = meshBenchJson(rows);
+  }
+  j["index_mpts_per_s"] = nullptr;
+  if (args.indexPoints > 0) {
+    const IndexBench b = benchIndex(args.indexPoints);
+    printIndexBench(b);
+    addIndexJson(j, b);
+  }
+  if (args.lod.run) {
+    const LodBench b = benchLod(args.lod);
+    printLodBench(b);
+    addLodJson(j, b);
+  }
+  if (!args.skipPng) {
+    std::fprintf(stderr, "bench: PNG encoders...\n");
+    const std::vector<PngBenchRow> rows =
+        benchPng(args.render.width, args.render.height, args.pngRepeat);
+    std::printf(
+        "\npng     encoders on generated %ux%u frames, median of %d interleaved rounds, "
+        "each against libpng level 1 (every output decoded and compared first):\n",
+        args.render.width, args.render.height, args.pngRepeat);
+    printPngBench(std::cout, rows);
+    j["png"] = pngJson(rows);
+  }
+}
+
 int bench(BenchArgs args) {
   if (args.soak > 0) return soak(args);
   checkArgs(args);
@@ -338,47 +378,45 @@ int bench(BenchArgs args) {
     addStartupJson(j["render"], s);
     j["default_run_cold_cache_ms"] = measuredOrNull(s.defaultRunColdMs);
   }
-  j["stream_over_memory"] = nullptr;
-  j["stream_peak_rss_mb"] = nullptr;
-  if (!args.skipStream) {
-    const StreamBench s = benchStream(args.stream);
-    printStreamBench(s);
-    addStreamJson(j, s);
-  }
-  j["mesh"] = nullptr;
-  if (!args.skipMesh) {
-    std::fprintf(stderr, "bench: mesh loads...\n");
-    const std::vector<MeshBenchRow> rows = benchMesh(args.meshTriangles, args.meshRounds);
-    printMeshBench(rows, args.meshRounds);
-    j["mesh"] = meshBenchJson(rows);
-  }
-  j["index_mpts_per_s"] = nullptr;
-  if (args.indexPoints > 0) {
-    const IndexBench b = benchIndex(args.indexPoints);
-    printIndexBench(b);
-    addIndexJson(j, b);
-  }
-  if (args.lod.run) {
-    const LodBench b = benchLod(args.lod);
-    printLodBench(b);
-    addLodJson(j, b);
-  }
-  if (!args.skipPng) {
-    std::fprintf(stderr, "bench: PNG encoders...\n");
-    const std::vector<PngBenchRow> rows =
-        benchPng(args.render.width, args.render.height, args.pngRepeat);
-    std::printf(
-        "\npng     encoders on generated %ux%u frames, median of %d interleaved rounds, "
-        "each against libpng level 1 (every output decoded and compared first):\n",
-        args.render.width, args.render.height, args.pngRepeat);
-    printPngBench(std::cout, rows);
-    j["png"] = pngJson(rows);
-  }
+  benchFiles(args, j);
   if (!args.json.empty()) {
     io::writeJsonFile(args.json, j);
     std::printf("wrote   %s\n", args.json.c_str());
   }
   return validationExitCode(ctx, 0);
+}
+
+// The options of the stream, mesh, index, LOD and record sections.
+void addFileSectionOptions(CLI::App& cmd, BenchArgs& args) {
+  cmd.add_option("--stream-points", args.stream.points,
+                 "Points of the file rendered loaded whole and streamed")
+      ->capture_default_str();
+  cmd.add_option("--stream-big-points", args.stream.bigPoints,
+                 "Points of the file only streamed, for its peak memory (0: skip)")
+      ->capture_default_str();
+  cmd.add_flag("--no-stream", args.skipStream, "Skip the stream rows");
+  cmd.add_option("--mesh-triangles", args.meshTriangles, "Triangles of the mesh rows' model")
+      ->capture_default_str();
+  cmd.add_option("--mesh-rounds", args.meshRounds, "Rounds of the mesh rows")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  cmd.add_flag("--no-mesh", args.skipMesh, "Skip the mesh rows");
+  cmd.add_option("--index-points", args.indexPoints,
+                 "Points of the cloud the index row indexes (0 skips the row)")
+      ->capture_default_str();
+  cmd.add_flag("--lod-rows", args.lod.run,
+               "Run the level-of-detail rows: index two clouds of one surface and draw them "
+               "from one camera (minutes at the default sizes; scratch disk ~40 bytes a point)");
+  cmd.add_option("--lod-small", args.lod.small, "Points of the LOD rows' small index")
+      ->capture_default_str();
+  cmd.add_option("--lod-large", args.lod.large, "Points of the LOD rows' large index")
+      ->capture_default_str();
+  cmd.add_option("--lod-frames", args.lod.frames, "Warm frames the LOD rows time per round")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  cmd.add_option("--record-chunks", args.recordChunks, "Chunks of the record row (0 skips it)")
+      ->check(CLI::Range(0, 65536))
+      ->capture_default_str();
 }
 
 }  // namespace
@@ -434,35 +472,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--no-sequence", args.skipSequence, "Skip the sequences");
   cmd->add_flag("--no-startup", args.skipStartup, "Skip start-up and the default runs");
   cmd->add_flag("--no-png", args.skipPng, "Skip the PNG encoders");
-  cmd->add_option("--stream-points", args.stream.points,
-                  "Points of the file rendered loaded whole and streamed")
-      ->capture_default_str();
-  cmd->add_option("--stream-big-points", args.stream.bigPoints,
-                  "Points of the file only streamed, for its peak memory (0: skip)")
-      ->capture_default_str();
-  cmd->add_flag("--no-stream", args.skipStream, "Skip the stream rows");
-  cmd->add_option("--mesh-triangles", args.meshTriangles, "Triangles of the mesh rows' model")
-      ->capture_default_str();
-  cmd->add_option("--mesh-rounds", args.meshRounds, "Rounds of the mesh rows")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  cmd->add_flag("--no-mesh", args.skipMesh, "Skip the mesh rows");
-  cmd->add_option("--index-points", args.indexPoints,
-                  "Points of the cloud the index row indexes (0 skips the row)")
-      ->capture_default_str();
-  cmd->add_flag("--lod-rows", args.lod.run,
-                "Run the level-of-detail rows: index two clouds of one surface and draw them "
-                "from one camera (minutes at the default sizes; scratch disk ~40 bytes a point)");
-  cmd->add_option("--lod-small", args.lod.small, "Points of the LOD rows' small index")
-      ->capture_default_str();
-  cmd->add_option("--lod-large", args.lod.large, "Points of the LOD rows' large index")
-      ->capture_default_str();
-  cmd->add_option("--lod-frames", args.lod.frames, "Warm frames the LOD rows time per round")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  cmd->add_option("--record-chunks", args.recordChunks, "Chunks of the record row (0 skips it)")
-      ->check(CLI::Range(0, 65536))
-      ->capture_default_str();
+  addFileSectionOptions(*cmd, args);
   cmd->add_option("--soak", args.soak,
                   "Instead of the sections: render N frames of the default scene along a path "
                   "(yaw 0.12 a frame, no PNGs) and report the resident memory and the Vulkan "

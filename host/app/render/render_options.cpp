@@ -20,6 +20,37 @@ const char* const kPathFooter =
     "a number: --out walk.png writes walk_0001.png, walk_0002.png, ... (each atomically;\n"
     "existing files are replaced). --stats then holds one entry per frame.";
 
+// --lod, --lod-pixels, --point-budget, --cache-mb: how an index is drawn.
+void addIndexOptions(CLI::App* cmd, IndexRenderArgs& args) {
+  cmd->add_option("--lod", args.lod,
+                  "With an index: on (the nodes the camera sees, coarser where they are far) or "
+                  "off (every node, every point: the image of the flat file)")
+      ->transform(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (text != "on" && text != "off") return "expected on or off, got '" + text + "'";
+            text = text == "on" ? "1" : "0";
+            return "";
+          },
+          "", ""))
+      ->type_name("on|off")
+      ->default_str("on");
+  cmd->add_option("--lod-pixels", args.lodPixels,
+                  "With an index: refine a node while its points are more than P pixels apart "
+                  "on screen; points are then drawn max(P, --point-size) wide")
+      ->type_name("P")
+      ->capture_default_str();
+  cmd->add_option("--point-budget", args.pointBudget,
+                  "With an index: draw at most N points a frame, the nodes largest on screen "
+                  "first (0: no budget)")
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_option("--cache-mb", args.cacheMiB,
+                  "With an index: the nodes' points kept in memory between frames, MiB (least "
+                  "recently used dropped first)")
+      ->type_name("M")
+      ->capture_default_str();
+}
+
 void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("--scene", a.scene,
                   "Scene to draw: default (a lattice of point spheres around the article's "
@@ -36,33 +67,7 @@ void addSceneOptions(CLI::App* cmd, RenderArgs& a) {
                   "file given no camera option is framed as --fit frames it")
       ->type_name("NAME|FILE|DIR")
       ->capture_default_str();
-  cmd->add_option("--lod", a.index.lod,
-                  "With an index: on (the nodes the camera sees, coarser where they are far) or "
-                  "off (every node, every point: the image of the flat file)")
-      ->transform(CLI::Validator(
-          [](std::string& text) -> std::string {
-            if (text != "on" && text != "off") return "expected on or off, got '" + text + "'";
-            text = text == "on" ? "1" : "0";
-            return "";
-          },
-          "", ""))
-      ->type_name("on|off")
-      ->default_str("on");
-  cmd->add_option("--lod-pixels", a.index.lodPixels,
-                  "With an index: refine a node while its points are more than P pixels apart "
-                  "on screen; points are then drawn max(P, --point-size) wide")
-      ->type_name("P")
-      ->capture_default_str();
-  cmd->add_option("--point-budget", a.index.pointBudget,
-                  "With an index: draw at most N points a frame, the nodes largest on screen "
-                  "first (0: no budget)")
-      ->type_name("N")
-      ->capture_default_str();
-  cmd->add_option("--cache-mb", a.index.cacheMiB,
-                  "With an index: the nodes' points kept in memory between frames, MiB (least "
-                  "recently used dropped first)")
-      ->type_name("M")
-      ->capture_default_str();
+  addIndexOptions(cmd, a.index);
   cmd->add_option("--mesh", a.mesh,
                   "With --scene objects, objects:N or mix: draw every object as this mesh file "
                   "(as --scene reads one, all its meshes as one), scaled so its bounding sphere "
