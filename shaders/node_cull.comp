@@ -22,24 +22,22 @@ NodeTest testNode(vec4 s, float spacing) {
   NodeTest r;
   r.verdict = classifySphere(s);
   r.refine = 0u;
-  r.pixels = 0.0;
-  r.pad0 = 0u;
+  r.nearest = 0.0;
+  r.span = 0.0;
   if (r.verdict != kKept) return r;
   const vec3 eye = params.eye.xyz;
   const vec3 o = params.Out.xyz;
-  // `precise`, in node_select.cpp's order (built with -ffp-contract=off): the same bits.
+  // `precise`, in node_select.cpp's order (built with -ffp-contract=off): the same bits. No
+  // division here (Vulkan allows it 2.5 ulp): the host divides span by nearest.
   precise float d = (s.x - eye.x) * o.x + (s.y - eye.y) * o.y + (s.z - eye.z) * o.z;
   precise float nearest = d - s.w;
-  if (nearest > 0.0) {
-    precise float span = spacing * params.focalPixels;
-    precise float pixels = span / nearest;
-    precise float limit = params.lodPixels * nearest;
-    r.pixels = pixels;
-    r.refine = span > limit ? 1u : 0u;  // spacing * focal / nearest > lodPixels, no division
-  } else {
-    r.pixels = uintBitsToFloat(0x7F800000u);  // +Inf: the sphere reaches the eye's plane
-    r.refine = 1u;
-  }
+  precise float span = spacing * params.focalPixels;
+  precise float limit = params.lodPixels * nearest;
+  r.nearest = nearest;
+  r.span = span;
+  // spacing * focal / nearest > lodPixels, without the division; a sphere reaching the eye's
+  // plane (nearest <= 0) is always refined.
+  r.refine = nearest > 0.0 ? (span > limit ? 1u : 0u) : 1u;
   return r;
 }
 

@@ -301,13 +301,15 @@ struct NodeCullParams {
 };
 
 // One node's test as index::testNode computes it: verdict (kKept or kRemoved*), refine (0 or
-// 1: its children are wanted), pixels (its spacing on screen at its nearest depth; +Inf when
-// the sphere reaches the eye's plane; 0 when culled).
+// 1: its children are wanted), and for a kept node the two terms of its size on screen: nearest
+// = d - r and span = spacing * focal. The host divides them (gpu/node_tests.h): Vulkan
+// rounds + - * in a shader correctly but allows a division 2.5 ulp, so the GPU divides
+// nothing and its tests equal those of the CPU bit for bit on any device.
 struct NodeTest {
   uint verdict;
   uint refine;
-  float pixels;
-  uint pad0;
+  float nearest;
+  float span;
 };
 
 #ifdef __cplusplus

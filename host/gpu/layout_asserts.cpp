@@ -63,7 +63,8 @@ static_assert(offsetof(NodeCullParams, sides) == offsetof(ObjectCullParams, side
 static_assert(offsetof(NodeCullParams, count) == 96);
 static_assert(offsetof(NodeCullParams, lodPixels) == 108);
 static_assert(sizeof(NodeTest) == 16);
-static_assert(offsetof(NodeTest, pixels) == 8);
+static_assert(offsetof(NodeTest, nearest) == 8);
+static_assert(offsetof(NodeTest, span) == 12);
 
 static_assert(sizeof(vec4) == 16 && sizeof(mat4) == 64, "GLM must not pad or align differently");
 

@@ -1,6 +1,7 @@
 #include "gpu/node_tests.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace lookout::gpu {
 
@@ -16,7 +17,11 @@ NodeCullParams nodeCullParams(const index::LodParams& p) {
 }
 
 index::NodeTest toNodeTest(const NodeTest& t) {
-  return {cpu::Verdict(t.verdict), t.refine != 0, t.pixels};
+  index::NodeTest r{cpu::Verdict(t.verdict), t.refine != 0, 0.0f};
+  if (r.verdict != cpu::Verdict::Kept) return r;
+  // index::testNode's division, here on the host, in IEEE float.
+  r.pixels = t.nearest > 0.0f ? t.span / t.nearest : std::numeric_limits<float>::infinity();
+  return r;
 }
 
 std::vector<index::NodeTest> gpuNodeTests(Renderer& renderer, const Nodes& nodes,

@@ -21,7 +21,9 @@ NodeCullParams nodeCullParams(const index::LodParams& p);
 std::vector<index::NodeTest> gpuNodeTests(Renderer& renderer, const Nodes& nodes,
                                           const index::LodParams& p);
 
-// One GPU test as the CPU's type (verdict codes as cpu::Verdict, refine 0/1 as a bool).
+// One GPU test as the CPU's type (verdict codes as cpu::Verdict, refine 0/1 as a bool, and
+// pixels = span / nearest divided here, as testNode divides, so that no shader division's
+// rounding reaches it).
 index::NodeTest toNodeTest(const NodeTest& t);
 
 }  // namespace lookout::gpu
