@@ -176,19 +176,10 @@ void checkFits(uint64_t size, const Buffer& dst) {
 
 void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
             std::span<const std::byte> bytes) {
-  if (bytes.empty()) return;
-  checkFits(bytes.size(), dst);
-  if (dst.mapped) {
-    std::memcpy(dst.mapped, bytes.data(), bytes.size());
-    return;
-  }
-  Buffer staging(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload);
-  std::memcpy(staging.mapped, bytes.data(), bytes.size());
-  VkCommandBuffer cmd = submitter.begin();
-  VkBufferCopy region = {0, 0, bytes.size()};
-  vkCmdCopyBuffer(cmd, staging.handle, dst.handle, 1, &region);
-  uploadBarrier(cmd);
-  submitter.submitAndWait();
+  uploadFilled(ctx, submitter, dst, bytes.size(), 1,
+               [&](uint64_t offset, std::span<std::byte> out) {
+                 std::memcpy(out.data(), bytes.data() + offset, out.size());
+               });
 }
 
 void uploadFilled(const Context& ctx, Submitter& submitter, Buffer& dst, uint64_t size,

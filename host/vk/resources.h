@@ -68,8 +68,8 @@ class Submitter {
   vk::Fence fence_;
 };
 
-// Writes `bytes` into `dst` at offset 0: directly when it is mapped, else through a staging
-// buffer copied on the GPU (and waited for).
+// Writes `bytes` into `dst` at offset 0: uploadFilled with a copy of them (directly when `dst`
+// is mapped, else through a staging buffer of at most kStagingBytes, each piece waited for).
 void upload(const Context& ctx, Submitter& submitter, Buffer& dst,
             std::span<const std::byte> bytes);
 
